@@ -1,0 +1,32 @@
+# repro: reproduce Hyon & Cheng (2006) on DART.  `make help` lists the targets.
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+export MPLBACKEND := Agg
+
+.PHONY: help setup test test-slow reproduce-all verify bench clean
+
+help:            ## list the targets
+	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/:.*## /\t/' | expand -t 18
+
+$(STAMP): requirements.lock pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -r requirements.lock
+	$(BIN)/python -m pip install --quiet --no-deps -e .
+	touch $(STAMP)
+
+setup: $(STAMP)  ## create .venv and install the pinned dependencies (only)
+
+test: $(STAMP)   ## run the test suite (fast; slow simulations excluded)
+	$(BIN)/python -m pytest -q
+
+test-slow: $(STAMP)  ## run only the slow, long-horizon tests
+	$(BIN)/python -m pytest -q -m slow
+
+reproduce-all: $(STAMP)  ## run every figure config and regenerate figures/
+	$(BIN)/repro reproduce-all $(if $(FORCE),--force,)
+
+clean:           ## remove fresh run output (never data/reference)
+	rm -rf runs

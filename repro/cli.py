@@ -1,0 +1,106 @@
+"""The ``repro`` command line: a thin typer layer over library functions.
+
+Exit codes (shared/CONTRACT.md): 0 ok, 1 fell / diverged / a check failed, 2 bad input.
+"""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import List, Optional
+
+import typer
+from rich.console import Console
+from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+
+from repro.errors import ConfigError, ModelError, ReproError
+
+app = typer.Typer(add_completion=False, no_args_is_help=True,
+                  help="Reproduce Hyon & Cheng (2006) on DART: run configs, plot the paper's figures.")
+console = Console(stderr=True)
+REPO_ROOT = Path(__file__).resolve().parent.parent
+CONFIG_DIR = REPO_ROOT / "configs"
+
+
+def _fail(msg: str, code: int = 2) -> None:
+    console.print(f"error: {msg}", markup=False, highlight=False)
+    raise typer.Exit(code)
+
+
+def _progress_run(cfg, out: Path):
+    """run_config with a progress bar (shown on a terminal; runs longer than a second)."""
+    from repro.run import run_config
+
+    with Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.fields[t]:.2f} / {task.total:.2f} s sim"),
+                  TimeRemainingColumn(), console=console, transient=True, disable=not console.is_terminal) as bar:
+        task = bar.add_task(cfg.name, total=cfg.duration, t=0.0)
+        return run_config(cfg, out, progress=lambda t, T: bar.update(task, completed=t, t=t))
+
+
+@app.command()
+def run(config: Path = typer.Argument(..., help="a YAML config, e.g. configs/squat.yaml"),
+        out: Path = typer.Option(..., "--out", help="output folder for trace.csv and meta.json"),
+        set_: Optional[List[str]] = typer.Option(None, "--set", help="override, e.g. --set duration=2")):
+    """Run one simulation; writes OUT/trace.csv and OUT/meta.json."""
+    from repro.config import load_config
+    from repro.model.robot import load_robot
+
+    try:
+        cfg = load_config(config, set_ or [])
+        load_robot(cfg.model)  # a broken model is bad input: fail before writing anything
+    except (ConfigError, ModelError) as exc:
+        _fail(str(exc))
+    console.print(f"read {config}; running {cfg.name} for {cfg.duration:g} s", markup=False, highlight=False)
+    try:
+        res = _progress_run(cfg, out)
+    except ReproError as exc:
+        _fail(str(exc))
+    wall = res.meta["wall_time_s"]
+    console.print(f"wrote {out / 'trace.csv'} and {out / 'meta.json'}: status {res.status}, t_end {res.t_end:.3f} s, "
+                  f"wall {wall:.1f} s" + (f" ({res.fall_reason})" if res.fall_reason else ""), markup=False, highlight=False)
+    raise typer.Exit(0 if res.status == "ok" else 1)
+
+
+@app.command("list")
+def list_configs():
+    """Name every shipped config with the paper figure it reproduces."""
+    from repro.config import load_config
+
+    for path in sorted(CONFIG_DIR.glob("*.yaml")):
+        try:
+            cfg = load_config(path)
+        except ConfigError as exc:
+            _fail(str(exc))
+        typer.echo(f"{path.stem:18s} {cfg.description}")
+
+
+@app.command()
+def plot(name: str = typer.Argument(..., help="config name, e.g. squat"),
+         run_dir: Optional[Path] = typer.Option(None, "--run", help="a run folder (default: a fresh run into runs/NAME)"),
+         out_dir: Path = typer.Option(REPO_ROOT / "figures", "--out", help="where the figures go")):
+    """Regenerate a paper figure from a run's trace (runs the config first when --run is not given)."""
+    from repro.config import load_config
+    from repro.plots import FIGURES
+
+    if name not in FIGURES:
+        _fail(f"plot {name!r}: unknown figure (known: {', '.join(sorted(FIGURES))})")
+    if run_dir is None:
+        path = CONFIG_DIR / f"{name}.yaml"
+        try:
+            cfg = load_config(path)
+        except ConfigError as exc:
+            _fail(str(exc))
+        run_dir = REPO_ROOT / "runs" / name
+        console.print(f"running {path} into {run_dir}", markup=False, highlight=False)
+        _progress_run(cfg, run_dir)
+    if not (run_dir / "trace.csv").is_file():
+        _fail(f"{run_dir / 'trace.csv'}: trace not found")
+    for written in FIGURES[name](run_dir, out_dir):
+        console.print(f"wrote {written}", markup=False, highlight=False)
+
+
+def main() -> None:  # pragma: no cover
+    app()
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,216 @@
+"""Typed schema of ``configs/*.yaml``: one section per controller layer, unknown keys rejected.
+
+Every numeric field states its unit in its description; a bad value produces one line such as
+``configs/squat.yaml: controller.com.kp_z = -50: must be > 0 [N/m]`` (a ConfigError, exit 2).
+Defaults are the paper's values (Sec. V-A) wherever the paper gives one.
+"""
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+from typing import Annotated, Literal, Union
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from repro.errors import ConfigError
+
+Pos = Annotated[float, Field(gt=0)]
+NonNeg = Annotated[float, Field(ge=0)]
+
+
+class Section(BaseModel):
+    model_config = ConfigDict(extra="forbid", validate_assignment=True)
+
+
+def F(default, unit: str, **kw):
+    """A field with its unit recorded (shown in error messages)."""
+    return Field(default, description=unit, **kw)
+
+
+# --- simulation --------------------------------------------------------------------------------
+class ContactCfg(Section):
+    model: Literal["corner_springs", "dart"] = F("corner_springs", "contact model")
+    stiffness: float = F(1.0e5, "N/m", gt=0)
+    damping: float = F(300.0, "N s/m", ge=0)
+    tangential_stiffness: float = F(1.0e5, "N/m", gt=0)
+    tangential_damping: float = F(300.0, "N s/m", ge=0)
+    friction: float = F(1.0, "Coulomb coefficient, 1", gt=0)
+
+
+class SimCfg(Section):
+    physics_step: float = F(0.0005, "s", gt=0, le=0.01)
+    control_period: float = F(0.001, "s", gt=0, le=0.05)
+    log_period: float = F(0.005, "s", gt=0)
+    contact: ContactCfg = ContactCfg()
+
+
+class InitialCfg(Section):
+    knee: float = F(0.6, "rad, initial knee bend of both legs", gt=0.02, lt=2.4)
+    com_velocity: list[float] = F([0.0, 0.0, 0.0], "m/s, initial CoM velocity (x, y, z)", min_length=3, max_length=3)
+
+
+# --- controller layers -------------------------------------------------------------------------
+class ComCfg(Section):
+    """CoM PD of eq. 23; Sec. V-A gains."""
+
+    kp_xy: float = F(100.0, "N/m", ge=0)
+    kd_xy: float = F(50.0, "N s/m", ge=0)
+    kp_z: float = F(5000.0, "N/m", ge=0)
+    kd_z: float = F(500.0, "N s/m", ge=0)
+
+
+class GafCfg(Section):
+    fz_min: float = F(150.0, "N, lower bound of the desired vertical ground reaction (Sec. V-B)", ge=0)
+    zmp_margin: float = F(0.0, "m, the support polygon is shrunk by this before ZMP truncation", ge=0)
+
+
+class DampingCfg(Section):
+    """Joint-wise damping D of eq. 12 (Sec. V-A)."""
+
+    legs: float = F(2.0, "N m s/rad", ge=0)
+    torso: float = F(8.0, "N m s/rad", ge=0)
+    arms: float = F(2.0, "N m s/rad", ge=0)
+
+
+class AttitudeCfg(Section):
+    """Torso attitude PD, eq. 24 (Sec. V-A gains)."""
+
+    kp: float = F(1000.0, "N m/rad", ge=0)
+    kd: float = F(10.0, "N m s/rad", ge=0)
+
+
+class PelvisCfg(Section):
+    """Pelvis (base) roll/pitch hold through the supporting legs. Departure: not in the paper."""
+
+    enabled: bool = F(True, "switch")
+    kp: float = F(1000.0, "N m/rad", ge=0)
+    kd: float = F(100.0, "N m s/rad", ge=0)
+    axes: list[float] = F([1.0, 1.0, 0.0], "weights of world roll, pitch, yaw", min_length=3, max_length=3)
+
+
+class ControllerCfg(Section):
+    com: ComCfg = ComCfg()
+    gaf: GafCfg = GafCfg()
+    distribution: Literal["pinv", "qp"] = F("pinv", "eq. 10 pseudo-inverse (paper) or a QP (departure)")
+    damping: DampingCfg = DampingCfg()
+    attitude: AttitudeCfg = AttitudeCfg()
+    pelvis: PelvisCfg = PelvisCfg()
+
+
+# --- scenarios (one parameter model each, discriminated by `type`) -----------------------------
+class SquatScenario(Section):
+    """Balanced squat with torso swinging, Figs. 6-7."""
+
+    type: Literal["squat"] = "squat"
+    z_amplitude: float = F(0.05, "m, amplitude of the CoM height reference", gt=0, lt=0.2)
+    z_frequency: float = F(0.5, "Hz", gt=0, le=5)
+    pitch_amplitude: float = F(0.2, "rad, amplitude of the torso pitch reference", ge=0, lt=0.8)
+    pitch_frequency: float = F(0.25, "Hz", gt=0, le=5)
+    ramp: float = F(1.0, "s, the references fade in over this time", ge=0)
+
+
+ScenarioCfg = Annotated[Union[SquatScenario], Field(discriminator="type")]
+
+
+class Config(Section):
+    name: str = F(..., "config name, also the reference trace's name")
+    description: str = F("", "one line on what paper figure it reproduces")
+    model: str = F("model_i", "model name or URDF path")
+    duration: float = F(..., "s", gt=0)
+    sim: SimCfg = SimCfg()
+    initial: InitialCfg = InitialCfg()
+    controller: ControllerCfg = ControllerCfg()
+    scenario: ScenarioCfg
+
+
+SCENARIOS = {m.model_fields["type"].default: m for m in (SquatScenario,)}
+
+
+def _unit_of(loc: tuple) -> str:
+    """The unit recorded for a field path (the scenario tag already removed), or ''."""
+    cur: type[BaseModel] | None = Config
+    info = None
+    for i, key in enumerate(loc):
+        if cur is None or key not in cur.model_fields:
+            return ""
+        info = cur.model_fields[key]
+        ann = info.annotation
+        cur = ann if isinstance(ann, type) and issubclass(ann, BaseModel) else None
+        if key == "scenario" and i == 0:
+            cur = None  # resolved by the caller
+    return f" [{info.description}]" if info is not None and info.description else ""
+
+
+def _format_error(source: str, err: ValidationError, raw: dict) -> str:
+    e = err.errors()[0]
+    loc = list(e["loc"])
+    unit = ""
+    if len(loc) >= 2 and loc[0] == "scenario" and loc[1] in SCENARIOS:
+        model = SCENARIOS[loc.pop(1)]
+        if len(loc) == 2 and loc[1] in model.model_fields:
+            d = model.model_fields[loc[1]].description
+            unit = f" [{d}]" if d else ""
+    else:
+        unit = _unit_of(tuple(loc))
+    path = ".".join(str(x) for x in loc)
+    if e["type"] == "extra_forbidden":
+        return f"{source}: {path}: unknown key"
+    if e["type"] == "missing":
+        return f"{source}: {path}: required field is missing"
+    if e["type"].startswith("union_tag"):
+        return f"{source}: {path}.type: {e['msg']} (known: {', '.join(SCENARIOS)})"
+    return f"{source}: {path} = {e.get('input')!r}: {e['msg'].lower()}{unit}"
+
+
+def set_path(raw: dict, dotted: str, value, source: str) -> None:
+    """Apply one ``--set a.b.c=value`` override to the raw config mapping."""
+    keys = dotted.split(".")
+    cur = raw
+    for k in keys[:-1]:
+        nxt = cur.setdefault(k, {})
+        if not isinstance(nxt, dict):
+            raise ConfigError(f"{source}: --set {dotted}: '{k}' is not a section")
+        cur = nxt
+    cur[keys[-1]] = value
+
+
+def parse_overrides(pairs: list[str], source: str) -> list[tuple[str, object]]:
+    out = []
+    for p in pairs or []:
+        if "=" not in p:
+            raise ConfigError(f"{source}: --set {p!r}: expected key.path=value")
+        k, v = p.split("=", 1)
+        try:
+            out.append((k.strip(), yaml.safe_load(v)))
+        except yaml.YAMLError:
+            raise ConfigError(f"{source}: --set {p!r}: value is not valid YAML") from None
+    return out
+
+
+def load_config(path: str | Path, overrides: list[str] | None = None) -> Config:
+    """Read, override and validate a config; raises ConfigError naming the file and field."""
+    path = Path(path)
+    source = str(path)
+    if not path.is_file():
+        raise ConfigError(f"{source}: config file not found")
+    try:
+        raw = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        line = getattr(getattr(exc, "problem_mark", None), "line", None)
+        where = f" (line {line + 1})" if line is not None else ""
+        raise ConfigError(f"{source}: not valid YAML{where}") from None
+    if not isinstance(raw, dict):
+        raise ConfigError(f"{source}: top level must be a mapping")
+    return config_from_dict(raw, source, overrides)
+
+
+def config_from_dict(raw: dict, source: str = "<config>", overrides: list[str] | None = None) -> Config:
+    raw = copy.deepcopy(raw)
+    for key, value in parse_overrides(overrides or [], source):
+        set_path(raw, key, value, source)
+    try:
+        cfg = Config.model_validate(raw)
+    except ValidationError as err:
+        raise ConfigError(_format_error(source, err, raw)) from None
+    return cfg

@@ -1,0 +1,101 @@
+"""The full-body force controller: the paper's layers composed in its order (Sec. II-III).
+
+Per control tick:
+  1. f_u, the CoM PD of eq. 23 (upper layer S2);
+  2. the desired GAF f_P = M g - f_u with gravity compensation, eq. 13 (lowest layer S1), its
+     vertical reaction bounded below;
+  3. the desired ZMP of f_P, truncated to the support polygon, f_P recomputed (footnote 2);
+  4. f_P distributed to the contact points by the minimum-norm inverse, eqs. 9-11;
+  5. joint torques tau = J_S^T f_S - D q' (eq. 12), plus the torso attitude PD tau_A (eq. 24)
+     and the pelvis attitude hold (a departure, see ``repro.control.attitude``).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from repro.config import ControllerCfg
+from repro.control.attitude import attitude_moment, pelvis_attitude_torques, torso_attitude_torques
+from repro.control.distribution import distribute_contact_forces
+from repro.control.gaf import com_pd_force, desired_gaf, truncate_gaf_to_support
+from repro.control.support import convex_hull
+from repro.control.torque import joint_torques
+from repro.model.robot import Robot
+
+NAN3 = np.full(3, np.nan)
+
+
+@dataclass
+class References:
+    """What the scenario asks of the controller at one instant (world frame, SI units)."""
+
+    com: np.ndarray = field(default_factory=lambda: NAN3.copy())  # m; NaN axis: not controlled
+    com_velocity: np.ndarray = field(default_factory=lambda: np.zeros(3))  # m/s; NaN: not damped
+    torso_rpy: np.ndarray = field(default_factory=lambda: np.zeros(3))  # rad
+    torso_rate: np.ndarray = field(default_factory=lambda: np.zeros(3))  # rad/s, world frame
+    support: tuple[str, ...] = ("left", "right")  # feet that carry the GAF
+
+
+@dataclass
+class Command:
+    """The controller's output and the quantities a trace records."""
+
+    tau: np.ndarray  # N m per actuated joint
+    f_P: np.ndarray  # GAF after truncation, N (force on the ground)
+    zmp_des: np.ndarray  # truncated desired ZMP (x, y), m
+    zmp_raw: np.ndarray  # ZMP of the untruncated GAF, m
+    f_S: np.ndarray  # distributed contact forces, alpha x 3, N (force on the ground)
+    support_points: np.ndarray  # alpha x 3, m
+
+
+class Controller:
+    """Composes the layers of the paper for one robot; each layer takes its own config section."""
+
+    def __init__(self, robot: Robot, cfg: ControllerCfg):
+        self.robot, self.cfg = robot, cfg
+        c = cfg.com
+        self.kp = np.array([c.kp_xy, c.kp_xy, c.kp_z])
+        self.kd = np.array([c.kd_xy, c.kd_xy, c.kd_z])
+        g = robot.groups
+        self.damping = np.zeros(robot.n_joints)
+        self.damping[g["legs"]] = cfg.damping.legs
+        self.damping[g["torso"]] = cfg.damping.torso
+        if len(g["arms"]):
+            self.damping[g["arms"]] = cfg.damping.arms
+        self.hat = robot.skel.getBodyNode("hat")
+        self.pelvis = robot.skel.getBodyNode(0)
+
+    def compute(self, refs: References) -> Command:
+        robot, cfg = self.robot, self.cfg
+        r_C, v_C = robot.com(), robot.com_velocity()
+        dq = robot.velocities()[6:]
+
+        f_u = com_pd_force(r_C, v_C, refs.com, refs.com_velocity, self.kp, self.kd)  # eq. 23
+        f_P = desired_gaf(f_u, robot.mass, cfg.gaf.fz_min)  # eq. 13
+
+        feet = [robot.feet[s] for s in refs.support]
+        J_feet = [robot.body_jacobian_joints(f.body) for f in feet]
+        points = np.vstack([robot.points_world(f.body, f.corners_local) for f in feet])
+        hull = convex_hull(points)
+        z = truncate_gaf_to_support(f_P, r_C, hull, ground_z=0.0, margin=cfg.gaf.zmp_margin)
+        f_S = distribute_contact_forces(z.f_P, z.zmp, points)  # eqs. 10-11
+        J_S = np.vstack([robot.points_jacobian(f.body, f.corners_local, J) for f, J in zip(feet, J_feet)])
+        tau = joint_torques(J_S, f_S, dq, self.damping)  # eq. 12
+
+        # eq. 24: torso attitude, a local feedback through the torso joints
+        tg = robot.groups["torso"]
+        J_hat = robot.body_jacobian_joints(self.hat)
+        R_hat, w_hat = robot.rotation(self.hat), robot.angular_velocity(self.hat)
+        M_t = attitude_moment(R_hat, w_hat, refs.torso_rpy, refs.torso_rate, cfg.attitude.kp, cfg.attitude.kd)
+        tau[tg] += torso_attitude_torques(J_hat[:3][:, tg], M_t)
+
+        if cfg.pelvis.enabled and feet:
+            R_p, w_pel = robot.rotation(self.pelvis), robot.angular_velocity(self.pelvis)
+            M_p = attitude_moment(R_p, w_pel, np.zeros(3), np.zeros(3), cfg.pelvis.kp, cfg.pelvis.kd, cfg.pelvis.axes)
+            load = np.array([-f_S[4 * k:4 * k + 4, 2].sum() for k in range(len(feet))])
+            w = np.clip(load, 0, None)
+            w = w / w.sum() if w.sum() > 0 else np.full(len(feet), 1.0 / len(feet))
+            tau += pelvis_attitude_torques([J[:3] for J in J_feet], list(w), M_p)
+
+        return Command(tau, z.f_P, z.zmp, z.zmp_raw, f_S, points)

@@ -1,0 +1,74 @@
+"""Contact force distribution (eqs. 9-11) and contact moment distribution (eqs. 16-18).
+
+Sign convention (used throughout repro): ``f_S`` are the forces the robot applies to the ground
+at the contact points (pointing down when standing), as in the paper's definition of the GAF
+f_P := -lambda (Sec. III-A). Positions ``r_S`` may be given relative to the CoM (as printed) or
+in any frame translated from it: the minimum-norm solution of eq. 10 is the same (the row of
+ones makes it invariant to a shift of origin).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+
+def distribution_matrix(points: np.ndarray) -> np.ndarray:
+    """A_z of eq. 9: the 3 x alpha contact force distribution matrix.
+
+    A_z = [[x_S1 .. x_Salpha], [y_S1 .. y_Salpha], [1 .. 1]], with (x_Sj, y_Sj) the horizontal
+    positions of the alpha contact points (m), ``points`` alpha x 2 (or x 3, z ignored).
+    """
+    p = np.asarray(points, dtype=float)
+    return np.vstack([p[:, 0], p[:, 1], np.ones(len(p))])
+
+
+def min_norm_right_inverse(A: np.ndarray) -> np.ndarray:
+    """A^# = A^T (A A^T)^-1, the minimum-norm right inverse (eq. 10).
+
+    Differs from the paper: eq. 10 prints A_z^T (A_z^T A_z)^-1, which for a 3 x alpha matrix with
+    alpha > 3 is an alpha x alpha matrix of rank 3 and cannot be inverted; the minimum-norm
+    right inverse the text describes is A^T (A A^T)^-1.
+    """
+    return A.T @ np.linalg.inv(A @ A.T)
+
+
+def distribute_contact_forces(f_P: np.ndarray, zmp: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Desired contact forces f_S (alpha x 3, N) for a desired GAF and ZMP, eqs. 10-11.
+
+    f_zS = A_z^# f_zP [x_P, y_P, 1]^T (eq. 10), and the horizontal GAF components are distributed
+    through the same weighting, f_xS = A_z^# f_xP [x_P, y_P, 1]^T, likewise y (eq. 11, where the
+    paper omits A_x, A_y). ``f_P`` is the GAF (force on the ground, N), ``zmp`` the desired ZMP
+    (x_P, y_P) in the frame of ``points`` (m). The forces sum to f_P and their centre of pressure
+    is the ZMP; they are not constrained to be pushing (a corner can be asked to pull).
+    """
+    A = distribution_matrix(points)
+    w = min_norm_right_inverse(A) @ np.array([zmp[0], zmp[1], 1.0])  # alpha weights summing to 1
+    return np.outer(w, np.asarray(f_P, dtype=float))
+
+
+def moment_matrix(points: np.ndarray) -> np.ndarray:
+    """B of eq. 17: the 1 x 2 alpha contact moment distribution matrix.
+
+    B = [-y_S1, x_S1, ..., -y_Salpha, x_Salpha], acting on [f_xS1, f_yS1, ..., f_xSalpha, f_ySalpha],
+    so that B f = sum_j (x_Sj f_ySj - y_Sj f_xSj), the yaw moment of eq. 16 about the origin of
+    ``points``. Differs from the paper: the printed B has index and ordering typos
+    ([-y_S1, x_S2, ...] on [.., f_yS alpha, f_xS alpha]); this is the row eq. 16 defines.
+    """
+    p = np.asarray(points, dtype=float)
+    return np.column_stack([-p[:, 1], p[:, 0]]).reshape(1, -1)
+
+
+def distribute_yaw_moment(tau_z: float, points: np.ndarray) -> np.ndarray:
+    """Horizontal contact forces (alpha x 2, N) producing the yaw moment tau_z (N m), eq. 18.
+
+    f = B^# tau_z with B^# = B^T (B B^T)^-1. The moment is about the origin of ``points``.
+    Callers that want a pure couple (no net horizontal force) pass points relative to their
+    centroid; see ``repro.control.yaw``.
+    """
+    B = moment_matrix(points)
+    return (B.T * (float(tau_z) / float(B @ B.T))).reshape(-1, 2)
+
+
+def centre_of_pressure(forces: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """(x, y) of the centre of pressure of vertical forces at points, eq. 8 (m)."""
+    fz = np.asarray(forces)[:, 2]
+    return (np.asarray(points)[:, :2] * fz[:, None]).sum(axis=0) / fz.sum()

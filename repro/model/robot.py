@@ -1,0 +1,177 @@
+"""Loads a humanoid URDF into DART and exposes what the controller needs, in the paper's terms.
+
+The only module besides ``repro.sim`` that calls dartpy. Frames: every vector returned here is in
+the world frame (x forward, y left, z up), positions in m, velocities in m/s.
+"""
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import dartpy as dart
+import numpy as np
+
+from repro.errors import ModelError
+
+MODEL_DIR = Path(__file__).parent
+MODELS = {"model_i": MODEL_DIR / "model_i.urdf", "model_ii": MODEL_DIR / "model_ii.urdf"}
+PAPER_MASSES = {"model_i": 75.0, "model_ii": None}  # kg; the paper gives none for model II
+SIDES = ("left", "right")
+N_BASE = 6  # FreeJoint coordinates of the root (rotation vector, translation)
+
+
+def skew(r: np.ndarray) -> np.ndarray:
+    """The 3 x 3 matrix [r]x with [r]x v = r x v."""
+    return np.array([[0.0, -r[2], r[1]], [r[2], 0.0, -r[0]], [-r[1], r[0], 0.0]])
+
+
+@dataclass
+class Foot:
+    """One sole: its body, its 4 corners and centre (bottom face) in the body frame, m."""
+
+    side: str
+    body: object
+    corners_local: np.ndarray  # 4 x 3: heel-right, heel-left, toe-left, toe-right (counter-clockwise)
+    centre_local: np.ndarray  # 3
+    length: float
+    width: float
+
+
+@dataclass
+class Robot:
+    """A loaded humanoid: the DART skeleton plus index sets the controller layers use."""
+
+    name: str
+    path: Path
+    skel: object
+    mass: float
+    joint_names: list[str]  # actuated joints in DOF order (one DOF each)
+    feet: dict[str, Foot]
+    groups: dict[str, np.ndarray] = field(default_factory=dict)  # joint-index sets (into joint_names)
+
+    @property
+    def n_joints(self) -> int:
+        return len(self.joint_names)
+
+    def joint_index(self, name: str) -> int:
+        return self.joint_names.index(name)
+
+    def sha256(self) -> str:
+        return hashlib.sha256(self.path.read_bytes()).hexdigest()
+
+    # --- kinematics used by the controller (world frame) -------------------------------------
+    def com(self) -> np.ndarray:
+        return np.asarray(self.skel.getCOM())
+
+    def com_velocity(self) -> np.ndarray:
+        return np.asarray(self.skel.getCOMLinearVelocity())
+
+    def com_jacobian_joints(self) -> np.ndarray:
+        """d r_C / d q for the joint coordinates only (base held fixed), 3 x n."""
+        return np.asarray(self.skel.getCOMLinearJacobian())[:, N_BASE:]
+
+    def body_jacobian_joints(self, body) -> np.ndarray:
+        """World-frame 6 x n Jacobian [angular; linear] of a body's origin, joint columns only."""
+        return np.asarray(self.skel.getWorldJacobian(body))[:, N_BASE:]
+
+    def points_world(self, body, points_local: np.ndarray) -> np.ndarray:
+        """World positions (k x 3) of points given in a body's frame (k x 3)."""
+        T = body.getWorldTransform()
+        return points_local @ np.asarray(T.rotation()).T + np.asarray(T.translation())
+
+    def points_jacobian(self, body, points_local: np.ndarray, J_body=None) -> np.ndarray:
+        """Stacked (3k x n) Jacobian of the given body points relative to the CoM, base fixed.
+
+        J_S = d(r_S - r_C)/dq, the Jacobian of eq. 12 (r_S runs from the CoM, Sec. III-B), built
+        from one body Jacobian: J_v(p) = J_v(o) - [p - o]x J_w.
+        """
+        if J_body is None:
+            J_body = self.body_jacobian_joints(body)
+        Jw, Jv = J_body[:3], J_body[3:]
+        o = np.asarray(body.getWorldTransform().translation())
+        Jc = self.com_jacobian_joints()
+        rows = [Jv - skew(p - o) @ Jw - Jc for p in self.points_world(body, points_local)]
+        return np.vstack(rows)
+
+    def points_velocity(self, body, points_local: np.ndarray) -> np.ndarray:
+        """World velocities (k x 3) of body points, m/s."""
+        V = np.asarray(body.getSpatialVelocity(dart.dynamics.Frame.World(), dart.dynamics.Frame.World()))
+        w, v_o = V[:3], V[3:]
+        o = np.asarray(body.getWorldTransform().translation())
+        r = self.points_world(body, points_local) - o
+        return v_o + np.cross(w, r)
+
+    def rotation(self, body) -> np.ndarray:
+        """World orientation (3 x 3) of a body."""
+        return np.asarray(body.getWorldTransform().rotation())
+
+    def angular_velocity(self, body) -> np.ndarray:
+        """World-frame angular velocity of a body, rad/s."""
+        W = dart.dynamics.Frame.World()
+        return np.asarray(body.getAngularVelocity(W, W))
+
+    def positions(self) -> np.ndarray:
+        return np.asarray(self.skel.getPositions())
+
+    def velocities(self) -> np.ndarray:
+        return np.asarray(self.skel.getVelocities())
+
+
+def _foot_from_body(side: str, body) -> Foot:
+    """The sole of a foot body, read from its box collision shape (bottom face)."""
+    boxes = [sn for sn in body.getShapeNodes() if isinstance(sn.getShape(), dart.dynamics.BoxShape)]
+    if not boxes:
+        raise ModelError(f"{body.getName()}: no box collision shape to define the sole")
+    sn = boxes[0]
+    size = np.asarray(sn.getShape().getSize())
+    centre = np.asarray(sn.getRelativeTransform().translation()).copy()
+    centre[2] -= size[2] / 2
+    L, W = float(size[0]), float(size[1])
+    signs = np.array([[-1, -1], [-1, 1], [1, 1], [1, -1]], dtype=float)
+    corners = np.column_stack([centre[0] + signs[:, 0] * L / 2, centre[1] + signs[:, 1] * W / 2, np.full(4, centre[2])])
+    return Foot(side, body, corners, centre, L, W)
+
+
+def load_robot(name_or_path: str | Path) -> Robot:
+    """Load a model by name (``model_i``) or URDF path; checks the paper's total mass.
+
+    Raises ModelError with the file named when the file is missing, unparsable, lacks a
+    required link, or its total mass differs from the paper's by more than 1 g.
+    """
+    name = str(name_or_path)
+    path = MODELS.get(name, Path(name))
+    key = name if name in MODELS else path.stem
+    if not path.is_file():
+        raise ModelError(f"{path}: model file not found (known models: {', '.join(MODELS)})")
+    loader = dart.utils.DartLoader()
+    opts = loader.getOptions()
+    opts.mDefaultRootJointType = dart.utils.DartLoaderRootJointType.FLOATING
+    loader.setOptions(opts)
+    skel = loader.parseSkeleton(dart.common.Uri("file://" + str(path.resolve())))
+    if skel is None:
+        raise ModelError(f"{path}: DART could not parse this URDF")
+    mass = float(skel.getMass())
+    expected = PAPER_MASSES.get(key)
+    if expected is not None and abs(mass - expected) > 1e-3:
+        raise ModelError(f"{path}: total mass {mass:.4f} kg, the paper's model has {expected} kg")
+    feet = {}
+    for side in SIDES:
+        body = skel.getBodyNode(f"{side}_foot")
+        if body is None:
+            raise ModelError(f"{path}: link '{side}_foot' is missing")
+        feet[side] = _foot_from_body(side, body)
+    names = [skel.getDof(i).getName() for i in range(N_BASE, skel.getNumDofs())]
+    for i in range(1, skel.getNumJoints()):
+        j = skel.getJoint(i)
+        j.setLimitEnforcement(True)
+    def indices(prefix: str, parts: tuple[str, ...]) -> np.ndarray:
+        return np.array([i for i, n in enumerate(names) if n.startswith(prefix) and any(k in n for k in parts)], dtype=int)
+
+    groups = {side: indices(side + "_", ("hip", "knee", "ankle")) for side in SIDES}
+    groups["torso"] = np.array([i for i, n in enumerate(names) if n.startswith("torso_")])
+    groups["legs"] = np.concatenate([groups["left"], groups["right"]])
+    for side in SIDES:
+        groups[side + "_arm"] = indices(side + "_", ("shoulder", "elbow", "wrist"))
+    groups["arms"] = np.concatenate([groups["left_arm"], groups["right_arm"]])
+    return Robot(key, path, skel, mass, names, feet, groups)

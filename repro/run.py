@@ -1,0 +1,189 @@
+"""Run one config: build robot, world, controller and scenario, step, log, detect falls, write.
+
+``run_config`` is the library function behind ``repro run``. Output (shared/CONTRACT.md):
+``OUT/trace.csv`` and ``OUT/meta.json``, both written even after a fall.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import platform
+import subprocess
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+import repro
+from repro.config import Config
+from repro.control.controller import Controller
+from repro.control.distribution import centre_of_pressure
+from repro.control.rotations import quaternion_from_matrix, rpy_from_matrix
+from repro.model.pose import stand
+from repro.model.robot import load_robot
+from repro.scenarios import SCENARIOS
+from repro.sim.world import Simulation
+from repro.traces import trace_columns, write_meta, write_trace
+
+REPO_ROOT = Path(__file__).resolve().parent.parent
+FALL_BODIES = ("pelvis", "hat", "left_thigh", "right_thigh", "left_shank", "right_shank")
+FALL_CLEARANCE = 0.02  # m: a body origin (hip, knee, pelvis, HAT) this close to the ground has fallen
+FALL_HEIGHT_RATIO = 0.6  # CONTRACT.md: CoM below 60 % of its initial height
+
+
+@dataclass
+class RunResult:
+    status: str  # ok | fell | diverged
+    t_end: float
+    fall_reason: str | None
+    out: Path
+    meta: dict
+
+
+def config_hash(cfg: Config) -> str:
+    return hashlib.sha256(json.dumps(cfg.model_dump(mode="json"), sort_keys=True).encode()).hexdigest()
+
+
+def _git_commit() -> str | None:
+    try:
+        out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=REPO_ROOT, capture_output=True, text=True, timeout=5)
+        return out.stdout.strip() or None
+    except (OSError, subprocess.SubprocessError):
+        return None
+
+
+def _versions() -> dict:
+    import dartpy
+    return {"python": platform.python_version(), "dartpy": getattr(dartpy, "__version__", "?"),
+            "numpy": np.__version__, "repro": repro.__version__}
+
+
+class Logger:
+    """Collects one row per log period; ground force and push are averaged over the period."""
+
+    def __init__(self, robot, scenario):
+        self.robot, self.scenario = robot, scenario
+        self.columns = trace_columns(robot.joint_names)
+        self.rows: list[np.ndarray] = []
+        self.grf_sum = np.zeros(3)
+        self.push_sum = np.zeros(3)
+        self.n = 0
+        self.feet = [robot.feet["left"], robot.feet["right"]]
+        self.bodies = [robot.skel.getBodyNode(n) for n in ("pelvis", "hat")]
+
+    def accumulate(self, contact, push) -> None:
+        self.grf_sum += contact.forces.sum(axis=0)
+        self.push_sum += push
+        self.n += 1
+
+    def row(self, t, refs, cmd, contact, tau) -> None:
+        r = self.robot
+        n = max(self.n, 1)
+        grf, push = self.grf_sum / n, self.push_sum / n
+        self.grf_sum[:] = 0.0
+        self.push_sum[:] = 0.0
+        self.n = 0
+        com, v = r.com(), r.com_velocity()
+        fz = contact.forces[contact.active, 2].sum() if contact.active.any() else 0.0
+        zmp = centre_of_pressure(contact.forces[contact.active], contact.points[contact.active]) if fz > 1.0 else np.full(2, np.nan)
+        pel, hat = self.bodies
+        R_p = r.rotation(pel)
+        hat_rpy = rpy_from_matrix(r.rotation(hat))
+        base = np.asarray(pel.getWorldTransform().translation())
+        feet = []
+        for k, f in enumerate(self.feet):
+            c = r.points_world(f.body, f.centre_local[None])[0]
+            feet += [*c, *rpy_from_matrix(r.rotation(f.body)), float(contact.active[4 * k:4 * k + 4].any())]
+        q = r.positions()[6:]
+        dq = r.velocities()[6:]
+        vals = [t, *com, *v, *refs.com, refs.com_velocity[0], *grf, *zmp, *cmd.zmp_des,
+                *hat_rpy, *refs.torso_rpy, *base, *quaternion_from_matrix(R_p), rpy_from_matrix(R_p)[2],
+                *feet, *self.scenario.swing_target(), *push, *q, *dq, *tau]
+        self.rows.append(np.asarray(vals, dtype=float))
+
+
+def _fallen(robot, com0_z: float) -> str | None:
+    com = robot.com()
+    if not np.all(np.isfinite(com)):
+        return "diverged: non-finite state"
+    if com[2] < FALL_HEIGHT_RATIO * com0_z:
+        return f"CoM height {com[2]:.3f} m below {FALL_HEIGHT_RATIO:.0%} of its initial {com0_z:.3f} m"
+    for name in FALL_BODIES:
+        b = robot.skel.getBodyNode(name)
+        if b is not None and b.getWorldTransform().translation()[2] < FALL_CLEARANCE:
+            return f"{name} touched the ground"
+    if np.abs(robot.velocities()).max() > 1e3:
+        return "diverged: velocity above 1e3"
+    return None
+
+
+def run_config(cfg: Config, out: Path, progress=None) -> RunResult:
+    """Simulate ``cfg`` and write ``out/trace.csv`` and ``out/meta.json``.
+
+    ``progress`` is an optional callable ``progress(t, duration)`` called about 100 times.
+    """
+    out = Path(out)
+    wall0 = time.perf_counter()
+    robot = load_robot(cfg.model)
+    sim = Simulation(robot, cfg.sim)
+    c = cfg.sim.contact
+    stand(robot, cfg.initial.knee, sink=robot.mass * 9.81 / (8 * c.stiffness), com_velocity=cfg.initial.com_velocity)
+    controller = Controller(robot, cfg.controller)
+    scenario = SCENARIOS[cfg.scenario.type](cfg, robot)
+    scenario.start()
+    logger = Logger(robot, scenario)
+
+    dt = cfg.sim.physics_step
+    n_steps = int(round(cfg.duration / dt))
+    ctrl_every = max(1, int(round(cfg.sim.control_period / dt)))
+    log_every = max(1, int(round(cfg.sim.log_period / dt)))
+    prog_every = max(1, n_steps // 100)
+    com0_z = float(robot.com()[2])
+    timing = {"controller_s": 0.0, "contact_s": 0.0, "physics_s": 0.0}
+    status, reason, t = "ok", None, 0.0
+    refs = cmd = None
+    contact = sim.contact.evaluate()
+    for k in range(n_steps + 1):
+        t = k * dt
+        if k % ctrl_every == 0:
+            t0 = time.perf_counter()
+            refs = scenario.references(t)
+            cmd = controller.compute(refs)
+            sim.tau = cmd.tau
+            timing["controller_s"] += time.perf_counter() - t0
+        if k % log_every == 0:
+            logger.row(t, refs, cmd, contact, sim.tau)
+            reason = _fallen(robot, com0_z)
+            if reason is not None:
+                status = "diverged" if reason.startswith("diverged") else "fell"
+                break
+        if k == n_steps:
+            break
+        if progress is not None and k % prog_every == 0:
+            progress(t, cfg.duration)
+        sim.push = scenario.push(t)
+        t0 = time.perf_counter()
+        contact = sim.contact.evaluate()
+        sim.contact.apply(contact)
+        t1 = time.perf_counter()
+        sim.step_dynamics()
+        t2 = time.perf_counter()
+        timing["contact_s"] += t1 - t0
+        timing["physics_s"] += t2 - t1
+        logger.accumulate(contact, sim.push)
+    wall = time.perf_counter() - wall0
+    if progress is not None:
+        progress(t, cfg.duration)
+    meta = {
+        "status": status, "t_end": round(t, 9), "total_mass": robot.mass, "fall_reason": reason,
+        "config": cfg.model_dump(mode="json"), "config_sha256": config_hash(cfg),
+        "model": {"path": str(robot.path.resolve().relative_to(REPO_ROOT)) if robot.path.resolve().is_relative_to(REPO_ROOT) else str(robot.path), "sha256": robot.sha256()},
+        "control_period": ctrl_every * dt, "physics_step": dt, "log_period": log_every * dt,
+        "logging": "one row per log_period; grf_* and push_* are means over the physics steps since the previous row",
+        "versions": _versions(), "git_commit": _git_commit(),
+        "wall_time_s": round(wall, 3), "timing_s": {k: round(v, 3) for k, v in timing.items()},
+    }
+    write_trace(out / "trace.csv", logger.columns, np.array(logger.rows))
+    write_meta(out / "meta.json", meta)
+    return RunResult(status, t, reason, out, meta)

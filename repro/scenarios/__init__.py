@@ -1,0 +1,4 @@
+"""Registry of scenarios: the config's ``scenario.type`` names one of these."""
+from repro.scenarios.squat import Squat
+
+SCENARIOS = {"squat": Squat}

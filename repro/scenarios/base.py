@@ -1,0 +1,42 @@
+"""What a scenario is: references for the controller over time, and external pushes."""
+from __future__ import annotations
+
+import numpy as np
+
+from repro.control.controller import References
+from repro.model.robot import Robot
+
+
+def smoothstep(t: float, T: float) -> tuple[float, float]:
+    """s(t) rising from 0 to 1 over [0, T] with zero slope at both ends, and ds/dt."""
+    if T <= 0 or t >= T:
+        return 1.0, 0.0
+    if t <= 0:
+        return 0.0, 0.0
+    u = t / T
+    return 3 * u * u - 2 * u ** 3, (6 * u - 6 * u * u) / T
+
+
+class Scenario:
+    """Base class: one per paper figure, registered in ``repro.scenarios.SCENARIOS``."""
+
+    figure = ""
+
+    def __init__(self, cfg, robot: Robot):
+        self.cfg, self.robot = cfg, robot
+        self.params = cfg.scenario
+
+    def start(self) -> None:
+        """Called once after the initial pose is set; record what the references start from."""
+        self.com0 = self.robot.com()
+
+    def references(self, t: float) -> References:
+        raise NotImplementedError
+
+    def push(self, t: float) -> np.ndarray:
+        """External force on the base link (world frame, N) at time t."""
+        return np.zeros(3)
+
+    def swing_target(self) -> np.ndarray:
+        """Current swing-foot target (world, m), NaN when there is none."""
+        return np.full(3, np.nan)

@@ -1,0 +1,28 @@
+"""Balanced squat with torso swinging (Figs. 6-7, Sec. V-B).
+
+"We use x_C = y_C = 0 and give some reference trajectory for z_C in (23)"; the CoM height and
+the torso pitch follow sinusoids (amplitudes and frequencies: the paper does not state them; the
+config does), both feet support, no feed-forward.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from repro.control.controller import References
+from repro.scenarios.base import Scenario, smoothstep
+
+
+class Squat(Scenario):
+    figure = "Figs. 6-7"
+
+    def references(self, t: float) -> References:
+        p = self.params
+        s, ds = smoothstep(t, p.ramp)
+        wz, wp = 2 * np.pi * p.z_frequency, 2 * np.pi * p.pitch_frequency
+        z = p.z_amplitude * s * np.sin(wz * t)
+        dz = p.z_amplitude * (ds * np.sin(wz * t) + s * wz * np.cos(wz * t))
+        pitch = p.pitch_amplitude * s * np.sin(wp * t)
+        dpitch = p.pitch_amplitude * (ds * np.sin(wp * t) + s * wp * np.cos(wp * t))
+        com = np.array([0.0, 0.0, self.com0[2] + z])  # origin: the centre of the feet
+        return References(com=com, com_velocity=np.array([0.0, 0.0, dz]),
+                          torso_rpy=np.array([0.0, pitch, 0.0]), torso_rate=np.array([0.0, dpitch, 0.0]))

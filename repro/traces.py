@@ -1,0 +1,90 @@
+"""``trace.csv`` and ``meta.json``: writing (atomically, deterministically) and reading.
+
+The columns, units and meanings are those of shared/CONTRACT.md. Writing goes to a temporary
+file in the same folder and is renamed into place, so an interrupted run never leaves a
+half-written file where a good one was.
+"""
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+FLOAT_FORMAT = "%.10g"
+
+BASE_COLUMNS = (
+    ["t", "com_x", "com_y", "com_z", "com_vx", "com_vy", "com_vz",
+     "com_x_des", "com_y_des", "com_z_des", "com_vx_des",
+     "grf_x", "grf_y", "grf_z", "zmp_x", "zmp_y", "zmp_x_des", "zmp_y_des",
+     "torso_roll", "torso_pitch", "torso_yaw", "torso_roll_des", "torso_pitch_des", "torso_yaw_des",
+     "base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy", "base_qz", "base_yaw"]
+    + [f"{s}foot_{k}" for s in "lr" for k in ("x", "y", "z", "roll", "pitch", "yaw", "contact")]
+    + ["swing_x_des", "swing_y_des", "swing_z_des", "push_x", "push_y", "push_z"]
+)
+
+UNITS = {
+    "t": "s", "com": "m", "com_v": "m/s", "grf": "N (mean over the log period ending at t)",
+    "push": "N (mean over the log period ending at t)", "zmp": "m", "torso": "rad", "base": "m / quaternion",
+    "q_": "rad", "dq_": "rad/s", "tau_": "N m (commanded)",
+}
+
+
+def trace_columns(joint_names: list[str], extra: list[str] | None = None) -> list[str]:
+    """The full column list of a trace for a robot with these actuated joints."""
+    cols = list(BASE_COLUMNS)
+    for prefix in ("q_", "dq_", "tau_"):
+        cols += [prefix + n for n in joint_names]
+    return cols + list(extra or [])
+
+
+def _atomic_write(path: Path, write) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", newline="") as fh:
+            write(fh)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def write_trace(path: Path, columns: list[str], rows: np.ndarray) -> None:
+    """Write rows (n x len(columns)) as CSV, floats with 10 significant digits (deterministic)."""
+    df = pd.DataFrame(np.asarray(rows, dtype=float).reshape(-1, len(columns)), columns=columns)
+    _atomic_write(Path(path), lambda fh: df.to_csv(fh, index=False, float_format=FLOAT_FORMAT))
+
+
+def write_meta(path: Path, meta: dict) -> None:
+    _atomic_write(Path(path), lambda fh: fh.write(json.dumps(meta, indent=2, sort_keys=True, default=_json_default) + "\n"))
+
+
+def _json_default(o):
+    if isinstance(o, (np.floating, np.integer)):
+        return o.item()
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    if isinstance(o, Path):
+        return str(o)
+    raise TypeError(f"not JSON serialisable: {type(o).__name__}")
+
+
+def read_trace(path: Path) -> pd.DataFrame:
+    """Read a trace.csv (or .csv.gz) and check it has the contract's base columns."""
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"{path}: trace not found")
+    df = pd.read_csv(path)
+    missing = [c for c in BASE_COLUMNS if c not in df.columns]
+    if missing:
+        raise ValueError(f"{path}: not a repro trace, missing columns {missing[:5]}")
+    return df
+
+
+def read_meta(path: Path) -> dict:
+    return json.loads(Path(path).read_text())
