@@ -15,7 +15,7 @@ sim:
     tangential_damping: 300.0    # N s/m
     friction: 1.0         # Coulomb coefficient
 initial:
-  knee: 0.6               # rad, both knees bent (a straight knee is singular)
+  knee: 1.1               # rad, both knees bent: the squat stays clear of the straight-knee singularity
 controller:
   com:                    # eq. 23, paper Sec. V-A
     kp_xy: 100.0          # N/m

@@ -22,8 +22,14 @@ CONFIG_DIR = REPO_ROOT / "configs"
 
 
 def _fail(msg: str, code: int = 2) -> None:
-    console.print(f"error: {msg}", markup=False, highlight=False)
+    """One line on stderr, then exit (2: bad input)."""
+    typer.echo(f"error: {msg}", err=True)
     raise typer.Exit(code)
+
+
+def say(msg: str) -> None:
+    """A progress line on stderr, never wrapped."""
+    console.print(msg, markup=False, highlight=False, soft_wrap=True)
 
 
 def _progress_run(cfg, out: Path):
@@ -49,14 +55,14 @@ def run(config: Path = typer.Argument(..., help="a YAML config, e.g. configs/squ
         load_robot(cfg.model)  # a broken model is bad input: fail before writing anything
     except (ConfigError, ModelError) as exc:
         _fail(str(exc))
-    console.print(f"read {config}; running {cfg.name} for {cfg.duration:g} s", markup=False, highlight=False)
+    say(f"read {config}; running {cfg.name} for {cfg.duration:g} s")
     try:
         res = _progress_run(cfg, out)
     except ReproError as exc:
         _fail(str(exc))
     wall = res.meta["wall_time_s"]
-    console.print(f"wrote {out / 'trace.csv'} and {out / 'meta.json'}: status {res.status}, t_end {res.t_end:.3f} s, "
-                  f"wall {wall:.1f} s" + (f" ({res.fall_reason})" if res.fall_reason else ""), markup=False, highlight=False)
+    say(f"wrote {out / 'trace.csv'} and {out / 'meta.json'}: status {res.status}, t_end {res.t_end:.3f} s, "
+                  f"wall {wall:.1f} s" + (f" ({res.fall_reason})" if res.fall_reason else ""))
     raise typer.Exit(0 if res.status == "ok" else 1)
 
 
@@ -90,12 +96,12 @@ def plot(name: str = typer.Argument(..., help="config name, e.g. squat"),
         except ConfigError as exc:
             _fail(str(exc))
         run_dir = REPO_ROOT / "runs" / name
-        console.print(f"running {path} into {run_dir}", markup=False, highlight=False)
+        say(f"running {path} into {run_dir}")
         _progress_run(cfg, run_dir)
     if not (run_dir / "trace.csv").is_file():
         _fail(f"{run_dir / 'trace.csv'}: trace not found")
     for written in FIGURES[name](run_dir, out_dir):
-        console.print(f"wrote {written}", markup=False, highlight=False)
+        say(f"wrote {written}")
 
 
 def main() -> None:  # pragma: no cover

@@ -65,7 +65,7 @@ def distribute_yaw_moment(tau_z: float, points: np.ndarray) -> np.ndarray:
     centroid; see ``repro.control.yaw``.
     """
     B = moment_matrix(points)
-    return (B.T * (float(tau_z) / float(B @ B.T))).reshape(-1, 2)
+    return (B.T * (float(tau_z) / float((B @ B.T)[0, 0]))).reshape(-1, 2)
 
 
 def centre_of_pressure(forces: np.ndarray, points: np.ndarray) -> np.ndarray:

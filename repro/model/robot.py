@@ -151,6 +151,7 @@ def load_robot(name_or_path: str | Path) -> Robot:
     skel = loader.parseSkeleton(dart.common.Uri("file://" + str(path.resolve())))
     if skel is None:
         raise ModelError(f"{path}: DART could not parse this URDF")
+    key = skel.getName() or key  # the <robot name=...> decides which paper model it claims to be
     mass = float(skel.getMass())
     expected = PAPER_MASSES.get(key)
     if expected is not None and abs(mass - expected) > 1e-3:

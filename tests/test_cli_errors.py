@@ -1,0 +1,50 @@
+"""Bad input: one line naming the file and the field, exit code 2, nothing written."""
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from repro.cli import app
+
+SQUAT = Path(__file__).resolve().parent.parent / "configs" / "squat.yaml"
+runner = CliRunner()
+
+
+def _broken(tmp_path, old, new):
+    p = tmp_path / "cfg.yaml"
+    text = SQUAT.read_text()
+    assert old in text
+    p.write_text(text.replace(old, new))
+    return p
+
+
+CASES = [
+    ("unknown key", lambda d: (_broken(d, "  kp_z: 5000.0", "  kp_zz: 5000.0"), []), "controller.com.kp_zz"),
+    ("wrong type", lambda d: (_broken(d, "duration: 10.0", "duration: ten"), []), "duration"),
+    ("impossible value", lambda d: (_broken(d, "kp_z: 5000.0", "kp_z: -50"), []), "controller.com.kp_z"),
+    ("impossible amplitude", lambda d: (_broken(d, "z_amplitude: 0.05", "z_amplitude: 0"), []), "scenario.z_amplitude"),
+    ("unparsable", lambda d: (_broken(d, "duration: 10.0", "duration: [10.0"), []), "not valid YAML"),
+    ("missing file", lambda d: (d / "nope.yaml", []), "config file not found"),
+    ("bad --set path", lambda d: (SQUAT, ["controller.com.nope=3"]), "controller.com.nope"),
+    ("bad --set value", lambda d: (SQUAT, ["sim.physics_step=-1"]), "sim.physics_step"),
+]
+
+
+@pytest.mark.parametrize("name,make,field", CASES, ids=[c[0] for c in CASES])
+def test_bad_input_exits_2_with_one_line_and_writes_nothing(tmp_path, name, make, field):
+    cfg, sets = make(tmp_path)
+    out = tmp_path / "out"
+    args = ["run", str(cfg), "--out", str(out)] + sum((["--set", s] for s in sets), [])
+    res = runner.invoke(app, args)
+    assert res.exit_code == 2, res.output
+    lines = [ln for ln in res.output.strip().splitlines() if ln.strip()]
+    assert len(lines) == 1, res.output
+    assert str(cfg) in lines[0] and field in lines[0]
+    assert not out.exists()
+
+
+def test_list_names_every_shipped_config():
+    res = runner.invoke(app, ["list"])
+    assert res.exit_code == 0
+    names = {ln.split()[0] for ln in res.output.splitlines() if ln.strip()}
+    assert names == {p.stem for p in SQUAT.parent.glob("*.yaml")}
