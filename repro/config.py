@@ -89,13 +89,44 @@ class PelvisCfg(Section):
     axes: list[float] = F([1.0, 1.0, 0.0], "weights of world roll, pitch, yaw", min_length=3, max_length=3)
 
 
+class QpCfg(Section):
+    """Contact force QP (controller.distribution = qp, repro.control.qp). Departure: not in the paper."""
+
+    mu: float = F(0.8, "Coulomb coefficient of the QP's linearised friction cone, 1", gt=0)
+    cone_faces: int = F(8, "faces of the inscribed friction pyramid", ge=3, le=32)
+    fz_min: float = F(2.0, "N, least normal force per contact point", ge=0)
+    w_moment: float = F(1.0e6, "1/m^2, weight of the CoP and yaw-moment rows when they are soft costs", gt=0)
+    w_force: float = F(1.0e4, "1, weight of the GAF rows when they are soft costs", gt=0)
+
+
+class SwingCfg(Section):
+    """Floating points (swing sole), eqs. 14-15; Sec. V-A gains (K_PF, K_DF) per point."""
+
+    kp: float = F(1000.0, "N/m per floating point", ge=0)
+    kd: float = F(10.0, "N s/m per floating point", ge=0)
+    points: Literal["corners", "centre"] = F("corners", "the swing sole's 4 corners (Fig. 4(b)) or its centre")
+    compensate: bool = F(True, "eq. 15: subtract the floating-point forces from the GAF")
+
+
+class YawCfg(Section):
+    """Yaw moment by contact forces, eqs. 16-21; Sec. V-A gains (K_PY, K_DY)."""
+
+    heading: bool = F(False, "eq. 19: base heading PD")
+    kp: float = F(1000.0, "N m/rad", ge=0)
+    kd: float = F(10.0, "N m s/rad", ge=0)
+    compensate_swing: bool = F(False, "eq. 20: cancel the floating points' yaw moment")
+
+
 class ControllerCfg(Section):
     com: ComCfg = ComCfg()
     gaf: GafCfg = GafCfg()
     distribution: Literal["pinv", "qp"] = F("pinv", "eq. 10 pseudo-inverse (paper) or a QP (departure)")
+    qp: QpCfg = QpCfg()
     damping: DampingCfg = DampingCfg()
     attitude: AttitudeCfg = AttitudeCfg()
     pelvis: PelvisCfg = PelvisCfg()
+    swing: SwingCfg = SwingCfg()
+    yaw: YawCfg = YawCfg()
 
 
 # --- scenarios (one parameter model each, discriminated by `type`) -----------------------------

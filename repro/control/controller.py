@@ -8,6 +8,9 @@ Per control tick:
   4. f_P distributed to the contact points by the minimum-norm inverse, eqs. 9-11;
   5. joint torques tau = J_S^T f_S - D q' (eq. 12), plus the torso attitude PD tau_A (eq. 24)
      and the pelvis attitude hold (a departure, see ``repro.control.attitude``).
+Floating points (swing sole, hands) add J_F^T f_F with f_F of eq. 14 and, by eq. 15, are
+subtracted from the GAF before step 3; the yaw moments of eqs. 19-20 add B^# forces (eq. 21)
+after step 4.
 """
 from __future__ import annotations
 
@@ -19,8 +22,11 @@ from repro.config import ControllerCfg
 from repro.control.attitude import attitude_moment, pelvis_attitude_torques, torso_attitude_torques
 from repro.control.distribution import distribute_contact_forces
 from repro.control.gaf import com_pd_force, desired_gaf, truncate_gaf_to_support
+from repro.control.rotations import rpy_from_matrix
 from repro.control.support import convex_hull
+from repro.control.swing import FloatingTarget, compensate_gaf, floating_point_forces
 from repro.control.torque import joint_torques
+from repro.control.yaw import heading_moment, swing_compensation_moment, yaw_contact_forces
 from repro.model.robot import Robot
 
 NAN3 = np.full(3, np.nan)
@@ -35,6 +41,8 @@ class References:
     torso_rpy: np.ndarray = field(default_factory=lambda: np.zeros(3))  # rad
     torso_rate: np.ndarray = field(default_factory=lambda: np.zeros(3))  # rad/s, world frame
     support: tuple[str, ...] = ("left", "right")  # feet that carry the GAF
+    floating: list[FloatingTarget] = field(default_factory=list)  # eq. 14 targets
+    yaw: float = 0.0  # rad, base heading reference of eq. 19
 
 
 @dataclass
@@ -47,6 +55,8 @@ class Command:
     zmp_raw: np.ndarray  # ZMP of the untruncated GAF, m
     f_S: np.ndarray  # distributed contact forces, alpha x 3, N (force on the ground)
     support_points: np.ndarray  # alpha x 3, m
+    f_F: np.ndarray  # floating-point forces, beta x 3, N
+    tau_z: float  # yaw moment wanted on the robot (eqs. 19-20), N m
 
 
 class Controller:
@@ -74,14 +84,41 @@ class Controller:
         f_u = com_pd_force(r_C, v_C, refs.com, refs.com_velocity, self.kp, self.kd)  # eq. 23
         f_P = desired_gaf(f_u, robot.mass, cfg.gaf.fz_min)  # eq. 13
 
+        # floating points, eq. 14, and their compensation in the GAF, eq. 15
+        tau_F = np.zeros(robot.n_joints)
+        r_F_all, f_F_all = [np.zeros((0, 3))], [np.zeros((0, 3))]
+        for ft in refs.floating:
+            body = robot.skel.getBodyNode(ft.body_name)
+            r_F = robot.points_world(body, ft.points_local)
+            v_F = robot.points_velocity(body, ft.points_local)
+            f_F = floating_point_forces(r_F, v_F, ft.position, ft.velocity, cfg.swing.kp, cfg.swing.kd)
+            tau_F += robot.points_jacobian(body, ft.points_local).T @ f_F.reshape(-1)
+            r_F_all.append(r_F)
+            f_F_all.append(f_F)
+        r_F_all, f_F_all = np.vstack(r_F_all), np.vstack(f_F_all)
+        if cfg.swing.compensate and len(f_F_all):
+            f_P = compensate_gaf(f_P, f_F_all)
+            f_P[2] = min(f_P[2], -cfg.gaf.fz_min)
+
         feet = [robot.feet[s] for s in refs.support]
         J_feet = [robot.body_jacobian_joints(f.body) for f in feet]
         points = np.vstack([robot.points_world(f.body, f.corners_local) for f in feet])
         hull = convex_hull(points)
         z = truncate_gaf_to_support(f_P, r_C, hull, ground_z=0.0, margin=cfg.gaf.zmp_margin)
         f_S = distribute_contact_forces(z.f_P, z.zmp, points)  # eqs. 10-11
+
+        # yaw moments, eqs. 19-21
+        tau_z = 0.0
+        if cfg.yaw.heading:
+            yaw = rpy_from_matrix(robot.rotation(self.pelvis))[2]
+            tau_z += heading_moment(yaw, refs.yaw, robot.angular_velocity(self.pelvis)[2], cfg.yaw.kp, cfg.yaw.kd)
+        if cfg.yaw.compensate_swing and len(f_F_all):
+            tau_z += swing_compensation_moment(r_F_all, f_F_all, z.zmp)
+        if tau_z != 0.0:
+            f_S = f_S + yaw_contact_forces(tau_z, points)
+
         J_S = np.vstack([robot.points_jacobian(f.body, f.corners_local, J) for f, J in zip(feet, J_feet)])
-        tau = joint_torques(J_S, f_S, dq, self.damping)  # eq. 12
+        tau = joint_torques(J_S, f_S, dq, self.damping) + tau_F  # eq. 12
 
         # eq. 24: torso attitude, a local feedback through the torso joints
         tg = robot.groups["torso"]
@@ -98,4 +135,4 @@ class Controller:
             w = w / w.sum() if w.sum() > 0 else np.full(len(feet), 1.0 / len(feet))
             tau += pelvis_attitude_torques([J[:3] for J in J_feet], list(w), M_p)
 
-        return Command(tau, z.f_P, z.zmp, z.zmp_raw, f_S, points)
+        return Command(tau, z.f_P, z.zmp, z.zmp_raw, f_S, points, f_F_all, tau_z)
