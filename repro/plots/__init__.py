@@ -1,3 +1,7 @@
 """Paper figures from traces (never simulating). FIGURES maps a config name to a function
 ``fig(run_dir, out_dir) -> list[Path]`` that writes that config's figures."""
-FIGURES: dict = {}
+from repro.plots.squat import figures_squat
+
+FIGURES: dict = {
+    "squat": figures_squat,  # Figs. 6 and 7
+}
