@@ -141,7 +141,20 @@ class SquatScenario(Section):
     ramp: float = F(1.0, "s, the references fade in over this time", ge=0)
 
 
-ScenarioCfg = Annotated[Union[SquatScenario], Field(discriminator="type")]
+class ReachScenario(Section):
+    """Continuous reaching with one leg, balancing on the other, Figs. 9-10."""
+
+    type: Literal["reach"] = "reach"
+    support: Literal["left", "right"] = F("left", "the supporting foot")
+    shift_time: float = F(1.5, "s, CoM moved over the support sole in double support", gt=0)
+    lift_time: float = F(0.5, "s, the swing sole rises to the start of the sinusoid", gt=0)
+    frequency: float = F(0.2, "Hz, of the swing-foot targets (paper: 0.2 Hz)", gt=0, le=2)
+    amplitude: list[float] = F([0.10, 0.05, 0.04], "m, x y z amplitudes of the swing-sole target", min_length=3, max_length=3)
+    phase: list[float] = F([0.0, 1.5708, 0.0], "rad, x y z phases", min_length=3, max_length=3)
+    offset: list[float] = F([0.0, 0.04, 0.10], "m, sinusoid centre from the initial swing sole (y outward)", min_length=3, max_length=3)
+
+
+ScenarioCfg = Annotated[Union[SquatScenario, ReachScenario], Field(discriminator="type")]
 
 
 class Config(Section):
@@ -155,7 +168,7 @@ class Config(Section):
     scenario: ScenarioCfg
 
 
-SCENARIOS = {m.model_fields["type"].default: m for m in (SquatScenario,)}
+SCENARIOS = {m.model_fields["type"].default: m for m in (SquatScenario, ReachScenario)}
 
 
 def _unit_of(loc: tuple) -> str:

@@ -148,7 +148,8 @@ def run_config(cfg: Config, out: Path, progress=None) -> RunResult:
         t = k * dt
         if k % ctrl_every == 0:
             t0 = time.perf_counter()
-            refs = scenario.references(t)
+            sensed = {"left": bool(contact.active[:4].any()), "right": bool(contact.active[4:8].any())}
+            refs = scenario.references(t, sensed)
             cmd = controller.compute(refs)
             sim.tau = cmd.tau
             timing["controller_s"] += time.perf_counter() - t0

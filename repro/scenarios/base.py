@@ -30,7 +30,7 @@ class Scenario:
         """Called once after the initial pose is set; record what the references start from."""
         self.com0 = self.robot.com()
 
-    def references(self, t: float) -> References:
+    def references(self, t: float, sensed: dict | None = None) -> References:
         raise NotImplementedError
 
     def push(self, t: float) -> np.ndarray:

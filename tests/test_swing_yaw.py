@@ -1,0 +1,47 @@
+"""Floating points (eqs. 14-15) and yaw moments (eqs. 19-21)."""
+import numpy as np
+import pytest
+
+from repro.control.distribution import distribute_contact_forces, moment_matrix
+from repro.control.swing import compensate_gaf, floating_point_forces
+from repro.control.yaw import heading_moment, swing_compensation_moment, yaw_contact_forces
+
+SOLE = np.array([[-0.05, 0.04, 0.0], [-0.05, 0.14, 0.0], [0.10, 0.14, 0.0], [0.10, 0.04, 0.0]])
+
+
+def test_floating_force_pulls_towards_the_target():
+    f = floating_point_forces([[0.1, 0.0, 0.2]], [[0.0, 0.0, 0.0]], np.array([[0.0, 0.0, 0.3]]), np.zeros((1, 3)), 1000, 10)
+    np.testing.assert_allclose(f, [[-100.0, 0.0, 100.0]])
+
+
+def test_support_forces_stay_at_the_compensated_gaf():
+    """With eq. 15 the contact forces sum to f_P - sum f_F, and the CoP stays the desired ZMP."""
+    f_P = np.array([10.0, -5.0, -700.0])
+    f_F = np.array([[30.0, 0.0, 40.0], [-5.0, 12.0, 3.0]])
+    f_comp = compensate_gaf(f_P, f_F)
+    f_S = distribute_contact_forces(f_comp, np.array([0.02, 0.09]), SOLE)
+    np.testing.assert_allclose(f_S.sum(axis=0) + f_F.sum(axis=0), f_P, atol=1e-9)
+
+
+def test_yaw_forces_are_a_pure_couple_with_the_wanted_moment_on_the_robot():
+    tau = 12.0  # N m wanted on the robot
+    f = yaw_contact_forces(tau, SOLE)
+    np.testing.assert_allclose(f.sum(axis=0), 0.0, atol=1e-12)
+    applied = float((moment_matrix(SOLE) @ f[:, :2].reshape(-1))[0])  # by the robot on the ground
+    assert -applied == pytest.approx(tau)  # the ground's moment on the robot
+    # a pure couple: the same about any point
+    shifted = SOLE - np.array([0.3, -0.2, 0.0])
+    assert -float((moment_matrix(shifted) @ f[:, :2].reshape(-1))[0]) == pytest.approx(tau)
+
+
+def test_heading_moment_opposes_the_error_and_wraps():
+    assert heading_moment(0.1, 0.0, 0.0, 1000, 10) == pytest.approx(-100.0)
+    assert heading_moment(np.pi - 0.01, -np.pi + 0.01, 0.0, 1000, 10) == pytest.approx(20.0)
+
+
+def test_swing_compensation_cancels_the_floating_moment_about_the_zmp():
+    r_F = np.array([[0.2, 0.1, 0.1]])
+    f_F = np.array([[0.0, 50.0, 0.0]])
+    zmp = np.array([0.0, 0.0])
+    tau2 = swing_compensation_moment(r_F, f_F, zmp)
+    assert tau2 == pytest.approx(-(0.2 * 50.0))
