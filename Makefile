@@ -19,7 +19,10 @@ $(STAMP): requirements.lock pyproject.toml
 
 setup: $(STAMP)  ## create .venv and install the pinned dependencies (only)
 
-test: $(STAMP)   ## run the test suite (fast; slow simulations excluded)
+verify: $(STAMP)  ## symbolic checks of J_S, the GAF and the distribution; writes runs/verify.json
+	$(BIN)/repro verify --json runs/verify.json
+
+test: $(STAMP) verify  ## run the symbolic checks, then the test suite (fast; slow simulations excluded)
 	$(BIN)/python -m pytest -q
 
 test-slow: $(STAMP)  ## run only the slow, long-horizon tests

@@ -104,6 +104,30 @@ def plot(name: str = typer.Argument(..., help="config name, e.g. squat"),
         say(f"wrote {written}")
 
 
+@app.command()
+def verify(json_out: Optional[Path] = typer.Option(None, "--json", help="also write the checks as JSON to this file"),
+           configs: int = typer.Option(20, "--configs", min=1, help="random configurations per model"),
+           seed: int = typer.Option(0, "--seed", help="seed of the random configurations")):
+    """Symbolic checks (CasADi, DART, finite differences) of J_S, the GAF and the distribution; exit 1 if one fails."""
+    from repro.symbolic.verify import run_verification, table, write_json
+
+    try:
+        results = run_verification(n_configs=configs, seed=seed)
+    except ModelError as exc:
+        _fail(str(exc))
+    out = Console()
+    if not out.is_terminal:
+        out = Console(width=160)  # a file or pipe: keep the names and equations on one line
+    out.print(table(results))
+    failed = [c.name for c in results if not c.passed]
+    if json_out is not None:
+        write_json(results, json_out)
+        console.print(f"wrote {json_out}", markup=False, highlight=False)
+    console.print(f"{len(results) - len(failed)} of {len(results)} checks passed" + (f"; failed: {', '.join(failed)}" if failed else ""),
+                  markup=False, highlight=False)
+    raise typer.Exit(1 if failed else 0)
+
+
 def main() -> None:  # pragma: no cover
     app()
 
