@@ -26,6 +26,21 @@ def skew(r: np.ndarray) -> np.ndarray:
     return np.array([[0.0, -r[2], r[1]], [r[2], 0.0, -r[0]], [-r[1], r[0], 0.0]])
 
 
+# [r]x flattened row-major: entries 1, 2, 3, 5, 6, 7 are -r_z, r_y, r_z, -r_x, -r_y, r_x.
+_SKEW_AT = np.array([1, 2, 3, 5, 6, 7])
+_SKEW_FROM = np.array([2, 1, 2, 0, 1, 0])
+_SKEW_SIGN = np.array([-1.0, 1.0, 1.0, -1.0, -1.0, 1.0])
+_WORLD = dart.dynamics.Frame.World()
+_CROSS_1 = np.array([1, 2, 0])  # a x b = a[1,2,0] * b[2,0,1] - a[2,0,1] * b[1,2,0]
+_CROSS_2 = np.array([2, 0, 1])
+
+
+def cross_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a x b row by row (k x 3, or a single 3-vector against k x 3), the products of np.cross."""
+    a, b = np.asarray(a), np.asarray(b)
+    return a.take(_CROSS_1, -1) * b.take(_CROSS_2, -1) - a.take(_CROSS_2, -1) * b.take(_CROSS_1, -1)
+
+
 @dataclass
 class Foot:
     """One sole: its body, its 4 corners and centre (bottom face) in the body frame, m."""
@@ -61,6 +76,11 @@ class Robot:
         return hashlib.sha256(self.path.read_bytes()).hexdigest()
 
     # --- kinematics used by the controller (world frame) -------------------------------------
+    # Hot path (docs/performance.md): each method makes the fewest dartpy calls it can (a body's
+    # 4 x 4 world transform is one call) and works on all points at once. The floating-point
+    # operations are those of the straightforward per-point versions, in the same order and
+    # through the same numpy kernels, so results (and traces) are bit-identical to them;
+    # tests/test_fast_kinematics.py checks this.
     def com(self) -> np.ndarray:
         return np.asarray(self.skel.getCOM())
 
@@ -75,41 +95,50 @@ class Robot:
         """World-frame 6 x n Jacobian [angular; linear] of a body's origin, joint columns only."""
         return np.asarray(self.skel.getWorldJacobian(body))[:, N_BASE:]
 
+    def world_transform(self, body) -> np.ndarray:
+        """The body's 4 x 4 homogeneous transform in the world frame (m)."""
+        return np.asarray(body.getTransform().matrix())  # same values as getWorldTransform(), half the cost
+
     def points_world(self, body, points_local: np.ndarray) -> np.ndarray:
         """World positions (k x 3) of points given in a body's frame (k x 3)."""
-        T = body.getWorldTransform()
-        return points_local @ np.asarray(T.rotation()).T + np.asarray(T.translation())
+        T = self.world_transform(body)
+        return points_local @ T[:3, :3].T + T[:3, 3]
 
     def points_jacobian(self, body, points_local: np.ndarray, J_body=None) -> np.ndarray:
         """Stacked (3k x n) Jacobian of the given body points relative to the CoM, base fixed.
 
         J_S = d(r_S - r_C)/dq, the Jacobian of eq. 12 (r_S runs from the CoM, Sec. III-B), built
-        from one body Jacobian: J_v(p) = J_v(o) - [p - o]x J_w.
+        from one body Jacobian: J_v(p) = J_v(o) - [p - o]x J_w, for all k points in one product
+        of the stacked skew matrices (3k x 3) with J_w (3 x n).
         """
         if J_body is None:
             J_body = self.body_jacobian_joints(body)
         Jw, Jv = J_body[:3], J_body[3:]
-        o = np.asarray(body.getWorldTransform().translation())
+        T = self.world_transform(body)
+        o = T[:3, 3]
+        r = (points_local @ T[:3, :3].T + o) - o  # k x 3, p - o as in points_world
+        k = len(r)
+        S = np.zeros((k, 9))
+        S[:, _SKEW_AT] = r.take(_SKEW_FROM, axis=1) * _SKEW_SIGN  # rows of [r]x, row-major
         Jc = self.com_jacobian_joints()
-        rows = [Jv - skew(p - o) @ Jw - Jc for p in self.points_world(body, points_local)]
-        return np.vstack(rows)
+        SJw = (S.reshape(3 * k, 3) @ Jw).reshape(k, 3, -1)
+        return ((Jv - SJw) - Jc).reshape(3 * k, -1)
 
     def points_velocity(self, body, points_local: np.ndarray) -> np.ndarray:
-        """World velocities (k x 3) of body points, m/s."""
-        V = np.asarray(body.getSpatialVelocity(dart.dynamics.Frame.World(), dart.dynamics.Frame.World()))
-        w, v_o = V[:3], V[3:]
-        o = np.asarray(body.getWorldTransform().translation())
-        r = self.points_world(body, points_local) - o
-        return v_o + np.cross(w, r)
+        """World velocities (k x 3) of body points, m/s: v_o + w x (p - o)."""
+        V = np.asarray(body.getSpatialVelocity(_WORLD, _WORLD))
+        T = self.world_transform(body)
+        o = T[:3, 3]
+        r = (points_local @ T[:3, :3].T + o) - o
+        return V[3:] + cross_rows(V[:3], r)
 
     def rotation(self, body) -> np.ndarray:
         """World orientation (3 x 3) of a body."""
-        return np.asarray(body.getWorldTransform().rotation())
+        return np.asarray(body.getTransform().rotation())
 
     def angular_velocity(self, body) -> np.ndarray:
         """World-frame angular velocity of a body, rad/s."""
-        W = dart.dynamics.Frame.World()
-        return np.asarray(body.getAngularVelocity(W, W))
+        return np.asarray(body.getAngularVelocity(_WORLD, _WORLD))
 
     def positions(self) -> np.ndarray:
         return np.asarray(self.skel.getPositions())

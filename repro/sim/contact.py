@@ -10,9 +10,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import dartpy as dart
 import numpy as np
 
 from repro.config import ContactCfg
+from repro.model.robot import cross_rows
+
+_WORLD = dart.dynamics.Frame.World()
 
 
 @dataclass
@@ -22,53 +26,97 @@ class ContactState:
     points: np.ndarray  # (n_feet*4) x 3 corner positions, m
     forces: np.ndarray  # (n_feet*4) x 3 forces of the ground on the robot, N
     active: np.ndarray  # bool per corner
+    origins: np.ndarray | None = None  # n_feet x 3 foot body origins at evaluation, m (None: ask DART)
 
 
 class CornerSprings:
-    """Corner spring-dampers for a list of feet; forces are applied as external forces."""
+    """Corner spring-dampers for a list of feet; forces are applied as external forces.
+
+    Hot path, once per physics step (docs/performance.md): per foot one world transform and one
+    spatial velocity from DART, numpy on the (n_feet*4) x 3 corner arrays, and one force plus
+    one moment per foot. The arithmetic is that of the per-corner formulas of the module
+    docstring, element by element and in the same order, so the results are bit-identical to a
+    per-corner implementation (tests/test_fast_kinematics.py).
+    """
 
     def __init__(self, robot, cfg: ContactCfg, ground_z: float = 0.0):
         self.robot, self.cfg, self.ground_z = robot, cfg, ground_z
         self.feet = [robot.feet[s] for s in ("left", "right")]
         n = 4 * len(self.feet)
-        self.anchor = np.full((n, 2), np.nan)
+        # Spring rest points per corner, world frame: the tangential anchor (x, y; NaN when the
+        # corner is in the air) and the ground height z. ``anchor`` is a view of its x, y.
+        self._rest = np.column_stack([np.full((n, 2), np.nan), np.full(n, float(ground_z))])
+        self.anchor = self._rest[:, :2]
+        # f = -K (p - rest) - C v per corner, K = diag(k_t, k_t, k), C = diag(c_t, c_t, c):
+        # the normal row is k d - c v_z with d = ground_z - p_z (the same floating-point result).
+        self._minus_K = -np.array([cfg.tangential_stiffness, cfg.tangential_stiffness, cfg.stiffness])
+        self._C = np.array([cfg.tangential_damping, cfg.tangential_damping, cfg.damping])
+        self._zero3 = np.zeros(3)  # offset of the applied force: the body origin
+
+    def _corners(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """World positions and velocities of all corners ((n_feet*4) x 3, m and m/s) and origins.
+
+        p = R c + o and v = v_o + w x (p - o) per foot, the operations of ``Robot.points_world``
+        and ``Robot.points_velocity``, with one transform and one spatial velocity per foot.
+        """
+        P, r, O, V6 = [], [], [], []
+        for f in self.feet:
+            T = self.robot.world_transform(f.body)
+            o = T[:3, 3]
+            p = f.corners_local @ T[:3, :3].T + o
+            P.append(p)
+            r.append(p - o)
+            O.append(o)
+            V6.append(f.body.getSpatialVelocity(_WORLD, _WORLD))  # [w; v_o], world frame
+        V6 = np.repeat(np.array(V6), 4, axis=0)
+        return np.concatenate(P), V6[:, 3:] + cross_rows(V6[:, :3], np.concatenate(r)), np.array(O)
 
     def evaluate(self) -> ContactState:
+        """Corner forces of the ground on the robot for the current state (module docstring)."""
         c = self.cfg
-        P = np.vstack([self.robot.points_world(f.body, f.corners_local) for f in self.feet])
-        V = np.vstack([self.robot.points_velocity(f.body, f.corners_local) for f in self.feet])
-        depth = self.ground_z - P[:, 2]
-        fn = np.where(depth > 0, c.stiffness * depth - c.damping * V[:, 2], 0.0)
-        fn = np.maximum(fn, 0.0)
-        active = depth > 0
-        new = active & np.isnan(self.anchor[:, 0])
-        self.anchor[new] = P[new, :2]
-        self.anchor[~active] = np.nan
-        ft = np.zeros((len(P), 2))
-        if active.any():
-            a = active
-            ft[a] = -c.tangential_stiffness * (P[a, :2] - self.anchor[a]) - c.tangential_damping * V[a, :2]
-            norm = np.linalg.norm(ft[a], axis=1)
-            limit = c.friction * fn[a]
-            slip = norm > limit
-            if slip.any():
-                idx = np.flatnonzero(a)[slip]
-                scale = limit[slip] / norm[slip]
-                ft[idx] *= scale[:, None]
+        P, V, O = self._corners()
+        active = P[:, 2] < self.ground_z  # penetration d = ground_z - p_z > 0
+        act = active.tolist()
+        anchor = self.anchor
+        new = active & np.isnan(anchor[:, 0])
+        if any(new.tolist()):
+            anchor[new] = P[new, :2]
+        if not all(act):
+            anchor[~active] = np.nan
+        # rows of corners in the air are NaN here (their anchor is NaN); they are zeroed below
+        F = self._minus_K * (P - self._rest) - self._C * V  # [f_t (spring to anchor), k d - c v_z]
+        fn = np.maximum(np.where(active, F[:, 2], 0.0), 0.0)  # unilateral: never pulling
+        F[:, 2] = fn
+        if any(act):
+            ft = F[:, :2]
+            sq = ft * ft
+            norm = np.sqrt(sq[:, 0] + sq[:, 1])  # = np.linalg.norm(ft, axis=1)
+            slip = norm > c.friction * fn  # False in the air (NaN)
+            if any(slip.tolist()):
+                ft[slip] *= (c.friction * fn[slip] / norm[slip])[:, None]
                 # slide the anchor so the spring alone sits at the friction limit
-                self.anchor[idx] = P[idx, :2] + ft[idx] / c.tangential_stiffness
-        F = np.column_stack([ft, fn])
-        return ContactState(P, F, active)
+                anchor[slip] = P[slip, :2] + ft[slip] / c.tangential_stiffness
+        if not all(act):
+            F[~active, :2] = 0.0
+        return ContactState(P, F, active, O)
 
     def apply(self, state: ContactState) -> None:
-        """Add the corner forces to the feet as one force and one moment per foot (world frame)."""
-        for k, f in enumerate(self.feet):
-            sl = slice(4 * k, 4 * k + 4)
-            if not state.active[sl].any():
-                continue
-            Fk = state.forces[sl]
-            o = np.asarray(f.body.getWorldTransform().translation())
-            total = Fk.sum(axis=0)
-            moment = np.cross(state.points[sl] - o, Fk).sum(axis=0)
-            f.body.addExtForce(total, np.zeros(3), False, True)
-            f.body.addExtTorque(moment, False)
+        """Add the corner forces to the feet as one force and one moment per foot (world frame).
+
+        Per foot: F = sum_i f_i at the body origin o and M = sum_i (p_i - o) x f_i, o the origin
+        when the state was evaluated (the current one if the state does not record it).
+        """
+        n = len(self.feet)
+        act = state.active.tolist()
+        touching = [k for k in range(n) if any(act[4 * k:4 * k + 4])]
+        if not touching:
+            return
+        O = state.origins
+        if O is None:
+            O = np.array([self.robot.world_transform(f.body)[:3, 3] for f in self.feet])
+        total = state.forces.reshape(n, 4, 3).sum(axis=1)
+        moment = cross_rows(state.points - np.repeat(O, 4, axis=0), state.forces).reshape(n, 4, 3).sum(axis=1)
+        for k in touching:
+            body = self.feet[k].body
+            body.addExtForce(total[k], self._zero3, False, True)
+            body.addExtTorque(moment[k], False)
