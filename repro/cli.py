@@ -100,7 +100,11 @@ def plot(name: str = typer.Argument(..., help="config name, e.g. squat"),
         _progress_run(cfg, run_dir)
     if not (run_dir / "trace.csv").is_file():
         _fail(f"{run_dir / 'trace.csv'}: trace not found")
-    for written in FIGURES[name](run_dir, out_dir):
+    try:
+        written_paths = FIGURES[name](run_dir, out_dir)
+    except (ReproError, FileNotFoundError, ValueError) as exc:  # a trace that does not fit the figure
+        _fail(f"plot {name}: {exc}")
+    for written in written_paths:
         say(f"wrote {written}")
 
 
