@@ -28,6 +28,9 @@ test: $(STAMP) verify  ## run the symbolic checks, then the test suite (fast; sl
 test-slow: $(STAMP)  ## run only the slow, long-horizon tests
 	$(BIN)/python -m pytest -q -m slow
 
+bench: $(STAMP)  ## time bare DART steps, the closed loop and each config's real-time factor; writes runs/bench.json
+	$(BIN)/repro bench --json runs/bench.json
+
 reproduce-all: $(STAMP)  ## run every figure config and regenerate figures/
 	$(BIN)/repro reproduce-all $(if $(FORCE),--force,)
 

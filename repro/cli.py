@@ -132,6 +132,25 @@ def verify(json_out: Optional[Path] = typer.Option(None, "--json", help="also wr
     raise typer.Exit(1 if failed else 0)
 
 
+@app.command()
+def bench(json_out: Optional[Path] = typer.Option(None, "--json", help="also write the figures as JSON to this file"),
+          steps: int = typer.Option(1000, "--steps", min=1, help="world.step() calls per bare-step measurement"),
+          repeats: int = typer.Option(3, "--repeats", min=1, help="measurements per figure (the median is reported)"),
+          duration: float = typer.Option(2.0, "--duration", min=0.001, help="simulated seconds of each timed run, s"),
+          only: Optional[List[str]] = typer.Option(None, "--only", help="time only these configs (repeatable), e.g. --only squat")):
+    """Time bare DART steps, the closed loop, a control tick and each config's real-time factor."""
+    from repro.bench import format_table, run_bench, write_json
+
+    try:
+        result = run_bench(steps=steps, repeats=repeats, duration=duration, only=only or None)
+    except (ConfigError, ModelError) as exc:
+        _fail(str(exc))
+    typer.echo(format_table(result))
+    if json_out is not None:
+        write_json(result, json_out)
+        say(f"wrote {json_out}")
+
+
 def main() -> None:  # pragma: no cover
     app()
 

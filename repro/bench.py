@@ -1,0 +1,179 @@
+"""``repro bench``: how fast a run is, measured against DART's own step (issue 9).
+
+Four figures, each the median of ``repeats`` measurements made in this one process:
+
+``bare_step_us``
+    one ``world.step()`` of model I standing (the config's initial pose), its corner-spring
+    forces and joint torques already applied: DART alone. The state is restored before each
+    step (untimed) so that every step is the same standing step.
+``closed_loop_step_us``
+    controller + contact + step per physics step, as ``repro run`` does them: from the
+    ``timing_s`` of a real run of the bench config (controller time spread over the physics
+    steps of its control period). Logging and fall checks are not included.
+``controller_tick_us``
+    one control tick of that run (references + ``Controller.compute``).
+``realtime_factor``
+    simulated seconds per wall second of ``run_config`` (robot loading through the last step,
+    ``meta.json``'s ``wall_time_s``; writing the files excluded), for each ``configs/*.yaml``
+    shortened to ``duration`` s.
+
+On a machine shared with other work the figures rise with its load; ``machine`` in the result
+records the load average before and after. See docs/performance.md for measured values.
+"""
+from __future__ import annotations
+
+import json
+import os
+import platform
+import statistics
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from repro.config import load_config
+from repro.run import REPO_ROOT, run_config
+
+CONFIG_DIR = REPO_ROOT / "configs"
+BENCH_CONFIG = CONFIG_DIR / "squat.yaml"
+KEYS = ("bare_step_us", "closed_loop_step_us", "controller_tick_us", "realtime_factor")
+
+
+def bare_step_us(config: Path = BENCH_CONFIG, steps: int = 1000, repeats: int = 5) -> list[float]:
+    """Per repeat, the mean time (us) of ``steps`` calls of ``world.step()`` alone.
+
+    Model and contact parameters from ``config``; the robot stands in its initial pose with the
+    corner-spring forces of that pose applied (evaluated before each step, untimed, as in a run)
+    and zero joint torques.
+    """
+    from repro.model.pose import stand
+    from repro.model.robot import load_robot
+    from repro.sim.world import Simulation
+
+    cfg = load_config(config)
+    robot = load_robot(cfg.model)
+    sim = Simulation(robot, cfg.sim)
+    stand(robot, cfg.initial.knee, sink=robot.mass * 9.81 / (8 * cfg.sim.contact.stiffness))
+    skel, world = robot.skel, sim.world
+    q0, dq0 = np.asarray(skel.getPositions()).copy(), np.asarray(skel.getVelocities()).copy()
+    zero = np.zeros(skel.getNumDofs())
+    clock = time.perf_counter
+    out = []
+    for _ in range(repeats):
+        total = 0.0
+        for _ in range(steps):
+            skel.setPositions(q0)
+            skel.setVelocities(dq0)
+            sim.contact.apply(sim.contact.evaluate())  # as in a run, DART's kinematics is up to date
+            skel.setForces(zero)
+            t0 = clock()
+            world.step()
+            total += clock() - t0
+        out.append(total / steps * 1e6)
+    return out
+
+
+def timed_run(config: Path, duration: float) -> dict:
+    """One ``run_config`` of ``config`` shortened to ``duration`` s; its timing per step."""
+    cfg = load_config(config, [f"duration={duration!r}"])
+    with tempfile.TemporaryDirectory(prefix="repro-bench-") as tmp:
+        res = run_config(cfg, Path(tmp))
+    meta = res.meta
+    dt, period = meta["physics_step"], meta["control_period"]
+    steps = max(1, int(round(res.t_end / dt)))
+    ticks = steps // int(round(period / dt)) + 1
+    tim = meta["timing_s"]
+    loop_s = tim["controller_s"] + tim["contact_s"] + tim["physics_s"]
+    return {
+        "status": res.status, "t_end": res.t_end, "wall_s": meta["wall_time_s"],
+        "realtime_factor": res.t_end / meta["wall_time_s"] if meta["wall_time_s"] > 0 else float("nan"),
+        "physics_step": dt, "control_period": period,
+        "closed_loop_step_us": loop_s / steps * 1e6,
+        "controller_tick_us": tim["controller_s"] / ticks * 1e6,
+        "contact_step_us": tim["contact_s"] / steps * 1e6,
+        "physics_step_us": tim["physics_s"] / steps * 1e6,
+        "other_step_us": (meta["wall_time_s"] - loop_s) / steps * 1e6,  # logging, fall checks, setup
+    }
+
+
+def _median_of(runs: list[dict]) -> dict:
+    out = dict(runs[-1])
+    for k, v in runs[0].items():
+        if isinstance(v, float) and k not in ("t_end", "physics_step", "control_period"):
+            out[k] = statistics.median(r[k] for r in runs)
+    out["repeats"] = len(runs)
+    return out
+
+
+def config_paths(only: list[str] | None = None) -> list[Path]:
+    """The figure configs (``configs/*.yaml``), or the named ones."""
+    paths = sorted(CONFIG_DIR.glob("*.yaml"))
+    if only:
+        known = {p.stem: p for p in paths}
+        missing = [n for n in only if n not in known]
+        if missing:
+            from repro.errors import ConfigError
+            raise ConfigError(f"repro bench --only {', '.join(missing)}: no such config (known: {', '.join(known)})")
+        paths = [known[n] for n in only]
+    return paths
+
+
+def run_bench(steps: int = 1000, repeats: int = 3, duration: float = 2.0, only: list[str] | None = None,
+              config: Path = BENCH_CONFIG) -> dict:
+    """All figures of the module docstring, as a JSON-ready dict (``KEYS`` plus details)."""
+    paths = config_paths(only)
+    load0 = os.getloadavg()[0] if hasattr(os, "getloadavg") else None
+    bare = bare_step_us(config, steps, repeats)
+    loop = [timed_run(config, duration) for _ in range(repeats)]
+    bench = _median_of(loop)
+    per_config = {}
+    for path in paths:
+        runs = loop if path.resolve() == Path(config).resolve() else [timed_run(path, duration) for _ in range(repeats)]
+        per_config[path.stem] = _median_of(runs)
+    b = statistics.median(bare)
+    return {
+        "bare_step_us": b,
+        "closed_loop_step_us": bench["closed_loop_step_us"],
+        "controller_tick_us": bench["controller_tick_us"],
+        "realtime_factor": {name: r["realtime_factor"] for name, r in per_config.items()},
+        "ratio_closed_to_bare": bench["closed_loop_step_us"] / b,
+        "contact_step_us": bench["contact_step_us"],
+        "physics_step_us": bench["physics_step_us"],
+        "bench_config": str(Path(config).resolve().relative_to(REPO_ROOT)) if Path(config).resolve().is_relative_to(REPO_ROOT) else str(config),
+        "settings": {"steps": steps, "repeats": repeats, "duration_s": duration,
+                     "physics_step_s": bench["physics_step"], "control_period_s": bench["control_period"]},
+        "samples": {"bare_step_us": bare, "closed_loop_step_us": [r["closed_loop_step_us"] for r in loop]},
+        "configs": per_config,
+        "machine": {"cpus": os.cpu_count(), "python": platform.python_version(), "load_avg_1min_before": load0,
+                    "load_avg_1min_after": os.getloadavg()[0] if hasattr(os, "getloadavg") else None},
+    }
+
+
+def format_table(result: dict) -> str:
+    """The result as a plain-text table (the stdout of ``repro bench``)."""
+    s = result["settings"]
+    lines = [
+        f"repro bench: {result['bench_config']}, physics step {s['physics_step_s'] * 1e3:g} ms, control period "
+        f"{s['control_period_s'] * 1e3:g} ms; median of {s['repeats']}",
+        f"  {'bare_step_us':22s} {result['bare_step_us']:9.1f}   world.step() alone, standing, forces applied",
+        f"  {'closed_loop_step_us':22s} {result['closed_loop_step_us']:9.1f}   controller (amortised) + contact + step "
+        f"= {result['ratio_closed_to_bare']:.1f} x bare",
+        f"  {'  contact_step_us':22s} {result['contact_step_us']:9.1f}   corner springs: evaluate + apply",
+        f"  {'  physics_step_us':22s} {result['physics_step_us']:9.1f}   push, torques, world.step()",
+        f"  {'controller_tick_us':22s} {result['controller_tick_us']:9.1f}   references + Controller.compute, per tick",
+        f"realtime_factor (simulated s per wall s, {s['duration_s']:g} s runs):",
+    ]
+    for name, r in result["configs"].items():
+        lines.append(f"  {name:22s} {r['realtime_factor']:9.2f}   {r['status']}, control {r['controller_tick_us']:.0f} us/tick, "
+                     f"contact {r['contact_step_us']:.0f} + physics {r['physics_step_us']:.0f} + other {r['other_step_us']:.0f} us/step")
+    m = result["machine"]
+    if m["load_avg_1min_before"] is not None:
+        lines.append(f"machine: {m['cpus']} cpus, load average {m['load_avg_1min_before']:.2f} before, {m['load_avg_1min_after']:.2f} after")
+    return "\n".join(lines)
+
+
+def write_json(result: dict, path: Path) -> None:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(result, indent=2, sort_keys=True) + "\n")

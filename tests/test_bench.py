@@ -1,0 +1,40 @@
+"""``repro bench`` runs on a tiny setting and writes the figures it promises (issue 9).
+
+Timing values are not checked against targets here (that is ``make bench``); only that they are
+there, positive, and ordered as the loop implies: a closed-loop step contains a DART step.
+"""
+from __future__ import annotations
+
+import json
+
+import pytest
+from typer.testing import CliRunner
+
+from repro.bench import KEYS, config_paths, run_bench
+from repro.cli import app
+from repro.errors import ConfigError
+
+TINY = ["--steps", "20", "--repeats", "1", "--duration", "0.05", "--only", "squat"]
+
+
+def test_bench_cli_writes_json_with_the_keys(tmp_path):
+    out = tmp_path / "bench.json"
+    res = CliRunner().invoke(app, ["bench", "--json", str(out), *TINY])
+    assert res.exit_code == 0, res.output
+    data = json.loads(out.read_text())
+    assert set(KEYS) <= set(data)
+    assert set(data["realtime_factor"]) == {"squat"}
+    assert data["bare_step_us"] > 0 and data["controller_tick_us"] > 0 and data["realtime_factor"]["squat"] > 0
+    # the closed loop does the bare step and more (contact, controller) every physics step
+    assert data["closed_loop_step_us"] > data["bare_step_us"]
+    assert data["configs"]["squat"]["t_end"] == pytest.approx(0.05)
+    for key in ("bare_step_us", "closed_loop_step_us", "controller_tick_us"):
+        assert key in res.output
+
+
+def test_bench_every_config_by_default_and_unknown_names_rejected():
+    assert {p.stem for p in config_paths()} >= {"squat"}
+    with pytest.raises(ConfigError, match="no-such-config"):
+        run_bench(steps=1, repeats=1, duration=0.001, only=["no-such-config"])
+    res = CliRunner().invoke(app, ["bench", "--only", "no-such-config", "--repeats", "1", "--steps", "1"])
+    assert res.exit_code == 2
