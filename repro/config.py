@@ -97,6 +97,7 @@ class QpCfg(Section):
     fz_min: float = F(2.0, "N, least normal force per contact point", ge=0)
     w_moment: float = F(1.0e6, "1/m^2, weight of the CoP and yaw-moment rows when they are soft costs", gt=0)
     w_force: float = F(1.0e4, "1, weight of the GAF rows when they are soft costs", gt=0)
+    log_timing: bool = F(False, "switch: write the QP's wall and solver times per row (not reproducible)")
 
 
 class SwingCfg(Section):
@@ -154,7 +155,21 @@ class ReachScenario(Section):
     offset: list[float] = F([0.0, 0.04, 0.10], "m, sinusoid centre from the initial swing sole (y outward)", min_length=3, max_length=3)
 
 
-ScenarioCfg = Annotated[Union[SquatScenario, ReachScenario], Field(discriminator="type")]
+class StandPushScenario(Section):
+    """Standing still (both feet, or one after a shift and lift) and one push on the pelvis."""
+
+    type: Literal["stand_push"] = "stand_push"
+    support: Literal["both", "left", "right"] = F("both", "feet that stand")
+    push_force: float = F(100.0, "N, magnitude of the horizontal push on the pelvis", ge=0)
+    push_direction: float = F(0.0, "deg, direction the push points in the ground plane (0: +x forward, 90: +y left)")
+    push_start: float = F(1.0, "s, time the push begins", ge=0)
+    push_duration: float = F(0.1, "s, how long the push lasts", ge=0)
+    shift_time: float = F(1.5, "s, one foot: CoM moved over the support sole", gt=0)
+    lift_time: float = F(0.5, "s, one foot: the other sole rises", gt=0)
+    lift_height: float = F(0.05, "m, one foot: the other sole's height above its start", ge=0)
+
+
+ScenarioCfg = Annotated[Union[SquatScenario, ReachScenario, StandPushScenario], Field(discriminator="type")]
 
 
 class Config(Section):
@@ -168,7 +183,7 @@ class Config(Section):
     scenario: ScenarioCfg
 
 
-SCENARIOS = {m.model_fields["type"].default: m for m in (SquatScenario, ReachScenario)}
+SCENARIOS = {m.model_fields["type"].default: m for m in (SquatScenario, ReachScenario, StandPushScenario)}
 
 
 def _unit_of(loc: tuple) -> str:

@@ -19,6 +19,7 @@ import repro
 from repro.config import Config
 from repro.control.controller import Controller
 from repro.control.distribution import centre_of_pressure
+from repro.control import qp as qp_trace
 from repro.control.rotations import quaternion_from_matrix, rpy_from_matrix
 from repro.model.pose import stand
 from repro.model.robot import load_robot
@@ -64,7 +65,7 @@ class Logger:
 
     def __init__(self, robot, scenario):
         self.robot, self.scenario = robot, scenario
-        self.columns = trace_columns(robot.joint_names)
+        self.columns = trace_columns(robot.joint_names, qp_trace.TRACE_COLUMNS)
         self.rows: list[np.ndarray] = []
         self.grf_sum = np.zeros(3)
         self.push_sum = np.zeros(3)
@@ -99,7 +100,8 @@ class Logger:
         dq = r.velocities()[6:]
         vals = [t, *com, *v, *refs.com, refs.com_velocity[0], *grf, *zmp, *cmd.zmp_des,
                 *hat_rpy, *refs.torso_rpy, *base, *quaternion_from_matrix(R_p), rpy_from_matrix(R_p)[2],
-                *feet, *self.scenario.swing_target(), *push, *q, *dq, *tau]
+                *feet, *self.scenario.swing_target(), *push, *q, *dq, *tau,
+                *qp_trace.trace_values(cmd, self.scenario.cfg)]
         self.rows.append(np.asarray(vals, dtype=float))
 
 

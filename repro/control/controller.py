@@ -25,6 +25,7 @@ from repro.control.gaf import com_pd_force, desired_gaf, truncate_gaf_to_support
 from repro.control.rotations import rpy_from_matrix
 from repro.control.support import convex_hull
 from repro.control.swing import FloatingTarget, compensate_gaf, floating_point_forces
+from repro.control.qp import QpResult, distribute
 from repro.control.torque import joint_torques
 from repro.control.yaw import heading_moment, swing_compensation_moment, yaw_contact_forces
 from repro.model.robot import Robot
@@ -57,6 +58,7 @@ class Command:
     support_points: np.ndarray  # alpha x 3, m
     f_F: np.ndarray  # floating-point forces, beta x 3, N
     tau_z: float  # yaw moment wanted on the robot (eqs. 19-20), N m
+    qp: QpResult | None = None  # the QP's tick when controller.distribution = qp
 
 
 class Controller:
@@ -116,6 +118,7 @@ class Controller:
             tau_z += swing_compensation_moment(r_F_all, f_F_all, z.zmp)
         if tau_z != 0.0:
             f_S = f_S + yaw_contact_forces(tau_z, points)
+        f_S, qp = distribute(cfg, f_S, points)  # pinv: as is; qp: unilateral + friction (repro.control.qp)
 
         J_S = np.vstack([robot.points_jacobian(f.body, f.corners_local, J) for f, J in zip(feet, J_feet)])
         tau = joint_torques(J_S, f_S, dq, self.damping) + tau_F  # eq. 12
@@ -135,4 +138,4 @@ class Controller:
             w = w / w.sum() if w.sum() > 0 else np.full(len(feet), 1.0 / len(feet))
             tau += pelvis_attitude_torques([J[:3] for J in J_feet], list(w), M_p)
 
-        return Command(tau, z.f_P, z.zmp, z.zmp_raw, f_S, points, f_F_all, tau_z)
+        return Command(tau, z.f_P, z.zmp, z.zmp_raw, f_S, points, f_F_all, tau_z, qp)

@@ -1,0 +1,242 @@
+"""Contact force distribution by a QP with unilateral and friction constraints (a departure).
+
+The paper distributes the GAF by the minimum-norm inverse of eqs. 10-11, which may command a
+corner to pull (NOTES.md). ``controller.distribution: qp`` instead solves, each control tick,
+
+    min_f  1/2 ||f - f_ref||^2
+    s.t.   sum_j f_Sj = f_P                                  (eq. 7, 3 rows: the GAF)
+           sum_j (x_Sj, y_Sj) f_zSj = f_zP (x_P, y_P)         (eqs. 8-9, 2 rows: the CoP at the ZMP)
+           sum_j (x_Sj f_ySj - y_Sj f_xSj) = tau_ref          (eq. 16, 1 row: the yaw moment)
+           -f_zSj >= fz_min                                   (unilateral, every point j)
+           c_k f_xSj + s_k f_ySj <= mu cos(pi/K) (-f_zSj)     (friction pyramid, K faces, every j)
+
+for the forces f (alpha x 3, N) the robot applies to the ground (sign of ``repro.control.gaf``:
+normal force n_j = -f_zSj > 0). f_ref are the paper's forces, eqs. 10-11 plus the yaw forces
+B^# tau_z of eq. 21 when the yaw layer asks for a moment; the targets f_P, (x_P, y_P) and tau_ref
+are f_ref's own sum, CoP and yaw moment (about the centroid of the points), so the QP keeps the
+wrench the paper's layers asked for and changes only how it is shared. The pyramid is the K-gon
+inscribed in the Coulomb circle |f_t| <= mu n. Small dense problem (3 alpha variables, alpha K
++ 6 rows), solved by daqp.
+
+Why the distance to f_ref and not ||f||^2: for the normal forces the two costs are the same
+problem. f_ref,z = A_z^# b is the minimum-norm solution of A_z f_z = b (the CoP and vertical
+rows above), so on that affine set ||f_z||^2 = ||f_ref,z||^2 + ||f_z - f_ref,z||^2 and the QP
+minimises eq. 10's norm exactly. The paper's horizontal forces (eq. 11: the same weighting as
+the vertical ones, every f_Sj parallel to f_P) are not the minimum-norm solution of the
+physical rows alone; measuring the distance to them keeps the QP's answer equal to the paper's
+(to solver precision) whenever the paper's forces already push and lie inside the cone.
+
+When the equalities cannot all hold (a ZMP on the support edge leaves some corner below
+fz_min, or |f_P,xy| outside the cone of the total normal force), rows become weighted costs, in
+this order (the *fallback level*, logged as ``qp_fallback``):
+
+  0  all rows hard;
+  1  CoP and yaw rows soft (weight ``w_moment``, 1/m^2), the GAF rows hard;
+  2  the horizontal GAF rows soft as well (weight ``w_force``), the vertical GAF hard;
+  3  every row soft;
+  4  daqp failed even so: the paper's forces clipped (n_j >= fz_min, tangential forces scaled
+     into the pyramid). Never seen in the runs of docs/qp.md; kept so a tick always has forces.
+
+Differs from the paper: the paper's eq. 10 has no inequality constraints; this whole module is a
+departure, selected by ``controller.distribution: qp`` (default ``pinv``, the paper's).
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from functools import lru_cache
+
+import daqp
+import numpy as np
+
+from repro.config import ControllerCfg, QpCfg
+
+INF = 1.0e30  # daqp's "no bound"
+HARD, SOFT = 5, 0  # daqp sense codes: equality / inequality
+LEVEL_NAMES = ("all hard", "CoP and yaw soft", "horizontal GAF soft", "all soft", "clipped pinv")
+# rows of the equality block: 0-2 GAF x, y, z; 3-4 CoP x, y; 5 yaw moment
+HARD_ROWS_BY_LEVEL = ((0, 1, 2, 3, 4, 5), (0, 1, 2), (2,), ())
+_LEVEL_ROWS = [(np.array(h, dtype=int), np.array([i for i in range(6) if i not in h], dtype=int)) for h in HARD_ROWS_BY_LEVEL]
+
+
+@dataclass
+class QpResult:
+    """One tick of the QP: the forces and how they were obtained."""
+
+    f_S: np.ndarray  # alpha x 3, N, force on the ground
+    level: int  # fallback level, 0..4 (module docstring)
+    exitflag: int  # daqp's exit flag of the accepted solve (1 optimal), 0 at level 4
+    iterations: int  # daqp iterations summed over the attempts
+    solver_s: float  # daqp's own setup + solve time summed over the attempts, s
+    wall_s: float  # wall-clock time of the whole distribution (matrices, solves), s
+
+
+@lru_cache(maxsize=8)
+def _cone_rows(alpha: int, faces: int, mu: float) -> np.ndarray:
+    """(alpha faces) x (3 alpha) rows G with G f <= 0: the inscribed friction pyramid.
+
+    Face k of point j: cos(theta_k) f_xj + sin(theta_k) f_yj + mu cos(pi/K) f_zj <= 0, with
+    theta_k = 2 pi k / K: the K-gon inscribed in the circle |f_t| = mu n, n = -f_z.
+    """
+    th = 2 * np.pi * np.arange(faces) / faces
+    face = np.column_stack([np.cos(th), np.sin(th), np.full(faces, mu * np.cos(np.pi / faces))])
+    G = np.zeros((alpha * faces, 3 * alpha))
+    for j in range(alpha):
+        G[j * faces:(j + 1) * faces, 3 * j:3 * j + 3] = face
+    G.setflags(write=False)
+    return G
+
+
+@lru_cache(maxsize=8)
+def _bounds(alpha: int, fz_min: float) -> tuple[np.ndarray, np.ndarray]:
+    """Simple bounds on f: f_z <= -fz_min, f_x and f_y free."""
+    upper = np.full(3 * alpha, INF)
+    upper[2::3] = -fz_min
+    return upper, np.full(3 * alpha, -INF)
+
+
+def wrench_rows(points_c: np.ndarray) -> np.ndarray:
+    """The 6 x 3 alpha matrix E of the equality rows (module docstring), points relative to any origin.
+
+    E f = [sum f_x, sum f_y, sum f_z, sum x_j f_zj, sum y_j f_zj, sum (x_j f_yj - y_j f_xj)].
+    """
+    alpha = len(points_c)
+    E = np.zeros((6, 3 * alpha))
+    E[0, 0::3] = E[1, 1::3] = E[2, 2::3] = 1.0
+    E[3, 2::3] = points_c[:, 0]
+    E[4, 2::3] = points_c[:, 1]
+    E[5, 0::3] = -points_c[:, 1]
+    E[5, 1::3] = points_c[:, 0]
+    return E
+
+
+def clip_to_constraints(f_S: np.ndarray, cfg: QpCfg) -> np.ndarray:
+    """Forces moved into the constraint set: n_j >= fz_min, tangential force scaled into the pyramid."""
+    f = np.array(f_S, dtype=float)
+    f[:, 2] = np.minimum(f[:, 2], -cfg.fz_min)
+    limit = cfg.mu * np.cos(np.pi / cfg.cone_faces) * (-f[:, 2])
+    t = np.linalg.norm(f[:, :2], axis=1)
+    scale = np.where(t > limit, limit / np.maximum(t, 1e-300), 1.0)
+    f[:, :2] *= scale[:, None]
+    return f
+
+
+def _cop_reachable(p: np.ndarray, q: np.ndarray) -> bool:
+    """True when the point q (2) lies in the convex hull of the points p (alpha x 2), no hull built.
+
+    A pair (i, j) is a counter-clockwise hull edge when no point lies to its right; q is inside
+    when it lies to the left of (or on) every such edge.
+    """
+    d = p[None, :, :] - p[:, None, :]  # d[i, j] = p_j - p_i
+    rel = p[None, :, :] - p[:, None, :]  # rel[i, k] = p_k - p_i
+    cross = d[:, :, None, 0] * rel[:, None, :, 1] - d[:, :, None, 1] * rel[:, None, :, 0]  # [i, j, k]
+    edge = (cross >= -1e-12).all(axis=2)
+    rq = q - p  # [i]
+    side = d[..., 0] * rq[:, None, 1] - d[..., 1] * rq[:, None, 0]  # [i, j]
+    return bool((side[edge] >= -1e-12).all())
+
+
+def project_contact_forces(f_ref: np.ndarray, points: np.ndarray, cfg: QpCfg, shortcut: bool = True) -> QpResult:
+    """The feasible contact forces (alpha x 3, N) nearest the paper's, with the same wrench (module docstring).
+
+    ``f_ref`` (alpha x 3, N, force on the ground) are the paper's forces: eqs. 10-11 plus the yaw
+    forces of eq. 21 if any; ``points`` (alpha x 3, m) the contact points, same (world) frame. The
+    targets of the equality rows are the wrench of f_ref: its sum (the GAF), its CoP (the ZMP) and
+    its yaw moment. With ``shortcut`` a feasible f_ref is returned without calling the solver (it
+    is the optimum, cost zero); ``shortcut=False`` always solves (the tests compare both).
+    """
+    t0 = time.perf_counter()
+    f_ref = np.asarray(f_ref, dtype=float)
+    points = np.asarray(points, dtype=float)
+    alpha = len(points)
+    G = _cone_rows(alpha, cfg.cone_faces, cfg.mu)
+    x_ref = f_ref.reshape(-1)
+    if shortcut and x_ref[2::3].max() <= -cfg.fz_min and (G @ x_ref).max() <= 0.0:
+        # f_ref meets every constraint: it is the optimum (zero cost), no solve needed
+        return QpResult(f_ref.copy(), 0, 1, 0, 0.0, time.perf_counter() - t0)
+    p = points[:, :2] - points[:, :2].mean(axis=0)  # about the centroid: well-scaled moment rows
+    E = wrench_rows(p)
+    e = E @ x_ref
+    ub0, lb0 = _bounds(alpha, cfg.fz_min)
+    n_z = -e[2]  # total normal force, N
+    mu_in = cfg.mu * np.cos(np.pi / cfg.cone_faces)
+    # Which levels can hold (exact tests, so no level that could hold is skipped):
+    # the vertical GAF row needs n_z >= alpha fz_min; the horizontal GAF rows need f_P,xy inside the
+    # K-gon of n_z (the Minkowski sum of the points' pyramids); the CoP rows need the CoP of the
+    # forces above fz_min, q = (n_z CoP - fz_min sum p_j) / (n_z - alpha fz_min), inside the hull.
+    vertical_ok = n_z >= alpha * cfg.fz_min
+    gaf_ok = vertical_ok and (G[:cfg.cone_faces, :2] @ e[:2]).max() <= mu_in * n_z
+    cop_ok = gaf_ok and (n_z - alpha * cfg.fz_min > 0 and _cop_reachable(p, -e[3:5] / (n_z - alpha * cfg.fz_min)))
+    first = 0 if cop_ok else 1 if gaf_ok else 2 if vertical_ok else 3
+    row_weight = np.array([cfg.w_force, cfg.w_force, cfg.w_force, cfg.w_moment, cfg.w_moment, cfg.w_moment])
+    n_g = len(G)
+    iterations, solver_s = 0, 0.0
+    for level in range(first, len(_LEVEL_ROWS)):
+        hard, soft = _LEVEL_ROWS[level]
+        H = np.eye(3 * alpha)
+        c = -x_ref
+        if len(soft):
+            Es, w = E[soft], row_weight[soft]
+            H += (Es.T * w) @ Es
+            c = c - Es.T @ (w * e[soft])
+        A = np.vstack([G, E[hard]])
+        upper = np.concatenate([ub0, np.zeros(n_g), e[hard]])
+        lower = np.concatenate([lb0, np.full(n_g, -INF), e[hard]])
+        sense = np.zeros(len(upper), dtype=np.int32)
+        sense[len(ub0) + n_g:] = HARD
+        x, _, exitflag, info = daqp.solve(H, c, A, upper, lower, sense)
+        iterations += int(info["iterations"])
+        solver_s += float(info["setup_time"]) + float(info["solve_time"])
+        if exitflag == 1:
+            return QpResult(np.asarray(x).reshape(alpha, 3), level, exitflag, iterations, solver_s,
+                            time.perf_counter() - t0)
+    f = clip_to_constraints(f_ref, cfg)
+    return QpResult(f, len(_LEVEL_ROWS), 0, iterations, solver_s, time.perf_counter() - t0)
+
+
+def distribute(cfg: ControllerCfg, f_S: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, QpResult | None]:
+    """The controller's last distribution step: the paper's forces as they are (``pinv``), or projected (``qp``).
+
+    ``f_S`` (alpha x 3, N, on the ground) are the forces of eqs. 10-11 and 21. Returns the forces
+    to command and the QP's result (None for ``pinv``).
+    """
+    if cfg.distribution != "qp":
+        return f_S, None
+    res = project_contact_forces(f_S, points, cfg.qp)
+    return res.f_S, res
+
+
+def commanded_force_checks(f_S: np.ndarray, mu: float) -> tuple[int, int]:
+    """(pulling points, points outside the friction cone) of commanded forces on the ground.
+
+    A point pulls when its commanded normal force n_j = -f_zSj < 0; a pushing point is outside
+    the (circular) cone of Coulomb coefficient ``mu`` when |f_t,j| > mu n_j (1e-9 N slack).
+    """
+    f = np.asarray(f_S, dtype=float)
+    n = -f[:, 2]
+    pull = n < 0
+    outside = ~pull & (np.linalg.norm(f[:, :2], axis=1) > mu * n + 1e-9)
+    return int(pull.sum()), int(outside.sum())
+
+
+TRACE_COLUMNS = ["pull_corners", "cone_violations", "qp_fallback", "qp_wall_us", "qp_solver_us"]
+"""Extra trace.csv columns (shared/CONTRACT.md welcomes extra columns), from the logged tick:
+pull_corners: commanded points pulling (n_j < 0); cone_violations: pushing points commanded
+outside the contact model's Coulomb cone; qp_fallback: the QP's fallback level (0 all rows hard;
+NaN with pinv); qp_wall_us / qp_solver_us: wall time of the QP step / daqp's own time, us."""
+
+
+def trace_values(cmd, cfg) -> list[float]:
+    """The TRACE_COLUMNS of one controller Command under the full config ``cfg``.
+
+    Cone violations are counted against the contact model's coefficient (sim.contact.friction).
+    The timing columns are NaN unless controller.qp.log_timing is on: wall times differ from run
+    to run, and a trace must be the same bytes for the same config.
+    """
+    pull, outside = commanded_force_checks(cmd.f_S, cfg.sim.contact.friction)
+    qp = getattr(cmd, "qp", None)
+    if qp is None:
+        return [pull, outside, np.nan, np.nan, np.nan]
+    if not cfg.controller.qp.log_timing:
+        return [pull, outside, qp.level, np.nan, np.nan]
+    return [pull, outside, qp.level, qp.wall_s * 1e6, qp.solver_s * 1e6]
