@@ -109,6 +109,80 @@ def plot(name: str = typer.Argument(..., help="config name, e.g. squat"),
 
 
 @app.command()
+def sweep(config: Path = typer.Argument(..., help="a run config (configs/squat.yaml) or a study (configs/studies/NAME.yaml)"),
+          grid: Optional[List[str]] = typer.Option(None, "--grid", help="a grid axis, key.path=v1,v2,... (repeatable)"),
+          set_: Optional[List[str]] = typer.Option(None, "--set", help="a fixed override for every cell, e.g. --set duration=6"),
+          seeds: Optional[int] = typer.Option(None, "--seeds", min=1, help="seeds per cell (only for configs with a seed field)"),
+          out: Optional[Path] = typer.Option(None, "--out", help="output folder (default for a study: runs/studies/NAME)"),
+          workers: Optional[int] = typer.Option(None, "--workers", min=1, help="local Dask worker processes (default: cores)"),
+          scheduler: Optional[str] = typer.Option(None, "--scheduler", help="a Dask scheduler, tcp://HOST:PORT (default: a local cluster)"),
+          force: bool = typer.Option(False, "--force", help="rerun finished cells too")):
+    """Run every cell of a parameter grid with Dask; writes OUT/results.csv, .parquet and OUT/cells/."""
+    from repro.studies import plan_sweep
+    from repro.sweep import run_sweep
+
+    try:
+        plan = plan_sweep(config, grid or [], set_ or [], seeds)
+    except ConfigError as exc:
+        _fail(str(exc))
+    if out is None:
+        if plan.study is None:
+            _fail(f"{config}: --out DIR is required (only a study file has a default)")
+        out = REPO_ROOT / "runs" / "studies" / plan.study.name
+    where = f"on {scheduler}" if scheduler else f"on {workers or 'one per core'} local workers"
+    say(f"read {config}; {len(plan.cells)} cells over {', '.join(plan.keys)} into {out}, {where}")
+    counts: dict = {}
+    with Progress(TextColumn("[bold]sweep"), BarColumn(), TextColumn("{task.completed}/{task.total} cells"),
+                  TextColumn("{task.fields[counts]}"), TimeRemainingColumn(), console=console, transient=True,
+                  disable=not console.is_terminal) as bar:
+        task = bar.add_task("sweep", total=len(plan.cells), counts="")
+
+        def on_cell(cell, row, reused):
+            key = "reused" if reused else row["status"]
+            counts[key] = counts.get(key, 0) + 1
+            bar.update(task, advance=1, counts=" ".join(f"{k} {v}" for k, v in sorted(counts.items())))
+            if not console.is_terminal and not reused:
+                say(f"cell {cell.id} {cell.params}: {row['status']}" + (f" ({row['error']})" if row.get("error") else ""))
+
+        try:
+            res = run_sweep(plan.cells, out, plan.spec, workers=workers, scheduler=scheduler, force=force, on_cell=on_cell)
+        except KeyboardInterrupt:
+            say(f"interrupted: finished cells are kept in {out / 'cells'}; run the same command again to resume")
+            raise typer.Exit(1)
+        except OSError as exc:  # the scheduler could not be reached
+            _fail(f"--scheduler {scheduler}: {exc}" if scheduler else str(exc))
+    summary = ", ".join(f"{v} {k}" for k, v in res.counts().items())
+    say(f"wrote {res.written[0]} and {res.written[1]}: {summary}; {res.n_reused} reused, {res.n_run} run, "
+        f"wall {res.wall_time_s:.1f} s")
+    raise typer.Exit(0 if res.table["status"].isin(("ok", "fell", "diverged")).all() else 1)
+
+
+@app.command("plot-sweep")
+def plot_sweep(run_dir: Path = typer.Argument(..., help="a sweep's output folder (holds results.csv)"),
+               x: Optional[str] = typer.Option(None, "--x", help="grid key on the x axis (default: the study's)"),
+               y: Optional[str] = typer.Option(None, "--y", help="second grid key: a heat map instead of a line plot"),
+               metric: Optional[str] = typer.Option(None, "--metric", help="results column to show, e.g. rms_com_err_z"),
+               out: Optional[Path] = typer.Option(None, "--out", help="the PNG to write (default: DIR/METRIC.png)")):
+    """Plot a sweep's metric against one grid key (line) or two (heat map), from results.csv only."""
+    from repro.plots.sweep import plot_sweep as draw
+    from repro.sweep import read_results, read_spec
+
+    study = (read_spec(run_dir).get("study") or {}) if run_dir.is_dir() else {}
+    if x is None:
+        x, y = study.get("x"), y if y is not None else study.get("y")
+    metric = metric or study.get("metric")
+    if x is None or metric is None:
+        _fail(f"{run_dir}: give --x and --metric (the folder is not a study's, so it has no defaults)")
+    try:
+        table = read_results(run_dir)
+        written = draw(table, x, metric, out or run_dir / f"{metric}.png", y=y, source=str(run_dir / "results.csv"),
+                       labels=study.get("labels"))
+    except (FileNotFoundError, ValueError, ReproError) as exc:
+        _fail(str(exc))
+    say(f"read {run_dir / 'results.csv'}; wrote {written}")
+
+
+@app.command()
 def verify(json_out: Optional[Path] = typer.Option(None, "--json", help="also write the checks as JSON to this file"),
            configs: int = typer.Option(20, "--configs", min=1, help="random configurations per model"),
            seed: int = typer.Option(0, "--seed", help="seed of the random configurations")):

@@ -223,15 +223,30 @@ def _format_error(source: str, err: ValidationError, raw: dict) -> str:
 
 
 def set_path(raw: dict, dotted: str, value, source: str) -> None:
-    """Apply one ``--set a.b.c=value`` override to the raw config mapping."""
+    """Apply one ``--set a.b.c=value`` override to the raw config mapping.
+
+    A number indexes a list already in the file: ``scenario.pushes.0.force.1=500``.
+    """
     keys = dotted.split(".")
     cur = raw
     for k in keys[:-1]:
+        if isinstance(cur, list):
+            cur = cur[_list_index(cur, k, dotted, source)]
+            continue
         nxt = cur.setdefault(k, {})
-        if not isinstance(nxt, dict):
+        if not isinstance(nxt, (dict, list)):
             raise ConfigError(f"{source}: --set {dotted}: '{k}' is not a section")
         cur = nxt
-    cur[keys[-1]] = value
+    if isinstance(cur, list):
+        cur[_list_index(cur, keys[-1], dotted, source)] = value
+    else:
+        cur[keys[-1]] = value
+
+
+def _list_index(items: list, key: str, dotted: str, source: str) -> int:
+    if not key.isdigit() or int(key) >= len(items):
+        raise ConfigError(f"{source}: --set {dotted}: '{key}' is not an index of a list of {len(items)} items")
+    return int(key)
 
 
 def parse_overrides(pairs: list[str], source: str) -> list[tuple[str, object]]:

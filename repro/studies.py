@@ -1,0 +1,260 @@
+"""What a parameter study runs: grids of config overrides, study files, and the cells they expand to.
+
+A *grid* maps dotted config paths (the keys ``--set`` takes, e.g. ``controller.com.kp_z``) to
+lists of values; its cells are the cartesian product. Every cell is validated by
+``repro.config.load_config`` before anything runs, so a bad key or value is a ConfigError
+(exit 2) naming the grid key. A cell is identified by the hash of its fully resolved config
+(``repro.run.config_hash``), so two sweeps that reach the same config share the result.
+
+A *study* (``configs/studies/*.yaml``) names a base config, fixed overrides, the grid, the
+number of seeds and the metric and axes of its figure; see docs/sweeps.md.
+"""
+from __future__ import annotations
+
+import itertools
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from repro.config import SCENARIOS, Config, load_config
+from repro.errors import ConfigError
+from repro.run import config_hash
+
+REPO_ROOT = Path(__file__).resolve().parent.parent
+CELL_ID_LENGTH = 12  # hex digits of the config sha256 used as the cell folder name
+SEED_KEY = "seed"  # the grid axis --seeds adds
+
+
+@dataclass(frozen=True)
+class Cell:
+    """One point of a grid: its parameter values (as validated), resolved config and id."""
+
+    params: dict[str, Any]  # dotted key -> value read back from the validated config
+    config: Config
+    sha256: str
+
+    @property
+    def id(self) -> str:
+        return self.sha256[:CELL_ID_LENGTH]
+
+
+class Study(BaseModel):
+    """A study file: which config to sweep, over what, and what its figure shows."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    name: str = Field(..., description="study name, also the figure's file name")
+    description: str = Field("", description="one line on the question the study answers")
+    base: str = Field(..., description="base config, relative to the repository root")
+    set: dict[str, Any] = Field(default_factory=dict, description="fixed overrides applied to every cell")
+    grid: dict[str, list[Any]] = Field(..., min_length=1, description="dotted key -> values")
+    seeds: int = Field(1, ge=1, description="number of seeds per cell (needs a seed field)")
+    metric: str = Field(..., description="results.csv column the figure shows")
+    x: str = Field(..., description="grid key on the figure's x axis")
+    y: str | None = Field(None, description="grid key on the y axis (a heat map), or none (a line plot)")
+    figure: str | None = Field(None, description="figure path relative to the repository root")
+    labels: dict[str, str] = Field(default_factory=dict, description="axis label of a key or metric, with its unit")
+
+    def base_path(self) -> Path:
+        p = Path(self.base)
+        return p if p.is_absolute() else REPO_ROOT / p
+
+    def figure_path(self) -> Path:
+        p = Path(self.figure or f"figures/studies/{self.name}.png")
+        return p if p.is_absolute() else REPO_ROOT / p
+
+
+def is_study_file(path: str | Path) -> bool:
+    """True when the YAML file is a study (it has a top-level ``base``), not a run config."""
+    try:
+        raw = yaml.safe_load(Path(path).read_text())
+    except (OSError, yaml.YAMLError):
+        return False
+    return isinstance(raw, dict) and "base" in raw
+
+
+def load_study(path: str | Path) -> Study:
+    """Read and validate a study file; raises ConfigError naming the file and field."""
+    source = str(path)
+    try:
+        raw = yaml.safe_load(Path(path).read_text())
+    except OSError:
+        raise ConfigError(f"{source}: study file not found") from None
+    except yaml.YAMLError:
+        raise ConfigError(f"{source}: not valid YAML") from None
+    try:
+        study = Study.model_validate(raw)
+    except ValidationError as err:
+        e = err.errors()[0]
+        where = ".".join(str(x) for x in e["loc"])
+        raise ConfigError(f"{source}: {where}: {e['msg'].lower()}") from None
+    for axis in (study.x, study.y):
+        if axis is not None and axis not in study.grid and not (axis == SEED_KEY and study.seeds > 1):
+            raise ConfigError(f"{source}: axis {axis!r} is not a grid key (grid: {', '.join(study.grid)})")
+    return study
+
+
+def _split_values(text: str) -> list[str]:
+    """Split ``v1,v2,[a,b],"c,d"`` at the commas outside brackets and quotes."""
+    parts, depth, quote, cur = [], 0, None, ""
+    for ch in text:
+        if quote:
+            quote = None if ch == quote else quote
+        elif ch in "\"'":
+            quote = ch
+        elif ch in "[{":
+            depth += 1
+        elif ch in "]}":
+            depth -= 1
+        elif ch == "," and depth == 0:
+            parts.append(cur)
+            cur = ""
+            continue
+        cur += ch
+    parts.append(cur)
+    return [p.strip() for p in parts]
+
+
+def parse_grid(options: list[str], source: str) -> dict[str, list[Any]]:
+    """``["a.b=1,2", "c=x,y"]`` -> ``{"a.b": [1, 2], "c": ["x", "y"]}``; values read as YAML."""
+    grid: dict[str, list[Any]] = {}
+    for opt in options or []:
+        if "=" not in opt:
+            raise ConfigError(f"{source}: --grid {opt!r}: expected key.path=v1,v2,...")
+        key, text = (s.strip() for s in opt.split("=", 1))
+        if key in grid:
+            raise ConfigError(f"{source}: --grid {key}: given twice")
+        values = []
+        for v in _split_values(text):
+            if v == "":
+                raise ConfigError(f"{source}: --grid {opt!r}: empty value")
+            try:
+                values.append(yaml.safe_load(v))
+            except yaml.YAMLError:
+                raise ConfigError(f"{source}: --grid {key}: value {v!r} is not valid YAML") from None
+        grid[key] = values
+    return grid
+
+
+def seed_path(cfg: Config) -> str | None:
+    """The dotted path of the config's seed field (top level, or the scenario's), or None."""
+    if "seed" in Config.model_fields:
+        return "seed"
+    if "seed" in SCENARIOS[cfg.scenario.type].model_fields:
+        return "scenario.seed"
+    return None
+
+
+def _lookup(dumped: dict, dotted: str) -> Any:
+    """The value at a dotted path; a number indexes a list (``scenario.pushes.0.force.1``)."""
+    cur: Any = dumped
+    for k in dotted.split("."):
+        cur = cur[int(k)] if isinstance(cur, list) else cur[k]
+    return cur
+
+
+def _override(key: str, value: Any) -> str:
+    """A ``--set`` string that YAML reads back as ``value`` (JSON is a subset of YAML)."""
+    return f"{key}={json.dumps(value)}"
+
+
+def expand_grid(config_path: str | Path, grid: dict[str, list[Any]], fixed: list[str] | None = None,
+                seeds: int = 1) -> list[Cell]:
+    """Every cell of the cartesian product of ``grid`` on top of ``config_path`` + ``fixed``.
+
+    ``fixed`` are ``--set`` strings applied to every cell. ``seeds`` > 1 adds a grid axis
+    ``seed`` = 0 .. seeds-1 written to the config's seed field; a config without one is
+    deterministic and ``seeds`` > 1 is refused. Raises ConfigError before anything runs when a
+    key or value is invalid, or when two cells resolve to the same config.
+    """
+    source = str(config_path)
+    fixed = list(fixed or [])
+    base = load_config(config_path, fixed)
+    if not grid and seeds <= 1:
+        raise ConfigError(f"{source}: the grid is empty (give at least one --grid key=v1,v2,...)")
+    for key, values in grid.items():
+        if not values:
+            raise ConfigError(f"{source}: --grid {key}: no values")
+    axes = dict(grid)
+    seed_field = None
+    if seeds > 1:
+        seed_field = seed_path(base)
+        if seed_field is None:
+            raise ConfigError(f"{source}: --seeds {seeds}: config {base.name!r} has no seed field "
+                              f"(scenario {base.scenario.type!r} is deterministic); use --seeds 1")
+        if SEED_KEY in axes or seed_field in axes:
+            raise ConfigError(f"{source}: --seeds {seeds}: the grid already sweeps the seed")
+        axes[SEED_KEY] = list(range(seeds))
+    keys = list(axes)
+    cells: dict[str, Cell] = {}
+    for combo in itertools.product(*(axes[k] for k in keys)):
+        overrides = []
+        for key, value in zip(keys, combo):
+            overrides.append(_override(seed_field if key == SEED_KEY else key, value))
+        try:
+            cfg = load_config(config_path, fixed + overrides)
+        except ConfigError as exc:
+            raise ConfigError(f"{exc} (grid cell {dict(zip(keys, combo))})") from None
+        dumped = cfg.model_dump(mode="json")
+        params = {k: _lookup(dumped, seed_field if k == SEED_KEY else k) for k in keys}
+        sha = config_hash(cfg)
+        if sha in cells:
+            raise ConfigError(f"{source}: grid cells {cells[sha].params} and {params} resolve to the same config")
+        cells[sha] = Cell(params, cfg, sha)
+    return list(cells.values())
+
+
+def study_cells(study: Study) -> list[Cell]:
+    """The cells of a study file (its base config, fixed overrides, grid and seeds)."""
+    fixed = [_override(k, v) for k, v in study.set.items()]
+    return expand_grid(study.base_path(), study.grid, fixed, study.seeds)
+
+
+@dataclass
+class Plan:
+    """A sweep ready to run: its cells, what to record in DIR/sweep.json, the study if any."""
+
+    cells: list[Cell]
+    spec: dict
+    study: Study | None
+
+    @property
+    def keys(self) -> list[str]:
+        return list(self.cells[0].params) if self.cells else []
+
+
+def _display(path: Path) -> str:
+    path = Path(path).resolve()
+    return str(path.relative_to(REPO_ROOT)) if path.is_relative_to(REPO_ROOT) else str(path)
+
+
+def plan_sweep(path: str | Path, grid_options: list[str] | None = None, set_options: list[str] | None = None,
+               seeds: int | None = None) -> Plan:
+    """Cells of ``repro sweep PATH``: a run config with ``--grid`` axes, or a study file.
+
+    For a study, ``--grid`` replaces or adds axes, ``--set`` adds fixed overrides and
+    ``seeds`` (when given) replaces the study's. Raises ConfigError before anything runs.
+    """
+    source = str(path)
+    grid = parse_grid(grid_options or [], source)
+    fixed = list(set_options or [])
+    study = None
+    if is_study_file(path):
+        study = load_study(path)
+        base = study.base_path()
+        grid = {**study.grid, **grid}
+        fixed = [_override(k, v) for k, v in study.set.items()] + fixed
+        seeds = study.seeds if seeds is None else seeds
+    else:
+        base = Path(path)
+    cells = expand_grid(base, grid, fixed, seeds or 1)
+    spec = {"base": _display(base), "grid": grid, "set": fixed, "seeds": seeds or 1, "cells": len(cells),
+            "study": None if study is None else {"name": study.name, "file": _display(Path(path)),
+                                                 "x": study.x, "y": study.y, "metric": study.metric,
+                                                 "labels": study.labels,
+                                                 "figure": _display(study.figure_path())}}
+    return Plan(cells, spec, study)

@@ -1,0 +1,204 @@
+"""Parameter sweeps: grid expansion and validation, metrics, a real local Dask cluster, resume.
+
+The cluster tests run the squat for 0.2-0.3 s per cell on 2 worker processes (about 15 s in
+all). A crash is provoked by a grid value the schema accepts but the run cannot use (a URDF
+path that does not exist): run_config raises ModelError inside the worker.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+from typer.testing import CliRunner
+
+from repro.cli import app
+from repro.errors import ConfigError
+from repro.run import config_hash
+from repro.studies import CELL_ID_LENGTH, expand_grid, load_study, parse_grid, study_cells
+from repro.sweep import GENERIC_METRICS, generic_metrics, read_results, run_sweep
+from repro.traces import trace_columns
+
+ROOT = Path(__file__).resolve().parent.parent
+SQUAT = ROOT / "configs" / "squat.yaml"
+STUDIES = sorted((ROOT / "configs" / "studies").glob("*.yaml"))
+runner = CliRunner()
+
+
+# --- grids ----------------------------------------------------------------------------------------
+def test_grid_values_are_read_as_yaml_and_split_outside_brackets():
+    grid = parse_grid(["a.b=1,2.5,x", "c=[0, 1],[2,3]", "d='p,q',true"], "cli")
+    assert grid == {"a.b": [1, 2.5, "x"], "c": [[0, 1], [2, 3]], "d": ["p,q", True]}
+
+
+def test_cells_are_the_cartesian_product_with_values_read_back_from_the_config():
+    cells = expand_grid(SQUAT, {"controller.com.kp_z": [1000, 2000, 4000], "controller.com.kd_z": [100, 200]})
+    assert len(cells) == 6
+    assert {(c.params["controller.com.kp_z"], c.params["controller.com.kd_z"]) for c in cells} == \
+        {(p, d) for p in (1000.0, 2000.0, 4000.0) for d in (100.0, 200.0)}
+    for c in cells:
+        assert c.config.controller.com.kp_z == c.params["controller.com.kp_z"]
+        assert c.sha256 == config_hash(c.config) and c.id == c.sha256[:CELL_ID_LENGTH]
+    assert len({c.id for c in cells}) == 6
+
+
+@pytest.mark.parametrize("grid,seeds,message", [
+    ({"controller.com.kp_zz": [1, 2]}, 1, "controller.com.kp_zz: unknown key"),
+    ({"controller.com.kp_z": [5000, -1]}, 1, "controller.com.kp_z = -1"),
+    ({"duration": [1, 1.0]}, 1, "resolve to the same config"),
+    ({"duration": [1]}, 2, "has no seed field"),
+], ids=["unknown key", "bad value", "duplicate cells", "seeds without a seed field"])
+def test_bad_grid_is_a_config_error(grid, seeds, message):
+    with pytest.raises(ConfigError, match=message.replace("[", r"\[")):
+        expand_grid(SQUAT, grid, seeds=seeds)
+
+
+@pytest.mark.parametrize("args", [["--grid", "controller.com.kp_zz=1,2"], ["--grid", "duration=1", "--seeds", "3"]],
+                         ids=["unknown key", "seeds"])
+def test_cli_rejects_bad_sweeps_with_exit_2_before_writing(tmp_path, args):
+    out = tmp_path / "out"
+    res = runner.invoke(app, ["sweep", str(SQUAT), "--out", str(out), *args])
+    assert res.exit_code == 2, res.output
+    assert not out.exists()
+
+
+# --- metrics --------------------------------------------------------------------------------------
+def test_generic_metrics_of_a_synthetic_trace():
+    """A known tracking error A sin(w t) has max A and RMS A / sqrt(2) over whole periods."""
+    t = np.arange(0.0, 2.0, 0.001)  # two periods of 1 Hz, s
+    A = 0.01  # m
+    df = pd.DataFrame(0.0, index=range(len(t)), columns=trace_columns([]))
+    df["t"] = t
+    df["com_x"] = 0.3 * t  # walking forward at 0.3 m/s
+    df["com_x_des"] = np.nan  # not controlled: no error
+    df["com_z"] = 0.8 + A * np.sin(2 * np.pi * t)
+    df["com_z_des"] = 0.8
+    df.loc[:199, "zmp_x"] = np.nan  # 200 of 2000 rows in flight
+    df.loc[500, "push_y"] = -1000.0
+    m = generic_metrics(df, {"status": "fell"})
+    assert m["max_com_err_z"] == pytest.approx(A, rel=1e-5)
+    assert m["rms_com_err_z"] == pytest.approx(A / np.sqrt(2), rel=1e-3)
+    assert np.isnan(m["max_com_err_x"]) and m["max_com_err_y"] == 0.0
+    assert m["zmp_nan_fraction"] == pytest.approx(0.1)
+    assert m["mean_speed_x"] == pytest.approx(0.3)
+    assert m["max_push"] == pytest.approx(1000.0)
+    assert m["survived"] == 0.0
+    assert set(m) == set(GENERIC_METRICS)
+
+
+# --- a real local cluster -------------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def client():
+    from distributed import Client, LocalCluster
+
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0") as cluster, \
+            Client(cluster) as c:
+        yield c
+
+
+def test_sweep_runs_on_dask_records_crashes_and_resumes(tmp_path, client):
+    grid = {"duration": [0.2, 0.3], "model": ["model_i", "no_such_model.urdf"]}
+    cells = expand_grid(SQUAT, grid)
+    out = tmp_path / "sweep"
+    first = run_sweep(cells, out, {"grid": grid}, client=client)
+    table = read_results(out)
+
+    # one row per cell, sorted by the parameters; the crashed cells do not stop the others
+    assert list(table["duration"]) == [0.2, 0.2, 0.3, 0.3]
+    assert list(table["model"]) == ["model_i", "no_such_model.urdf"] * 2
+    assert list(table["status"]) == ["ok", "error", "ok", "error"]
+    assert table["error"][1].startswith("ModelError: no_such_model.urdf: model file not found")
+    ok = table[table.status == "ok"]
+    assert np.allclose(ok["t_end"], [0.2, 0.3])
+    assert (ok["survived"] == 1.0).all() and (ok["max_com_err_z"] < 0.05).all()  # a 0.3 s stand: mm-level error
+    parquet = pd.read_parquet(out / "results.parquet")
+    pd.testing.assert_frame_equal(parquet.where(parquet.notna(), np.nan), table, check_dtype=False)
+    assert first.n_run == 4 and first.n_reused == 0
+
+    # each finished cell is kept under its config hash
+    by_id = {c.id: c for c in cells}
+    for _, row in ok.iterrows():
+        assert (out / "cells" / row.cell_id / "trace.csv").is_file()
+        assert by_id[row.cell_id].params["duration"] == row.duration
+
+    # "kill" one finished cell (its meta.json lost), then rerun: only it and the crashed ones run again
+    killed, kept = ok.cell_id.iloc[0], ok.cell_id.iloc[1]
+    (out / "cells" / killed / "meta.json").unlink()
+    kept_mtime = (out / "cells" / kept / "meta.json").stat().st_mtime_ns
+    csv_before = (out / "results.csv").read_bytes()
+    second = run_sweep(cells, out, {"grid": grid}, client=client)
+    assert second.n_reused == 1 and second.n_run == 3
+    assert (out / "cells" / kept / "meta.json").stat().st_mtime_ns == kept_mtime
+    assert (out / "cells" / killed / "meta.json").is_file()
+    # the rerun cell is deterministic, so the table is byte for byte the same
+    assert (out / "results.csv").read_bytes() == csv_before
+
+
+def test_cli_sweep_reuses_finished_cells(tmp_path):
+    out = tmp_path / "sweep"
+    args = ["sweep", str(SQUAT), "--grid", "duration=0.2,0.25", "--workers", "2", "--out", str(out)]
+    res = runner.invoke(app, args)
+    assert res.exit_code == 0, res.output
+    assert "2 ok; 0 reused, 2 run" in res.output
+    metas = sorted((out / "cells").glob("*/meta.json"))
+    assert len(metas) == 2
+    mtimes = [m.stat().st_mtime_ns for m in metas]
+    res = runner.invoke(app, args)
+    assert res.exit_code == 0, res.output
+    assert "2 ok; 2 reused, 0 run" in res.output
+    assert [m.stat().st_mtime_ns for m in metas] == mtimes
+
+    # plots from the table: a line over one key, errors naming the valid choices
+    res = runner.invoke(app, ["plot-sweep", str(out), "--x", "duration", "--metric", "max_com_err_z"])
+    assert res.exit_code == 0, res.output
+    assert (out / "max_com_err_z.png").stat().st_size > 1000
+    res = runner.invoke(app, ["plot-sweep", str(out), "--x", "duration", "--metric", "nope"])
+    assert res.exit_code == 2 and "rms_com_err_z" in res.output
+    res = runner.invoke(app, ["plot-sweep", str(out), "--x", "kp_z", "--metric", "survived"])
+    assert res.exit_code == 2 and "swept: duration" in res.output
+
+
+def test_heat_map_of_two_keys(tmp_path):
+    from repro.plots.sweep import plot_sweep
+
+    rows = [{"a": a, "b": b, "cell_id": f"{a}{b}", "status": "ok" if a * b < 6 else "fell", "t_end": 1.0,
+             "fall_reason": None, "error": None, "survived": float(a * b < 6)} for a in (1, 2, 3) for b in (1, 2, 3)]
+    path = plot_sweep(pd.DataFrame(rows), "a", "survived", tmp_path / "map.png", y="b")
+    assert path.stat().st_size > 1000
+
+
+def test_a_number_in_a_key_indexes_a_list(tmp_path):
+    cfg = tmp_path / "squat.yaml"
+    cfg.write_text(SQUAT.read_text().replace("\ninitial:\n", "\ninitial:\n  com_velocity: [0.0, 0.0, 0.0]\n"))
+    cells = expand_grid(cfg, {"initial.com_velocity.1": [0.0, 0.1]})
+    assert [c.config.initial.com_velocity for c in cells] == [[0.0, 0.0, 0.0], [0.0, 0.1, 0.0]]
+    assert [c.params["initial.com_velocity.1"] for c in cells] == [0.0, 0.1]
+    with pytest.raises(ConfigError, match="'3' is not an index of a list of 3 items"):
+        expand_grid(cfg, {"initial.com_velocity.3": [0.0]})
+
+
+# --- shipped studies ------------------------------------------------------------------------------
+WALKING_STAND_IN = """
+scenario:
+  type: walking
+  pushes:
+    - {start: 1.0, duration: 0.1, force: [1500.0, 0.0, 0.0]}
+"""
+
+
+@pytest.mark.parametrize("path", STUDIES, ids=[p.stem for p in STUDIES])
+def test_shipped_study_expands_against_its_base_config(path, tmp_path):
+    """Every key of every study is valid; a study of a config not written yet is checked on a stand-in."""
+    from repro.config import SCENARIOS
+
+    study = load_study(path)
+    assert study.metric in GENERIC_METRICS, "a study's metric must exist for every scenario"
+    if not study.base_path().is_file():
+        if "walking" not in SCENARIOS:
+            pytest.skip(f"{study.base} does not exist yet, nor the walking scenario")
+        stand_in = tmp_path / "walking.yaml"  # the squat's sections with a walking scenario
+        stand_in.write_text(SQUAT.read_text().split("\nscenario:")[0] + WALKING_STAND_IN)
+        study = study.model_copy(update={"base": str(stand_in)})
+    cells = study_cells(study)
+    assert len(cells) == np.prod([len(v) for v in study.grid.values()]) * study.seeds
