@@ -52,24 +52,23 @@ class CornerSprings:
         self._minus_K = -np.array([cfg.tangential_stiffness, cfg.tangential_stiffness, cfg.stiffness])
         self._C = np.array([cfg.tangential_damping, cfg.tangential_damping, cfg.damping])
         self._zero3 = np.zeros(3)  # offset of the applied force: the body origin
+        self._bodies = [f.body for f in self.feet]
+        self._corners_local = np.array([f.corners_local for f in self.feet])  # n_feet x 4 x 3, m
 
     def _corners(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """World positions and velocities of all corners ((n_feet*4) x 3, m and m/s) and origins.
 
-        p = R c + o and v = v_o + w x (p - o) per foot, the operations of ``Robot.points_world``
-        and ``Robot.points_velocity``, with one transform and one spatial velocity per foot.
+        p = R c + o and v = v_o + w x (p - o), the operations of ``Robot.points_world`` and
+        ``Robot.points_velocity``, for all feet at once: one transform and one spatial velocity
+        (world frame, [w; v_o]) per foot from DART.
         """
-        P, r, O, V6 = [], [], [], []
-        for f in self.feet:
-            T = self.robot.world_transform(f.body)
-            o = T[:3, 3]
-            p = f.corners_local @ T[:3, :3].T + o
-            P.append(p)
-            r.append(p - o)
-            O.append(o)
-            V6.append(f.body.getSpatialVelocity(_WORLD, _WORLD))  # [w; v_o], world frame
-        V6 = np.repeat(np.array(V6), 4, axis=0)
-        return np.concatenate(P), V6[:, 3:] + cross_rows(V6[:, :3], np.concatenate(r)), np.array(O)
+        T = np.array([b.getTransform().matrix() for b in self._bodies])  # n_feet x 4 x 4
+        O = T[:, :3, 3]
+        o = O[:, None]
+        P = self._corners_local @ T[:, :3, :3].transpose(0, 2, 1) + o
+        V6 = np.array([b.getSpatialVelocity(_WORLD, _WORLD) for b in self._bodies])[:, None]
+        V = V6[..., 3:] + cross_rows(V6[..., :3], P - o)
+        return P.reshape(-1, 3), V.reshape(-1, 3), O
 
     def evaluate(self) -> ContactState:
         """Corner forces of the ground on the robot for the current state (module docstring)."""
@@ -89,13 +88,14 @@ class CornerSprings:
         F[:, 2] = fn
         if any(act):
             ft = F[:, :2]
-            sq = ft * ft
-            norm = np.sqrt(sq[:, 0] + sq[:, 1])  # = np.linalg.norm(ft, axis=1)
-            slip = norm > c.friction * fn  # False in the air (NaN)
+            norm = np.sqrt((ft * ft).sum(axis=1))  # np.linalg.norm(ft, axis=1)
+            limit = c.friction * fn
+            slip = norm > limit  # False in the air (NaN)
             if any(slip.tolist()):
-                ft[slip] *= (c.friction * fn[slip] / norm[slip])[:, None]
-                # slide the anchor so the spring alone sits at the friction limit
-                anchor[slip] = P[slip, :2] + ft[slip] / c.tangential_stiffness
+                # scale slipping corners to the friction limit (the others by exactly 1) and slide
+                # their anchors so that the spring alone sits at the limit
+                ft *= np.where(slip, limit / np.where(slip, norm, 1.0), 1.0)[:, None]
+                anchor[:] = np.where(slip[:, None], P[:, :2] + ft / c.tangential_stiffness, anchor)
         if not all(act):
             F[~active, :2] = 0.0
         return ContactState(P, F, active, O)
@@ -113,10 +113,11 @@ class CornerSprings:
             return
         O = state.origins
         if O is None:
-            O = np.array([self.robot.world_transform(f.body)[:3, 3] for f in self.feet])
-        total = state.forces.reshape(n, 4, 3).sum(axis=1)
-        moment = cross_rows(state.points - np.repeat(O, 4, axis=0), state.forces).reshape(n, 4, 3).sum(axis=1)
+            O = np.array([self.robot.world_transform(b)[:3, 3] for b in self._bodies])
+        F = state.forces.reshape(n, 4, 3)
+        total = F.sum(axis=1)
+        moment = cross_rows(state.points.reshape(n, 4, 3) - O[:, None], F).sum(axis=1)
         for k in touching:
-            body = self.feet[k].body
+            body = self._bodies[k]
             body.addExtForce(total[k], self._zero3, False, True)
             body.addExtTorque(moment[k], False)
