@@ -206,6 +206,94 @@ def verify(json_out: Optional[Path] = typer.Option(None, "--json", help="also wr
     raise typer.Exit(1 if failed else 0)
 
 
+@app.command("reproduce-all")
+def reproduce_all_cmd(force: bool = typer.Option(False, "--force", help="rerun every config, ignoring the cache"),
+                      jobs: Optional[int] = typer.Option(None, "--jobs", min=1, help="parallel runs (default: one per core)"),
+                      set_: Optional[List[str]] = typer.Option(None, "--set", help="override for every config (part of the cache key), e.g. --set duration=2"),
+                      configs: Path = typer.Option(CONFIG_DIR, "--configs", help="folder of the figure configs"),
+                      runs: Path = typer.Option(REPO_ROOT / "runs", "--runs", help="folder of the run folders"),
+                      figures: Path = typer.Option(REPO_ROOT / "figures", "--figures", help="where the figures go"),
+                      report_path: Path = typer.Option(REPO_ROOT / "REPORT.md", "--report", help="the report to write"),
+                      reference_dir: Optional[Path] = typer.Option(None, "--reference-dir", help="stored references (default data/reference)")):
+    """Run every config in configs/ (in parallel, reusing cached runs), regenerate figures/ and REPORT.md."""
+    from repro.reproduce import reproduce_all
+
+    try:
+        summary = reproduce_all(configs, runs, figures, report_path, reference_dir, force=force, workers=jobs,
+                                overrides=set_ or [], log=say)
+    except ConfigError as exc:
+        _fail(str(exc))
+    for err in summary.errors:
+        say(f"error: {err}")
+    raise typer.Exit(0 if summary.ok else 1)
+
+
+@app.command()
+def report(configs: Path = typer.Option(CONFIG_DIR, "--configs", help="folder of the figure configs"),
+           runs: Path = typer.Option(REPO_ROOT / "runs", "--runs", help="folder of the run folders"),
+           figures: Path = typer.Option(REPO_ROOT / "figures", "--figures", help="where the figures go"),
+           report_path: Path = typer.Option(REPO_ROOT / "REPORT.md", "--report", help="the report to write"),
+           reference_dir: Optional[Path] = typer.Option(None, "--reference-dir", help="stored references (default data/reference)")):
+    """Regenerate figures/ and REPORT.md from the runs already in runs/ (never simulates)."""
+    from repro.reproduce import reproduce_all
+
+    try:
+        summary = reproduce_all(configs, runs, figures, report_path, reference_dir, run=False, log=say)
+    except ConfigError as exc:
+        _fail(str(exc))
+    raise typer.Exit(0 if summary.ok else 1)
+
+
+@app.command()
+def regress(name: str = typer.Argument("all", help="config name (configs/NAME.yaml), or all"),
+            update: bool = typer.Option(False, "--update", help="rerun NAME and store it as its reference: the only way one is written"),
+            duration: Optional[float] = typer.Option(None, "--duration", min=0.0, help="run only S seconds and compare the reference's first S seconds"),
+            reference_dir: Optional[Path] = typer.Option(None, "--reference-dir", help="stored references (default data/reference)")):
+    """Rerun configs and compare them with data/reference/NAME.csv.gz; exit 1 on a mismatch, 2 without a reference."""
+    from repro.errors import TraceMismatch
+    from repro.regress import REFERENCE_PERIOD, ReferenceMissing, regress as run_regress, update_reference
+    from repro.reproduce import discover_configs
+
+    try:
+        known = discover_configs(CONFIG_DIR)
+    except ConfigError as exc:
+        _fail(str(exc))
+    if name != "all" and name not in known:
+        _fail(f"regress {name!r}: no configs/{name}.yaml (known: {', '.join(known)}, all)")
+    if update:
+        if name == "all" or duration is not None:
+            _fail("--update takes one config name and no --duration: a reference is one full run, made deliberately")
+        say(f"{name}: running {known[name].relative_to(REPO_ROOT)} for its full duration to make its reference")
+        try:
+            path, old, meta = update_reference(name, reference_dir)
+        except ReproError as exc:
+            _fail(str(exc))
+        if old is not None:
+            say(f"{name}: replacing the previous reference; " + ("the new run matches it" if old.ok else "the new run differs from it:"))
+            if not old.ok:
+                typer.echo("\n".join(old.lines()))
+        warn = "" if meta["status"] == "ok" else f" (WARNING: the run {meta['status']}: {meta.get('fall_reason')})"
+        say(f"wrote {path} and {path.with_suffix('').with_suffix('.json')}: {meta['t_end']:g} s at {1 / REFERENCE_PERIOD:g} Hz, "
+            f"status {meta['status']}{warn}")
+        raise typer.Exit(0)
+    code = 0
+    for n in (known if name == "all" else [name]):
+        span = f"the first {duration:g} s" if duration is not None else "its full duration"
+        say(f"{n}: rerunning configs/{n}.yaml for {span} and comparing with its reference")
+        try:
+            cmp = run_regress(n, reference_dir, duration=duration)
+            typer.echo("\n".join(cmp.lines()))
+        except TraceMismatch as exc:
+            typer.echo(str(exc))
+            code = max(code, 1)
+        except ReferenceMissing as exc:
+            typer.echo(f"error: {exc}", err=True)
+            code = 2
+        except ReproError as exc:
+            _fail(str(exc))
+    raise typer.Exit(code)
+
+
 @app.command()
 def bench(json_out: Optional[Path] = typer.Option(None, "--json", help="also write the figures as JSON to this file"),
           steps: int = typer.Option(1000, "--steps", min=1, help="world.step() calls per bare-step measurement"),

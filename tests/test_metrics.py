@@ -1,0 +1,167 @@
+"""Scenario metrics (repro/metrics.py): each generic measurement on a trace whose answer is known,
+then the squat's numbers on a real short run."""
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from repro.config import load_config
+from repro.metrics import (G, METRICS, Assessment, Metric, assess, correlation, newton_residual, rms, sole_corners,
+                           zmp_inside_fraction)
+from repro.run import run_config
+from repro.traces import BASE_COLUMNS, read_meta
+
+SQUAT = Path(__file__).resolve().parent.parent / "configs" / "squat.yaml"
+MASS = 75.0  # kg
+DT_LOG = 0.005  # s
+
+
+def _blank(n: int) -> pd.DataFrame:
+    """A contract trace of n rows, all zero, both feet flat at (0, +-0.09) in contact."""
+    d = pd.DataFrame(0.0, index=range(n), columns=BASE_COLUMNS)
+    d["t"] = np.arange(n) * DT_LOG
+    d["lfoot_y"], d["rfoot_y"] = 0.09, -0.09
+    d["lfoot_contact"] = d["rfoot_contact"] = 1.0
+    return d
+
+
+def _free_body(n: int = 401, seed: int = 0) -> pd.DataFrame:
+    """A point mass under random per-row forces, its velocity integrated exactly from them:
+    M (v_k - v_{k-1}) = (f_k + push_k + M g) dt_log, f_k the mean force over the period ending at t_k."""
+    rng = np.random.default_rng(seed)
+    d = _blank(n)
+    f = rng.normal(0.0, 300.0, (n, 3)) + [0.0, 0.0, MASS * G]
+    push = np.zeros((n, 3))
+    push[101:121, 0] = 1500.0  # N, a 0.1 s push as in Fig. 11, over (0.5, 0.6] s
+    f[0] = push[0] = 0.0  # the first row has no period before it
+    a = (f + push + [0.0, 0.0, -MASS * G]) / MASS
+    a[0] = 0.0
+    v = np.cumsum(a * DT_LOG, axis=0)
+    d[["grf_x", "grf_y", "grf_z"]] = f
+    d[["push_x", "push_y", "push_z"]] = push
+    d[["com_vx", "com_vy", "com_vz"]] = v
+    return d
+
+
+def test_newton_residual_is_zero_for_a_trace_obeying_newton():
+    r, _ = newton_residual(_free_body(), MASS, DT_LOG)
+    assert r < 1e-12
+
+
+def test_newton_residual_measures_a_5_percent_force_error():
+    """Logging 95 % of the true vertical force leaves 5 % of M g T unexplained in every window."""
+    d = _free_body()
+    d["grf_z"] = d.grf_z - 0.05 * MASS * G * (d.t > 0)
+    r, _ = newton_residual(d, MASS, DT_LOG)
+    assert r == pytest.approx(0.05, rel=1e-9)
+
+
+def test_newton_residual_finds_the_window_of_an_unlogged_push():
+    """A push missing from the trace: 1500 N for 0.1 s against M g 0.1 s = 2.04, in the window that holds it."""
+    d = _free_body()
+    d.loc[101:120, "push_x"] = 0.0
+    r, when = newton_residual(d, MASS, DT_LOG)
+    assert r == pytest.approx(1500.0 / (MASS * G), rel=1e-9)
+    assert when == pytest.approx(0.5)  # the window (0.5, 0.6] s
+
+
+def test_model_soles_are_the_papers_15_by_10_cm_and_turn_with_yaw():
+    d = _blank(2)
+    d.loc[1, "lfoot_yaw"] = np.pi / 2
+    c = sole_corners(d, "left")
+    span0 = c[0].max(axis=0) - c[0].min(axis=0)
+    span1 = c[1].max(axis=0) - c[1].min(axis=0)
+    assert span0[:2] == pytest.approx([0.15, 0.10], abs=1e-12)
+    assert span1[:2] == pytest.approx([0.10, 0.15], abs=1e-12)
+    assert c[0].mean(axis=0) == pytest.approx([0.0, 0.09, 0.0], abs=1e-12)  # centred on the logged sole centre
+
+
+@pytest.mark.parametrize("zmp, left_only, yaw, inside", [
+    ((0.0, 0.0), False, 0.0, True),  # between the feet, double support
+    ((0.07, 0.0), False, 0.0, True),  # 5 mm behind the toes (soles span +-0.075 m in x)
+    ((0.085, 0.0), False, 0.0, False),  # 10 mm past the toes
+    ((0.0, 0.145), False, 0.0, False),  # 5 mm left of the left sole's outer edge (0.09 + 0.05)
+    ((0.0, 0.0), True, 0.0, False),  # between the feet, but only the left one supports
+    ((0.07, 0.09), True, 0.0, True),  # on the left sole
+    ((0.07, 0.09), True, np.pi / 2, False),  # the same point once that sole has turned 90 deg (spans +-0.05 m in x)
+    ((np.nan, np.nan), False, 0.0, False),  # no ZMP: flight
+])
+def test_zmp_inside_the_support_polygon(zmp, left_only, yaw, inside):
+    d = _blank(1)
+    d[["zmp_x", "zmp_y"]] = zmp
+    d["lfoot_yaw"] = yaw
+    if left_only:
+        d["rfoot_contact"] = 0.0
+    frac, worst = zmp_inside_fraction(d)
+    assert frac == (1.0 if inside else 0.0)
+    if not inside and np.isfinite(zmp[0]) and not left_only and yaw == 0:
+        assert worst == pytest.approx(max(zmp[0] - 0.075, zmp[1] - 0.14, 0.0), abs=1e-9)
+
+
+def test_zmp_inside_fraction_counts_rows():
+    d = _blank(4)
+    d["zmp_x"] = [0.0, 0.0, 0.2, 0.0]
+    assert zmp_inside_fraction(d)[0] == pytest.approx(0.75)
+
+
+def test_correlation_and_rms():
+    t = np.linspace(0, 4, 801)
+    ref = 0.05 * np.sin(np.pi * t)
+    assert correlation(pd.Series(ref + 0.01), pd.Series(ref)) == pytest.approx(1.0)
+    assert correlation(pd.Series(-ref), pd.Series(ref)) == pytest.approx(-1.0)
+    assert rms(ref) == pytest.approx(0.05 / np.sqrt(2), rel=1e-3)  # whole periods
+    assert np.isnan(correlation(pd.Series(np.ones(5)), pd.Series(np.arange(5.0))))  # constant: undefined
+
+
+def _a(*passed, essential_first=True, claim="c"):
+    ms = [Metric(f"m{i}", 0.0, "", "x", p, essential=(i == 0 and essential_first)) for i, p in enumerate(passed)]
+    return Assessment("s", claim, ms + [Metric("info", 1.0, "s")])
+
+
+@pytest.mark.parametrize("a, verdict", [
+    (_a(True, True, True), "reproduced"),
+    (_a(True, True, False), "partly reproduced"),
+    (_a(True, False, False), "not reproduced"),  # ran, but no criterion met
+    (_a(False, True, True), "not reproduced"),  # the run did not complete
+    (_a(True, claim=""), "not assessed"),  # no metrics function: only whether it ran
+    (_a(False, claim=""), "not reproduced"),
+])
+def test_verdicts(a, verdict):
+    assert a.verdict == verdict
+
+
+@pytest.fixture(scope="module")
+def short_squat(tmp_path_factory):
+    out = tmp_path_factory.mktemp("squat")
+    run_config(load_config(SQUAT, ["duration=1.5"]), out)
+    return pd.read_csv(out / "trace.csv"), read_meta(out / "meta.json")
+
+
+def test_simulated_squat_obeys_newton(short_squat):
+    """DART integrates M v' = f_grf + f_push + M g: the logged forces explain the CoM velocity."""
+    d, meta = short_squat
+    r, _ = newton_residual(d, meta["total_mass"], meta["log_period"])
+    assert r < 1e-3
+
+
+def test_squat_metrics_on_a_short_run(short_squat):
+    """Every criterion is evaluated; a 1.5 s run fails the 10 s status criterion, so it is not reproduced."""
+    d, meta = short_squat
+    a = assess(d, meta)
+    names = [m.name for m in a.metrics]
+    assert a.scenario == "squat" and a.claim
+    assert a.metrics[0].essential and a.metrics[0].passed is False and a.verdict == "not reproduced"
+    assert len(a.criteria) == 7
+    zmp = a.metrics[names.index("measured ZMP inside the support polygon")]
+    assert zmp.value == pytest.approx(100.0) and zmp.passed
+    ticks = a.metrics[names.index("control ticks")]
+    assert ticks.value == int(round(1.5 / meta["control_period"])) + 1
+
+
+def test_metrics_are_registered_under_scenario_types():
+    """A metrics function registered under a misspelt type would never be used."""
+    from repro.scenarios import SCENARIOS
+
+    assert "squat" in METRICS
+    assert set(METRICS) <= set(SCENARIOS), f"unknown scenario types: {set(METRICS) - set(SCENARIOS)}"
