@@ -53,7 +53,9 @@ class Metric:
         v = float(self.value)
         if not np.isfinite(v):
             return "nan"
-        return f"{v:.4g} {self.unit}".strip()
+        if self.unit in ("", "1"):  # correlations and ratios
+            return f"{v:.4f}"
+        return f"{v:.4g} {self.unit}"
 
 
 @dataclass(frozen=True)
@@ -267,5 +269,60 @@ def squat_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
                _passed(exy, exy <= SQUAT_COM_XY), f"at t = {t_exy:.2f} s"),
         Metric(f"Newton check, max over {NEWTON_WINDOW:g} s windows", 100 * newton, "%", f"<= {100 * SQUAT_NEWTON:g} %",
                _passed(newton, newton <= SQUAT_NEWTON), f"window from t = {t_newton:.2f} s"),
+    ]
+    return out
+
+
+# --- leg reach, Figs. 9-10 -----------------------------------------------------------------------
+# Thresholds: those of the reach's acceptance tests (tests/test_reach.py), over the whole run here;
+# the paper gives none.
+REACH_REACHING = 20.0  # s of reaching after the lift (configs/reach.yaml: ">= 20 s of reaching")
+REACH_SETTLE = 0.5  # s after a phase starts before it is judged
+REACH_SINGLE_SUPPORT = 0.99  # fraction of reaching rows on the support sole only
+REACH_CORR = 0.9  # swing-sole vs target correlation, each axis
+REACH_SWING_ERR = 0.02  # m, max swing-sole error, any axis
+REACH_COM_OVER_SOLE = 0.05  # m, max horizontal CoM distance from the support sole's centre
+REACH_ZMP_INSIDE = 0.99
+REACH_NEWTON = 0.03
+
+REACH_CLAIM = (
+    "Figs. 9-10 (Sec. V-B): balancing on one foot, the other sole follows 0.2 Hz sinusoidal targets in x, y, z "
+    "as floating points (eq. 14), while the horizontal CoM is regulated to the centre of the support sole and "
+    "the CoM height is only damped (K_DC). The paper shows the plots and gives no numbers."
+)
+
+
+@register("reach", claim=REACH_CLAIM)
+def reach_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
+    """The reach's acceptance numbers: single support, swing tracking, CoM over the sole."""
+    cfg = meta["config"]
+    sc = cfg["scenario"]
+    stance, swing = sc["support"][0], ("r" if sc["support"] == "left" else "l")
+    t_reach = sc["shift_time"] + sc["lift_time"]
+    reaching = trace[trace.t >= t_reach]
+    single = ((reaching[f"{stance}foot_contact"] > 0.5) & (reaching[f"{swing}foot_contact"] < 0.5)).mean() if len(reaching) else np.nan
+    judged = trace[trace.t >= t_reach + REACH_SETTLE]
+    corr = {ax: correlation(judged[f"{swing}foot_{ax}"], judged[f"swing_{ax}_des"]) for ax in "xyz"}
+    err = {ax: (judged[f"{swing}foot_{ax}"] - judged[f"swing_{ax}_des"]).abs().max() if len(judged) else np.nan for ax in "xyz"}
+    ax_worst = max(err, key=lambda a: -np.inf if not np.isfinite(err[a]) else err[a])
+    over = trace[trace.t >= sc["shift_time"] + REACH_SETTLE]
+    d_sole = np.hypot(over.com_x - over[f"{stance}foot_x"], over.com_y - over[f"{stance}foot_y"])
+    d_max = float(d_sole.max()) if len(d_sole) else np.nan
+    inside, worst_out = zmp_inside_fraction(trace, cfg["model"])
+    newton, t_newton = newton_residual(trace, meta["total_mass"], meta["log_period"])
+    out = run_metrics(trace, meta, t_reach + REACH_REACHING)
+    out[1:1] = [
+        Metric("reaching rows on the support sole only", 100 * single, "%", f">= {100 * REACH_SINGLE_SUPPORT:g} %",
+               _passed(single, single >= REACH_SINGLE_SUPPORT), f"from t = {t_reach:g} s"),
+        *[Metric(f"swing sole {ax} vs target correlation", corr[ax], "", f"> {REACH_CORR:g}", _passed(corr[ax], corr[ax] > REACH_CORR))
+          for ax in "xyz"],
+        Metric("max swing-sole error", float(err[ax_worst]), "m", f"< {REACH_SWING_ERR:g} m",
+               _passed(err[ax_worst], err[ax_worst] < REACH_SWING_ERR), f"axis {ax_worst}, from t = {t_reach + REACH_SETTLE:g} s"),
+        Metric("max horizontal CoM distance from the support sole's centre", d_max, "m", f"< {REACH_COM_OVER_SOLE:g} m",
+               _passed(d_max, d_max < REACH_COM_OVER_SOLE), f"from t = {sc['shift_time'] + REACH_SETTLE:g} s"),
+        Metric("measured ZMP inside the support polygon", 100 * inside, "%", f">= {100 * REACH_ZMP_INSIDE:g} %",
+               _passed(inside, inside >= REACH_ZMP_INSIDE), f"worst outside by {1e3 * worst_out:.1f} mm" if worst_out else ""),
+        Metric(f"Newton check, max over {NEWTON_WINDOW:g} s windows", 100 * newton, "%", f"<= {100 * REACH_NEWTON:g} %",
+               _passed(newton, newton <= REACH_NEWTON), f"window from t = {t_newton:.2f} s"),
     ]
     return out

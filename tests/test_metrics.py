@@ -159,6 +159,32 @@ def test_squat_metrics_on_a_short_run(short_squat):
     assert ticks.value == int(round(1.5 / meta["control_period"])) + 1
 
 
+def test_reach_metrics_on_a_synthetic_reach():
+    """Left sole supporting, the right sole 1 mm above its 0.2 Hz target, the CoM over the left sole."""
+    from repro.metrics import reach_metrics
+
+    n = 801  # 4 s
+    d = _blank(n)
+    t = d.t.to_numpy()
+    reaching = t >= 2.0
+    d.loc[reaching, "rfoot_contact"] = 0.0
+    for ax, amp in zip("xyz", (0.10, 0.05, 0.04)):
+        d[f"swing_{ax}_des"] = amp * np.sin(2 * np.pi * 0.2 * t) + (0.1 if ax == "z" else 0.0)
+        d[f"rfoot_{ax}"] = d[f"swing_{ax}_des"] + (0.001 if ax == "z" else 0.0)
+    d["com_x"], d["com_y"] = d.lfoot_x + 0.01, d.lfoot_y  # 1 cm in front of the support sole's centre
+    d["zmp_x"], d["zmp_y"] = d.lfoot_x, d.lfoot_y
+    meta = {"status": "ok", "t_end": 4.0, "control_period": 0.001, "log_period": DT_LOG, "total_mass": MASS,
+            "config": {"model": "model_i", "duration": 4.0,
+                       "scenario": {"type": "reach", "support": "left", "shift_time": 1.5, "lift_time": 0.5}}}
+    m = {x.name: x for x in reach_metrics(d, meta)}
+    assert m["reaching rows on the support sole only"].value == pytest.approx(100.0)
+    assert m["swing sole x vs target correlation"].value == pytest.approx(1.0)
+    assert m["max swing-sole error"].value == pytest.approx(0.001) and "axis z" in m["max swing-sole error"].note
+    assert m["max horizontal CoM distance from the support sole's centre"].value == pytest.approx(0.01)
+    assert m["measured ZMP inside the support polygon"].value == pytest.approx(100.0)
+    assert m["run completed (status ok)"].passed is False  # 4 s is not 20 s of reaching
+
+
 def test_metrics_are_registered_under_scenario_types():
     """A metrics function registered under a misspelt type would never be used."""
     from repro.scenarios import SCENARIOS
