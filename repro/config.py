@@ -48,6 +48,7 @@ class SimCfg(Section):
 class InitialCfg(Section):
     knee: float = F(0.6, "rad, initial knee bend of both legs", gt=0.02, lt=2.4)
     com_velocity: list[float] = F([0.0, 0.0, 0.0], "m/s, initial CoM velocity (x, y, z)", min_length=3, max_length=3)
+    feet_y: float | None = F(None, "m, lateral distance of each sole centre from the mid-line (null: legs vertical)", gt=0.03, lt=0.3)
 
 
 # --- controller layers -------------------------------------------------------------------------
@@ -107,6 +108,8 @@ class SwingCfg(Section):
     kd: float = F(10.0, "N s/m per floating point", ge=0)
     points: Literal["corners", "centre"] = F("corners", "the swing sole's 4 corners (Fig. 4(b)) or its centre")
     compensate: bool = F(True, "eq. 15: subtract the floating-point forces from the GAF")
+    attitude_kp: float = F(0.0, "N m/rad, swing-sole orientation PD through the swing leg (departure; paper: omitted)", ge=0)
+    attitude_kd: float = F(0.0, "N m s/rad", ge=0)
 
 
 class YawCfg(Section):
@@ -169,7 +172,30 @@ class StandPushScenario(Section):
     lift_height: float = F(0.05, "m, one foot: the other sole's height above its start", ge=0)
 
 
-ScenarioCfg = Annotated[Union[SquatScenario, ReachScenario, StandPushScenario], Field(discriminator="type")]
+class PushCfg(Section):
+    """An external force on the base link (pelvis), world frame."""
+
+    start: float = F(..., "s", ge=0)
+    duration: float = F(0.1, "s", gt=0)
+    force: list[float] = F(..., "N, world-frame force (x, y, z) on the pelvis", min_length=3, max_length=3)
+
+
+class WalkingScenario(Section):
+    """Symmetric walking control, Sec. IV and V-C: push walking (Fig. 11), speed walking (Fig. 12)."""
+
+    type: Literal["walking"] = "walking"
+    com_height: float = F(0.74, "m, constant CoM height reference (paper: 0.8 m on its model)", gt=0.3, lt=1.2)
+    stride: float = F(0.15, "m, switching stride dbar_xy of eq. 22 (paper: 0.15 m)", gt=0.02, lt=0.6)
+    clearance: float = F(0.05, "m, swing-sole clearance at d_xy = 0 (paper: not stated)", gt=0, le=1.0)
+    mirror: Literal["zmp", "sole"] = F("zmp", "what the swing sole mirrors through the CoM (eq. 22: the ZMP)")
+    distance: Literal["foot", "target"] = F("foot", "d_xy measured on the actual swing sole (eq. 22) or on its target")
+    first_stance: Literal["left", "right"] = F("left", "the supporting foot at t = 0")
+    min_swing_time: float = F(0.1, "s, least time between two exchanges (a reading: what counts as touchdown)", ge=0)
+    speed: float | None = F(None, "m/s, desired forward CoM velocity through eq. 23 (null: f_xu = 0)")
+    pushes: list[PushCfg] = F([], "external pushes on the base link")
+
+
+ScenarioCfg = Annotated[Union[SquatScenario, ReachScenario, StandPushScenario, WalkingScenario], Field(discriminator="type")]
 
 
 class Config(Section):
@@ -183,7 +209,7 @@ class Config(Section):
     scenario: ScenarioCfg
 
 
-SCENARIOS = {m.model_fields["type"].default: m for m in (SquatScenario, ReachScenario, StandPushScenario)}
+SCENARIOS = {m.model_fields["type"].default: m for m in (SquatScenario, ReachScenario, StandPushScenario, WalkingScenario)}
 
 
 def _unit_of(loc: tuple) -> str:

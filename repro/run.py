@@ -65,7 +65,7 @@ class Logger:
 
     def __init__(self, robot, scenario):
         self.robot, self.scenario = robot, scenario
-        self.columns = trace_columns(robot.joint_names, qp_trace.TRACE_COLUMNS)
+        self.columns = trace_columns(robot.joint_names, list(qp_trace.TRACE_COLUMNS) + list(scenario.extra_columns))
         self.rows: list[np.ndarray] = []
         self.grf_sum = np.zeros(3)
         self.push_sum = np.zeros(3)
@@ -101,7 +101,7 @@ class Logger:
         vals = [t, *com, *v, *refs.com, refs.com_velocity[0], *grf, *zmp, *cmd.zmp_des,
                 *hat_rpy, *refs.torso_rpy, *base, *quaternion_from_matrix(R_p), rpy_from_matrix(R_p)[2],
                 *feet, *self.scenario.swing_target(), *push, *q, *dq, *tau,
-                *qp_trace.trace_values(cmd, self.scenario.cfg)]
+                *qp_trace.trace_values(cmd, self.scenario.cfg), *self.scenario.extra_values()]
         self.rows.append(np.asarray(vals, dtype=float))
 
 
@@ -130,7 +130,8 @@ def run_config(cfg: Config, out: Path, progress=None) -> RunResult:
     robot = load_robot(cfg.model)
     sim = Simulation(robot, cfg.sim)
     c = cfg.sim.contact
-    stand(robot, cfg.initial.knee, sink=robot.mass * 9.81 / (8 * c.stiffness), com_velocity=cfg.initial.com_velocity)
+    stand(robot, cfg.initial.knee, sink=robot.mass * 9.81 / (8 * c.stiffness), com_velocity=cfg.initial.com_velocity,
+          feet_y=cfg.initial.feet_y)
     controller = Controller(robot, cfg.controller)
     scenario = SCENARIOS[cfg.scenario.type](cfg, robot)
     scenario.start()
@@ -151,8 +152,12 @@ def run_config(cfg: Config, out: Path, progress=None) -> RunResult:
         if k % ctrl_every == 0:
             t0 = time.perf_counter()
             sensed = {"left": bool(contact.active[:4].any()), "right": bool(contact.active[4:8].any())}
-            refs = scenario.references(t, sensed)
-            cmd = controller.compute(refs)
+            refs = scenario.references(t, sensed, cmd)
+            try:
+                cmd = controller.compute(refs)
+            except np.linalg.LinAlgError as exc:  # e.g. a support polygon degenerated to a line
+                status, reason = "diverged", f"diverged: controller failed ({exc})"
+                break
             sim.tau = cmd.tau
             timing["controller_s"] += time.perf_counter() - t0
         if k % log_every == 0:

@@ -57,6 +57,7 @@ class Command:
     f_S: np.ndarray  # distributed contact forces, alpha x 3, N (force on the ground)
     support_points: np.ndarray  # alpha x 3, m
     f_F: np.ndarray  # floating-point forces, beta x 3, N
+    zmp_balance: np.ndarray  # ZMP of the balance layer's GAF (before eq. 15), truncated, m
     tau_z: float  # yaw moment wanted on the robot (eqs. 19-20), N m
     qp: QpResult | None = None  # the QP's tick when controller.distribution = qp
 
@@ -95,9 +96,15 @@ class Controller:
             v_F = robot.points_velocity(body, ft.points_local)
             f_F = floating_point_forces(r_F, v_F, ft.position, ft.velocity, cfg.swing.kp, cfg.swing.kd)
             tau_F += robot.points_jacobian(body, ft.points_local).T @ f_F.reshape(-1)
+            if ft.flat and (cfg.swing.attitude_kp > 0 or cfg.swing.attitude_kd > 0):
+                # swing-sole attitude: a moment on the sole through its leg, reacted by the pelvis
+                M_f = attitude_moment(robot.rotation(body), robot.angular_velocity(body), np.zeros(3), np.zeros(3),
+                                      cfg.swing.attitude_kp, cfg.swing.attitude_kd)
+                tau_F += robot.body_jacobian_joints(body)[:3].T @ M_f
             r_F_all.append(r_F)
             f_F_all.append(f_F)
         r_F_all, f_F_all = np.vstack(r_F_all), np.vstack(f_F_all)
+        f_P_balance = f_P.copy()
         if cfg.swing.compensate and len(f_F_all):
             f_P = compensate_gaf(f_P, f_F_all)
             f_P[2] = min(f_P[2], -cfg.gaf.fz_min)
@@ -106,6 +113,7 @@ class Controller:
         J_feet = [robot.body_jacobian_joints(f.body) for f in feet]
         points = np.vstack([robot.points_world(f.body, f.corners_local) for f in feet])
         hull = convex_hull(points)
+        zmp_balance = truncate_gaf_to_support(f_P_balance, r_C, hull, 0.0, cfg.gaf.zmp_margin).zmp
         z = truncate_gaf_to_support(f_P, r_C, hull, ground_z=0.0, margin=cfg.gaf.zmp_margin)
         f_S = distribute_contact_forces(z.f_P, z.zmp, points)  # eqs. 10-11
 
@@ -138,4 +146,4 @@ class Controller:
             w = w / w.sum() if w.sum() > 0 else np.full(len(feet), 1.0 / len(feet))
             tau += pelvis_attitude_torques([J[:3] for J in J_feet], list(w), M_p)
 
-        return Command(tau, z.f_P, z.zmp, z.zmp_raw, f_S, points, f_F_all, tau_z, qp)
+        return Command(tau, z.f_P, z.zmp, z.zmp_raw, f_S, points, f_F_all, zmp_balance, tau_z, qp)

@@ -18,6 +18,7 @@ class FloatingTarget:
     points_local: np.ndarray
     position: np.ndarray
     velocity: np.ndarray
+    flat: bool = False  # also hold the body level with zero yaw (swing sole attitude, a departure)
 
 
 def floating_point_forces(r_F, v_F, r_des, v_des, kp: float, kd: float) -> np.ndarray:

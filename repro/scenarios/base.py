@@ -21,6 +21,7 @@ class Scenario:
     """Base class: one per paper figure, registered in ``repro.scenarios.SCENARIOS``."""
 
     figure = ""
+    extra_columns: tuple[str, ...] = ()  # scenario-specific trace columns (CONTRACT: extras welcome)
 
     def __init__(self, cfg, robot: Robot):
         self.cfg, self.robot = cfg, robot
@@ -30,7 +31,7 @@ class Scenario:
         """Called once after the initial pose is set; record what the references start from."""
         self.com0 = self.robot.com()
 
-    def references(self, t: float, sensed: dict | None = None) -> References:
+    def references(self, t: float, sensed: dict | None = None, last=None) -> References:
         raise NotImplementedError
 
     def push(self, t: float) -> np.ndarray:
@@ -40,3 +41,7 @@ class Scenario:
     def swing_target(self) -> np.ndarray:
         """Current swing-foot target (world, m), NaN when there is none."""
         return np.full(3, np.nan)
+
+    def extra_values(self) -> list[float]:
+        """Values of ``extra_columns`` now."""
+        return []

@@ -58,7 +58,7 @@ class Reach(Scenario):
             return self.swing_centre0 + s * (start - self.swing_centre0), ds * (start - self.swing_centre0)
         return self._sinusoid(t)
 
-    def references(self, t: float, sensed=None) -> References:
+    def references(self, t: float, sensed=None, last=None) -> References:
         s, ds = smoothstep(t, self.params.shift_time)
         com = self.com0 + s * (self.stance_centre - self.com0)
         vcom = ds * (self.stance_centre - self.com0)

@@ -15,7 +15,7 @@ from repro.scenarios.base import Scenario, smoothstep
 class Squat(Scenario):
     figure = "Figs. 6-7"
 
-    def references(self, t: float, sensed: dict | None = None) -> References:
+    def references(self, t: float, sensed=None, last=None) -> References:
         p = self.params
         s, ds = smoothstep(t, p.ramp)
         wz, wp = 2 * np.pi * p.z_frequency, 2 * np.pi * p.pitch_frequency

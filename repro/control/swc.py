@@ -1,0 +1,76 @@
+"""Symmetric walking control, SWC (eq. 22, Sec. IV), and the exchange of the supporting leg.
+
+Eq. 22 constrains the swing sole's centre r_Q (from the CoM) to mirror the ZMP r_P (from the
+CoM): x_Q = -x_P, y_Q = -y_P, and its height above the ground to a clearance zbar_Q(d_xy),
+d_xy = |r_Q - r_P|_xy, that falls linearly to zero as d_xy reaches the switching stride dbar:
+zbar_Q = h_max (1 - d_xy / dbar) for d_xy < dbar, 0 beyond ("we are using a very simple linear
+function"). In world coordinates the swing target is r_Q = 2 r_C - r_P horizontally.
+
+Differs from the paper (readings of what it leaves open, each a config switch):
+- ``mirror: zmp`` (printed) mirrors the truncated desired ZMP of the previous control tick (the
+  current one depends on the swing forces through eq. 15); ``mirror: sole`` mirrors the stance
+  sole's centre instead.
+- "Touchdown" is a contact of the swing sole after it has left the ground during the current
+  step (a lift-off seen since the last exchange): right after an exchange the new swing foot
+  (the old stance foot, still on the ground) is at d_xy ~ dbar, and a plain "in contact and
+  d_xy >= dbar" would exchange the support straight back. A step also lasts at least
+  ``min_swing_time`` (s), so that a sole grazing the ground does not count as a touchdown.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+def clearance(d_xy: float, stride: float, height: float) -> float:
+    """zbar_Q (m): the linear ground clearance of eq. 22's third row, zero once d_xy >= stride."""
+    return height * max(0.0, 1.0 - d_xy / stride)
+
+
+def mirror_target(r_C, v_C, r_P, stride: float, height: float, r_Q=None, v_Q=None):
+    """Swing-sole centre target (world, m), its velocity (m/s) and d_xy (m), eq. 22.
+
+    x_Q = -x_P, y_Q = -y_P relative to the CoM: r_Q,des = 2 r_C - r_P horizontally, its velocity
+    2 v_C (the ZMP taken as momentarily fixed). d_xy = |r_Q - r_P|_xy is measured on the actual
+    swing-sole centre ``r_Q`` (velocity ``v_Q``) when given, as eq. 22 defines it on the state;
+    without it, on the target (then d_xy = 2 |r_C - r_P|). The clearance follows d_xy.
+    """
+    r_C, v_C, r_P = np.asarray(r_C), np.asarray(v_C), np.asarray(r_P)
+    if r_Q is None:
+        rel, vrel = 2.0 * (r_C[:2] - r_P[:2]), 2.0 * v_C[:2]
+    else:
+        rel, vrel = np.asarray(r_Q)[:2] - r_P[:2], np.asarray(v_Q)[:2]
+    d = float(np.linalg.norm(rel))
+    target = np.array([2 * r_C[0] - r_P[0], 2 * r_C[1] - r_P[1], clearance(d, stride, height)])
+    dd = float(rel @ vrel) / d if d > 1e-9 else 0.0
+    dz = -height / stride * dd if d < stride else 0.0
+    return target, np.array([2 * v_C[0], 2 * v_C[1], dz]), d
+
+
+@dataclass
+class SupportExchange:
+    """Which foot supports; exchanges at the swing sole's touchdown once d_xy >= stride (eq. 22)."""
+
+    stance: str
+    stride: float
+    min_swing_time: float = 0.0  # s
+    airborne: bool = False  # the swing sole has left the ground since the last exchange
+    touchdowns: int = 0
+    last_exchange: float = 0.0  # s
+
+    @property
+    def swing(self) -> str:
+        return "right" if self.stance == "left" else "left"
+
+    def update(self, t: float, d_xy: float, swing_in_contact: bool) -> bool:
+        """Advance with this tick's time (s), d_xy (m) and swing contact; True on an exchange."""
+        if not swing_in_contact:
+            self.airborne = True
+        elif self.airborne and d_xy >= self.stride and t - self.last_exchange >= self.min_swing_time:
+            self.stance = self.swing
+            self.airborne = False
+            self.touchdowns += 1
+            self.last_exchange = t
+            return True
+        return False
