@@ -176,7 +176,7 @@ def plot_sweep(run_dir: Path = typer.Argument(..., help="a sweep's output folder
     try:
         table = read_results(run_dir)
         written = draw(table, x, metric, out or run_dir / f"{metric}.png", y=y, source=str(run_dir / "results.csv"),
-                       labels=study.get("labels"))
+                       labels=study.get("labels"), mark=study.get("mark"))
     except (FileNotFoundError, ValueError, ReproError) as exc:
         _fail(str(exc))
     say(f"read {run_dir / 'results.csv'}; wrote {written}")

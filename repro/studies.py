@@ -58,6 +58,7 @@ class Study(BaseModel):
     y: str | None = Field(None, description="grid key on the y axis (a heat map), or none (a line plot)")
     figure: str | None = Field(None, description="figure path relative to the repository root")
     labels: dict[str, str] = Field(default_factory=dict, description="axis label of a key or metric, with its unit")
+    mark: dict[str, Any] = Field(default_factory=dict, description="a cell to outline on the figure, e.g. the paper's values")
 
     def base_path(self) -> Path:
         p = Path(self.base)
@@ -255,6 +256,6 @@ def plan_sweep(path: str | Path, grid_options: list[str] | None = None, set_opti
     spec = {"base": _display(base), "grid": grid, "set": fixed, "seeds": seeds or 1, "cells": len(cells),
             "study": None if study is None else {"name": study.name, "file": _display(Path(path)),
                                                  "x": study.x, "y": study.y, "metric": study.metric,
-                                                 "labels": study.labels,
+                                                 "labels": study.labels, "mark": study.mark,
                                                  "figure": _display(study.figure_path())}}
     return Plan(cells, spec, study)

@@ -15,3 +15,10 @@ metric: rms_com_err_z                          # m, RMS of com_z - com_z_des ove
 x: controller.com.kp_z
 y: controller.com.kd_z
 figure: figures/studies/squat_com_gains.png
+labels:
+  controller.com.kp_z: "$K_{PC}$, z (controller.com.kp_z) [N/m]"
+  controller.com.kd_z: "$K_{DC}$, z (controller.com.kd_z) [N s/m]"
+  rms_com_err_z: "RMS of $z_C - \\bar z_C$ [m]"
+mark:                                          # the paper's gains (Sec. V-A)
+  controller.com.kp_z: 5000.0
+  controller.com.kd_z: 500.0

@@ -70,8 +70,8 @@ def _check(table: pd.DataFrame, keys: list[str], metric: str, source: str) -> li
 
 @styled
 def plot_line(table: pd.DataFrame, x: str, metric: str, out: Path, source: str = "results.csv",
-              labels: dict[str, str] | None = None) -> Path:
-    """The metric against one swept key; failed cells drawn as red crosses."""
+              labels: dict[str, str] | None = None, mark: dict | None = None) -> Path:
+    """The metric against one swept key; failed cells drawn as red crosses, ``mark[x]`` as a dotted line."""
     others = _check(table, [x], metric, source)
     fig = new_figure(COLUMN_WIDTH, 2.4)
     ax = fig.add_subplot(1, 1, 1)
@@ -90,6 +90,8 @@ def plot_line(table: pd.DataFrame, x: str, metric: str, out: Path, source: str =
             ax.plot(bad[x], bad[metric], linestyle="none", marker="x", color="tab:red", markersize=5)
     if pd.api.types.is_numeric_dtype(table[x]) and _log_scale(table[x].to_numpy()):
         ax.set_xscale("log")
+    if mark and x in mark:
+        ax.axvline(mark[x], color="0.5", linestyle=":", linewidth=0.8)
     ax.set_xlabel(_label(x, labels))
     ax.set_ylabel(_label(metric, labels))
     if title:
@@ -101,8 +103,11 @@ def plot_line(table: pd.DataFrame, x: str, metric: str, out: Path, source: str =
 
 @styled
 def plot_heatmap(table: pd.DataFrame, x: str, y: str, metric: str, out: Path, source: str = "results.csv",
-                 labels: dict[str, str] | None = None) -> Path:
-    """The metric over two swept keys, each cell annotated; cells that did not finish ok hatched."""
+                 labels: dict[str, str] | None = None, mark: dict | None = None) -> Path:
+    """The metric over two swept keys, each cell annotated; cells that did not finish ok hatched.
+
+    ``mark``: ``{x: value, y: value}`` of a cell to outline (e.g. the paper's values).
+    """
     others = _check(table, [x, y], metric, source)
     if x == y:
         raise ReproError(f"{source}: --x and --y are both {x!r}")
@@ -124,6 +129,11 @@ def plot_heatmap(table: pd.DataFrame, x: str, y: str, metric: str, out: Path, so
                 text += "\n(fell)"
             ax.text(j, i, text, ha="center", va="center", fontsize=6,
                     color="white" if np.isfinite(z[i, j]) and z[i, j] < mid else "black")
+    if mark and x in mark and y in mark and mark[x] in xs and mark[y] in ys:
+        from matplotlib.patches import Rectangle
+
+        ax.add_patch(Rectangle((xs.index(mark[x]) - 0.5, ys.index(mark[y]) - 0.5), 1.0, 1.0, fill=False,
+                               edgecolor="white", linewidth=1.5))
     ax.set_xticks(range(len(xs)), [f"{v:g}" if isinstance(v, (int, float)) else str(v) for v in xs])
     ax.set_yticks(range(len(ys)), [f"{v:g}" if isinstance(v, (int, float)) else str(v) for v in ys])
     ax.set_xlabel(_label(x, labels))
@@ -141,11 +151,12 @@ def _hatch(j: int, i: int):
 
 
 def plot_sweep(table: pd.DataFrame, x: str, metric: str, out: Path, y: str | None = None,
-               source: str = "results.csv", labels: dict[str, str] | None = None) -> Path:
+               source: str = "results.csv", labels: dict[str, str] | None = None, mark: dict | None = None) -> Path:
     """A line plot (``y`` None) or a heat map of ``metric`` from a sweep's results table.
 
-    ``labels`` maps a key or metric to its axis label (a study's ``labels``).
+    ``labels`` maps a key or metric to its axis label, ``mark`` names a cell to outline (a
+    study's ``labels`` and ``mark``).
     """
     if y is None:
-        return plot_line(table, x, metric, out, source, labels)
-    return plot_heatmap(table, x, y, metric, out, source, labels)
+        return plot_line(table, x, metric, out, source, labels, mark)
+    return plot_heatmap(table, x, y, metric, out, source, labels, mark)
