@@ -57,7 +57,11 @@ def section(job, figures: list[Path], report_dir: Path, reference_dir: Path | No
         cmp = compare_run(job.name, job.run_dir, reference_dir)
         reg = "matches" if cmp.ok else "**differs from**"
         w = cmp.worst if cmp.ok else (cmp.failures[0] if cmp.failures else None)
-        detail = f" (worst column `{w.column}`: {w.deviation:.3g} of {w.tolerance.tolerance:g} {w.tolerance.unit} at t = {w.t:.2f} s)" if w else ""
+        unit = "" if w is None or w.tolerance.unit == "1" else f" {w.tolerance.unit}"
+        if w is None or (cmp.ok and w.deviation == 0):
+            detail = " (identical)" if w is not None else ""
+        else:
+            detail = f" (worst column `{w.column}`: {w.deviation:.3g}{unit} of {w.tolerance.tolerance:g}{unit} at t = {w.t:.2f} s)"
         problems = f"; {cmp.problems[0]}" if cmp.problems else ""
         lines += [f"**Regression.** The trace {reg} its stored reference `{cmp.reference}`{detail}{problems}.", ""]
         summary = "matches" if cmp.ok else "differs"
