@@ -222,6 +222,16 @@ def run_metrics(trace: pd.DataFrame, meta: dict, min_duration: float) -> list[Me
             ]
 
 
+def _zmp_note(trace: pd.DataFrame, worst_out: float) -> str:
+    """Why rows count as outside: how far out at worst, and rows without a ZMP (flight, or a first step without contacts)."""
+    parts = [f"worst outside by {1e3 * worst_out:.1f} mm"] if worst_out > 0 else []
+    n_nan = int(trace.zmp_x.isna().sum())
+    if n_nan:
+        first = float(trace.t[trace.zmp_x.isna()].iloc[0])
+        parts.append(f"{n_nan} row(s) without a ZMP, the first at t = {first:.3f} s")
+    return "; ".join(parts)
+
+
 def _passed(value: float, ok: bool) -> bool:
     return bool(np.isfinite(value) and ok)
 
@@ -237,11 +247,12 @@ SQUAT_COM_XY = 0.03  # m, horizontal CoM error after the ramp
 SQUAT_NEWTON = 0.03  # relative Newton residual over 0.1 s windows
 
 SQUAT_CLAIM = (
-    "Figs. 6-7 (Sec. V-B): with both feet on the ground, the CoM height follows a sinusoidal reference "
+    "Figs. 6-8 (Sec. V-B): with both feet on the ground, the CoM height follows a sinusoidal reference "
     "through the GAF (eq. 23), the torso pitch follows a sinusoid through eq. 24, the horizontal CoM is "
     "held at the centre of the feet (x_C = y_C = 0) and the ZMP, truncated to the support polygon, stays "
-    "inside it; no feed-forward, a lower bound on f_zu prevents take-off. The paper shows the plots and "
-    "gives no numbers."
+    "inside it; no feed-forward, a lower bound on f_zu prevents take-off. Fig. 8: the same on the full-body "
+    "model II, the contact forces distributed to the whole body (the arm joints move). The paper shows the "
+    "plots and gives no numbers."
 )
 
 
@@ -260,7 +271,7 @@ def squat_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
     out = run_metrics(trace, meta, SQUAT_MIN_DURATION)
     out[1:1] = [
         Metric("measured ZMP inside the support polygon", 100 * inside, "%", f">= {100 * SQUAT_ZMP_INSIDE:g} %",
-               _passed(inside, inside >= SQUAT_ZMP_INSIDE), f"worst outside by {1e3 * worst_out:.1f} mm" if worst_out else ""),
+               _passed(inside, inside >= SQUAT_ZMP_INSIDE), _zmp_note(trace, worst_out)),
         Metric("com_z vs com_z_des correlation", corr_z, "", f"> {SQUAT_CORR:g}", _passed(corr_z, corr_z > SQUAT_CORR)),
         Metric("com_z RMS error / reference amplitude", 100 * rms_z, "%", f"< {100 * SQUAT_Z_RMS:g} %",
                _passed(rms_z, rms_z < SQUAT_Z_RMS), f"amplitude {1e3 * sc['z_amplitude']:g} mm"),
@@ -321,7 +332,7 @@ def reach_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
         Metric("max horizontal CoM distance from the support sole's centre", d_max, "m", f"< {REACH_COM_OVER_SOLE:g} m",
                _passed(d_max, d_max < REACH_COM_OVER_SOLE), f"from t = {sc['shift_time'] + REACH_SETTLE:g} s"),
         Metric("measured ZMP inside the support polygon", 100 * inside, "%", f">= {100 * REACH_ZMP_INSIDE:g} %",
-               _passed(inside, inside >= REACH_ZMP_INSIDE), f"worst outside by {1e3 * worst_out:.1f} mm" if worst_out else ""),
+               _passed(inside, inside >= REACH_ZMP_INSIDE), _zmp_note(trace, worst_out)),
         Metric(f"Newton check, max over {NEWTON_WINDOW:g} s windows", 100 * newton, "%", f"<= {100 * REACH_NEWTON:g} %",
                _passed(newton, newton <= REACH_NEWTON), f"window from t = {t_newton:.2f} s"),
     ]

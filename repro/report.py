@@ -106,13 +106,18 @@ def render(jobs, figures: dict[str, list[Path]], report_dir: Path, reference_dir
 
 
 def _figure_of(job) -> str:
+    """The paper figure: the config description's "Fig. N:" prefix, else the scenario's ``figure``."""
     from repro.scenarios import SCENARIOS
 
     try:
-        kind = read_meta(job.run_dir / "meta.json")["config"]["scenario"]["type"]
-        return getattr(SCENARIOS.get(kind), "figure", "") or kind
+        cfg = read_meta(job.run_dir / "meta.json")["config"]
     except (OSError, KeyError, ValueError):
         return ""
+    head = cfg.get("description", "").split(":", 1)[0].strip()
+    if head.startswith("Fig"):
+        return head
+    kind = cfg["scenario"]["type"]
+    return getattr(SCENARIOS.get(kind), "figure", "") or kind
 
 
 def write_report(jobs, figures: dict[str, list[Path]], path: Path, reference_dir: Path | None = None) -> Path:
