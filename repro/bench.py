@@ -15,7 +15,8 @@ Four figures, each the median of ``repeats`` measurements made in this one proce
 ``realtime_factor``
     simulated seconds per wall second of ``run_config`` (robot loading through the last step,
     ``meta.json``'s ``wall_time_s``; writing the files excluded), for each ``configs/*.yaml``
-    shortened to ``duration`` s.
+    shortened to ``duration`` s. ``realtime_factor_cpu`` divides by this process's CPU time
+    instead (loading to written files), which moves less with the load of a shared machine.
 
 On a machine shared with other work the figures rise with its load; ``machine`` in the result
 records the load average before and after. See docs/performance.md for measured values.
@@ -78,7 +79,9 @@ def timed_run(config: Path, duration: float) -> dict:
     """One ``run_config`` of ``config`` shortened to ``duration`` s; its timing per step."""
     cfg = load_config(config, [f"duration={duration!r}"])
     with tempfile.TemporaryDirectory(prefix="repro-bench-") as tmp:
+        cpu0 = time.process_time()
         res = run_config(cfg, Path(tmp))
+        cpu = time.process_time() - cpu0
     meta = res.meta
     dt, period = meta["physics_step"], meta["control_period"]
     steps = max(1, int(round(res.t_end / dt)))
@@ -88,6 +91,7 @@ def timed_run(config: Path, duration: float) -> dict:
     return {
         "status": res.status, "t_end": res.t_end, "wall_s": meta["wall_time_s"],
         "realtime_factor": res.t_end / meta["wall_time_s"] if meta["wall_time_s"] > 0 else float("nan"),
+        "realtime_factor_cpu": res.t_end / cpu if cpu > 0 else float("nan"),  # per CPU second of this process
         "physics_step": dt, "control_period": period,
         "closed_loop_step_us": loop_s / steps * 1e6,
         "controller_tick_us": tim["controller_s"] / ticks * 1e6,
@@ -137,6 +141,7 @@ def run_bench(steps: int = 1000, repeats: int = 3, duration: float = 2.0, only: 
         "closed_loop_step_us": bench["closed_loop_step_us"],
         "controller_tick_us": bench["controller_tick_us"],
         "realtime_factor": {name: r["realtime_factor"] for name, r in per_config.items()},
+        "realtime_factor_cpu": {name: r["realtime_factor_cpu"] for name, r in per_config.items()},
         "ratio_closed_to_bare": bench["closed_loop_step_us"] / b,
         "contact_step_us": bench["contact_step_us"],
         "physics_step_us": bench["physics_step_us"],
@@ -165,7 +170,7 @@ def format_table(result: dict) -> str:
         f"realtime_factor (simulated s per wall s, {s['duration_s']:g} s runs):",
     ]
     for name, r in result["configs"].items():
-        lines.append(f"  {name:22s} {r['realtime_factor']:9.2f}   {r['status']}, control {r['controller_tick_us']:.0f} us/tick, "
+        lines.append(f"  {name:22s} {r['realtime_factor']:9.2f}   ({r['realtime_factor_cpu']:.2f} per CPU s) {r['status']}, control {r['controller_tick_us']:.0f} us/tick, "
                      f"contact {r['contact_step_us']:.0f} + physics {r['physics_step_us']:.0f} + other {r['other_step_us']:.0f} us/step")
     m = result["machine"]
     if m["load_avg_1min_before"] is not None:
