@@ -84,11 +84,10 @@ class CornerSprings:
             anchor[~active] = np.nan
         # rows of corners in the air are NaN here (their anchor is NaN); they are zeroed below
         F = self._minus_K * (P - self._rest) - self._C * V  # [f_t (spring to anchor), k d - c v_z]
-        fn = np.maximum(np.where(active, F[:, 2], 0.0), 0.0)  # unilateral: never pulling
-        F[:, 2] = fn
+        fn = np.maximum(F[:, 2], 0.0, out=F[:, 2])  # unilateral: never pulling (in the air: zeroed below)
         if any(act):
             ft = F[:, :2]
-            norm = np.sqrt((ft * ft).sum(axis=1))  # np.linalg.norm(ft, axis=1)
+            norm = np.sqrt(np.add.reduce(ft * ft, axis=1))  # np.linalg.norm(ft, axis=1)
             limit = c.friction * fn
             slip = norm > limit  # False in the air (NaN)
             if any(slip.tolist()):
@@ -97,7 +96,7 @@ class CornerSprings:
                 ft *= np.where(slip, limit / np.where(slip, norm, 1.0), 1.0)[:, None]
                 anchor[:] = np.where(slip[:, None], P[:, :2] + ft / c.tangential_stiffness, anchor)
         if not all(act):
-            F[~active, :2] = 0.0
+            F[~active] = 0.0
         return ContactState(P, F, active, O)
 
     def apply(self, state: ContactState) -> None:
