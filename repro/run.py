@@ -24,6 +24,7 @@ from repro.control.rotations import quaternion_from_matrix, rpy_from_matrix
 from repro.model.pose import stand
 from repro.model.robot import load_robot
 from repro.scenarios import SCENARIOS
+from repro.sim.dart_contact import REST_PENETRATION
 from repro.sim.world import Simulation
 from repro.traces import trace_columns, write_meta, write_trace
 
@@ -130,7 +131,8 @@ def run_config(cfg: Config, out: Path, progress=None) -> RunResult:
     robot = load_robot(cfg.model)
     sim = Simulation(robot, cfg.sim)
     c = cfg.sim.contact
-    stand(robot, cfg.initial.knee, sink=robot.mass * 9.81 / (8 * c.stiffness), com_velocity=cfg.initial.com_velocity,
+    sink = REST_PENETRATION if c.model == "dart" else robot.mass * 9.81 / (8 * c.stiffness)  # m, static sole sink
+    stand(robot, cfg.initial.knee, sink=sink, com_velocity=cfg.initial.com_velocity,
           feet_y=cfg.initial.feet_y)
     controller = Controller(robot, cfg.controller)
     scenario = SCENARIOS[cfg.scenario.type](cfg, robot)
@@ -162,7 +164,7 @@ def run_config(cfg: Config, out: Path, progress=None) -> RunResult:
             timing["controller_s"] += time.perf_counter() - t0
         if k % log_every == 0:
             logger.row(t, refs, cmd, contact, sim.tau)
-            reason = _fallen(robot, com0_z)
+            reason = _fallen(robot, com0_z) or sim.fall_reason()
             if reason is not None:
                 status = "diverged" if reason.startswith("diverged") else "fell"
                 break

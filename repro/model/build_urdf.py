@@ -16,8 +16,26 @@ documented choice with human proportions:
 - Knee limit [0.02, 2.4] rad: no hyperextension (a positive knee angle bends the knee backward).
 - Sole: a box 0.15 (x) x 0.10 (y) x 0.01 (z) m whose back edge is 0.05 m behind the ankle.
 
-Run ``python -m repro.model.build_urdf`` to rewrite ``model_i.urdf``; the file is committed and
-the loader checks its masses, so an edit here without a rewrite is caught by the tests.
+Model II (paper Sec. V-A, Fig. 1(c): "two 7-DOF legs, two 7-DOF arms and a 3-DOF trunk") is
+model I with two arms on the HAT. The paper gives no numbers for it; the choices (docs/model_ii.md):
+
+- Total mass kept at 75 kg: the arms' mass (3.75 kg each, hand included: upper arm 2.1, forearm
+  1.2, hand 0.45 kg with the light links between the joint axes, human segment fractions of
+  2.8, 1.6 and 0.6 % of 75 kg) is taken out of the HAT (39.1 -> 31.6 kg with its two light
+  links). The HAT's centre of mass is raised so that HAT + arms, arms hanging, have model I's
+  upper-body centre of mass (0.30 m above the torso joint): the two models stand alike.
+- Arm (7 DOF): shoulder pitch (y), shoulder roll (x), shoulder yaw (z, along the upper arm),
+  elbow pitch (y), wrist yaw (z, along the forearm), wrist pitch (y), wrist roll (x); shoulders
+  0.45 m above the torso joint at y = +-0.21 m; upper arm 0.28 m, forearm 0.25 m, hand centre
+  of mass 0.07 m beyond the wrist. At zero angles the arms hang straight down.
+- Elbow limit [-2.6, 0] rad: a negative angle bends the forearm forward, no hyperextension.
+- Each hand has a box collision shape (0.08 x 0.03 x 0.15 m), so that DART's own contact
+  (``sim.contact.model: dart``) sees a hand touching the ground (a fall); the soles are the only
+  other collision shapes.
+
+Run ``python -m repro.model.build_urdf`` to rewrite ``model_i.urdf`` and ``model_ii.urdf``; the
+files are committed and the loader checks their masses, so an edit here without a rewrite is
+caught by the tests.
 """
 from __future__ import annotations
 
@@ -106,24 +124,107 @@ def _leg(side: str, sign: float) -> str:
     return out
 
 
-def model_i_urdf() -> str:
-    """The URDF text of model I."""
-    out = '<?xml version="1.0"?>\n<!-- Model I of Hyon & Cheng (2006). Written by repro/model/build_urdf.py: do not edit. -->\n'
-    out += '<robot name="model_i">\n'
-    out += _link("pelvis", PELVIS_MASS, (0, 0, 0.03), (0.14, 0.26, 0.12))
+def _trunk(hat_mass: float, hat_com_z: float) -> str:
+    """Pelvis, the 3-DOF torso joint and the HAT."""
+    out = _link("pelvis", PELVIS_MASS, (0, 0, 0.03), (0.14, 0.26, 0.12))
     out += _joint("torso_yaw", "pelvis", "torso_yaw_link", (0, 0, TORSO_JOINT_Z), "0 0 1", (-1.0, 1.0))
     out += _link("torso_yaw_link", HAT_LINK_MASS, (0, 0, 0), (0.04, 0.04, 0.04))
     out += _joint("torso_roll", "torso_yaw_link", "torso_roll_link", (0, 0, 0), "1 0 0", (-0.8, 0.8))
     out += _link("torso_roll_link", HAT_LINK_MASS, (0, 0, 0), (0.04, 0.04, 0.04))
     out += _joint("torso_pitch", "torso_roll_link", "hat", (0, 0, 0), "0 1 0", (-0.8, 1.2))
-    out += _link("hat", HAT_MASS, (0, 0, HAT_COM_Z), (0.25, 0.40, 0.60))
+    out += _link("hat", hat_mass, (0, 0, hat_com_z), (0.25, 0.40, 0.60))
+    return out
+
+
+def model_i_urdf() -> str:
+    """The URDF text of model I."""
+    out = '<?xml version="1.0"?>\n<!-- Model I of Hyon & Cheng (2006). Written by repro/model/build_urdf.py: do not edit. -->\n'
+    out += '<robot name="model_i">\n'
+    out += _trunk(HAT_MASS, HAT_COM_Z)
     for side, sign in (("left", 1.0), ("right", -1.0)):
         out += _leg(side, sign)
     return out + "</robot>\n"
 
 
+# --- model II: model I with two 7-DOF arms on the HAT ------------------------------------------
+SHOULDER_Z = 0.45  # m above the torso joint (in the HAT frame)
+SHOULDER_Y = 0.21  # m, lateral shoulder offset
+UPPER_ARM = 0.28  # m, shoulder to elbow
+FOREARM = 0.25  # m, elbow to wrist
+HAND_COM = 0.07  # m beyond the wrist
+HAND_SIZE = (0.08, 0.03, 0.15)  # m, x (palm width, arm hanging), y (thickness), z (length)
+ARM_LINK_MASS = 0.05  # kg, each light link between the shoulder axes and between the wrist axes
+# kg, 3.75 per arm: upper arm 2.1 (with the two shoulder links), forearm 1.2, hand 0.45 (with the
+# two wrist links): 2.8, 1.6 and 0.6 % of 75 kg, human segment fractions (Winter, de Leva)
+ARM_MASSES = {"upper_arm": 2.1 - 2 * ARM_LINK_MASS, "forearm": 1.2, "hand": 0.45 - 2 * ARM_LINK_MASS}
+ARM_MASS = sum(ARM_MASSES.values()) + 4 * ARM_LINK_MASS  # kg per arm
+UPPER_ARM_COM, FOREARM_COM = 0.45 * UPPER_ARM, 0.43 * FOREARM  # m from the proximal joint
+ELBOW_LIMITS = (-2.6, 0.0)  # rad: no hyperextension
+MODEL_II_HAT_MASS = HAT_MASS - 2 * ARM_MASS  # kg, the arms' mass is taken out of the HAT
+
+
+def _hanging_arm_moment() -> float:
+    """sum m z (kg m) of one arm hanging straight down, z from the torso joint."""
+    m, z = ARM_MASSES, SHOULDER_Z
+    wrist = z - UPPER_ARM - FOREARM
+    return (2 * ARM_LINK_MASS * z + m["upper_arm"] * (z - UPPER_ARM_COM) + m["forearm"] * (z - UPPER_ARM - FOREARM_COM)
+            + 2 * ARM_LINK_MASS * wrist + m["hand"] * (wrist - HAND_COM))
+
+
+# HAT centre of mass of model II: HAT + arms (arms hanging) keep model I's HAT moment about the
+# torso joint, rounded to 0.1 mm (m above the torso joint).
+MODEL_II_HAT_COM_Z = round((HAT_MASS * HAT_COM_Z - 2 * _hanging_arm_moment()) / MODEL_II_HAT_MASS, 4)
+
+
+def _hand_geometry() -> str:
+    box = f'<box size="{HAND_SIZE[0]:g} {HAND_SIZE[1]:g} {HAND_SIZE[2]:g}"/>'
+    origin = f'<origin xyz="0 0 {-HAND_SIZE[2] / 2:g}"/>'
+    return (
+        f"    <visual>{origin}<geometry>{box}</geometry></visual>\n"
+        f"    <collision>{origin}<geometry>{box}</geometry></collision>\n"
+    )
+
+
+def _arm(side: str, sign: float) -> str:
+    """The 7-DOF arm on one side (sign +1 left, -1 right), hanging from the HAT."""
+    p = f"{side}_"
+    m, light = ARM_MASSES, ARM_LINK_MASS
+    small = (0.04, 0.04, 0.04)
+    # shoulder roll: abduction (away from the body) is +x rotation on the left, -x on the right
+    roll = (-0.3, 3.0) if sign > 0 else (-3.0, 0.3)
+    out = _joint(p + "shoulder_pitch", "hat", p + "shoulder_pitch_link", (0, sign * SHOULDER_Y, SHOULDER_Z), "0 1 0", (-3.0, 1.0))
+    out += _link(p + "shoulder_pitch_link", light, (0, 0, 0), small)
+    out += _joint(p + "shoulder_roll", p + "shoulder_pitch_link", p + "shoulder_roll_link", (0, 0, 0), "1 0 0", roll)
+    out += _link(p + "shoulder_roll_link", light, (0, 0, 0), small)
+    out += _joint(p + "shoulder_yaw", p + "shoulder_roll_link", p + "upper_arm", (0, 0, 0), "0 0 1", (-1.5, 1.5))
+    out += _link(p + "upper_arm", m["upper_arm"], (0, 0, -UPPER_ARM_COM), (0.08, 0.08, UPPER_ARM))
+    out += _joint(p + "elbow_pitch", p + "upper_arm", p + "forearm", (0, 0, -UPPER_ARM), "0 1 0", ELBOW_LIMITS)
+    out += _link(p + "forearm", m["forearm"], (0, 0, -FOREARM_COM), (0.07, 0.07, FOREARM))
+    out += _joint(p + "wrist_yaw", p + "forearm", p + "wrist_yaw_link", (0, 0, -FOREARM), "0 0 1", (-1.5, 1.5))
+    out += _link(p + "wrist_yaw_link", light, (0, 0, 0), small)
+    out += _joint(p + "wrist_pitch", p + "wrist_yaw_link", p + "wrist_pitch_link", (0, 0, 0), "0 1 0", (-1.2, 1.2))
+    out += _link(p + "wrist_pitch_link", light, (0, 0, 0), small)
+    out += _joint(p + "wrist_roll", p + "wrist_pitch_link", p + "hand", (0, 0, 0), "1 0 0", (-0.6, 0.6))
+    out += _link(p + "hand", m["hand"], (0, 0, -HAND_COM), HAND_SIZE, _hand_geometry())
+    return out
+
+
+def model_ii_urdf() -> str:
+    """The URDF text of model II: model I's legs and trunk, two 7-DOF arms on the HAT."""
+    out = '<?xml version="1.0"?>\n<!-- Model II of Hyon & Cheng (2006). Written by repro/model/build_urdf.py: do not edit. -->\n'
+    out += '<robot name="model_ii">\n'
+    out += _trunk(MODEL_II_HAT_MASS, MODEL_II_HAT_COM_Z)
+    for side, sign in (("left", 1.0), ("right", -1.0)):
+        out += _leg(side, sign)
+    for side, sign in (("left", 1.0), ("right", -1.0)):
+        out += _arm(side, sign)
+    return out + "</robot>\n"
+
+
 MODEL_I_PATH = Path(__file__).with_name("model_i.urdf")
+MODEL_II_PATH = Path(__file__).with_name("model_ii.urdf")
 
 if __name__ == "__main__":
-    MODEL_I_PATH.write_text(model_i_urdf())
-    print(f"wrote {MODEL_I_PATH}")
+    for path, text in ((MODEL_I_PATH, model_i_urdf()), (MODEL_II_PATH, model_ii_urdf())):
+        path.write_text(text)
+        print(f"wrote {path}")

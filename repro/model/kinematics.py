@@ -70,6 +70,15 @@ def _tip_local(body) -> np.ndarray | None:
     return 2.0 * c if np.linalg.norm(c) > 1e-6 else None
 
 
+TIP_BODIES = ("hat",)  # bodies whose stick ends at their tip even with children (model II's arms hang from the HAT)
+
+
+def _has_tip(body) -> bool:
+    """Whether a body's stick runs to a tip: leaf bodies other than the feet, and TIP_BODIES."""
+    name = body.getName()
+    return (body.getNumChildBodyNodes() == 0 and not name.endswith("_foot")) or name in TIP_BODIES
+
+
 def body_positions(robot: Robot, base_pose, q) -> dict[str, np.ndarray]:
     """World positions (m) of every body origin and of the points a stick figure draws.
 
@@ -88,7 +97,7 @@ def body_positions(robot: Robot, base_pose, q) -> dict[str, np.ndarray]:
         name = body.getName()
         T = body.getWorldTransform()
         out[name] = np.asarray(T.translation()).copy()
-        if body.getNumChildBodyNodes() == 0 and not name.endswith("_foot"):
+        if _has_tip(body):
             tip = _tip_local(body)
             if tip is not None:
                 out[name + "_tip"] = robot.points_world(body, tip[None])[0]
@@ -113,7 +122,7 @@ def skeleton_segments(robot: Robot) -> list[tuple[str, str]]:
         parent = body.getParentBodyNode()
         if parent is not None:
             pairs.append((parent.getName(), body.getName()))
-        if body.getNumChildBodyNodes() == 0 and not body.getName().endswith("_foot") and _tip_local(body) is not None:
+        if _has_tip(body) and _tip_local(body) is not None:
             pairs.append((body.getName(), body.getName() + "_tip"))
     return pairs
 

@@ -16,7 +16,7 @@ from repro.errors import ModelError
 
 MODEL_DIR = Path(__file__).parent
 MODELS = {"model_i": MODEL_DIR / "model_i.urdf", "model_ii": MODEL_DIR / "model_ii.urdf"}
-PAPER_MASSES = {"model_i": 75.0, "model_ii": None}  # kg; the paper gives none for model II
+PAPER_MASSES = {"model_i": 75.0, "model_ii": 75.0}  # kg; model II: the paper gives none, kept at model I's (docs/model_ii.md)
 SIDES = ("left", "right")
 N_BASE = 6  # FreeJoint coordinates of the root (rotation vector, translation)
 

@@ -8,6 +8,7 @@ from repro.config import SimCfg
 from repro.errors import ConfigError
 from repro.model.robot import N_BASE, Robot
 from repro.sim.contact import CornerSprings
+from repro.sim.dart_contact import DartContact
 
 
 class Simulation:
@@ -19,9 +20,13 @@ class Simulation:
         self.world.setGravity(np.array([0.0, 0.0, -9.81]))
         self.world.setTimeStep(cfg.physics_step)
         self.world.addSkeleton(robot.skel)
-        if cfg.contact.model != "corner_springs":
-            raise ConfigError(f"sim.contact.model = {cfg.contact.model!r}: not implemented yet (known: corner_springs)")
-        self.contact = CornerSprings(robot, cfg.contact)
+        if cfg.contact.model == "corner_springs":
+            self.contact = CornerSprings(robot, cfg.contact)
+        elif cfg.contact.model == "dart":
+            self.contact = DartContact(robot, cfg.contact, self.world)
+        else:
+            raise ConfigError(f"sim.contact.model = {cfg.contact.model!r}: not implemented (known: corner_springs, dart)")
+        self._after_step = getattr(self.contact, "after_step", None)
         self.tau = np.zeros(robot.n_joints)
         self.push = np.zeros(3)  # N, world-frame force on the pelvis
         self.pelvis = robot.skel.getBodyNode(0)
@@ -42,6 +47,13 @@ class Simulation:
         self._forces[N_BASE:] = self.tau
         self.robot.skel.setForces(self._forces)
         self.world.step()
+        if self._after_step is not None:
+            self._after_step()  # DART's contact: read the forces of the step just taken
+
+    def fall_reason(self) -> str | None:
+        """A fall seen by the contact model (a body other than the soles on the ground), or None."""
+        check = getattr(self.contact, "fall_reason", None)
+        return check() if check is not None else None
 
     def step(self):
         """Contact, push, torques and one physics step; returns the contact state used."""

@@ -1,0 +1,192 @@
+"""DART's own contact: collision detection and constraint-based contact with Coulomb friction.
+
+The analogue of the simulator of model II in the paper (Sec. V-A: "the ground contact is modeled
+in an advanced way [23]", exact Coulomb friction with constraints): a welded ground box whose top
+face is z = ``ground_z``, the robot's box collision shapes (the soles; model II's hands too),
+DART's own collision detector (``DARTCollisionDetector``: FCL, DART's default, let the sole
+forces chatter, docs/model_ii.md) and its constraint solver (an LCP with a friction pyramid) resolving non-penetration and Coulomb
+friction |f_t| <= mu f_n at every contact, mu = ``sim.contact.friction`` on both shapes.
+
+The runner reads contacts per sole corner (``ContactState``, as ``CornerSprings`` gives them), so
+each foot's DART contacts are aggregated onto its 4 sole corners:
+
+  F = sum_i f_i (the foot's total force of the ground on the robot, N, world frame),
+  p = sum_i f_z,i p_i / sum_i f_z,i (its centre of pressure, m),
+
+and corner k gets f_k = w_k F with the bilinear weights of p in the sole rectangle (foot frame,
+u from heel to toe, v from right to left): w = ((1-u)(1-v), (1-u)v, uv, u(1-v)) for heel-right,
+heel-left, toe-left, toe-right. Then sum_k f_k = F and the centre of pressure of the corner
+forces is p (bilinear interpolation reproduces affine functions), w_k >= 0 for p on the sole.
+Lost: the foot's friction moment about the vertical (the corner forces are parallel to F).
+
+Timing: DART computes the contact forces inside ``world.step()``, for that step. The state that
+``evaluate()`` returns before a step is completed in place by ``after_step()`` (called by
+``Simulation.step_dynamics``) with the forces DART applied during that step, so the runner's
+per-step force sum (the trace's grf_*, Newton's law) and its contact flags refer to the step
+just taken, as they do for the corner springs (whose forces are known before the step).
+
+Contacts of any other robot body with the ground are recorded in ``foreign_contacts`` (body
+names) and reported as a fall (shared/CONTRACT.md: "any body other than the soles touches the
+ground"). The robot's self-collision stays off (DART's default).
+
+Differs from the paper: the paper's model II simulator [23] (SD/FAST with a contact model of
+its own) is not available; DART's LCP contact is its stand-in.
+"""
+from __future__ import annotations
+
+import dartpy as dart
+import numpy as np
+
+from repro.config import ContactCfg
+from repro.model.robot import SIDES, Robot
+from repro.sim.contact import ContactState
+
+GROUND_SIZE = (20.0, 20.0, 0.1)  # m, the ground box (x, y, thickness); its top face is the ground
+REST_PENETRATION = 1e-5  # m, the soles' depth in the ground at rest under DART's contact (measured, 1 ms step)
+# s: a foot that loses all its DART contacts for less than this keeps its contact flags. Rigid
+# contact rocks a loaded sole at the micrometre level; when it comes level exactly at the ground
+# surface the detector, which needs overlap, finds nothing for a step and the foot is unloaded
+# for that step (measured: 20 of the 20000 foot-steps of the 10 s squat_full_body at 1 ms, 33 of
+# 40000 in model I's squat at 0.5 ms). A force sensor would not see it; the step's force (zero)
+# is kept as DART gives it.
+CONTACT_HOLD = 0.002
+FORCE_EPS = 1e-9  # N: a foot touching with less vertical force carries none (its CoP is undefined)
+
+
+def ground_skeleton(friction: float, ground_z: float = 0.0):
+    """A welded skeleton with one box shape whose top face is z = ground_z (m), friction mu."""
+    ground = dart.dynamics.Skeleton("ground")
+    _, body = ground.createWeldJointAndBodyNodePair(None)
+    body.setName("ground")
+    node = body.createShapeNode(dart.dynamics.BoxShape(np.array(GROUND_SIZE)))
+    node.createVisualAspect()
+    node.createCollisionAspect()
+    node.createDynamicsAspect().setFrictionCoeff(friction)
+    T = dart.math.Isometry3()
+    T.set_translation(np.array([0.0, 0.0, ground_z - GROUND_SIZE[2] / 2]))
+    node.setRelativeTransform(T)
+    return ground
+
+
+def bilinear_weights(u: float, v: float) -> np.ndarray:
+    """Weights of the corners heel-right, heel-left, toe-left, toe-right at (u, v) in [0, 1]^2."""
+    return np.array([(1 - u) * (1 - v), (1 - u) * v, u * v, u * (1 - v)])
+
+
+class DartContact:
+    """DART's constraint contact for one robot; ``evaluate`` gives the per-corner view of it."""
+
+    def __init__(self, robot: Robot, cfg: ContactCfg, world, ground_z: float = 0.0):
+        self.robot, self.cfg, self.world, self.ground_z = robot, cfg, world, ground_z
+        self.ground = ground_skeleton(cfg.friction, ground_z)
+        world.addSkeleton(self.ground)
+        world.getConstraintSolver().setCollisionDetector(dart.collision.DARTCollisionDetector())
+        robot.skel.setSelfCollisionCheck(False)
+        for i in range(robot.skel.getNumBodyNodes()):
+            for node in robot.skel.getBodyNode(i).getShapeNodes():
+                if node.hasCollisionAspect():
+                    aspect = node.getDynamicsAspect() if node.hasDynamicsAspect() else node.createDynamicsAspect()
+                    aspect.setFrictionCoeff(cfg.friction)
+                    aspect.setRestitutionCoeff(0.0)
+        self.feet = [robot.feet[s] for s in SIDES]
+        self._foot_index = {f.body.getName(): k for k, f in enumerate(self.feet)}
+        self._corners_local = np.array([f.corners_local for f in self.feet])  # n_feet x 4 x 3, m
+        self.foreign_contacts: list[str] = []  # robot bodies other than the soles that touched the ground
+        self.n_contacts = 0  # DART contacts in the last step
+        self._state: ContactState | None = None
+        self._last_touch = np.full(len(self.feet), -np.inf)  # s, time of each foot's last DART contact
+        self._last_mask = np.zeros((len(self.feet), 4), dtype=bool)  # its corner flags then
+        self.held_steps = 0  # foot-steps whose flags CONTACT_HOLD kept (a count for docs/model_ii.md)
+        self._latest: ContactState | None = None  # None until the first step
+
+    def _detect(self):
+        """The contacts of the current configuration without stepping (forces zero)."""
+        solver = self.world.getConstraintSolver()
+        result = dart.collision.CollisionResult()
+        solver.getCollisionGroup().collide(solver.getCollisionOption(), result)
+        return result
+
+    def _from_collisions(self, result) -> ContactState:
+        """Per-corner state from a collision result (module docstring); records foreign contacts."""
+        n_feet = len(self.feet)
+        F = np.zeros((n_feet, 3))  # total force on each foot, N
+        Fp = np.zeros((n_feet, 2))  # sum f_z p_xy, N m
+        touch_points = [[] for _ in range(n_feet)]
+        for i in range(result.getNumContacts()):
+            c = result.getContact(i)
+            b1 = c.collisionObject1.getShapeFrame().getBodyNodePtr()
+            b2 = c.collisionObject2.getShapeFrame().getBodyNodePtr()
+            # DART's contact force acts on object 1; the robot's side gets it or its reaction
+            if b1.getSkeleton().getName() == self.ground.getName():
+                body, f = b2, -np.asarray(c.force)
+            else:
+                body, f = b1, np.asarray(c.force)
+            k = self._foot_index.get(body.getName())
+            if k is None:
+                if body.getSkeleton().getName() != self.ground.getName() and body.getName() not in self.foreign_contacts:
+                    self.foreign_contacts.append(body.getName())
+                continue
+            p = np.asarray(c.point)
+            F[k] += f
+            Fp[k] += f[2] * p[:2]
+            touch_points[k].append(p)
+        self.n_contacts = result.getNumContacts()
+        T = np.array([f.body.getTransform().matrix() for f in self.feet])  # n_feet x 4 x 4
+        corners = self._corners_local @ T[:, :3, :3].transpose(0, 2, 1) + T[:, None, :3, 3]  # world, m
+        forces = np.zeros((n_feet, 4, 3))
+        active = np.zeros((n_feet, 4), dtype=bool)
+        for k, foot in enumerate(self.feet):
+            if not touch_points[k]:
+                continue
+            if F[k, 2] > FORCE_EPS:
+                cop = Fp[k] / F[k, 2]
+                local = T[k, :3, :3].T @ (np.array([cop[0], cop[1], 0.0]) - T[k, :3, 3])
+                heel_right = self._corners_local[k, 0]
+                u = np.clip((local[0] - heel_right[0]) / foot.length, 0.0, 1.0)
+                v = np.clip((local[1] - heel_right[1]) / foot.width, 0.0, 1.0)
+                w = bilinear_weights(u, v)
+                forces[k] = w[:, None] * F[k]
+                active[k] = w > 0.0
+            else:  # touching without load: the corners nearest the contact points, no force
+                for p in touch_points[k]:
+                    active[k, int(np.argmin(np.linalg.norm(corners[k] - p, axis=1)))] = True
+        return ContactState(corners.reshape(-1, 3), forces.reshape(-1, 3), active.reshape(-1))
+
+    def evaluate(self) -> ContactState:
+        """The contacts of the last step (before the first step: which soles touch, no forces).
+
+        The returned state is completed in place by ``after_step`` with the next step's contacts.
+        """
+        s = self._latest if self._latest is not None else self._from_collisions(self._detect())
+        self._state = ContactState(s.points.copy(), s.forces.copy(), s.active.copy())
+        return self._state
+
+    def apply(self, state: ContactState) -> None:
+        """Nothing to do: DART's constraint solver applies the contact forces inside the step."""
+
+    def after_step(self) -> None:
+        """Read the step's contacts; overwrite the state ``evaluate`` returned before it.
+
+        A foot that had contacts less than CONTACT_HOLD ago keeps its corners' contact flags
+        (with the step's forces, zero for it): see CONTACT_HOLD.
+        """
+        latest = self._from_collisions(self.world.getLastCollisionResult())
+        t = float(self.world.getTime())
+        active = latest.active.reshape(len(self.feet), 4)
+        for k in range(len(self.feet)):
+            if active[k].any():
+                self._last_touch[k], self._last_mask[k] = t, active[k]
+            elif t - self._last_touch[k] <= CONTACT_HOLD + 1e-12:
+                active[k] = self._last_mask[k]
+                self.held_steps += 1
+        self._latest = latest
+        if self._state is not None:
+            self._state.points[:] = self._latest.points
+            self._state.forces[:] = self._latest.forces
+            self._state.active[:] = self._latest.active
+
+    def fall_reason(self) -> str | None:
+        """Why the run has fallen by its contacts (a body other than the soles on the ground), or None."""
+        if self.foreign_contacts:
+            return f"{', '.join(self.foreign_contacts)} touched the ground (DART contact)"
+        return None
