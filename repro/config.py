@@ -48,7 +48,8 @@ class SimCfg(Section):
 class InitialCfg(Section):
     knee: float = F(0.6, "rad, initial knee bend of both legs", gt=0.02, lt=2.4)
     com_velocity: list[float] = F([0.0, 0.0, 0.0], "m/s, initial CoM velocity (x, y, z)", min_length=3, max_length=3)
-    feet_y: float | None = F(None, "m, lateral distance of each sole centre from the mid-line (null: legs vertical)", gt=0.03, lt=0.3)
+    feet_y: float | None = F(None, "m, lateral distance of each sole centre from the mid-line (null: legs vertical)", gt=0.0, lt=0.3)
+    feet_x: list[float] = F([0.0, 0.0], "m, fore-aft offsets of the left and right soles from their hips", min_length=2, max_length=2)
 
 
 # --- controller layers -------------------------------------------------------------------------
@@ -108,7 +109,7 @@ class SwingCfg(Section):
     kd: float = F(10.0, "N s/m per floating point", ge=0)
     points: Literal["corners", "centre"] = F("corners", "the swing sole's 4 corners (Fig. 4(b)) or its centre")
     compensate: bool = F(True, "eq. 15: subtract the floating-point forces from the GAF")
-    attitude_kp: float = F(0.0, "N m/rad, swing-sole orientation PD through the swing leg (departure; paper: omitted)", ge=0)
+    attitude_kp: float = F(0.0, "N m/rad, swing-sole orientation PD through its ankle joints (departure; paper: omitted)", ge=0)
     attitude_kd: float = F(0.0, "N m s/rad", ge=0)
 
 
@@ -189,9 +190,18 @@ class WalkingScenario(Section):
     clearance: float = F(0.05, "m, swing-sole clearance at d_xy = 0 (paper: not stated)", gt=0, le=1.0)
     mirror: Literal["zmp", "sole"] = F("zmp", "what the swing sole mirrors through the CoM (eq. 22: the ZMP)")
     distance: Literal["foot", "target"] = F("foot", "d_xy measured on the actual swing sole (eq. 22) or on its target")
+    landing: float = F(1.0, "1, the clearance reaches zero at landing x stride (1: as printed)", gt=0.3, le=1.0)
+    stride_axes: Literal["xy", "heading"] = F("xy", "d_xy over both axes (eq. 22) or along the CoM heading only")
+    touchdown_height: float = F(0.0, "m, the swing sole counts as down when its lowest corner is below this (0: contact only)", ge=0, le=0.05)
+    lateral_velocity_gain: float = F(0.0, "1, swing target moved by k v_y / omega laterally (0: as printed)", ge=0, le=3)
+    stride_per_speed: float = F(0.0, "s, footnote 5: stride = max(stride, this x |v_C|) (0: fixed stride)", ge=0, le=1)
+    lead_time: float = F(0.0, "s, mirror through the CoM predicted this far ahead (0: as printed)", ge=0, le=0.2)
+    land_on_stride: bool = F(False, "past the stride the swing target stays at distance dbar from r_P (lands at rest; departure)")
+    step_width: list[float] | None = F(None, "m, [min, max] lateral distance of the swing target from the stance sole (null: as printed)", min_length=2, max_length=2)
     first_stance: Literal["left", "right"] = F("left", "the supporting foot at t = 0")
     min_swing_time: float = F(0.1, "s, least time between two exchanges (a reading: what counts as touchdown)", ge=0)
     speed: float | None = F(None, "m/s, desired forward CoM velocity through eq. 23 (null: f_xu = 0)")
+    speed_ramp: float = F(0.0, "s, the speed reference ramps from the initial speed over this time (0: a step)", ge=0)
     pushes: list[PushCfg] = F([], "external pushes on the base link")
 
 

@@ -133,7 +133,7 @@ def run_config(cfg: Config, out: Path, progress=None) -> RunResult:
     c = cfg.sim.contact
     sink = REST_PENETRATION if c.model == "dart" else robot.mass * 9.81 / (8 * c.stiffness)  # m, static sole sink
     stand(robot, cfg.initial.knee, sink=sink, com_velocity=cfg.initial.com_velocity,
-          feet_y=cfg.initial.feet_y)
+          feet_y=cfg.initial.feet_y, feet_x=tuple(cfg.initial.feet_x))
     controller = Controller(robot, cfg.controller)
     scenario = SCENARIOS[cfg.scenario.type](cfg, robot)
     scenario.start()

@@ -76,6 +76,8 @@ class Controller:
         self.damping[g["torso"]] = cfg.damping.torso
         if len(g["arms"]):
             self.damping[g["arms"]] = cfg.damping.arms
+        self.ankles = {f"{side}_foot": np.array([robot.joint_index(f"{side}_ankle_{a}") for a in ("yaw", "pitch", "roll")])
+                       for side in ("left", "right")}
         self.hat = robot.skel.getBodyNode("hat")
         self.pelvis = robot.skel.getBodyNode(0)
 
@@ -97,10 +99,11 @@ class Controller:
             f_F = floating_point_forces(r_F, v_F, ft.position, ft.velocity, cfg.swing.kp, cfg.swing.kd)
             tau_F += robot.points_jacobian(body, ft.points_local).T @ f_F.reshape(-1)
             if ft.flat and (cfg.swing.attitude_kp > 0 or cfg.swing.attitude_kd > 0):
-                # swing-sole attitude: a moment on the sole through its leg, reacted by the pelvis
+                # swing-sole attitude: a moment on the sole through its ankle joints (reacted by the shank)
                 M_f = attitude_moment(robot.rotation(body), robot.angular_velocity(body), np.zeros(3), np.zeros(3),
                                       cfg.swing.attitude_kp, cfg.swing.attitude_kd)
-                tau_F += robot.body_jacobian_joints(body)[:3].T @ M_f
+                ankle = self.ankles[ft.body_name]
+                tau_F[ankle] += robot.body_jacobian_joints(body)[:3, ankle].T @ M_f
             r_F_all.append(r_F)
             f_F_all.append(f_F)
         r_F_all, f_F_all = np.vstack(r_F_all), np.vstack(f_F_all)

@@ -24,28 +24,59 @@ import numpy as np
 
 
 def clearance(d_xy: float, stride: float, height: float) -> float:
-    """zbar_Q (m): the linear ground clearance of eq. 22's third row, zero once d_xy >= stride."""
+    """zbar_Q (m): the linear ground clearance of eq. 22's third row, zero once d_xy >= ``stride``.
+
+    ``stride`` here is where the clearance reaches zero: the switching stride as printed, or a
+    fraction of it (``WalkingScenario.landing``) so that a lagging swing sole lands in time.
+    """
     return height * max(0.0, 1.0 - d_xy / stride)
 
 
-def mirror_target(r_C, v_C, r_P, stride: float, height: float, r_Q=None, v_Q=None):
+def mirror_target(r_C, v_C, r_P, stride: float, height: float, r_Q=None, v_Q=None, heading=None):
     """Swing-sole centre target (world, m), its velocity (m/s) and d_xy (m), eq. 22.
 
     x_Q = -x_P, y_Q = -y_P relative to the CoM: r_Q,des = 2 r_C - r_P horizontally, its velocity
     2 v_C (the ZMP taken as momentarily fixed). d_xy = |r_Q - r_P|_xy is measured on the actual
     swing-sole centre ``r_Q`` (velocity ``v_Q``) when given, as eq. 22 defines it on the state;
-    without it, on the target (then d_xy = 2 |r_C - r_P|). The clearance follows d_xy.
+    without it, on the target (then d_xy = 2 |r_C - r_P|). With ``heading`` (a horizontal unit
+    vector) only the component of r_Q - r_P along it counts (the stride in the heading plane of
+    Fig. 5). The clearance follows d_xy.
     """
     r_C, v_C, r_P = np.asarray(r_C), np.asarray(v_C), np.asarray(r_P)
     if r_Q is None:
         rel, vrel = 2.0 * (r_C[:2] - r_P[:2]), 2.0 * v_C[:2]
     else:
         rel, vrel = np.asarray(r_Q)[:2] - r_P[:2], np.asarray(v_Q)[:2]
+    if heading is not None:
+        h = np.asarray(heading)[:2]
+        rel, vrel = h * float(rel @ h), h * float(vrel @ h)
     d = float(np.linalg.norm(rel))
     target = np.array([2 * r_C[0] - r_P[0], 2 * r_C[1] - r_P[1], clearance(d, stride, height)])
     dd = float(rel @ vrel) / d if d > 1e-9 else 0.0
     dz = -height / stride * dd if d < stride else 0.0
     return target, np.array([2 * v_C[0], 2 * v_C[1], dz]), d
+
+
+def heading_of(v_C, fallback=(1.0, 0.0), min_speed: float = 0.05) -> np.ndarray:
+    """Unit horizontal direction of the CoM velocity (the walking heading), or ``fallback``."""
+    v = np.asarray(v_C)[:2]
+    n = float(np.linalg.norm(v))
+    return v / n if n > min_speed else np.asarray(fallback, dtype=float)
+
+
+def limit_step_width(target: np.ndarray, stance_centre: np.ndarray, swing_side: float, w_min: float, w_max: float):
+    """The swing target with its lateral offset from the stance sole kept in [w_min, w_max] (m).
+
+    Differs from the paper: eq. 22 places the swing sole by symmetry alone, which leaves the
+    step width neutral: lagging steps land a little wide, the spread accumulates and, since d_xy
+    counts the lateral distance too, d_xy >= dbar from the lateral spread alone stops the gait
+    (measured: feet 0.1 m apart drifted to 0.155 m in 2 s). ``swing_side`` is +1 when the swing
+    sole is to the left (+y) of the stance sole, -1 to the right.
+    """
+    out = np.array(target, dtype=float)
+    off = swing_side * (out[1] - stance_centre[1])
+    out[1] = stance_centre[1] + swing_side * float(np.clip(off, w_min, w_max))
+    return out
 
 
 @dataclass

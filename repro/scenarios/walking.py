@@ -14,14 +14,15 @@ import numpy as np
 
 from repro.control.controller import References
 from repro.control.support import convex_hull, project_to_polygon
-from repro.control.swc import SupportExchange, mirror_target
+from repro.control.swc import SupportExchange, heading_of, limit_step_width, mirror_target
 from repro.control.swing import FloatingTarget
 from repro.scenarios.base import Scenario
 
 
 class Walking(Scenario):
     figure = "Figs. 11-12"
-    extra_columns = ("stance", "touchdowns", "d_xy")
+    extra_columns = ("stance", "touchdowns", "d_xy", "swing_fx", "swing_fy", "swing_fz", "zmp_balance_x", "zmp_balance_y",
+                     "yaw_moment")
 
     def start(self) -> None:
         super().start()
@@ -43,23 +44,52 @@ class Walking(Scenario):
 
     def _target_of(self, swing: str, r_C, v_C, r_P):
         p = self.params
+        reach = p.landing * self.stride  # d_xy where the clearance reaches zero
+        h = heading_of(v_C) if p.stride_axes == "heading" else None
         if p.distance == "target":
-            return mirror_target(r_C, v_C, r_P, p.stride, p.clearance)
+            return mirror_target(r_C, v_C, r_P, reach, p.clearance, heading=h)
         foot = self.robot.feet[swing]
         c = foot.centre_local[None]
-        return mirror_target(r_C, v_C, r_P, p.stride, p.clearance,
-                             self.robot.points_world(foot.body, c)[0], self.robot.points_velocity(foot.body, c)[0])
+        return mirror_target(r_C, v_C, r_P, reach, p.clearance,
+                             self.robot.points_world(foot.body, c)[0], self.robot.points_velocity(foot.body, c)[0], h)
 
     def references(self, t: float, sensed=None, last=None) -> References:
         p = self.params
         r, ex = self.robot, self.exchange
         r_C, v_C = r.com(), r.com_velocity()
+        # footnote 5: the switching stride may vary with the walking speed (0: fixed, as in Fig. 11)
+        self.stride = max(p.stride, p.stride_per_speed * float(np.linalg.norm(v_C[:2])))
+        ex.stride = self.stride
+        if p.lead_time:
+            # departure: mirror through the CoM predicted lead_time ahead, to offset the swing sole's lag
+            r_C = r_C + p.lead_time * np.array([v_C[0], v_C[1], 0.0])
         last_zmp = None if last is None else last.zmp_balance
+        self._last = last
         r_P = self._stance_zmp(r_C, last_zmp)
         target, vel, d = self._target_of(ex.swing, r_C, v_C, r_P)
-        if ex.update(t, d, bool(sensed and sensed[ex.swing])):
+        sw_foot = r.feet[ex.swing]
+        low = float(r.points_world(sw_foot.body, sw_foot.corners_local)[:, 2].min())
+        down = bool(sensed and sensed[ex.swing]) or low < p.touchdown_height
+        if ex.update(t, d, down):
             r_P = self._stance_zmp(r_C, None)
             target, vel, d = self._target_of(ex.swing, r_C, v_C, r_P)
+        if p.lateral_velocity_gain:
+            # departure: lateral capture-point feedback, the swing target moves by k v_y / omega
+            omega = np.sqrt(9.81 / p.com_height)
+            target[1] += p.lateral_velocity_gain * v_C[1] / omega
+        if p.land_on_stride:
+            # departure: the target stays within dbar of r_P (horizontal distance), so past the
+            # stride the sole comes to rest and lands without impact; this also bounds the lateral
+            # placement (with stride_axes: heading, d_xy itself ignores the lateral distance)
+            rel = target[:2] - r_P[:2]
+            n = float(np.linalg.norm(rel))
+            if n > self.stride:
+                target[:2] = r_P[:2] + rel * (self.stride / n)
+                vel[:2] = 0.0
+        if p.step_width is not None:
+            st = r.feet[ex.stance]
+            c_st = r.points_world(st.body, st.centre_local[None])[0]
+            target = limit_step_width(target, c_st, 1.0 if ex.swing == "left" else -1.0, *p.step_width)
         self.d_xy = d
         self._target = target
         sw = r.feet[ex.swing]
@@ -67,7 +97,12 @@ class Walking(Scenario):
         offsets = local - sw.centre_local
         ft = FloatingTarget(f"{ex.swing}_foot", local, target + offsets, np.tile(vel, (len(local), 1)), flat=True)
         com = np.array([np.nan, np.nan, p.com_height])
-        vdes = np.array([np.nan if p.speed is None else p.speed, np.nan, 0.0])
+        if p.speed is None:
+            v_ref = np.nan
+        else:  # the reference ramps from the initial speed over speed_ramp s (0: a step, as printed)
+            v0 = float(self.cfg.initial.com_velocity[0])
+            v_ref = p.speed if p.speed_ramp <= 0 else v0 + (p.speed - v0) * min(1.0, t / p.speed_ramp)
+        vdes = np.array([v_ref, np.nan, 0.0])
         return References(com=com, com_velocity=vdes, support=(ex.stance,), floating=[ft])
 
     def push(self, t: float) -> np.ndarray:
@@ -81,4 +116,6 @@ class Walking(Scenario):
         return self._target
 
     def extra_values(self) -> list[float]:
-        return [0.0 if self.exchange.stance == "left" else 1.0, float(self.exchange.touchdowns), self.d_xy]
+        last = getattr(self, "_last", None)
+        diag = [np.nan] * 6 if last is None else [*last.f_F.sum(axis=0), *last.zmp_balance, last.tau_z]
+        return [0.0 if self.exchange.stance == "left" else 1.0, float(self.exchange.touchdowns), self.d_xy, *diag]
