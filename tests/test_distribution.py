@@ -44,3 +44,10 @@ def test_yaw_moment_of_b_sharp_tau_is_tau():
     assert float((B @ f.reshape(-1))[0]) == pytest.approx(tau)
     yaw = np.sum(FEET[:, 0] * f[:, 1] - FEET[:, 1] * f[:, 0])  # eq. 16 written out
     assert yaw == pytest.approx(tau)
+
+
+def test_b_times_its_minimum_norm_inverse_is_one():
+    """Eq. 18: B B^# = 1 with B^# = B^T (B B^T)^-1."""
+    B = moment_matrix(FEET)
+    B_sharp = B.T / float((B @ B.T)[0, 0])
+    assert float((B @ B_sharp)[0, 0]) == pytest.approx(1.0)
