@@ -14,12 +14,16 @@ import pytest
 from repro.errors import ReproError
 from repro.model.kinematics import body_positions
 from repro.model.robot import load_robot
+from repro.plots import FIGURES
 from repro.plots.walking import (CONTACT_MIN_HOLD, Push, fig11_push_walking, fig11_push_walking_frames,
                                  fig12_speed_walking, figures_push_walking, figures_speed_walking,
                                  push_intervals, step_velocities, touchdowns)
 from repro.traces import BASE_COLUMNS, trace_columns, write_meta, write_trace
 
-DT = 0.005  # s, log period of the synthetic traces
+REPO = Path(__file__).resolve().parent.parent
+DT = 0.005  # s, log period of the synthetic traces (and of configs/push_walking.yaml)
+EXCHANGE_TOL = 0.02  # s: the controller exchanges once the sole is within touchdown_height (1 cm) of the
+# ground, the contact flag rises when a corner touches; at our gait's descent rates that is 1-2 log periods
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 # (start s, duration s, force N): the paper's Fig. 11 sequence, starts off the row grid
 PUSHES = [(2.0013, 0.1, (-1500.0, 0.0)), (3.5027, 0.1, (1500.0, 0.0)), (5.0, 0.1, (0.0, -1000.0)),
@@ -190,6 +194,11 @@ def test_step_velocities_are_the_com_speed_between_touchdowns(walk):
 
 # --- figures -----------------------------------------------------------------------------------
 
+def test_walking_figures_are_registered():
+    assert FIGURES["push_walking"] is figures_push_walking
+    assert FIGURES["speed_walking"] is figures_speed_walking
+
+
 def test_walking_figures_are_written_as_pngs(push_run, speed_run, tmp_path):
     written = figures_push_walking(push_run, tmp_path) + figures_speed_walking(speed_run, tmp_path)
     assert sorted(p.name for p in written) == ["fig11_push_walking.png", "fig11_push_walking_frames.png",
@@ -232,3 +241,48 @@ def test_frames_of_a_run_without_pushes_are_a_one_line_error(tmp_path):
 
 def test_synthetic_trace_has_every_contract_column(walk):
     assert set(BASE_COLUMNS) <= set(walk[0].columns)
+
+
+# --- a real walking run ------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def real_run(tmp_path_factory) -> Path:
+    """2.5 s of configs/push_walking.yaml (about 6 s wall) with its first push moved to 1.5 s."""
+    from repro.config import load_config
+    from repro.run import run_config
+
+    out = tmp_path_factory.mktemp("push_walking_real")
+    run_config(load_config(REPO / "configs" / "push_walking.yaml", ["duration=2.5", "scenario.pushes.0.start=1.5"]), out)
+    return out
+
+
+
+def test_footprints_match_the_controllers_support_exchanges(real_run):
+    from repro.plots.common import read_run
+
+    run = read_run(real_run)
+    df = run.trace[run.t < 1.5]  # before the push
+    i = np.flatnonzero(np.diff(df["touchdowns"].to_numpy()) > 0) + 1
+    exchanges = [(("left", "right")[int(df["stance"].iloc[k])], df["t"].iloc[k]) for k in i]
+    assert len(exchanges) >= 4  # a step every ~0.25 s
+    prints = [p for p in touchdowns(df, DT) if not p.initial]
+    assert len(prints) == len(exchanges)
+    for p, (side, t) in zip(prints, exchanges):
+        assert p.side == side and abs(p.t - t) <= EXCHANGE_TOL, (p, side, t)
+
+
+def test_the_logged_push_is_recovered_from_a_real_run(real_run):
+    from repro.plots.common import read_run
+
+    run = read_run(real_run)
+    pushes = push_intervals(run.t, run.trace[["push_x", "push_y"]].to_numpy(), DT)
+    assert run.t[-1] > 1.6  # the whole push was logged (a fall takes longer than 0.1 s)
+    (p,) = pushes
+    physics_step = run.meta["physics_step"]  # the force is applied from the first physics step at or after its start
+    assert p.start == pytest.approx(1.5, abs=physics_step) and p.duration == pytest.approx(0.1, abs=physics_step)
+    assert p.label() == "1500 N from front"
+
+
+def test_figures_of_a_real_run(real_run, tmp_path):
+    written = figures_push_walking(real_run, tmp_path)
+    assert [png_size(p)[0] > 500 for p in written] == [True, True]

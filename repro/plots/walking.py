@@ -36,7 +36,7 @@ from repro.errors import ReproError
 from repro.model.robot import SIDES, load_robot
 from repro.plots.common import (ACTUAL, COLUMN_WIDTH, DESIRED, PAGE_WIDTH, Run, nearest_rows, new_figure,
                                 read_run, save_png, styled)
-from repro.plots.squat import _status_note
+from repro.plots.reach import status_note
 from repro.plots.stick import (LIMB_COLOUR, StickFigure, draw_balance_markers, draw_ground, draw_scale_bar,
                                marker_legend_handles)
 
@@ -55,6 +55,7 @@ STEP_MEAN = {"marker": "o", "ms": 2.5, "mfc": "white", "mec": "tab:blue", "ls": 
 FRAMES_AROUND_PUSH = (("start", -0.2), ("mid", 0.0), ("end", 0.4), ("end", 0.9))  # (anchor, s after it) per frame
 FRAME_SPACING = 0.55  # m between successive frames
 GROUP_GAP = 0.25  # m of extra space between the frame groups of successive pushes
+GROUPS_PER_PAGE = 3  # frame groups (pushes) that fill the page width; fewer make a narrower figure
 DIRECTIONS = ["back", "back-right", "right", "front-right", "front", "front-left", "left", "back-left"]
 
 
@@ -251,7 +252,7 @@ def fig11_push_walking(run_dir: Path, out_dir: Path) -> list[Path]:
                 Line2D([], [], color=PUSH_COLOUR, marker=r"$\rightarrow$", ms=8, ls="none", label="push")]
     ax_top.legend(handles=handles, loc="center left", bbox_to_anchor=(1.0, 0.5), borderaxespad=0.4)
     fig.align_ylabels([ax_v, ax_a, ax_top])
-    _status_note(fig, run)
+    status_note(fig, run)
     return [save_png(fig, Path(out_dir) / "fig11_push_walking.png")]
 
 
@@ -268,10 +269,11 @@ def fig11_push_walking_frames(run_dir: Path, out_dir: Path) -> list[Path]:
     groups = {view: ps for view, ps in groups.items() if ps}
     n_frames = len(FRAMES_AROUND_PUSH)
     group_width = n_frames * FRAME_SPACING + GROUP_GAP
-    x0 = -0.5
-    x1 = x0 + 0.05 + max(len(ps) for ps in groups.values()) * group_width
+    n_groups = max(len(ps) for ps in groups.values())
+    x0, x1 = -0.7, -0.45 + n_groups * group_width  # m: the view label and scale bar left of the first frame
     z0, z1 = -0.13, 1.72  # m, each row
-    fig = new_figure(PAGE_WIDTH, PAGE_WIDTH * len(groups) * (z1 - z0) / (x1 - x0))  # equal scales
+    scale = PAGE_WIDTH / (x1 - x0 + max(0, GROUPS_PER_PAGE - n_groups) * group_width)  # in/m, in x and z alike
+    fig = new_figure(scale * (x1 - x0), scale * len(groups) * (z1 - z0))
     number = {p: k for k, p in enumerate(pushes, 1)}
     for r, (view, ps) in enumerate(groups.items()):
         h = {"side": 0, "front": 1}[view]
@@ -299,7 +301,7 @@ def fig11_push_walking_frames(run_dir: Path, out_dir: Path) -> list[Path]:
         ax.text(x0 + 0.02, 0.75, f"{'ab'[r]}) {view} view ({'xy'[h]} to the right)", rotation=90, ha="left",
                 va="center")
         if r == 0:
-            draw_scale_bar(ax, x0 + 0.16, 1.25)
+            draw_scale_bar(ax, x0 + 0.2, 1.25)
         ax.set_xlim(x0, x1)
         ax.set_ylim(z0, z1)
         ax.set_aspect("equal")
@@ -308,7 +310,7 @@ def fig11_push_walking_frames(run_dir: Path, out_dir: Path) -> list[Path]:
                                                 label="push on the base")]
     fig.legend(handles, [hd.get_label() for hd in handles], loc="lower center", ncol=5, bbox_to_anchor=(0.5, 1.0),
                handletextpad=0.3, columnspacing=1.5)
-    _status_note(fig, run)
+    status_note(fig, run)
     return [save_png(fig, Path(out_dir) / "fig11_push_walking_frames.png")]
 
 
@@ -328,7 +330,7 @@ def fig12_speed_walking(run_dir: Path, out_dir: Path) -> list[Path]:
     ax.set_ylabel(r"$\dot x_C$ [m/s]")
     ax.margins(x=0)
     ax.legend(loc="center left", bbox_to_anchor=(1.0, 0.5), borderaxespad=0.4)
-    _status_note(fig, run)
+    status_note(fig, run)
     return [save_png(fig, Path(out_dir) / "fig12_speed_walking.png")]
 
 
