@@ -46,6 +46,7 @@ class Metric:
     passed: bool | None = None  # None: informational
     note: str = ""  # e.g. when it happened
     essential: bool = False  # failing it alone makes the verdict "not reproduced" (the run completed)
+    volatile: bool = False  # differs between runs of the same trace (wall time): kept out of REPORT.md
 
     def value_text(self) -> str:
         if isinstance(self.value, (int, np.integer)):
@@ -86,7 +87,7 @@ class Assessment:
 
 @dataclass(frozen=True)
 class ScenarioMetrics:
-    claim: str
+    claim: str | Callable[[dict], str]  # or claim(meta), when one scenario type serves several figures
     compute: Callable[[pd.DataFrame, dict], list[Metric]]
 
 
@@ -107,7 +108,8 @@ def assess(trace: pd.DataFrame, meta: dict) -> Assessment:
     if kind not in METRICS:  # only whether the run completed its own duration
         return Assessment(kind, "", run_metrics(trace, meta, meta["config"]["duration"]))
     sm = METRICS[kind]
-    return Assessment(kind, sm.claim, sm.compute(trace, meta))
+    claim = sm.claim(meta) if callable(sm.claim) else sm.claim
+    return Assessment(kind, claim, sm.compute(trace, meta))
 
 
 # --- generic measurements ------------------------------------------------------------------------
@@ -218,7 +220,7 @@ def run_metrics(trace: pd.DataFrame, meta: dict, min_duration: float) -> list[Me
     wall = float(meta.get("wall_time_s", float("nan")))
     return [status,
             Metric("control ticks", ticks, ""),
-            Metric("wall time", wall, "s", note=f"{meta['t_end'] / wall:.2f} x real time" if wall > 0 else ""),
+            Metric("wall time", wall, "s", note=f"{meta['t_end'] / wall:.2f} x real time" if wall > 0 else "", volatile=True),
             ]
 
 
@@ -335,5 +337,274 @@ def reach_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
                _passed(inside, inside >= REACH_ZMP_INSIDE), _zmp_note(trace, worst_out)),
         Metric(f"Newton check, max over {NEWTON_WINDOW:g} s windows", 100 * newton, "%", f"<= {100 * REACH_NEWTON:g} %",
                _passed(newton, newton <= REACH_NEWTON), f"window from t = {t_newton:.2f} s"),
+    ]
+    return out
+
+
+# --- pushes on the base, walking and standing ----------------------------------------------------
+PUSH_FORCE_TOL = 1.0  # N, a detected push's force vs the config's, each component
+PUSH_ON = 1e-6  # N: rows with a smaller push are "no push"
+
+
+@dataclass(frozen=True)
+class PushSeen:
+    """One push found in ``push_x, push_y, push_z``: start and duration (s), peak force (world frame, N)."""
+
+    start: float
+    duration: float
+    force: tuple[float, float, float]
+
+    @property
+    def magnitude(self) -> float:
+        return float(np.linalg.norm(self.force))
+
+    @property
+    def direction(self) -> float:
+        """deg, where the horizontal force points, 0 = +x, 90 = +y (a force to -x is a push from the front)."""
+        return float(np.degrees(np.arctan2(self.force[1], self.force[0])))
+
+    def text(self) -> str:
+        return f"{self.magnitude:.0f} N towards {self.direction:.0f} deg at {self.start:.3f} s for {self.duration:.3f} s"
+
+
+def detect_pushes(trace: pd.DataFrame, log_period: float) -> list[PushSeen]:
+    """The pushes in a trace: one per run of rows with a push, its edges recovered to a fraction of a period.
+
+    Each row holds the mean force over (t - dt, t], dt = ``log_period`` (s). A box push of force F
+    from t_s to t_e covers the first row of its run for a = |f_first| / |F| of the period (at its
+    end) and the last for b = |f_last| / |F| (at its start): t_s = t_first - a dt and
+    t_e = t_last - (1 - b) dt. F is the row of largest magnitude (fully covered for a push of two
+    periods or more). A push cut by the end of the trace ends at the last row.
+    """
+    f = trace[["push_x", "push_y", "push_z"]].to_numpy(dtype=float)
+    t = trace["t"].to_numpy(dtype=float)
+    mag = np.linalg.norm(f, axis=1)
+    d = np.diff(np.concatenate([[0], (mag > PUSH_ON).astype(int), [0]]))
+    out = []
+    for i0, i1 in zip(np.flatnonzero(d == 1), np.flatnonzero(d == -1)):
+        k = i0 + int(np.argmax(mag[i0:i1]))
+        a, b = mag[i0] / mag[k], mag[i1 - 1] / mag[k]
+        start = t[i0] - a * log_period
+        end = t[i1 - 1] - (1.0 - b) * log_period if i1 - i0 > 1 else t[i0]
+        out.append(PushSeen(float(start), float(end - start), tuple(float(x) for x in f[k])))
+    return out
+
+
+def push_check(trace: pd.DataFrame, meta: dict, wanted: list[dict]) -> tuple[int, bool, str]:
+    """How many configured pushes ({start s, duration s, force [N x 3]}) the trace shows as configured,
+    whether that is all of them and nothing else, and a note naming each.
+
+    A configured push is seen when a detected one starts and lasts within one log period of it and
+    its peak force is within PUSH_FORCE_TOL N of the configured force on each axis. Detected pushes
+    that match no configured one are named in the note.
+    """
+    dt = meta["log_period"]
+    seen = detect_pushes(trace, dt)
+    used, parts, n_ok = set(), [], 0
+    for k, w in enumerate(wanted, 1):
+        match = next((i for i, s in enumerate(seen) if i not in used and abs(s.start - w["start"]) <= dt + 1e-9), None)
+        if match is None:
+            why = "after the end of the run" if w["start"] >= meta["t_end"] else "not in the trace"
+            parts.append(f"{k}: {why}")
+            continue
+        used.add(match)
+        s = seen[match]
+        ok = (abs(s.duration - w["duration"]) <= dt + 1e-9
+              and np.all(np.abs(np.subtract(s.force, w["force"])) <= PUSH_FORCE_TOL))
+        n_ok += bool(ok)
+        parts.append(f"{k}: {s.text()}" + ("" if ok else f" (configured {np.linalg.norm(w['force']):.0f} N for {w['duration']:g} s)"))
+    extra = [s for i, s in enumerate(seen) if i not in used]
+    if extra:
+        parts.append("not configured: " + ", ".join(s.text() for s in extra))
+    return n_ok, n_ok == len(wanted) and not extra, "; ".join(parts)
+
+
+def _push_fall_note(meta: dict, wanted: list[dict]) -> str:
+    """For a run that did not complete: the fall reason and how long after the last push started before it."""
+    note = meta.get("fall_reason") or ""
+    before = [(k, w) for k, w in enumerate(wanted, 1) if w["start"] < meta["t_end"]]
+    if meta["status"] != "ok" and before:
+        k, w = before[-1]
+        note += f"; {meta['t_end'] - w['start']:.3f} s after push {k} ({np.linalg.norm(w['force']):.0f} N) began"
+    return note.lstrip("; ")
+
+
+def _with_note(m: Metric, note: str) -> Metric:
+    return Metric(m.name, m.value, m.unit, m.criterion, m.passed, note, m.essential, m.volatile)
+
+
+def _zmp_and_newton(trace: pd.DataFrame, meta: dict, zmp_min: float, newton_max: float) -> list[Metric]:
+    """ZMP inside the support polygon over the rows with a sole in contact, and the Newton check over all rows."""
+    contact = trace[(trace.lfoot_contact > 0.5) | (trace.rfoot_contact > 0.5)]
+    inside, worst_out = zmp_inside_fraction(contact, meta["config"]["model"]) if len(contact) else (float("nan"), 0.0)
+    newton, t_newton = newton_residual(trace, meta["total_mass"], meta["log_period"])
+    return [
+        Metric("measured ZMP inside the support polygon (rows in contact)", 100 * inside, "%", f">= {100 * zmp_min:g} %",
+               _passed(inside, inside >= zmp_min), _zmp_note(contact, worst_out)),
+        Metric(f"Newton check, max over {NEWTON_WINDOW:g} s windows", 100 * newton, "%", f"<= {100 * newton_max:g} %",
+               _passed(newton, newton <= newton_max), f"window from t = {t_newton:.2f} s"),
+    ]
+
+
+# --- symmetric walking, Figs. 11-12 --------------------------------------------------------------
+# Thresholds: the project's acceptance criteria for walking (issue "walking, Figs. 11-12"); the
+# paper gives none beyond the 0.5 m/s of Fig. 11 and the 1 m/s reference of Fig. 12.
+WALK_MIN_TOUCHDOWNS = 10  # support exchanges over the run
+WALK_SPEED_BEFORE_PUSH = (0.4, 0.6)  # m/s, Fig. 11: mean forward CoM speed before the first push ("0.5 m/s")
+WALK_SPEED_WINDOW = 2.0  # s, Fig. 12: the speed is judged over the last 2 s of the asked duration
+WALK_SPEED_TOL = 0.1  # m/s, Fig. 12: |mean speed - scenario.speed|
+WALK_ZMP_INSIDE = 0.99  # fraction of the rows with a sole in contact
+WALK_NEWTON = 0.03
+
+PUSH_WALKING_CLAIM = (
+    "Fig. 11 (Sec. V-C): symmetric walking control (eq. 22) with no horizontal balancing (f_xu = f_yu = 0) "
+    "walks steadily at 0.5 m/s on model I and, pushed on the base link for 0.1 s by 1500 N from the front, "
+    "1500 N from the back, 1000 N from the left, 1000 N from the right and 500 N from the left, keeps walking "
+    "(it walks in the direction of the push: passivity, Lyapunov but not asymptotically stable). The paper "
+    "shows the plots and gives no numbers."
+)
+SPEED_WALKING_CLAIM = (
+    "Fig. 12 (Sec. V-C): the same walking with eq. 23 acting on the forward CoM velocity (reference 1 m/s); "
+    "even after a -1500 N push during 4-4.1 s the speed converges to the desired 1 m/s. The paper shows the "
+    "plot and gives no numbers."
+)
+
+
+def _walking_claim(meta: dict) -> str:
+    return PUSH_WALKING_CLAIM if meta["config"]["scenario"].get("speed") is None else SPEED_WALKING_CLAIM
+
+
+def forward_direction(meta: dict) -> np.ndarray:
+    """Unit horizontal vector of the initial CoM velocity (``initial.com_velocity``); +x when it is zero."""
+    v = np.asarray(meta["config"].get("initial", {}).get("com_velocity", [0.0, 0.0, 0.0])[:2], dtype=float)
+    n = float(np.linalg.norm(v))
+    return v / n if n > 0 else np.array([1.0, 0.0])
+
+
+def mean_forward_speed(trace: pd.DataFrame, t0: float, t1: float, forward: np.ndarray) -> float:
+    """Mean CoM velocity along ``forward`` over [t0, t1] (m/s): the CoM displacement along it over t1 - t0."""
+    if not len(trace) or t1 <= t0 or t0 < trace.t.iloc[0] - 1e-9 or t1 > trace.t.iloc[-1] + 1e-9:
+        return float("nan")
+    t = trace.t.to_numpy()
+    r = np.array([np.interp([t0, t1], t, trace[c].to_numpy()) for c in ("com_x", "com_y")])  # 2 x 2
+    return float(forward @ (r[:, 1] - r[:, 0]) / (t1 - t0))
+
+
+def step_statistics(trace: pd.DataFrame, t0: float, t1: float, forward: np.ndarray) -> tuple[int, float, float]:
+    """Touchdowns in [t0, t1], mean step time (s) and mean step length (m) between the first and the last.
+
+    The touchdowns are the rows where the cumulative ``touchdowns`` column rises (one support exchange
+    per unit). Over the n exchanges from the first to the last, step time = (t_last - t_first) / (n - 1)
+    and step length = CoM displacement along ``forward`` over that time / (n - 1): in a periodic gait
+    the CoM advances one step length per step.
+    """
+    w = trace[(trace.t >= t0 - 1e-9) & (trace.t <= t1 + 1e-9)]
+    rise = np.diff(trace.touchdowns.to_numpy())
+    rows = trace.iloc[1:][rise > 0]
+    rows = rows[rows.index.isin(w.index)]
+    n = int(rise[(trace.index[1:]).isin(w.index)].clip(min=0).sum())
+    if len(rows) < 2 or n < 2:
+        return n, float("nan"), float("nan")
+    counts = trace.touchdowns.loc[rows.index].to_numpy()
+    steps = float(counts[-1] - counts[0])
+    dr = rows[["com_x", "com_y"]].iloc[-1].to_numpy() - rows[["com_x", "com_y"]].iloc[0].to_numpy()
+    return n, float((rows.t.iloc[-1] - rows.t.iloc[0]) / steps), float(forward @ dr / steps)
+
+
+def max_stance_roll(trace: pd.DataFrame) -> tuple[float, float]:
+    """max_t |roll| of the stance sole (``stance``: 0 left, 1 right; ``*foot_roll``), rad, and when."""
+    roll = np.where(trace.stance.to_numpy() > 0.5, trace.rfoot_roll.to_numpy(), trace.lfoot_roll.to_numpy())
+    if not len(roll):
+        return float("nan"), float("nan")
+    i = int(np.nanargmax(np.abs(roll)))
+    return float(abs(roll[i])), float(trace.t.iloc[i])
+
+
+@register("walking", claim=_walking_claim)
+def walking_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
+    """Push walking (Fig. 11, ``scenario.speed`` null) or speed walking (Fig. 12): gait, speed, pushes, ZMP, Newton."""
+    cfg = meta["config"]
+    sc = cfg["scenario"]
+    pushes = sc.get("pushes", [])
+    fwd = forward_direction(meta)
+    t_end = float(trace.t.iloc[-1]) if len(trace) else 0.0
+    speed_mode = sc.get("speed") is not None
+    out = run_metrics(trace, meta, cfg["duration"])
+    out[0] = _with_note(out[0], _push_fall_note(meta, pushes))
+    n_td = int(trace.touchdowns.iloc[-1] - trace.touchdowns.iloc[0]) if len(trace) else 0
+    gait = [Metric("touchdowns (support exchanges)", n_td, "", f">= {WALK_MIN_TOUCHDOWNS}", n_td >= WALK_MIN_TOUCHDOWNS,
+                   f"over t = 0-{t_end:g} s")]
+    if speed_mode:
+        t1 = cfg["duration"]
+        t0 = t1 - WALK_SPEED_WINDOW
+        v = mean_forward_speed(trace, t0, t1, fwd)
+        note = f"over t = {t0:g}-{t1:g} s"
+        if not np.isfinite(v) and t_end > WALK_SPEED_WINDOW:  # the run ended early: the last 2 s it has, not judged
+            t0, t1 = t_end - WALK_SPEED_WINDOW, t_end
+            v = mean_forward_speed(trace, t0, t1, fwd)
+            note = f"over t = {t0:g}-{t1:g} s, the last 2 s of the run (asked: {cfg['duration'] - WALK_SPEED_WINDOW:g}-{cfg['duration']:g} s)"
+        ok = _passed(v, abs(v - sc["speed"]) <= WALK_SPEED_TOL) and t1 >= cfg["duration"] - 1e-9
+        speed = Metric(f"mean forward CoM speed over the last {WALK_SPEED_WINDOW:g} s", v, "m/s",
+                       f"{sc['speed']:g} +- {WALK_SPEED_TOL:g} m/s", ok, note)
+    else:
+        t0, t1 = 0.0, min([p["start"] for p in pushes], default=cfg["duration"])
+        v = mean_forward_speed(trace, t0, t1, fwd)
+        lo, hi = WALK_SPEED_BEFORE_PUSH
+        speed = Metric("mean forward CoM speed before the first push", v, "m/s", f"{lo:g}-{hi:g} m/s",
+                       _passed(v, lo <= v <= hi), f"over t = {t0:g}-{t1:g} s")
+    n_push, all_seen, push_note = push_check(trace, meta, pushes)
+    push = Metric("pushes in push_x, push_y, push_z as configured", n_push, "", f"{len(pushes)} of {len(pushes)}",
+                  None if speed_mode else all_seen,  # Fig. 12's push is informational
+                  f"start and duration to {1e3 * meta['log_period']:g} ms, force to {PUSH_FORCE_TOL:g} N; {push_note}")
+    v_end = float(fwd @ trace[["com_vx", "com_vy"]].iloc[-1].to_numpy()) if len(trace) else float("nan")
+    t1 = min(t1, t_end)
+    n_steps, t_step, l_step = step_statistics(trace, t0, t1, fwd)
+    roll, t_roll = max_stance_roll(trace)
+    roll_w, _ = max_stance_roll(trace[(trace.t >= t0 - 1e-9) & (trace.t <= t1 + 1e-9)])
+    info = [
+        Metric("forward CoM velocity at the end", v_end, "m/s", note=f"t = {t_end:g} s"),
+        Metric("mean step time", t_step, "s", note=f"{n_steps} touchdowns over t = {t0:g}-{t1:g} s"),
+        Metric("mean step length", l_step, "m", note="CoM advance per step, same touchdowns"),
+        Metric("max stance-sole roll", roll, "rad", note=f"at t = {t_roll:.3f} s; {roll_w:.3f} rad at most over t = {t0:g}-{t1:g} s"),
+    ]
+    out[1:1] = [*gait, speed, push, *_zmp_and_newton(trace, meta, WALK_ZMP_INSIDE, WALK_NEWTON), *info]
+    return out
+
+
+# --- standing push recovery (Fig. 11's push without the gait) -------------------------------------
+# Thresholds: the consistency criteria shared with walking (no paper figure, so no paper claim to
+# meet beyond staying up); the CoM excursion is informational.
+STAND_PUSH_ZMP_INSIDE = 0.99
+STAND_PUSH_NEWTON = 0.03
+
+STAND_PUSH_CLAIM = (
+    "Not a paper figure: Fig. 11's push (a horizontal force on the base link for 0.1 s) on model I standing "
+    "still, balanced by the GAF (eq. 23) with gravity compensation (eq. 13) and distributed by eqs. 10-11 "
+    "(or the contact-force QP); the passivity-based balance of Sec. III-B should recover without stepping. "
+    "The paper gives no numbers."
+)
+
+
+@register("stand_push", claim=STAND_PUSH_CLAIM)
+def stand_push_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
+    """Standing push: completed, the push as configured, ZMP and Newton; CoM excursion for information."""
+    cfg = meta["config"]
+    sc = cfg["scenario"]
+    a = np.radians(sc["push_direction"])
+    wanted = [{"start": sc["push_start"], "duration": sc["push_duration"],
+               "force": [sc["push_force"] * np.cos(a), sc["push_force"] * np.sin(a), 0.0]}] if sc["push_force"] > 0 else []
+    out = run_metrics(trace, meta, cfg["duration"])
+    out[0] = _with_note(out[0], _push_fall_note(meta, wanted))
+    n_push, all_seen, push_note = push_check(trace, meta, wanted)
+    after = trace[trace.t >= sc["push_start"]]
+    exy, t_exy = max_horizontal_com_error(after)
+    end = trace.iloc[-1:] if len(trace) else trace
+    e_end, _ = max_horizontal_com_error(end)
+    out[1:1] = [
+        Metric("pushes in push_x, push_y, push_z as configured", n_push, "", f"{len(wanted)} of {len(wanted)}",
+               all_seen, f"start and duration to {1e3 * meta['log_period']:g} ms, force to {PUSH_FORCE_TOL:g} N; {push_note}"),
+        *_zmp_and_newton(trace, meta, STAND_PUSH_ZMP_INSIDE, STAND_PUSH_NEWTON),
+        Metric("max horizontal CoM error after the push began", exy, "m", note=f"at t = {t_exy:.2f} s"),
+        Metric("horizontal CoM error at the end", e_end, "m", note=f"t = {float(trace.t.iloc[-1]) if len(trace) else 0:g} s"),
     ]
     return out
