@@ -31,8 +31,8 @@ test-slow: $(STAMP)  ## run only the slow, long-horizon tests
 bench: $(STAMP)  ## time bare DART steps, the closed loop and each config's real-time factor; writes runs/bench.json
 	$(BIN)/repro bench --json runs/bench.json
 
-reproduce-all: $(STAMP)  ## run every figure config and regenerate figures/
-	$(BIN)/repro reproduce-all $(if $(FORCE),--force,)
+reproduce-all: $(STAMP)  ## run every figure config, regenerate figures/, REPORT.md and README.md's results
+	$(BIN)/repro reproduce-all $(if $(FORCE),--force,) --readme
 
 clean:           ## remove fresh run output (never data/reference)
 	rm -rf runs

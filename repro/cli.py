@@ -214,13 +214,16 @@ def reproduce_all_cmd(force: bool = typer.Option(False, "--force", help="rerun e
                       runs: Path = typer.Option(REPO_ROOT / "runs", "--runs", help="folder of the run folders"),
                       figures: Path = typer.Option(REPO_ROOT / "figures", "--figures", help="where the figures go"),
                       report_path: Path = typer.Option(REPO_ROOT / "REPORT.md", "--report", help="the report to write"),
-                      reference_dir: Optional[Path] = typer.Option(None, "--reference-dir", help="stored references (default data/reference)")):
+                      reference_dir: Optional[Path] = typer.Option(None, "--reference-dir", help="stored references (default data/reference)"),
+                      readme: bool = typer.Option(False, "--readme", help="also rewrite README.md's results block")):
     """Run every config in configs/ (in parallel, reusing cached runs), regenerate figures/ and REPORT.md."""
     from repro.reproduce import reproduce_all
 
     try:
         summary = reproduce_all(configs, runs, figures, report_path, reference_dir, force=force, workers=jobs,
                                 overrides=set_ or [], log=say)
+        if readme:
+            _write_readme(summary, report_path, reference_dir)
     except ConfigError as exc:
         _fail(str(exc))
     for err in summary.errors:
@@ -233,15 +236,26 @@ def report(configs: Path = typer.Option(CONFIG_DIR, "--configs", help="folder of
            runs: Path = typer.Option(REPO_ROOT / "runs", "--runs", help="folder of the run folders"),
            figures: Path = typer.Option(REPO_ROOT / "figures", "--figures", help="where the figures go"),
            report_path: Path = typer.Option(REPO_ROOT / "REPORT.md", "--report", help="the report to write"),
-           reference_dir: Optional[Path] = typer.Option(None, "--reference-dir", help="stored references (default data/reference)")):
+           reference_dir: Optional[Path] = typer.Option(None, "--reference-dir", help="stored references (default data/reference)"),
+           readme: bool = typer.Option(False, "--readme", help="also rewrite README.md's results block")):
     """Regenerate figures/ and REPORT.md from the runs already in runs/ (never simulates)."""
     from repro.reproduce import reproduce_all
 
     try:
         summary = reproduce_all(configs, runs, figures, report_path, reference_dir, run=False, log=say)
+        if readme:
+            _write_readme(summary, report_path, reference_dir)
     except ConfigError as exc:
         _fail(str(exc))
     raise typer.Exit(0 if summary.ok else 1)
+
+
+def _write_readme(summary, report_path: Path, reference_dir: Optional[Path]) -> None:
+    """README.md's results block from the same runs and figures as the report (repro.report.write_readme)."""
+    from repro.report import write_readme
+
+    path = write_readme(summary.jobs, summary.figures, REPO_ROOT / "README.md", report_path, reference_dir)
+    say(f"wrote the results block of {path.name}")
 
 
 @app.command()

@@ -1,20 +1,50 @@
-"""REPORT.md: for each paper figure, the paper's claim, the numbers measured on the trace, a verdict.
+"""REPORT.md and README.md's results: for each paper figure, the paper's claim, the numbers measured on the trace, a verdict.
 
 Every number comes from a trace through ``repro.metrics`` (none is typed in). Verdicts follow
 the spirit of ReScience's [Re] label: reproduced, partly reproduced, not reproduced (and "not
 assessed" for a scenario without a metrics function). Each section embeds its figures and says
 whether the run still matches its stored reference (``repro.regress``).
+
+Deterministic: the same traces (and references and figure lists) give the same bytes. What
+differs between two runs of the same trace (wall times, cache keys, whether a run was reused,
+the commit that ran it, the date) goes to ``report_meta.json`` in the runs folder instead.
+
+README.md gets the same summary table and the same per-figure tables (``write_readme``),
+between the markers ``README_BEGIN`` and ``README_END``; the rest of the file is left as it is.
 """
 from __future__ import annotations
 
+import hashlib
 import os
+import re
+from dataclasses import dataclass, field
+from datetime import datetime, timezone
 from pathlib import Path
 
+from repro.errors import ConfigError
 from repro.metrics import Assessment, assess
 from repro.regress import ReferenceMissing, compare_run
-from repro.traces import _atomic_write, read_meta, read_trace
+from repro.traces import _atomic_write, read_meta, read_trace, write_meta
 
 IMAGE_SUFFIXES = (".png", ".svg", ".jpg", ".gif")
+META_FILE = "report_meta.json"  # beside the run folders: what is not deterministic
+README_BEGIN = "<!-- results:begin -->"
+README_END = "<!-- results:end -->"
+
+INTRO = (
+    "Every number is computed from a trace by `repro/metrics.py`, none is typed in. The paper states no numbers, so "
+    "each criterion is the project's acceptance threshold for that figure. Verdicts in the spirit of "
+    "ReScience's [Re] label: *reproduced* (every criterion met), *partly reproduced*, *not reproduced* "
+    "(the run did not complete, or no criterion met)."
+)
+
+
+def _write_text(path: Path, text: str) -> None:
+    """Atomic write, then the permissions of an ordinary file (the temporary file is private)."""
+    _atomic_write(path, lambda fh: fh.write(text))
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(path, 0o666 & ~umask)
 
 
 def _rel(path: Path, start: Path) -> str:
@@ -29,90 +59,62 @@ def _met(passed: bool | None) -> str:
     return {True: "yes", False: "**no**", None: ""}[passed]
 
 
-def section(job, figures: list[Path], report_dir: Path, reference_dir: Path | None) -> tuple[list[str], Assessment | None, str]:
-    """Markdown lines of one config's section, its assessment and its one-line regression summary."""
-    lines = [f"## {job.name}", ""]
-    trace_path, meta_path = job.run_dir / "trace.csv", job.run_dir / "meta.json"
-    if job.status == "error" or not trace_path.is_file() or not meta_path.is_file():
-        lines += [f"No trace: {job.error or 'the run wrote no trace'}. Verdict: **not reproduced** (not run).", ""]
-        return lines, None, "no run"
-    trace, meta = read_trace(trace_path), read_meta(meta_path)
-    a = assess(trace, meta)
-    desc = meta["config"].get("description", "")
-    how = "reused from the cache" if job.cached else "run now"
-    claim = a.claim or f"(not written: no metrics function for scenario type `{a.scenario}` in `repro.metrics.METRICS`)"
-    lines += [f"*{_cell(desc)}*", "",
-              f"**Paper's claim.** {claim}", "",
-              f"**Run.** `{_rel(job.config_path, report_dir)}`, {meta['config']['duration']:g} s asked, "
-              f"status `{meta['status']}` at t = {meta['t_end']:g} s"
-              + (f" ({meta['fall_reason']})" if meta.get("fall_reason") else "")
-              + f"; trace `{_rel(trace_path, report_dir)}` ({how}, cache key `{(job.key or '-')[:12]}`, commit "
-              f"`{(meta.get('git_commit') or '?')[:10]}`).", ""]
-    lines += ["| measured | value | criterion | met | note |", "|---|---|---|---|---|"]
-    lines += [f"| {_cell(m.name)} | {_cell(m.value_text())} | {_cell(m.criterion)} | {_met(m.passed)} | {_cell(m.note)} |"
-              for m in a.metrics]
-    lines.append("")
-    lines += [f"**Verdict: {a.verdict}.**", ""]
+@dataclass
+class Entry:
+    """One config as the report sees it: its run's meta and assessment, the regression check, its figures."""
+
+    job: object  # repro.reproduce.Job
+    figures: list[Path]
+    meta: dict | None = None  # None: no trace
+    assessment: Assessment | None = None
+    trace_sha256: str = ""
+    regression: str = ""  # the paragraph's sentence
+    regression_summary: str = "no run"  # matches | differs | no reference | no run
+    figure: str = ""  # "Fig. 11", from the description or the scenario
+    volatile: dict = field(default_factory=dict)  # numbers kept out of the report
+
+
+def collect(jobs, figures: dict[str, list[Path]], reference_dir: Path | None = None) -> list[Entry]:
+    """Read each job's trace once: its assessment, regression check and figure label."""
+    out = []
+    for job in jobs:
+        e = Entry(job, list(figures.get(job.name, [])))
+        trace_path, meta_path = job.run_dir / "trace.csv", job.run_dir / "meta.json"
+        if job.status == "error" or not trace_path.is_file() or not meta_path.is_file():
+            out.append(e)
+            continue
+        e.meta = read_meta(meta_path)
+        e.assessment = assess(read_trace(trace_path), e.meta)
+        e.trace_sha256 = hashlib.sha256(trace_path.read_bytes()).hexdigest()
+        e.regression, e.regression_summary = _regression(job, reference_dir)
+        e.figure = _figure_of(e.meta["config"])
+        e.volatile = {m.name: {"value": float(m.value), "unit": m.unit, "note": m.note}
+                      for m in e.assessment.metrics if m.volatile}
+        out.append(e)
+    return out
+
+
+def _regression(job, reference_dir: Path | None) -> tuple[str, str]:
+    """The regression sentence and its one-word summary."""
     try:
         cmp = compare_run(job.name, job.run_dir, reference_dir)
-        reg = "matches" if cmp.ok else "**differs from**"
-        w = cmp.worst if cmp.ok else (cmp.failures[0] if cmp.failures else None)
-        unit = "" if w is None or w.tolerance.unit == "1" else f" {w.tolerance.unit}"
-        if w is None or (cmp.ok and w.deviation == 0):
-            detail = " (identical)" if w is not None else ""
-        else:
-            detail = f" (worst column `{w.column}`: {w.deviation:.3g}{unit} of {w.tolerance.tolerance:g}{unit} at t = {w.t:.2f} s)"
-        problems = f"; {cmp.problems[0]}" if cmp.problems else ""
-        lines += [f"**Regression.** The trace {reg} its stored reference `{cmp.reference}`{detail}{problems}.", ""]
-        summary = "matches" if cmp.ok else "differs"
     except ReferenceMissing:
-        lines += [f"**Regression.** No stored reference yet (`repro regress {job.name} --update` makes one).", ""]
-        summary = "no reference"
-    shown = [p for p in figures if p.suffix.lower() in IMAGE_SUFFIXES]
-    others = [p for p in figures if p not in shown]
-    for p in shown:
-        lines += [f"![{p.stem}]({_rel(p, report_dir)})", ""]
-    if others:
-        lines += ["Other figure files: " + ", ".join(f"[{p.name}]({_rel(p, report_dir)})" for p in others), ""]
-    if not figures:
-        lines += ["(no figure: this config has no plot function in `repro.plots.FIGURES`)", ""]
-    return lines, a, summary
+        return f"No stored reference yet (`repro regress {job.name} --update` makes one).", "no reference"
+    reg = "matches" if cmp.ok else "**differs from**"
+    w = cmp.worst if cmp.ok else (cmp.failures[0] if cmp.failures else None)
+    unit = "" if w is None or w.tolerance.unit == "1" else f" {w.tolerance.unit}"
+    if w is None or (cmp.ok and w.deviation == 0):
+        detail = " (identical)" if w is not None else ""
+    else:
+        detail = f" (worst column `{w.column}`: {w.deviation:.3g}{unit} of {w.tolerance.tolerance:g}{unit} at t = {w.t:.2f} s)"
+    problems = f"; {cmp.problems[0]}" if cmp.problems else ""
+    return f"The trace {reg} its stored reference `{cmp.reference}`{detail}{problems}.", ("matches" if cmp.ok else "differs")
 
 
-def render(jobs, figures: dict[str, list[Path]], report_dir: Path, reference_dir: Path | None = None) -> str:
-    """The whole report as Markdown."""
-    body, rows = [], []
-    for job in jobs:
-        lines, a, reg = section(job, figures.get(job.name, []), report_dir, reference_dir)
-        body += lines
-        if a is None:
-            rows.append(f"| [{job.name}](#{job.name}) | | not reproduced (not run) | | {reg} |")
-        else:
-            checks = a.criteria
-            met = f"{sum(bool(m.passed) for m in checks)} / {len(checks)}" if a.assessed else ""
-            fig = job.name
-            rows.append(f"| [{job.name}](#{fig}) | {_cell(_figure_of(job))} | {a.verdict} | {met} | {reg} |")
-    head = [
-        "# Reproduction report: Hyon & Cheng (2006) on DART", "",
-        "Written by `make reproduce-all` (`repro reproduce-all`) from the traces of `runs/`; every number "
-        "is computed from a trace by `repro/metrics.py`, none is typed in. The paper states no numbers, so "
-        "each criterion is the project's acceptance threshold for that figure. Verdicts in the spirit of "
-        "ReScience's [Re] label: *reproduced* (every criterion met), *partly reproduced*, *not reproduced* "
-        "(the run did not complete, or no criterion met).", "",
-        "| config | paper figure | verdict | criteria met | vs stored reference |", "|---|---|---|---|---|",
-        *rows, "",
-    ]
-    return "\n".join(head + body).rstrip() + "\n"
-
-
-def _figure_of(job) -> str:
+def _figure_of(cfg: dict) -> str:
     """The paper figure: the config description's "Fig. N:" prefix, else the scenario's ``figure``."""
     from repro.scenarios import SCENARIOS
 
-    try:
-        cfg = read_meta(job.run_dir / "meta.json")["config"]
-    except (OSError, KeyError, ValueError):
-        return ""
     head = cfg.get("description", "").split(":", 1)[0].strip()
     if head.startswith("Fig"):
         return head
@@ -120,9 +122,151 @@ def _figure_of(job) -> str:
     return getattr(SCENARIOS.get(kind), "figure", "") or kind
 
 
-def write_report(jobs, figures: dict[str, list[Path]], path: Path, reference_dir: Path | None = None) -> Path:
-    """Render and write the report atomically; returns its path."""
+def in_figure_order(entries: list[Entry]) -> list[Entry]:
+    """Entries by the paper's figure number (Figs. 6-7, Fig. 8, ...), then those of no paper figure, by name."""
+    def key(e: Entry):
+        m = re.match(r"Figs?\. (\d+)", e.figure)
+        return (int(m.group(1)) if m else 10 ** 6, e.job.name)
+    return sorted(entries, key=key)
+
+
+def metrics_table(a: Assessment) -> list[str]:
+    """The measured numbers, their criteria and whether each is met (volatile ones left out)."""
+    lines = ["| measured | value | criterion | met | note |", "|---|---|---|---|---|"]
+    lines += [f"| {_cell(m.name)} | {_cell(m.value_text())} | {_cell(m.criterion)} | {_met(m.passed)} | {_cell(m.note)} |"
+              for m in a.metrics if not m.volatile]
+    return lines + [""]
+
+
+def _criteria_met(a: Assessment) -> str:
+    checks = a.criteria
+    return f"{sum(bool(m.passed) for m in checks)} / {len(checks)}" if a.assessed else ""
+
+
+def _figure_lines(figures: list[Path], base: Path) -> list[str]:
+    shown = [p for p in figures if p.suffix.lower() in IMAGE_SUFFIXES]
+    others = [p for p in figures if p not in shown]
+    lines = []
+    for p in shown:
+        lines += [f"![{p.stem}]({_rel(p, base)})", ""]
+    if others:
+        lines += ["Other figure files: " + ", ".join(f"[{p.name}]({_rel(p, base)})" for p in others), ""]
+    if not figures:
+        lines += ["(no figure: this config has no plot function in `repro.plots.FIGURES`)", ""]
+    return lines
+
+
+def _run_line(e: Entry, base: Path) -> str:
+    job, meta = e.job, e.meta
+    return (f"**Run.** `{_rel(job.config_path, base)}`, {meta['config']['duration']:g} s asked, "
+            f"status `{meta['status']}` at t = {meta['t_end']:g} s"
+            + (f" ({meta['fall_reason']})" if meta.get("fall_reason") else "")
+            + f"; trace `{_rel(job.run_dir / 'trace.csv', base)}` (SHA-256 `{e.trace_sha256[:12]}`).")
+
+
+def _body(e: Entry, base: Path, heading: str, regression: bool) -> list[str]:
+    """One config's section: description, claim, run, numbers, verdict, (regression,) figures."""
+    lines = [heading, ""]
+    if e.assessment is None:
+        return lines + [f"No trace: {e.job.error or 'the run wrote no trace'}. Verdict: **not reproduced** (not run).", ""]
+    a = e.assessment
+    claim = a.claim or f"(not written: no metrics function for scenario type `{a.scenario}` in `repro.metrics.METRICS`)"
+    lines += [f"*{_cell(e.meta['config'].get('description', ''))}*", "", f"**Paper's claim.** {claim}", "",
+              _run_line(e, base), ""]
+    lines += metrics_table(a)
+    lines += [f"**Verdict: {a.verdict}.**", ""]
+    if regression:
+        lines += [f"**Regression.** {e.regression}", ""]
+    return lines + _figure_lines(e.figures, base)
+
+
+def section(job, figures: list[Path], report_dir: Path, reference_dir: Path | None) -> tuple[list[str], Assessment | None, str]:
+    """Markdown lines of one config's REPORT.md section, its assessment and its one-line regression summary."""
+    [e] = collect([job], {job.name: figures}, reference_dir)
+    return _body(e, Path(report_dir), f"## {job.name}", True), e.assessment, e.regression_summary
+
+
+def _summary_table(entries: list[Entry], link) -> list[str]:
+    rows = ["| config | paper figure | verdict | criteria met | vs stored reference |", "|---|---|---|---|---|"]
+    for e in entries:
+        if e.assessment is None:
+            rows.append(f"| {link(e)} | | not reproduced (not run) | | {e.regression_summary} |")
+        else:
+            rows.append(f"| {link(e)} | {_cell(e.figure)} | {e.assessment.verdict} | {_criteria_met(e.assessment)} | "
+                        f"{e.regression_summary} |")
+    return rows + [""]
+
+
+def render(jobs, figures: dict[str, list[Path]], report_dir: Path, reference_dir: Path | None = None,
+           entries: list[Entry] | None = None) -> str:
+    """The whole report as Markdown (deterministic: no times, cache keys or commits)."""
+    entries = in_figure_order(entries if entries is not None else collect(jobs, figures, reference_dir))
+    head = ["# Reproduction report: Hyon & Cheng (2006) on DART", "",
+            "Written by `make reproduce-all` (`repro reproduce-all`) from the traces of `runs/`. " + INTRO
+            + f" Wall times, cache keys and the commit of each run are in `runs/{META_FILE}`.", ""]
+    head += _summary_table(entries, lambda e: f"[{e.job.name}](#{e.job.name})")
+    body = [line for e in entries for line in _body(e, Path(report_dir), f"## {e.job.name}", True)]
+    return "\n".join(head + body).rstrip() + "\n"
+
+
+def render_readme_block(jobs, figures: dict[str, list[Path]], readme_dir: Path, report_path: Path,
+                        reference_dir: Path | None = None, entries: list[Entry] | None = None) -> str:
+    """README's results, between the markers: the summary table, then per paper figure its claim, numbers, verdict, figures."""
+    entries = in_figure_order(entries if entries is not None else collect(jobs, figures, reference_dir))
+    report = _rel(report_path, readme_dir)
+    lines = [README_BEGIN,
+             "<!-- generated by `repro report --readme` (run by `make reproduce-all`) from runs/: do not edit by hand -->", "",
+             f"Measured on this repository's runs; the full report, with the regression checks, is [{report}]({report}). "
+             + INTRO, ""]
+    lines += _summary_table(entries, lambda e: f"[{e.job.name}]({report}#{e.job.name})")
+    for e in entries:
+        title = f"### {e.figure}: `{e.job.name}`" if e.figure else f"### `{e.job.name}`"
+        lines += _body(e, Path(readme_dir), title, False)
+    return "\n".join(lines).rstrip() + "\n" + README_END
+
+
+def replace_block(text: str, block: str, path: Path) -> str:
+    """``text`` with the part from README_BEGIN to README_END replaced by ``block`` (appended under
+    "## Results" when there are no markers)."""
+    i, j = text.find(README_BEGIN), text.find(README_END)
+    if i < 0 and j < 0:
+        return text.rstrip("\n") + "\n\n## Results\n\n" + block + "\n"
+    if i < 0 or j < i:
+        raise ConfigError(f"{path}: {README_BEGIN} and {README_END} must both be there, in that order")
+    return text[:i] + block + text[j + len(README_END):]
+
+
+def write_readme(jobs, figures: dict[str, list[Path]], readme_path: Path, report_path: Path,
+                 reference_dir: Path | None = None, entries: list[Entry] | None = None) -> Path:
+    """Rewrite README.md's results block in place (atomically); returns its path."""
+    readme_path = Path(readme_path)
+    block = render_readme_block(jobs, figures, readme_path.parent, report_path, reference_dir, entries)
+    text = replace_block(readme_path.read_text(), block, readme_path)
+    _write_text(readme_path, text)
+    return readme_path
+
+
+def report_meta(entries: list[Entry], report_path: Path) -> dict:
+    """What REPORT.md leaves out: the date, and per run whether it was reused, its cache key, commit and wall time."""
+    runs = {}
+    for e in entries:
+        job = e.job
+        runs[job.name] = {"cached": bool(job.cached), "cache_key": job.key, "status": job.status, "error": job.error,
+                          "git_commit": (e.meta or {}).get("git_commit"), "wall_time_s": (e.meta or {}).get("wall_time_s"),
+                          "trace_sha256": e.trace_sha256 or None, "volatile_metrics": e.volatile}
+    return {"report": str(report_path), "written_at": datetime.now(timezone.utc).isoformat(timespec="seconds"), "runs": runs}
+
+
+def write_report(jobs, figures: dict[str, list[Path]], path: Path, reference_dir: Path | None = None,
+                 meta_path: Path | None = None) -> Path:
+    """Render and write the report atomically, and ``report_meta.json`` (default: beside the run folders); returns its path."""
     path = Path(path)
-    text = render(jobs, figures, path.parent, reference_dir)
-    _atomic_write(path, lambda fh: fh.write(text))
+    entries = collect(jobs, figures, reference_dir)
+    text = render(jobs, figures, path.parent, reference_dir, entries)
+    _write_text(path, text)
+    if meta_path is None and jobs:
+        meta_path = Path(jobs[0].run_dir).parent / META_FILE
+    if meta_path is not None:
+        Path(meta_path).parent.mkdir(parents=True, exist_ok=True)
+        write_meta(Path(meta_path), report_meta(entries, path))
     return path
