@@ -1,5 +1,6 @@
 """Paper figures from traces (never simulating). FIGURES maps a config name to a function
 ``fig(run_dir, out_dir) -> list[Path]`` that writes that config's figures."""
+from repro.plots.fig8 import figures_squat_full_body
 from repro.plots.reach import figures_reach
 from repro.plots.squat import figures_squat
 from repro.plots.walking import figures_push_walking, figures_speed_walking
@@ -7,6 +8,7 @@ from repro.plots.walking import figures_push_walking, figures_speed_walking
 FIGURES: dict = {
     "squat": figures_squat,  # Figs. 6 and 7
     "reach": figures_reach,  # Figs. 9 and 10
+    "squat_full_body": figures_squat_full_body,  # Fig. 8
     "push_walking": figures_push_walking,  # Fig. 11
     "speed_walking": figures_speed_walking,  # Fig. 12
 }
