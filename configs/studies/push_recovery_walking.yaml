@@ -3,7 +3,6 @@
 # push's horizontal force (f_x, f_y)? Fig. 11 shows pushes of 1500 N (front, back), 1000 N
 # (left, right) and 500 N survived. The base config's push list is replaced by one push whose
 # force components are the two grid axes (a number in a key indexes a list).
-# PENDING: configs/push_walking.yaml (the lead's walking config) does not exist yet.
 # Run:  repro sweep configs/studies/push_recovery_walking.yaml
 #       repro plot-sweep runs/studies/push_recovery_walking --out figures/studies/push_recovery_walking.png
 name: push_recovery_walking

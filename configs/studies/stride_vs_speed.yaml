@@ -2,12 +2,11 @@
 # Sec. V-C; footnote 5: "we can make the switching stride vary, e.g. acc. the walking speed").
 # For each switching stride dbar_xy (eq. 22) and desired forward CoM velocity (eq. 23), the
 # mean forward speed reached; cells where the robot fell are hatched. No pushes.
-# PENDING: configs/push_walking.yaml (the lead's walking config) does not exist yet.
 # Run:  repro sweep configs/studies/stride_vs_speed.yaml
 #       repro plot-sweep runs/studies/stride_vs_speed --out figures/studies/stride_vs_speed.png
 name: stride_vs_speed
 description: "Figs. 11-12 walking: mean forward speed vs switching stride and desired speed, no pushes"
-base: configs/push_walking.yaml
+base: configs/speed_walking.yaml                # K_DC = 50 N s/m on the forward velocity
 set:
   duration: 8.0                               # s
   scenario.pushes: []                         # the gait itself, undisturbed

@@ -60,12 +60,16 @@ class Walking(Scenario):
         # footnote 5: the switching stride may vary with the walking speed (0: fixed, as in Fig. 11)
         self.stride = max(p.stride, p.stride_per_speed * float(np.linalg.norm(v_C[:2])))
         ex.stride = self.stride
-        if p.lead_time:
-            # departure: mirror through the CoM predicted lead_time ahead, to offset the swing sole's lag
-            r_C = r_C + p.lead_time * np.array([v_C[0], v_C[1], 0.0])
         last_zmp = None if last is None else last.zmp_balance
         self._last = last
         r_P = self._stance_zmp(r_C, last_zmp)
+        if p.lead_time:
+            # departure: mirror through the CoM predicted lead_time ahead, to offset the swing sole's
+            # lag at landing; faded in over the first quarter stride of the CoM's way past the
+            # stance sole, so that the swing target does not jump at lift-off
+            h = heading_of(v_C)
+            w = float(np.clip(float((r_C[:2] - r_P[:2]) @ h) / (0.25 * self.stride), 0.0, 1.0))
+            r_C = r_C + w * p.lead_time * np.array([v_C[0], v_C[1], 0.0])
         target, vel, d = self._target_of(ex.swing, r_C, v_C, r_P)
         sw_foot = r.feet[ex.swing]
         low = float(r.points_world(sw_foot.body, sw_foot.corners_local)[:, 2].min())
