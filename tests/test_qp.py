@@ -185,30 +185,40 @@ def test_outside_cone_count():
     assert commanded_force_checks(f, mu=1.0) == (1, 1)
 
 
+def _lateral_push_config(distribution: str):
+    """2 s standing with a 150 N push to the left at 1.0-1.1 s, every tick logged."""
+    return load_config(CONFIGS / "stand_push.yaml", ["duration=2.0", f"controller.distribution={distribution}",
+                                                     "scenario.push_force=150", "scenario.push_direction=90",
+                                                     "sim.log_period=0.001"])
+
+
 @pytest.fixture(scope="module")
 def lateral_push(tmp_path_factory):
-    """2 s standing with a 150 N push to the left at 1.0-1.1 s, both distributions, every tick logged."""
     from repro.run import run_config
     from repro.traces import read_trace
 
     out = {}
     for d in ("pinv", "qp"):
-        cfg = load_config(CONFIGS / "stand_push.yaml", ["duration=2.0", f"controller.distribution={d}",
-                                                        "scenario.push_force=150", "scenario.push_direction=90",
-                                                        "sim.log_period=0.001"])
         path = tmp_path_factory.mktemp(d)
-        res = run_config(cfg, path)
-        out[d] = (res, read_trace(path / "trace.csv"))
+        res = run_config(_lateral_push_config(d), path)
+        out[d] = (res, read_trace(path / "trace.csv"), path)
     return out
 
 
 def test_qp_never_commands_pulling_where_the_pseudo_inverse_does(lateral_push):
-    (res_p, pinv), (res_q, qp) = lateral_push["pinv"], lateral_push["qp"]
+    (res_p, pinv, _), (res_q, qp, _) = lateral_push["pinv"], lateral_push["qp"]
     assert res_p.status == "ok" and res_q.status == "ok"
     assert (pinv.pull_corners > 0).any()  # the push makes eq. 10 pull
     assert (qp.pull_corners == 0).all() and (qp.cone_violations == 0).all()
-    assert qp.qp_fallback.notna().all() and pinv.qp_fallback.isna().all()
+    assert (qp.qp_fallback == 0).any() and qp.qp_fallback.notna().all() and pinv.qp_fallback.isna().all()
     assert qp.qp_wall_us.isna().all()  # timing is off by default: traces stay reproducible
+
+
+def test_same_qp_config_twice_gives_identical_traces(lateral_push, tmp_path):
+    from repro.run import run_config
+
+    run_config(_lateral_push_config("qp"), tmp_path)
+    assert (tmp_path / "trace.csv").read_bytes() == (lateral_push["qp"][2] / "trace.csv").read_bytes()
 
 
 def test_squat_with_qp_is_the_squat_with_pinv_while_pinv_pushes(tmp_path):

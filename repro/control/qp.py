@@ -42,6 +42,7 @@ departure, selected by ``controller.distribution: qp`` (default ``pinv``, the pa
 """
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass
 from functools import lru_cache
@@ -69,6 +70,7 @@ class QpResult:
     iterations: int  # daqp iterations summed over the attempts
     solver_s: float  # daqp's own setup + solve time summed over the attempts, s
     wall_s: float  # wall-clock time of the whole distribution (matrices, solves), s
+    cpu_s: float  # CPU time of this thread for the same (excludes preemption by other processes), s
 
 
 @lru_cache(maxsize=8)
@@ -87,12 +89,24 @@ def _cone_rows(alpha: int, faces: int, mu: float) -> np.ndarray:
     return G
 
 
-@lru_cache(maxsize=8)
-def _bounds(alpha: int, fz_min: float) -> tuple[np.ndarray, np.ndarray]:
-    """Simple bounds on f: f_z <= -fz_min, f_x and f_y free."""
-    upper = np.full(3 * alpha, INF)
-    upper[2::3] = -fz_min
-    return upper, np.full(3 * alpha, -INF)
+@lru_cache(maxsize=32)
+def _template(alpha: int, faces: int, mu: float, fz_min: float, level: int):
+    """daqp's constraint data of one level, equality targets left at zero: (A, upper, lower, sense).
+
+    Simple bounds first (f_z <= -fz_min, f_x and f_y free), then the pyramid rows G f <= 0, then
+    the level's hard equality rows (filled per tick). Read-only: callers copy what they fill.
+    """
+    G = _cone_rows(alpha, faces, mu)
+    n_eq = len(_LEVEL_ROWS[level][0])
+    A = np.vstack([G, np.zeros((n_eq, 3 * alpha))])
+    upper = np.concatenate([np.full(3 * alpha, INF), np.zeros(len(G) + n_eq)])
+    upper[2:3 * alpha:3] = -fz_min
+    lower = np.concatenate([np.full(3 * alpha + len(G), -INF), np.zeros(n_eq)])
+    sense = np.zeros(len(upper), dtype=np.int32)
+    sense[len(upper) - n_eq:] = HARD
+    for arr in (A, upper, lower, sense):
+        arr.setflags(write=False)
+    return A, upper, lower, sense
 
 
 def wrench_rows(points_c: np.ndarray) -> np.ndarray:
@@ -124,16 +138,17 @@ def clip_to_constraints(f_S: np.ndarray, cfg: QpCfg) -> np.ndarray:
 def _cop_reachable(p: np.ndarray, q: np.ndarray) -> bool:
     """True when the point q (2) lies in the convex hull of the points p (alpha x 2), no hull built.
 
-    A pair (i, j) is a counter-clockwise hull edge when no point lies to its right; q is inside
-    when it lies to the left of (or on) every such edge.
+    q is in the hull exactly when no half-plane bounded by a line through q holds every point,
+    i.e. when the directions from q to the points leave no angular gap wider than pi. Plain
+    Python: for 4-8 points it is several times faster than the numpy equivalent.
     """
-    d = p[None, :, :] - p[:, None, :]  # d[i, j] = p_j - p_i
-    rel = p[None, :, :] - p[:, None, :]  # rel[i, k] = p_k - p_i
-    cross = d[:, :, None, 0] * rel[:, None, :, 1] - d[:, :, None, 1] * rel[:, None, :, 0]  # [i, j, k]
-    edge = (cross >= -1e-12).all(axis=2)
-    rq = q - p  # [i]
-    side = d[..., 0] * rq[:, None, 1] - d[..., 1] * rq[:, None, 0]  # [i, j]
-    return bool((side[edge] >= -1e-12).all())
+    qx, qy = float(q[0]), float(q[1])
+    d = [(x - qx, y - qy) for x, y in p.tolist()]
+    if any(abs(dx) + abs(dy) < 1e-12 for dx, dy in d):
+        return True
+    a = sorted(math.atan2(dy, dx) for dx, dy in d)
+    widest = max(b - a_ for a_, b in zip(a, a[1:] + [a[0] + 2 * math.pi]))
+    return widest <= math.pi + 1e-12
 
 
 def project_contact_forces(f_ref: np.ndarray, points: np.ndarray, cfg: QpCfg, shortcut: bool = True) -> QpResult:
@@ -145,7 +160,7 @@ def project_contact_forces(f_ref: np.ndarray, points: np.ndarray, cfg: QpCfg, sh
     its yaw moment. With ``shortcut`` a feasible f_ref is returned without calling the solver (it
     is the optimum, cost zero); ``shortcut=False`` always solves (the tests compare both).
     """
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.thread_time()
     f_ref = np.asarray(f_ref, dtype=float)
     points = np.asarray(points, dtype=float)
     alpha = len(points)
@@ -153,11 +168,10 @@ def project_contact_forces(f_ref: np.ndarray, points: np.ndarray, cfg: QpCfg, sh
     x_ref = f_ref.reshape(-1)
     if shortcut and x_ref[2::3].max() <= -cfg.fz_min and (G @ x_ref).max() <= 0.0:
         # f_ref meets every constraint: it is the optimum (zero cost), no solve needed
-        return QpResult(f_ref.copy(), 0, 1, 0, 0.0, time.perf_counter() - t0)
+        return QpResult(f_ref.copy(), 0, 1, 0, 0.0, time.perf_counter() - t0, time.thread_time() - c0)
     p = points[:, :2] - points[:, :2].mean(axis=0)  # about the centroid: well-scaled moment rows
     E = wrench_rows(p)
     e = E @ x_ref
-    ub0, lb0 = _bounds(alpha, cfg.fz_min)
     n_z = -e[2]  # total normal force, N
     mu_in = cfg.mu * np.cos(np.pi / cfg.cone_faces)
     # Which levels can hold (exact tests, so no level that could hold is skipped):
@@ -169,29 +183,29 @@ def project_contact_forces(f_ref: np.ndarray, points: np.ndarray, cfg: QpCfg, sh
     cop_ok = gaf_ok and (n_z - alpha * cfg.fz_min > 0 and _cop_reachable(p, -e[3:5] / (n_z - alpha * cfg.fz_min)))
     first = 0 if cop_ok else 1 if gaf_ok else 2 if vertical_ok else 3
     row_weight = np.array([cfg.w_force, cfg.w_force, cfg.w_force, cfg.w_moment, cfg.w_moment, cfg.w_moment])
-    n_g = len(G)
     iterations, solver_s = 0, 0.0
     for level in range(first, len(_LEVEL_ROWS)):
         hard, soft = _LEVEL_ROWS[level]
+        A0, upper0, lower0, sense0 = _template(alpha, cfg.cone_faces, cfg.mu, cfg.fz_min, level)
         H = np.eye(3 * alpha)
         c = -x_ref
         if len(soft):
             Es, w = E[soft], row_weight[soft]
             H += (Es.T * w) @ Es
             c = c - Es.T @ (w * e[soft])
-        A = np.vstack([G, E[hard]])
-        upper = np.concatenate([ub0, np.zeros(n_g), e[hard]])
-        lower = np.concatenate([lb0, np.full(n_g, -INF), e[hard]])
-        sense = np.zeros(len(upper), dtype=np.int32)
-        sense[len(ub0) + n_g:] = HARD
-        x, _, exitflag, info = daqp.solve(H, c, A, upper, lower, sense)
+        A, upper, lower = A0.copy(), upper0.copy(), lower0.copy()
+        n_eq = len(hard)
+        if n_eq:
+            A[-n_eq:] = E[hard]
+            upper[-n_eq:] = lower[-n_eq:] = e[hard]
+        x, _, exitflag, info = daqp.solve(H, c, A, upper, lower, sense0.copy())
         iterations += int(info["iterations"])
         solver_s += float(info["setup_time"]) + float(info["solve_time"])
         if exitflag == 1:
             return QpResult(np.asarray(x).reshape(alpha, 3), level, exitflag, iterations, solver_s,
-                            time.perf_counter() - t0)
+                            time.perf_counter() - t0, time.thread_time() - c0)
     f = clip_to_constraints(f_ref, cfg)
-    return QpResult(f, len(_LEVEL_ROWS), 0, iterations, solver_s, time.perf_counter() - t0)
+    return QpResult(f, len(_LEVEL_ROWS), 0, iterations, solver_s, time.perf_counter() - t0, time.thread_time() - c0)
 
 
 def distribute(cfg: ControllerCfg, f_S: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, QpResult | None]:
@@ -219,11 +233,12 @@ def commanded_force_checks(f_S: np.ndarray, mu: float) -> tuple[int, int]:
     return int(pull.sum()), int(outside.sum())
 
 
-TRACE_COLUMNS = ["pull_corners", "cone_violations", "qp_fallback", "qp_wall_us", "qp_solver_us"]
+TRACE_COLUMNS = ["pull_corners", "cone_violations", "qp_fallback", "qp_wall_us", "qp_cpu_us", "qp_solver_us"]
 """Extra trace.csv columns (shared/CONTRACT.md welcomes extra columns), from the logged tick:
 pull_corners: commanded points pulling (n_j < 0); cone_violations: pushing points commanded
 outside the contact model's Coulomb cone; qp_fallback: the QP's fallback level (0 all rows hard;
-NaN with pinv); qp_wall_us / qp_solver_us: wall time of the QP step / daqp's own time, us."""
+NaN with pinv); qp_wall_us / qp_cpu_us / qp_solver_us: wall time, thread CPU time of the QP
+step, and daqp's own setup + solve time, us."""
 
 
 def trace_values(cmd, cfg) -> list[float]:
@@ -236,7 +251,7 @@ def trace_values(cmd, cfg) -> list[float]:
     pull, outside = commanded_force_checks(cmd.f_S, cfg.sim.contact.friction)
     qp = getattr(cmd, "qp", None)
     if qp is None:
-        return [pull, outside, np.nan, np.nan, np.nan]
+        return [pull, outside, np.nan, np.nan, np.nan, np.nan]
     if not cfg.controller.qp.log_timing:
-        return [pull, outside, qp.level, np.nan, np.nan]
-    return [pull, outside, qp.level, qp.wall_s * 1e6, qp.solver_s * 1e6]
+        return [pull, outside, qp.level, np.nan, np.nan, np.nan]
+    return [pull, outside, qp.level, qp.wall_s * 1e6, qp.cpu_s * 1e6, qp.solver_s * 1e6]
