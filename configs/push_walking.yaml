@@ -65,6 +65,7 @@ scenario:
   landing: 0.8            # departure: clearance zero at 0.8 dbar so the lagging sole is down by dbar
   touchdown_height: 0.01  # m, a sole within 1 cm of the ground counts as down
   lead_time: 0.03         # s, departure: mirror through the CoM 30 ms ahead (swing lag)
+  lead_fade: 0.25         # the lead fades in over a quarter stride past the stance sole (no jump at lift-off)
   stride_per_speed: 0.3   # s, footnote 5: stride = max(0.15 m, 0.3 s x |v_C|) (fixed 0.15 m up to 0.5 m/s)
   land_on_stride: true    # departure: the sole comes to rest on the stride circle
   lateral_velocity_gain: 1.0   # departure: lateral capture-point feedback on the swing target

@@ -196,6 +196,7 @@ class WalkingScenario(Section):
     lateral_velocity_gain: float = F(0.0, "1, swing target moved by k v_y / omega laterally (0: as printed)", ge=0, le=3)
     stride_per_speed: float = F(0.0, "s, footnote 5: stride = max(stride, this x |v_C|) (0: fixed stride)", ge=0, le=1)
     lead_time: float = F(0.0, "s, mirror through the CoM predicted this far ahead (0: as printed)", ge=0, le=0.2)
+    lead_fade: float = F(0.0, "1, the lead fades in over this fraction of the stride past the stance sole (0: no fade)", ge=0, le=1)
     land_on_stride: bool = F(False, "past the stride the swing target stays at distance dbar from r_P (lands at rest; departure)")
     step_width: list[float] | None = F(None, "m, [min, max] lateral distance of the swing target from the stance sole (null: as printed)", min_length=2, max_length=2)
     first_stance: Literal["left", "right"] = F("left", "the supporting foot at t = 0")

@@ -65,10 +65,11 @@ class Walking(Scenario):
         r_P = self._stance_zmp(r_C, last_zmp)
         if p.lead_time:
             # departure: mirror through the CoM predicted lead_time ahead, to offset the swing sole's
-            # lag at landing; faded in over the first quarter stride of the CoM's way past the
-            # stance sole, so that the swing target does not jump at lift-off
+            # lag at landing; faded in over lead_fade x stride of the CoM's way past the stance
+            # sole, so that the swing target does not jump at lift-off
             h = heading_of(v_C)
-            w = float(np.clip(float((r_C[:2] - r_P[:2]) @ h) / (0.25 * self.stride), 0.0, 1.0))
+            fade = p.lead_fade * self.stride
+            w = 1.0 if fade <= 0 else float(np.clip(float((r_C[:2] - r_P[:2]) @ h) / fade, 0.0, 1.0))
             r_C = r_C + w * p.lead_time * np.array([v_C[0], v_C[1], 0.0])
         target, vel, d = self._target_of(ex.swing, r_C, v_C, r_P)
         sw_foot = r.feet[ex.swing]
