@@ -247,12 +247,12 @@ def test_synthetic_trace_has_every_contract_column(walk):
 
 @pytest.fixture(scope="module")
 def real_run(tmp_path_factory) -> Path:
-    """2.5 s of configs/push_walking.yaml (about 6 s wall) with its first push moved to 1.5 s."""
+    """3.4 s of configs/push_walking.yaml (about 8 s wall) with its first push moved to 3.2 s."""
     from repro.config import load_config
     from repro.run import run_config
 
     out = tmp_path_factory.mktemp("push_walking_real")
-    run_config(load_config(REPO / "configs" / "push_walking.yaml", ["duration=2.5", "scenario.pushes.0.start=1.5"]), out)
+    run_config(load_config(REPO / "configs" / "push_walking.yaml", ["duration=3.4", "scenario.pushes.0.start=3.2"]), out)
     return out
 
 
@@ -261,7 +261,8 @@ def test_footprints_match_the_controllers_support_exchanges(real_run):
     from repro.plots.common import read_run
 
     run = read_run(real_run)
-    df = run.trace[run.t < 1.5]  # before the push
+    # between the start-up steps (a stance sole may bounce off once in the first 1.5 s) and the push
+    df = run.trace[(run.t > 1.6) & (run.t < 3.2)]
     i = np.flatnonzero(np.diff(df["touchdowns"].to_numpy()) > 0) + 1
     exchanges = [(("left", "right")[int(df["stance"].iloc[k])], df["t"].iloc[k]) for k in i]
     assert len(exchanges) >= 4  # a step every ~0.25 s
@@ -276,10 +277,10 @@ def test_the_logged_push_is_recovered_from_a_real_run(real_run):
 
     run = read_run(real_run)
     pushes = push_intervals(run.t, run.trace[["push_x", "push_y"]].to_numpy(), DT)
-    assert run.t[-1] > 1.6  # the whole push was logged (a fall takes longer than 0.1 s)
+    assert run.t[-1] > 3.3  # the whole push was logged (a fall takes longer than 0.1 s)
     (p,) = pushes
     physics_step = run.meta["physics_step"]  # the force is applied from the first physics step at or after its start
-    assert p.start == pytest.approx(1.5, abs=physics_step) and p.duration == pytest.approx(0.1, abs=physics_step)
+    assert p.start == pytest.approx(3.2, abs=physics_step) and p.duration == pytest.approx(0.1, abs=physics_step)
     assert p.label() == "1500 N from front"
 
 
