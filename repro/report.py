@@ -206,7 +206,52 @@ def render(jobs, figures: dict[str, list[Path]], report_dir: Path, reference_dir
             + f" Wall times, cache keys and the commit of each run are in `runs/{META_FILE}`.", ""]
     head += _summary_table(entries, lambda e: f"[{e.job.name}](#{e.job.name})")
     body = [line for e in entries for line in _body(e, Path(report_dir), f"## {e.job.name}", True)]
+    body += studies_section(Path(report_dir))
     return "\n".join(head + body).rstrip() + "\n"
+
+
+def studies_section(report_dir: Path, study_dir: Path | None = None, runs_dir: Path | None = None) -> list[str]:
+    """One paragraph per study in ``configs/studies/``, its numbers read from its ``results.csv``.
+
+    The study runs are not part of ``make reproduce-all`` (they take minutes): each paragraph says
+    the command that makes them and reports the committed results, ``data/studies/<name>.csv``
+    (a copy of the sweep's ``results.csv``, refreshed deliberately like a reference trace).
+    """
+    import pandas as pd
+    import yaml
+
+    root = Path(__file__).resolve().parent.parent
+    study_dir = study_dir or root / "configs" / "studies"
+    runs_dir = runs_dir or root / "data" / "studies"
+    lines = ["## Parameter studies", ""]
+    for path in sorted(study_dir.glob("*.yaml")):
+        spec = yaml.safe_load(path.read_text()) or {}
+        name = spec.get("name", path.stem)
+        metric = spec.get("metric", "")
+        lines += [f"### {name}", "", f"*{_cell(spec.get('description', ''))}*", "",
+                  f"Run: `repro sweep {_rel(path, root)}`, then `repro plot-sweep runs/studies/{name}`.", ""]
+        results = runs_dir / f"{name}.csv"
+        if results.is_file():
+            df = pd.read_csv(results)
+            counts = ", ".join(f"{n} {s}" for s, n in sorted(df["status"].value_counts().items()))
+            text = f"{len(df)} cells: {counts}."
+            if metric in df.columns and df[metric].notna().any():
+                m = df[metric]
+                text += f" `{metric}` from {m.min():.4g} to {m.max():.4g}."
+                if metric == "survived":
+                    keys = [c for c in df.columns if c in (spec.get("grid") or {})]
+                    ok = df[df[metric] == 1][keys].to_dict("records")
+                    if len(ok) > 12:
+                        text += f" {int((df[metric] == 1).sum())} cells survived (see the figure)."
+                    else:
+                        text += " Survived: " + ("; ".join(", ".join(f"{k} = {v:g}" if isinstance(v, float) else f"{k} = {v}" for k, v in r.items()) for r in ok) or "none") + "."
+            lines += [text, ""]
+        else:
+            lines += ["No committed results.", ""]
+        fig = spec.get("figure")
+        if fig and (root / fig).is_file():
+            lines += [f"![{name}]({_rel(root / fig, report_dir)})", ""]
+    return lines
 
 
 def render_readme_block(jobs, figures: dict[str, list[Path]], readme_dir: Path, report_path: Path,
