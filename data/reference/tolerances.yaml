@@ -116,3 +116,15 @@ columns:
     tolerance: 0.001
     unit: m
     reason: "horizontal distance of eq. 22 driving the exchange at the 0.15 m stride: 1 mm"
+  - pattern: "swing_f*"
+    tolerance: 1.0
+    unit: N
+    reason: "floating-point PD force of eq. 14 on the swing sole (tens to hundreds of N): 1 N"
+  - pattern: "zmp_balance_*"
+    tolerance: 0.001
+    unit: m
+    reason: "ZMP of the balance layer before eq. 15, like zmp_*_des: 1 mm"
+  - pattern: "yaw_moment"
+    tolerance: 0.5
+    unit: N m
+    reason: "yaw moment of eqs. 19-20 (tens of N m at a step): 0.5 N m"
