@@ -5,8 +5,17 @@ eq. 23 acts on the forward CoM velocity only (x position not controlled, y left 
 lateral oscillation of the gait is not damped). The CoM height is held constant. The swing sole
 follows eq. 22 (``repro.control.swc``) through its four corners as floating points (eq. 14),
 flat and with zero yaw; the base heading by eq. 19, the swing yaw moment by eq. 20.
-Start: both soles on the ground, ``initial.com_velocity`` given to the whole robot, the support
-on ``first_stance``.
+Start: both soles on the ground and at rest (``initial.feet_x`` staggers them: the shipped
+configs start at SWC's symmetric exchange instant), the CoM moving at ``initial.com_velocity``,
+the support on ``first_stance``.
+
+Differs from the paper: each of the following is a field of ``WalkingScenario`` whose default is
+the printed behaviour, switched on in the shipped configs and measured in docs/walking.md:
+``mirror: sole`` (the stance sole's centre instead of the ZMP), ``stride_axes: heading``,
+``landing`` < 1 (clearance zero before the stride), ``touchdown_height``, ``lead_time`` with
+``lead_fade``, ``land_on_stride``, ``lateral_velocity_gain``, ``step_width``,
+``stride_per_speed`` (footnote 5) and ``speed_ramp``; eq. 22's r_P is the ZMP of the balance
+layer (before eq. 15) of the previous control tick.
 """
 from __future__ import annotations
 
