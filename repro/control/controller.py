@@ -116,8 +116,10 @@ class Controller:
         J_feet = [robot.body_jacobian_joints(f.body) for f in feet]
         points = np.vstack([robot.points_world(f.body, f.corners_local) for f in feet])
         hull = convex_hull(points)
-        zmp_balance = truncate_gaf_to_support(f_P_balance, r_C, hull, 0.0, cfg.gaf.zmp_margin).zmp
         z = truncate_gaf_to_support(f_P, r_C, hull, ground_z=0.0, margin=cfg.gaf.zmp_margin)
+        # the balance layer's ZMP (before eq. 15) differs only when floating-point forces moved the GAF
+        zmp_balance = z.zmp if np.array_equal(f_P_balance, f_P) else \
+            truncate_gaf_to_support(f_P_balance, r_C, hull, 0.0, cfg.gaf.zmp_margin).zmp
         f_S = distribute_contact_forces(z.f_P, z.zmp, points)  # eqs. 10-11
 
         # yaw moments, eqs. 19-21
