@@ -238,7 +238,7 @@ def _unit_of(loc: tuple) -> str:
     return f" [{info.description}]" if info is not None and info.description else ""
 
 
-def _format_error(source: str, err: ValidationError, raw: dict) -> str:
+def _format_error(source: str, err: ValidationError) -> str:
     e = err.errors()[0]
     loc = list(e["loc"])
     unit = ""
@@ -323,5 +323,5 @@ def config_from_dict(raw: dict, source: str = "<config>", overrides: list[str] |
     try:
         cfg = Config.model_validate(raw)
     except ValidationError as err:
-        raise ConfigError(_format_error(source, err, raw)) from None
+        raise ConfigError(_format_error(source, err)) from None
     return cfg

@@ -47,7 +47,6 @@ def stand(robot: Robot, knee: float, sink: float = 0.0, com_velocity=(0.0, 0.0, 
     skel.setPositions(q)
     if feet_y is not None:
         for side, sign in (("left", 1.0), ("right", -1.0)):
-            f = robot.feet[side]
             hip = np.asarray(skel.getBodyNode(f"{side}_hip_roll_link").getWorldTransform().translation())
             ankle = np.asarray(skel.getBodyNode(f"{side}_ankle_pitch_link").getWorldTransform().translation())
             length = hip[2] - ankle[2]

@@ -18,8 +18,8 @@ from pathlib import Path
 import numpy as np
 
 from repro.errors import ReproError
-from repro.plots.common import ACTUAL, DESIRED, PAGE_WIDTH, nearest_rows, new_figure, read_run, save_png, styled
-from repro.plots.squat import FIG6_TIMES, _min_span, _status_note
+from repro.plots.common import ACTUAL, DESIRED, PAGE_WIDTH, new_figure, read_run, save_png, styled
+from repro.plots.squat import _min_span, _status_note, fig6_frame_rows
 from repro.plots.stick import StickFigure, draw_balance_markers, draw_ground, draw_scale_bar, marker_legend_handles
 
 FIG8_SPACING = 0.6  # m between successive frames (side and front rows alike)
@@ -47,11 +47,7 @@ def fig8_squat_full_body(run_dir: Path, out_dir: Path) -> list[Path]:
     run = read_run(run_dir)
     arms = _arm_columns(run)
     stick = StickFigure.load(run.model_ref())
-    times = FIG6_TIMES
-    if run.t[-1] < FIG6_TIMES[-1]:  # a short or fallen run: the same number of frames over what there is
-        start = FIG6_TIMES[0] if run.t[-1] > FIG6_TIMES[0] + 0.5 else run.t[0]
-        times = np.linspace(start, run.t[-1], len(FIG6_TIMES))
-    rows = nearest_rows(run.t, times)
+    times, rows = fig6_frame_rows(run.t)
     x0, x1 = -0.5, (len(rows) - 1) * FIG8_SPACING + 0.35  # m, frames centred at k * spacing
     z0, z1 = -0.12, 1.62  # m, each row (the head reaches about 1.5 m)
     frames_h = PAGE_WIDTH * 2 * (z1 - z0) / (x1 - x0)  # in, equal scales in both directions

@@ -61,16 +61,21 @@ def fig7_squat(run_dir: Path, out_dir: Path) -> list[Path]:
     return [save_png(fig, Path(out_dir) / "fig7_squat.png")]
 
 
+def fig6_frame_rows(t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Frame times (s) over Fig. 6's 1-3 s and their trace rows; a short or fallen run gets as many over what there is."""
+    times = FIG6_TIMES
+    if t[-1] < FIG6_TIMES[-1]:
+        start = FIG6_TIMES[0] if t[-1] > FIG6_TIMES[0] + 0.5 else t[0]
+        times = np.linspace(start, t[-1], len(FIG6_TIMES))
+    return times, nearest_rows(t, times)
+
+
 @styled
 def fig6_squat_frames(run_dir: Path, out_dir: Path) -> list[Path]:
     """figures/fig6_squat_frames.png: side-view frames over 1-3 s with CoM, gCoM and both ZMPs."""
     run = read_run(run_dir)
     stick = StickFigure.load(run.model_ref())
-    times = FIG6_TIMES
-    if run.t[-1] < FIG6_TIMES[-1]:  # a short or fallen run: the same number of frames over what there is
-        start = FIG6_TIMES[0] if run.t[-1] > FIG6_TIMES[0] + 0.5 else run.t[0]
-        times = np.linspace(start, run.t[-1], len(FIG6_TIMES))
-    rows = nearest_rows(run.t, times)
+    times, rows = fig6_frame_rows(run.t)
     x0, x1 = -0.55, (len(rows) - 1) * FIG6_SPACING + 0.3  # m, frames start at 0
     z0, z1 = FIG6_ZOOM_Z - 0.11, 1.5  # m
     fig = new_figure(PAGE_WIDTH, PAGE_WIDTH * (z1 - z0) / (x1 - x0))  # equal scales in x and z
