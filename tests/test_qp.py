@@ -8,7 +8,7 @@ import pytest
 
 from repro.config import ControllerCfg, QpCfg, load_config
 from repro.control.distribution import centre_of_pressure, distribute_contact_forces
-from repro.control.qp import (_cop_reachable, commanded_force_checks, distribute, project_contact_forces,
+from repro.control.qp import (QpWorkspace, _cop_reachable, commanded_force_checks, distribute, project_contact_forces,
                               wrench_rows)
 from repro.control.support import convex_hull, inside_polygon, project_to_polygon
 from repro.control.yaw import yaw_contact_forces
@@ -168,6 +168,27 @@ def test_solve_time_is_a_fraction_of_the_control_period():
         wall.append(res.wall_s)
         solver.append(res.solver_s)
     assert np.median(solver) < 2e-4 and np.median(wall) < 2e-4
+
+
+def test_warm_started_workspace_gives_the_cold_answer_in_fewer_iterations():
+    """A slowly moving ZMP that leaves the support (levels 0 and 1): the run's warm-started daqp models
+    give the forces of a cold solve of each problem, and take fewer iterations in all."""
+    ws = QpWorkspace()
+    warm_its = cold_its = 0
+    levels = set()
+    for t in np.linspace(0.0, 1.0, 200):
+        f_P = np.array([80.0 * np.sin(6 * t), 40.0 * np.cos(5 * t), -600.0])
+        zmp = np.array([0.025 + 0.12 * np.sin(4 * t), 0.2 * np.sin(3 * t)])  # beyond the soles at the extremes
+        f_ref = distribute_contact_forces(f_P, zmp, FEET)
+        cold = project_contact_forces(f_ref, FEET, CFG, shortcut=False)
+        warm = project_contact_forces(f_ref, FEET, CFG, shortcut=False, workspace=ws)
+        assert warm.level == cold.level and warm.exitflag == 1
+        np.testing.assert_allclose(warm.f_S, cold.f_S, atol=FORCE_TOL)
+        warm_its += warm.iterations
+        cold_its += cold.iterations
+        levels.add(warm.level)
+    assert levels == {0, 1}
+    assert warm_its < 0.6 * cold_its
 
 
 def test_pinv_dispatch_is_the_identity_and_counts_pulls():

@@ -25,7 +25,7 @@ from repro.control.gaf import com_pd_force, desired_gaf, truncate_gaf_to_support
 from repro.control.rotations import rpy_from_matrix
 from repro.control.support import convex_hull
 from repro.control.swing import FloatingTarget, compensate_gaf, floating_point_forces
-from repro.control.qp import QpResult, distribute
+from repro.control.qp import QpResult, QpWorkspace, distribute
 from repro.control.torque import joint_torques
 from repro.control.yaw import heading_moment, swing_compensation_moment, yaw_contact_forces
 from repro.model.robot import Robot
@@ -80,6 +80,7 @@ class Controller:
                        for side in ("left", "right")}
         self.hat = robot.skel.getBodyNode("hat")
         self.pelvis = robot.skel.getBodyNode(0)
+        self.qp_workspace = QpWorkspace()  # daqp models warm-started from this run's previous ticks
 
     def compute(self, refs: References) -> Command:
         robot, cfg = self.robot, self.cfg
@@ -131,7 +132,7 @@ class Controller:
             tau_z += swing_compensation_moment(r_F_all, f_F_all, z.zmp)
         if tau_z != 0.0:
             f_S = f_S + yaw_contact_forces(tau_z, points)
-        f_S, qp = distribute(cfg, f_S, points)  # pinv: as is; qp: unilateral + friction (repro.control.qp)
+        f_S, qp = distribute(cfg, f_S, points, self.qp_workspace)  # pinv: as is; qp: unilateral + friction (repro.control.qp)
 
         J_S = np.vstack([robot.points_jacobian(f.body, f.corners_local, J) for f, J in zip(feet, J_feet)])
         tau = joint_torques(J_S, f_S, dq, self.damping) + tau_F  # eq. 12

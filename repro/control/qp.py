@@ -68,7 +68,7 @@ class QpResult:
     level: int  # fallback level, 0..4 (module docstring)
     exitflag: int  # daqp's exit flag of the accepted solve (1 optimal), 0 at level 4
     iterations: int  # daqp iterations summed over the attempts
-    solver_s: float  # daqp's own setup + solve time summed over the attempts, s
+    solver_s: float  # wall time of daqp's model update + solve, summed over the attempts, s
     wall_s: float  # wall-clock time of the whole distribution (matrices, solves), s
     cpu_s: float  # CPU time of this thread for the same (excludes preemption by other processes), s
 
@@ -151,7 +151,50 @@ def _cop_reachable(p: np.ndarray, q: np.ndarray) -> bool:
     return widest <= math.pi + 1e-12
 
 
-def project_contact_forces(f_ref: np.ndarray, points: np.ndarray, cfg: QpCfg, shortcut: bool = True) -> QpResult:
+class QpWorkspace:
+    """The daqp models of one controller, kept between its ticks (one per point count and level).
+
+    Each (alpha, level) gets a ``daqp.Model`` set up on its first tick and updated in place after
+    that: no workspace allocation per tick, and every solve starts from the active set of the
+    last solve of that model (daqp's warm start), which cuts the iterations from about 4 to about
+    1 (docs/qp.md). A model whose solve failed starts its next solve cold. One workspace belongs to
+    one run: a module-level cache would make a trace depend on the runs before it in the process.
+    The answers equal a cold ``daqp.solve`` of the same problem to 1e-12 N (test).
+    """
+
+    def __init__(self):
+        self._models: dict[tuple[int, int], list] = {}  # (alpha, level) -> [model, start warm]
+
+    def solve(self, key, H, c, A, upper, lower, sense, update_H: bool):
+        """daqp on one level's data: (x, exitflag, iterations, daqp update + solve wall time [s])."""
+        t0 = time.perf_counter()
+        entry = self._models.get(key)
+        if entry is None:
+            model = daqp.Model()
+            model.setup(H.copy(), c, A, upper, lower, sense.copy())
+            entry = self._models[key] = [model, True]
+        elif entry[1]:
+            entry[0].update(H=H if update_H else None, f=c, A=A, bupper=upper, blower=lower)
+        else:
+            entry[0].update(H=H.copy(), f=c, A=A, bupper=upper, blower=lower, sense=sense.copy())
+        x, _, exitflag, info = entry[0].solve()
+        entry[1] = exitflag == 1
+        return x, exitflag, int(info["iterations"]), time.perf_counter() - t0
+
+
+@lru_cache(maxsize=32)
+def _constants(alpha: int, faces: int, mu: float):
+    """Per point count: the pyramid G, the 6 x 3 alpha wrench rows' fixed entries, I, row weights' slots."""
+    G = _cone_rows(alpha, faces, mu)
+    E0 = wrench_rows(np.zeros((alpha, 2)))
+    eye = np.eye(3 * alpha)
+    for arr in (E0, eye):
+        arr.setflags(write=False)
+    return G, E0, eye, G[:faces, :2].copy(), mu * np.cos(np.pi / faces)
+
+
+def project_contact_forces(f_ref: np.ndarray, points: np.ndarray, cfg: QpCfg, shortcut: bool = True,
+                           workspace: QpWorkspace | None = None) -> QpResult:
     """The feasible contact forces (alpha x 3, N) nearest the paper's, with the same wrench (module docstring).
 
     ``f_ref`` (alpha x 3, N, force on the ground) are the paper's forces: eqs. 10-11 plus the yaw
@@ -159,48 +202,52 @@ def project_contact_forces(f_ref: np.ndarray, points: np.ndarray, cfg: QpCfg, sh
     targets of the equality rows are the wrench of f_ref: its sum (the GAF), its CoP (the ZMP) and
     its yaw moment. With ``shortcut`` a feasible f_ref is returned without calling the solver (it
     is the optimum, cost zero); ``shortcut=False`` always solves (the tests compare both).
+    ``workspace``: the run's QpWorkspace (warm-started models); None solves cold in a new one.
     """
     t0, c0 = time.perf_counter(), time.thread_time()
     f_ref = np.asarray(f_ref, dtype=float)
     points = np.asarray(points, dtype=float)
     alpha = len(points)
-    G = _cone_rows(alpha, cfg.cone_faces, cfg.mu)
+    G, E0, eye, G_xy, mu_in = _constants(alpha, cfg.cone_faces, cfg.mu)
     x_ref = f_ref.reshape(-1)
     if shortcut and x_ref[2::3].max() <= -cfg.fz_min and (G @ x_ref).max() <= 0.0:
         # f_ref meets every constraint: it is the optimum (zero cost), no solve needed
         return QpResult(f_ref.copy(), 0, 1, 0, 0.0, time.perf_counter() - t0, time.thread_time() - c0)
-    p = points[:, :2] - points[:, :2].mean(axis=0)  # about the centroid: well-scaled moment rows
-    E = wrench_rows(p)
+    if workspace is None:
+        workspace = QpWorkspace()
+    p = points[:, :2] - points[:, :2].sum(axis=0) / alpha  # about the centroid: well-scaled moment rows
+    E = E0.copy()  # wrench_rows(p), its four point-dependent rows filled in place
+    E[3, 2::3] = E[5, 1::3] = p[:, 0]
+    E[4, 2::3] = p[:, 1]
+    E[5, 0::3] = -p[:, 1]
     e = E @ x_ref
     n_z = -e[2]  # total normal force, N
-    mu_in = cfg.mu * np.cos(np.pi / cfg.cone_faces)
     # Which levels can hold (exact tests, so no level that could hold is skipped):
     # the vertical GAF row needs n_z >= alpha fz_min; the horizontal GAF rows need f_P,xy inside the
     # K-gon of n_z (the Minkowski sum of the points' pyramids); the CoP rows need the CoP of the
     # forces above fz_min, q = (n_z CoP - fz_min sum p_j) / (n_z - alpha fz_min), inside the hull.
     vertical_ok = n_z >= alpha * cfg.fz_min
-    gaf_ok = vertical_ok and (G[:cfg.cone_faces, :2] @ e[:2]).max() <= mu_in * n_z
+    gaf_ok = vertical_ok and (G_xy @ e[:2]).max() <= mu_in * n_z
     cop_ok = gaf_ok and (n_z - alpha * cfg.fz_min > 0 and _cop_reachable(p, -e[3:5] / (n_z - alpha * cfg.fz_min)))
     first = 0 if cop_ok else 1 if gaf_ok else 2 if vertical_ok else 3
-    row_weight = np.array([cfg.w_force, cfg.w_force, cfg.w_force, cfg.w_moment, cfg.w_moment, cfg.w_moment])
     iterations, solver_s = 0, 0.0
     for level in range(first, len(_LEVEL_ROWS)):
         hard, soft = _LEVEL_ROWS[level]
         A0, upper0, lower0, sense0 = _template(alpha, cfg.cone_faces, cfg.mu, cfg.fz_min, level)
-        H = np.eye(3 * alpha)
-        c = -x_ref
+        H, c = eye, -x_ref
         if len(soft):
-            Es, w = E[soft], row_weight[soft]
-            H += (Es.T * w) @ Es
+            Es = E[soft]
+            w = np.where(soft < 3, cfg.w_force, cfg.w_moment)
+            H = eye + (Es.T * w) @ Es
             c = c - Es.T @ (w * e[soft])
         A, upper, lower = A0.copy(), upper0.copy(), lower0.copy()
         n_eq = len(hard)
         if n_eq:
             A[-n_eq:] = E[hard]
             upper[-n_eq:] = lower[-n_eq:] = e[hard]
-        x, _, exitflag, info = daqp.solve(H, c, A, upper, lower, sense0.copy())
-        iterations += int(info["iterations"])
-        solver_s += float(info["setup_time"]) + float(info["solve_time"])
+        x, exitflag, its, dt = workspace.solve((alpha, level), H, c, A, upper, lower, sense0, update_H=len(soft) > 0)
+        iterations += its
+        solver_s += dt
         if exitflag == 1:
             return QpResult(np.asarray(x).reshape(alpha, 3), level, exitflag, iterations, solver_s,
                             time.perf_counter() - t0, time.thread_time() - c0)
@@ -208,7 +255,8 @@ def project_contact_forces(f_ref: np.ndarray, points: np.ndarray, cfg: QpCfg, sh
     return QpResult(f, len(_LEVEL_ROWS), 0, iterations, solver_s, time.perf_counter() - t0, time.thread_time() - c0)
 
 
-def distribute(cfg: ControllerCfg, f_S: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, QpResult | None]:
+def distribute(cfg: ControllerCfg, f_S: np.ndarray, points: np.ndarray,
+               workspace: QpWorkspace | None = None) -> tuple[np.ndarray, QpResult | None]:
     """The controller's last distribution step: the paper's forces as they are (``pinv``), or projected (``qp``).
 
     ``f_S`` (alpha x 3, N, on the ground) are the forces of eqs. 10-11 and 21. Returns the forces
@@ -216,7 +264,7 @@ def distribute(cfg: ControllerCfg, f_S: np.ndarray, points: np.ndarray) -> tuple
     """
     if cfg.distribution != "qp":
         return f_S, None
-    res = project_contact_forces(f_S, points, cfg.qp)
+    res = project_contact_forces(f_S, points, cfg.qp, workspace=workspace)
     return res.f_S, res
 
 
@@ -238,7 +286,7 @@ TRACE_COLUMNS = ["pull_corners", "cone_violations", "qp_fallback", "qp_wall_us",
 pull_corners: commanded points pulling (n_j < 0); cone_violations: pushing points commanded
 outside the contact model's Coulomb cone; qp_fallback: the QP's fallback level (0 all rows hard;
 NaN with pinv); qp_wall_us / qp_cpu_us / qp_solver_us: wall time, thread CPU time of the QP
-step, and daqp's own setup + solve time, us."""
+step, and the wall time of daqp's model update + solve, us."""
 
 
 def trace_values(cmd, cfg) -> list[float]:
