@@ -134,7 +134,8 @@ def plot_heatmap(table: pd.DataFrame, x: str, y: str, metric: str, out: Path, so
 
         ax.add_patch(Rectangle((xs.index(mark[x]) - 0.5, ys.index(mark[y]) - 0.5), 1.0, 1.0, fill=False,
                                edgecolor="white", linewidth=1.5))
-    ax.set_xticks(range(len(xs)), [f"{v:g}" if isinstance(v, (int, float)) else str(v) for v in xs])
+    ax.set_xticks(range(len(xs)), [f"{v:g}" if isinstance(v, (int, float)) else str(v) for v in xs],
+                  rotation=45 if len(xs) > 9 else 0)  # long axes: slanted labels do not overlap
     ax.set_yticks(range(len(ys)), [f"{v:g}" if isinstance(v, (int, float)) else str(v) for v in ys])
     ax.set_xlabel(_label(x, labels))
     ax.set_ylabel(_label(y, labels))
