@@ -153,3 +153,16 @@ def test_every_trace_column_has_a_stated_tolerance_that_catches_1cm(short_runs):
         tolerance_for(col, tols)
     for col in ("com_x", "com_y", "com_z", "base_z", "lfoot_x", "zmp_x"):
         assert tolerance_for(col, tols).tolerance < 0.01  # m
+
+
+def test_every_tolerance_pattern_is_the_rule_of_some_reference_column():
+    """First match wins, so a wide pattern listed before a narrow one shadows it (as `swing_*`, 1 mm,
+    once hid `swing_f*`, 1 N, from the swing forces): every pattern must be the rule of a column."""
+    from repro.regress import load_tolerances, tolerance_for
+
+    tolerances = load_tolerances()
+    used = set()
+    for ref in sorted(REFERENCE_DIR.glob("*.csv.gz")):
+        for column in pd.read_csv(ref, nrows=1).columns:
+            used.add(tolerance_for(column, tolerances).pattern)
+    assert [t.pattern for t in tolerances if t.pattern not in used] == []

@@ -1,7 +1,8 @@
 # Tolerances of `repro regress`: how far a fresh trace may differ from its stored reference
 # (data/reference/<config name>.csv.gz), column by column, as max |actual - expected| over the
 # compared rows. The first pattern (shell-style, fnmatch) that matches a column's name applies;
-# a column no pattern matches is an error, so every column has a stated tolerance.
+# a column no pattern matches is an error, so every column has a stated tolerance. A narrower
+# pattern goes before a wider one (a test fails when a pattern is shadowed).
 #
 # How they are sized (docs/reproduction.md): each is a physically small change, with 1 mm of
 # CoM, foot or base position as the unit of "small" (a tenth of the 1 cm shift the regression
@@ -30,6 +31,10 @@ columns:
     tolerance: 1.0
     unit: N
     reason: "scenario push: 1 N, far below the paper's 500-1500 N pushes; its timing must match"
+  - pattern: "zmp_balance_*"
+    tolerance: 0.001
+    unit: m
+    reason: "ZMP of the balance layer before eq. 15, like zmp_*_des: 1 mm"
   - pattern: "zmp_*"
     tolerance: 0.002
     unit: m
@@ -70,6 +75,10 @@ columns:
     tolerance: 0.001
     unit: m
     reason: "sole centre position: 1 mm"
+  - pattern: "swing_f*"
+    tolerance: 1.0
+    unit: N
+    reason: "floating-point PD force of eq. 14 on the swing sole (tens to hundreds of N): 1 N"
   - pattern: "swing_*"
     tolerance: 0.001
     unit: m
@@ -116,14 +125,6 @@ columns:
     tolerance: 0.001
     unit: m
     reason: "horizontal distance of eq. 22 driving the exchange at the 0.15 m stride: 1 mm"
-  - pattern: "swing_f*"
-    tolerance: 1.0
-    unit: N
-    reason: "floating-point PD force of eq. 14 on the swing sole (tens to hundreds of N): 1 N"
-  - pattern: "zmp_balance_*"
-    tolerance: 0.001
-    unit: m
-    reason: "ZMP of the balance layer before eq. 15, like zmp_*_des: 1 mm"
   - pattern: "yaw_moment"
     tolerance: 0.5
     unit: N m
