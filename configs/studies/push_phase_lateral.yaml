@@ -8,12 +8,12 @@ name: push_phase_lateral
 description: "Fig. 11 walking: survival after one 0.1 s push from the left (-y) or the right (+y) vs its force and start time"
 base: configs/push_walking.yaml
 set:
-  duration: 6.0                               # s: the push at 2.00-2.28 s, then >= 3.6 s of walking
+  duration: 8.0                               # s: the push at 4.00-4.28 s (the first push of Fig. 11; the start-up steps are over), then >= 3.6 s
   scenario.pushes:                            # one push; its force and start are set by the grid
-    - {start: 2.0, duration: 0.1, force: [0.0, 0.0, 0.0]}   # s, s, N (paper: 0.1 s pushes)
+    - {start: 4.0, duration: 0.1, force: [0.0, 0.0, 0.0]}   # s, s, N (paper: 0.1 s pushes)
 grid:
   scenario.pushes.0.force.1: [-1000, -800, -600, -400, -200, 200, 400, 600, 800, 1000]                # N, f_y (-: from the left)
-  scenario.pushes.0.start: [2.00, 2.04, 2.08, 2.12, 2.16, 2.20, 2.24, 2.28]                          # s
+  scenario.pushes.0.start: [4.00, 4.04, 4.08, 4.12, 4.16, 4.20, 4.24, 4.28]                          # s
 metric: survived                               # 1 when the run finished without a fall
 x: scenario.pushes.0.force.1
 y: scenario.pushes.0.start
