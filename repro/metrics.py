@@ -221,7 +221,37 @@ def run_metrics(trace: pd.DataFrame, meta: dict, min_duration: float) -> list[Me
     return [status,
             Metric("control ticks", ticks, ""),
             Metric("wall time", wall, "s", note=f"{meta['t_end'] / wall:.2f} x real time" if wall > 0 else "", volatile=True),
+            *energy_metrics(trace),
             ]
+
+
+ENERGY_RESIDUAL = 0.01  # max |E(t) - E(0) - W(t)| over the run, relative to the energy flow
+
+
+def energy_residual(trace: pd.DataFrame) -> tuple[float, float, float]:
+    """(max |E(t) - E(0) - W(t)| in J, its time in s, the energy flow at the end in J), repro.sim.energy.
+
+    NaN when the trace has no energy columns or the contact work is not known (DART's contact).
+    """
+    cols = ("energy_change", "work_joints", "work_contact", "work_push", "work_flow")
+    if any(c not in trace.columns for c in cols) or not len(trace) or trace.work_contact.isna().all():
+        return float("nan"), float("nan"), float("nan")
+    r = (trace.energy_change - (trace.work_joints + trace.work_contact + trace.work_push)).abs()
+    i = int(r.to_numpy().argmax())
+    return float(r.iloc[i]), float(trace.t.iloc[i]), float(trace.work_flow.iloc[-1])
+
+
+def energy_metrics(trace: pd.DataFrame) -> list[Metric]:
+    """Energy bookkeeping: the work done on the robot against its energy change (repro.sim.energy)."""
+    res, t_res, flow = energy_residual(trace)
+    if not np.isfinite(res):
+        if "energy_change" in trace.columns:
+            return [Metric("energy balance", float("nan"), "%", note="not checked: DART's contact solver does work the book does not see")]
+        return []
+    ratio = res / flow if flow > 0 else float("nan")
+    return [Metric("energy balance: max residual / energy flow", 100 * ratio, "%", f"<= {100 * ENERGY_RESIDUAL:g} %",
+                   _passed(ratio, ratio <= ENERGY_RESIDUAL),
+                   f"residual E(t) - E(0) - W(t): {res:.3g} J at t = {t_res:.2f} s, of a {flow:.4g} J flow (what is not booked: DART's joint limits, integration error)")]
 
 
 def _zmp_note(trace: pd.DataFrame, worst_out: float) -> str:

@@ -20,6 +20,7 @@ from repro.config import Config
 from repro.control.controller import Controller
 from repro.control.distribution import centre_of_pressure
 from repro.control import qp as qp_trace
+from repro.sim import energy
 from repro.control.rotations import quaternion_from_matrix, rpy_from_matrix
 from repro.model.pose import stand
 from repro.model.robot import load_robot
@@ -66,7 +67,8 @@ class Logger:
 
     def __init__(self, robot, scenario):
         self.robot, self.scenario = robot, scenario
-        self.columns = trace_columns(robot.joint_names, list(qp_trace.TRACE_COLUMNS) + list(scenario.extra_columns))
+        self.columns = trace_columns(robot.joint_names, list(qp_trace.TRACE_COLUMNS) + energy.COLUMNS
+                                     + list(scenario.extra_columns))
         self.rows: list[np.ndarray] = []
         self.grf_sum = np.zeros(3)
         self.push_sum = np.zeros(3)
@@ -79,7 +81,7 @@ class Logger:
         self.push_sum += push
         self.n += 1
 
-    def row(self, t, refs, cmd, contact, tau) -> None:
+    def row(self, t, refs, cmd, contact, tau, energy_values) -> None:
         r = self.robot
         n = max(self.n, 1)
         grf, push = self.grf_sum / n, self.push_sum / n
@@ -102,7 +104,7 @@ class Logger:
         vals = [t, *com, *v, *refs.com, refs.com_velocity[0], *grf, *zmp, *cmd.zmp_des,
                 *hat_rpy, *refs.torso_rpy, *base, *quaternion_from_matrix(R_p), rpy_from_matrix(R_p)[2],
                 *feet, *self.scenario.swing_target(), *push, *q, *dq, *tau,
-                *qp_trace.trace_values(cmd, self.scenario.cfg), *self.scenario.extra_values()]
+                *qp_trace.trace_values(cmd, self.scenario.cfg), *energy_values, *self.scenario.extra_values()]
         self.rows.append(np.asarray(vals, dtype=float))
 
 
@@ -138,6 +140,7 @@ def run_config(cfg: Config, out: Path, progress=None) -> RunResult:
     scenario = SCENARIOS[cfg.scenario.type](cfg, robot)
     scenario.start()
     logger = Logger(robot, scenario)
+    book = energy.EnergyBook(robot, cfg.sim.physics_step, sim.contact)
 
     dt = cfg.sim.physics_step
     n_steps = int(round(cfg.duration / dt))
@@ -163,7 +166,7 @@ def run_config(cfg: Config, out: Path, progress=None) -> RunResult:
             sim.tau = cmd.tau
             timing["controller_s"] += time.perf_counter() - t0
         if k % log_every == 0:
-            logger.row(t, refs, cmd, contact, sim.tau)
+            logger.row(t, refs, cmd, contact, sim.tau, book.values())
             reason = _fallen(robot, com0_z) or sim.fall_reason()
             if reason is not None:
                 status = "diverged" if reason.startswith("diverged") else "fell"
@@ -177,10 +180,12 @@ def run_config(cfg: Config, out: Path, progress=None) -> RunResult:
         contact = sim.contact.evaluate()
         sim.contact.apply(contact)
         t1 = time.perf_counter()
+        book.step(contact, sim.tau, sim.push)  # energy bookkeeping, outside the timed parts
+        t1b = time.perf_counter()
         sim.step_dynamics()
         t2 = time.perf_counter()
         timing["contact_s"] += t1 - t0
-        timing["physics_s"] += t2 - t1
+        timing["physics_s"] += t2 - t1b
         logger.accumulate(contact, sim.push)
     wall = time.perf_counter() - wall0
     if progress is not None:

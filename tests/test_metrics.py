@@ -152,7 +152,9 @@ def test_squat_metrics_on_a_short_run(short_squat):
     names = [m.name for m in a.metrics]
     assert a.scenario == "squat" and a.claim
     assert a.metrics[0].essential and a.metrics[0].passed is False and a.verdict == "not reproduced"
-    assert len(a.criteria) == 7
+    assert len(a.criteria) == 8
+    energy = a.metrics[names.index("energy balance: max residual / energy flow")]
+    assert energy.passed and energy.value < 0.1  # % of the energy flow
     zmp = a.metrics[names.index("measured ZMP inside the support polygon")]
     assert zmp.value == pytest.approx(100.0) and zmp.passed
     ticks = a.metrics[names.index("control ticks")]

@@ -112,6 +112,15 @@ columns:
     tolerance: .inf
     unit: us
     reason: "wall-clock timing differs from run to run: not compared"
+  # ... the energy bookkeeping (repro.sim.energy) ...
+  - pattern: "energy_change"
+    tolerance: 0.5
+    unit: J
+    reason: "E(t) - E(0): 0.5 J is m g x 0.7 mm of CoM height, below the 1 mm unit of small"
+  - pattern: "work_*"
+    tolerance: 0.5
+    unit: J
+    reason: "cumulative works and energy flow on the robot: 0.5 J, like energy_change"
   # ... and the walking scenario's state
   - pattern: "stance"
     tolerance: 0.0

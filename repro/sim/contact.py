@@ -27,6 +27,7 @@ class ContactState:
     forces: np.ndarray  # (n_feet*4) x 3 forces of the ground on the robot, N
     active: np.ndarray  # bool per corner
     origins: np.ndarray | None = None  # n_feet x 3 foot body origins at evaluation, m (None: ask DART)
+    velocities: np.ndarray | None = None  # (n_feet*4) x 3 corner velocities at evaluation, m/s (None: not known)
 
 
 class CornerSprings:
@@ -97,7 +98,7 @@ class CornerSprings:
                 anchor[:] = np.where(slip[:, None], P[:, :2] + ft / c.tangential_stiffness, anchor)
         if not all(act):
             F[~active] = 0.0
-        return ContactState(P, F, active, O)
+        return ContactState(P, F, active, O, V)
 
     def apply(self, state: ContactState) -> None:
         """Add the corner forces to the feet as one force and one moment per foot (world frame).
