@@ -32,15 +32,22 @@ forces and of the push on the robot; and the energy flow, the sum over steps of 
 
 
 class EnergyBook:
-    """Running energy balance of one run; ``step`` before each physics step, ``values`` at a log row."""
+    """Running energy balance of one run; ``step`` before each physics step, ``values`` at a log row.
+
+    Hot path (once per physics step, about 5 us): one joint-rate read from DART and four dot
+    products. The arrays given to ``step`` are kept, not copied: the runner replaces, never
+    mutates, its torque, push and contact arrays.
+    """
 
     def __init__(self, robot: Robot, dt: float, contact_model):
         self.robot, self.dt, self.contact_model = robot, dt, contact_model
         self.pelvis = robot.skel.getBodyNode(0)
         self.sees_contact = hasattr(contact_model, "_corners")  # corner springs: forces and velocities known
         self.e0 = self.energy()
-        self.work = np.zeros(4)  # J: joints, contact, push, flow
-        self._pending = None  # the step taken last, waiting for the velocities after it
+        self.work = [0.0, 0.0, 0.0, 0.0]  # J: joints, contact, push, flow
+        # the step taken last, waiting for the velocities after it: (tau, tau . dq_before,
+        # corner forces or None, forces . v_before, push or None, push . v_pelvis_before)
+        self._pending = None
 
     def energy(self) -> float:
         """E = T + m g z_C (J)."""
@@ -54,12 +61,16 @@ class EnergyBook:
         dq = self.robot.velocities()[6:]
         p = self._pending
         if p is not None:
-            tau, dq0, forces, v0, push, vp0 = p
+            tau, p_j, forces, p_c, push, p_p = p
             h = 0.5 * self.dt
-            w_j = h * float(tau @ (dq0 + dq))
-            w_c = h * float(np.sum(forces * (v0 + corner_velocities))) if forces is not None else np.nan
-            w_p = h * float(push @ (vp0 + self._pelvis_velocity())) if vp0 is not None else 0.0
-            self.work += (w_j, w_c, w_p, abs(w_j) + abs(w_c) + abs(w_p))
+            w_j = h * (p_j + float(tau @ dq))
+            w_c = h * (p_c + float(np.vdot(forces, corner_velocities))) if forces is not None else np.nan
+            w_p = h * (p_p + float(push @ self._pelvis_velocity())) if push is not None else 0.0
+            w = self.work
+            w[0] += w_j
+            w[1] += w_c
+            w[2] += w_p
+            w[3] += abs(w_j) + abs(w_c) + abs(w_p)
             self._pending = None
         return dq
 
@@ -67,9 +78,10 @@ class EnergyBook:
         """Before a physics step with these contact state, joint torques (N m) and push (N)."""
         seen = self.sees_contact and contact.velocities is not None
         dq = self._settle(contact.velocities if seen else None)
-        vp = self._pelvis_velocity() if push.any() else None
-        self._pending = (np.array(tau, dtype=float), dq, contact.forces if seen else None,
-                         contact.velocities if seen else None, np.array(push, dtype=float), vp)
+        forces = contact.forces if seen else None
+        pushed = any(push.tolist())
+        self._pending = (tau, float(tau @ dq), forces, float(np.vdot(forces, contact.velocities)) if seen else 0.0,
+                         push if pushed else None, float(push @ self._pelvis_velocity()) if pushed else 0.0)
 
     def values(self) -> list[float]:
         """The COLUMNS at the current state (the step just taken settled first)."""
