@@ -17,6 +17,8 @@ sim:
     tangential_stiffness: 1.0e5  # N/m
     tangential_damping: 300.0    # N s/m
     friction: 1.0
+  ankle_damping: 20.0     # N m s/rad, departure: passive ankle damping (without it a sole rolled onto an edge
+                          # spins into DART's 30 rad/s joint velocity limit: docs/walking.md)
 initial:                  # the documented initial state: the symmetric exchange instant of SWC
   knee: 0.85              # rad: CoM near the walking height
   feet_y: 0.05            # m, sole centres 0.10 m apart

@@ -43,6 +43,7 @@ class SimCfg(Section):
     control_period: float = F(0.001, "s", gt=0, le=0.05)
     log_period: float = F(0.005, "s", gt=0)
     contact: ContactCfg = ContactCfg()
+    ankle_damping: float = F(0.0, "N m s/rad, passive viscous damping in every ankle joint, integrated by DART (a model departure; 0: none, as the paper's model)", ge=0)
 
 
 class InitialCfg(Section):

@@ -69,3 +69,28 @@ def test_energy_metric_fails_when_work_goes_unbooked():
     assert energy_metrics(_balance_trace(1.0))[0].passed
     m = energy_metrics(_balance_trace(1.5))[0]
     assert m.passed is False and m.value > 100 * ENERGY_RESIDUAL
+
+
+def test_passive_ankle_damping_is_booked_as_joint_work():
+    """sim.ankle_damping: DART damps the ankles (implicitly); the book counts that work, so the
+    balance still closes, and the spinning ankles lose a measurable amount of energy."""
+    robot = load_robot("model_i")
+    q = robot.positions()
+    q[5] = 1.0
+    robot.skel.setPositions(q)
+    dq = robot.skel.getVelocities()
+    ankles = [i for i in range(6, robot.skel.getNumDofs()) if "ankle" in robot.skel.getDof(i).getName()]
+    dq[ankles] = 5.0  # rad/s
+    robot.skel.setVelocities(dq)
+    sim = Simulation(robot, SimCfg(ankle_damping=20.0))
+    assert robot.skel.getDof(ankles[0]).getDampingCoefficient() == 20.0
+    book = EnergyBook(robot, sim.cfg.physics_step, sim.contact)
+    for _ in range(STEPS):
+        contact = sim.contact.evaluate()
+        sim.contact.apply(contact)
+        book.step(contact, sim.tau, sim.push)
+        sim.step_dynamics()
+    d_e, w_j, w_c, w_p, flow = book.values()
+    drift = _drift(robot, sim.cfg.physics_step)
+    assert w_j < -0.1  # J: damping only takes energy out
+    assert d_e - drift == pytest.approx(w_j, abs=0.01 * abs(w_j))

@@ -266,10 +266,16 @@ def test_footprints_match_the_controllers_support_exchanges(real_run):
     i = np.flatnonzero(np.diff(df["touchdowns"].to_numpy()) > 0) + 1
     exchanges = [(("left", "right")[int(df["stance"].iloc[k])], df["t"].iloc[k]) for k in i]
     assert len(exchanges) >= 4  # a step every ~0.25 s
-    prints = [p for p in touchdowns(df, DT) if not p.initial]
-    assert len(prints) == len(exchanges)
-    for p, (side, t) in zip(prints, exchanges):
-        assert p.side == side and abs(p.t - t) <= EXCHANGE_TOL, (p, side, t)
+    # an exchange may come a few ms before the sole's contact flag (touchdown_height), so a footprint
+    # and its exchange can fall on either side of the window's edges: match within EXCHANGE_TOL
+    prints = [p for p in touchdowns(run.trace, DT) if not p.initial]  # the whole run: no contact cut at the edges
+    inner = [p for p in prints if 1.6 + EXCHANGE_TOL < p.t < 3.2 - EXCHANGE_TOL]
+    assert len(inner) >= len(exchanges) - 2
+    for p in inner:
+        assert any(p.side == side and abs(p.t - t) <= EXCHANGE_TOL + 1e-9 for side, t in exchanges), (p, exchanges)
+    for side, t in exchanges:
+        if 1.6 + EXCHANGE_TOL < t < 3.2 - EXCHANGE_TOL:
+            assert any(p.side == side and abs(p.t - t) <= EXCHANGE_TOL + 1e-9 for p in prints), (side, t, prints)
 
 
 def test_the_logged_push_is_recovered_from_a_real_run(real_run):

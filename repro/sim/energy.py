@@ -26,7 +26,8 @@ from repro.model.robot import Robot
 
 G = 9.81  # m/s^2
 COLUMNS = ["energy_change", "work_joints", "work_contact", "work_push", "work_flow"]
-"""Trace columns (J, since t = 0): E(t) - E(0); the works of the joint torques, of the contact
+"""Trace columns (J, since t = 0): E(t) - E(0); the works of the joint torques (with the joints'
+passive damping, ``sim.ankle_damping``, at DART's implicit force -c dq_after), of the contact
 forces and of the push on the robot; and the energy flow, the sum over steps of |joint power| +
 |contact power| + |push power| times dt, the scale the residual is measured against."""
 
@@ -45,8 +46,12 @@ class EnergyBook:
         self.sees_contact = hasattr(contact_model, "_corners")  # corner springs: forces and velocities known
         self.e0 = self.energy()
         self.work = [0.0, 0.0, 0.0, 0.0]  # J: joints, contact, push, flow
+        skel = robot.skel
+        c = np.array([skel.getDof(i).getDampingCoefficient() for i in range(6, skel.getNumDofs())])
+        self.damping = c if c.any() else None  # N m s/rad per joint: DART's passive joint damping
         # the step taken last, waiting for the velocities after it: (tau, tau . dq_before,
-        # corner forces or None, forces . v_before, push or None, push . v_pelvis_before)
+        # corner forces or None, forces . v_before, push or None, push . v_pelvis_before,
+        # dq_before when joints are damped)
         self._pending = None
 
     def energy(self) -> float:
@@ -61,9 +66,11 @@ class EnergyBook:
         dq = self.robot.velocities()[6:]
         p = self._pending
         if p is not None:
-            tau, p_j, forces, p_c, push, p_p = p
+            tau, p_j, forces, p_c, push, p_p, dq0 = p
             h = 0.5 * self.dt
             w_j = h * (p_j + float(tau @ dq))
+            if dq0 is not None:  # DART's damping force is implicit: -c dq_after, at the mean rate
+                w_j -= h * float((self.damping * dq) @ (dq0 + dq))
             w_c = h * (p_c + float(np.vdot(forces, corner_velocities))) if forces is not None else np.nan
             w_p = h * (p_p + float(push @ self._pelvis_velocity())) if push is not None else 0.0
             w = self.work
@@ -81,7 +88,8 @@ class EnergyBook:
         forces = contact.forces if seen else None
         pushed = any(push.tolist())
         self._pending = (tau, float(tau @ dq), forces, float(np.vdot(forces, contact.velocities)) if seen else 0.0,
-                         push if pushed else None, float(push @ self._pelvis_velocity()) if pushed else 0.0)
+                         push if pushed else None, float(push @ self._pelvis_velocity()) if pushed else 0.0,
+                         dq if self.damping is not None else None)
 
     def values(self) -> list[float]:
         """The COLUMNS at the current state (the step just taken settled first)."""
