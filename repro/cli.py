@@ -206,16 +206,25 @@ def verify(json_out: Optional[Path] = typer.Option(None, "--json", help="also wr
     raise typer.Exit(1 if failed else 0)
 
 
+# options shared by reproduce-all, report (all of them) and regress (--reference-dir)
+CONFIGS_OPT = typer.Option(CONFIG_DIR, "--configs", help="folder of the figure configs")
+RUNS_OPT = typer.Option(REPO_ROOT / "runs", "--runs", help="folder of the run folders")
+FIGURES_OPT = typer.Option(REPO_ROOT / "figures", "--figures", help="where the figures go")
+REPORT_OPT = typer.Option(REPO_ROOT / "REPORT.md", "--report", help="the report to write")
+REFERENCE_DIR_OPT = typer.Option(None, "--reference-dir", help="stored references (default data/reference)")
+README_OPT = typer.Option(False, "--readme", help="also rewrite README.md's results block")
+
+
 @app.command("reproduce-all")
 def reproduce_all_cmd(force: bool = typer.Option(False, "--force", help="rerun every config, ignoring the cache"),
                       jobs: Optional[int] = typer.Option(None, "--jobs", min=1, help="parallel runs (default: one per core)"),
                       set_: Optional[List[str]] = typer.Option(None, "--set", help="override for every config (part of the cache key), e.g. --set duration=2"),
-                      configs: Path = typer.Option(CONFIG_DIR, "--configs", help="folder of the figure configs"),
-                      runs: Path = typer.Option(REPO_ROOT / "runs", "--runs", help="folder of the run folders"),
-                      figures: Path = typer.Option(REPO_ROOT / "figures", "--figures", help="where the figures go"),
-                      report_path: Path = typer.Option(REPO_ROOT / "REPORT.md", "--report", help="the report to write"),
-                      reference_dir: Optional[Path] = typer.Option(None, "--reference-dir", help="stored references (default data/reference)"),
-                      readme: bool = typer.Option(False, "--readme", help="also rewrite README.md's results block")):
+                      configs: Path = CONFIGS_OPT,
+                      runs: Path = RUNS_OPT,
+                      figures: Path = FIGURES_OPT,
+                      report_path: Path = REPORT_OPT,
+                      reference_dir: Optional[Path] = REFERENCE_DIR_OPT,
+                      readme: bool = README_OPT):
     """Run every config in configs/ (in parallel, reusing cached runs), regenerate figures/ and REPORT.md."""
     from repro.reproduce import reproduce_all
 
@@ -232,12 +241,12 @@ def reproduce_all_cmd(force: bool = typer.Option(False, "--force", help="rerun e
 
 
 @app.command()
-def report(configs: Path = typer.Option(CONFIG_DIR, "--configs", help="folder of the figure configs"),
-           runs: Path = typer.Option(REPO_ROOT / "runs", "--runs", help="folder of the run folders"),
-           figures: Path = typer.Option(REPO_ROOT / "figures", "--figures", help="where the figures go"),
-           report_path: Path = typer.Option(REPO_ROOT / "REPORT.md", "--report", help="the report to write"),
-           reference_dir: Optional[Path] = typer.Option(None, "--reference-dir", help="stored references (default data/reference)"),
-           readme: bool = typer.Option(False, "--readme", help="also rewrite README.md's results block")):
+def report(configs: Path = CONFIGS_OPT,
+           runs: Path = RUNS_OPT,
+           figures: Path = FIGURES_OPT,
+           report_path: Path = REPORT_OPT,
+           reference_dir: Optional[Path] = REFERENCE_DIR_OPT,
+           readme: bool = README_OPT):
     """Regenerate figures/ and REPORT.md from the runs already in runs/ (never simulates)."""
     from repro.reproduce import reproduce_all
 
@@ -262,7 +271,7 @@ def _write_readme(summary, report_path: Path, reference_dir: Optional[Path]) -> 
 def regress(name: str = typer.Argument("all", help="config name (configs/NAME.yaml), or all"),
             update: bool = typer.Option(False, "--update", help="rerun NAME and store it as its reference: the only way one is written"),
             duration: Optional[float] = typer.Option(None, "--duration", min=0.0, help="run only S seconds and compare the reference's first S seconds"),
-            reference_dir: Optional[Path] = typer.Option(None, "--reference-dir", help="stored references (default data/reference)")):
+            reference_dir: Optional[Path] = REFERENCE_DIR_OPT):
     """Rerun configs and compare them with data/reference/NAME.csv.gz; exit 1 on a mismatch, 2 without a reference."""
     from repro.errors import TraceMismatch
     from repro.regress import REFERENCE_PERIOD, ReferenceMissing, regress as run_regress, update_reference

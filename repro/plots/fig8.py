@@ -20,7 +20,8 @@ import numpy as np
 from repro.errors import ReproError
 from repro.plots.common import ACTUAL, DESIRED, PAGE_WIDTH, new_figure, read_run, save_png, styled
 from repro.plots.squat import _min_span, _status_note, fig6_frame_rows
-from repro.plots.stick import StickFigure, draw_balance_markers, draw_ground, draw_scale_bar, marker_legend_handles
+from repro.plots.stick import (StickFigure, draw_balance_markers, draw_ground, draw_scale_bar, finish_frame_axes,
+                               frame_legend, marker_legend_handles)
 
 FIG8_SPACING = 0.6  # m between successive frames (side and front rows alike)
 ARM_JOINTS = ("shoulder_pitch", "elbow_pitch", "wrist_pitch")  # the left arm's joints that move most, plotted
@@ -69,13 +70,9 @@ def fig8_squat_full_body(run_dir: Path, out_dir: Path) -> list[Path]:
         ax.text(x0 + 0.02, 1.52, f"({'xy'[h]} to the right)", ha="left", va="top", fontsize=6)
         if view == "side":
             draw_scale_bar(ax, x0 + 0.02, 1.3)
-        ax.set_xlim(x0, x1)
-        ax.set_ylim(z0, z1)
-        ax.set_aspect("equal")
-        ax.set_axis_off()
+        finish_frame_axes(ax, x0, x1, z0, z1)
     handles = marker_legend_handles()
-    fig.legend(handles, [hd.get_label() for hd in handles], loc="lower center", ncol=4, bbox_to_anchor=(0.5, 1.0),
-               handletextpad=0.3, columnspacing=1.5)
+    frame_legend(fig, handles, 4)
     # time series: CoM z, CoM x, ZMP x with references, and the left arm's joints
     t = run.t
     grid = fig.add_gridspec(2, 2, left=0.08, right=0.98, bottom=0.06 * 7 / (frames_h + series_h) + 0.01,

@@ -25,7 +25,8 @@ from repro.errors import ReproError
 from repro.plots.common import (ACTUAL, COLUMN_WIDTH, DESIRED, PAGE_WIDTH, Run, nearest_rows, new_figure,
                                 read_run, save_png, styled)
 from repro.plots.squat import _min_span
-from repro.plots.stick import StickFigure, draw_balance_markers, draw_ground, draw_scale_bar, marker_legend_handles
+from repro.plots.stick import (StickFigure, draw_balance_markers, draw_ground, draw_scale_bar, finish_frame_axes,
+                               frame_legend, marker_legend_handles)
 
 SOLE_CENTRE = {"color": "tab:blue", "linestyle": "-."}  # the support sole's measured centre
 COM_DES = {"color": "0.5", "linestyle": ":"}  # the controller's CoM reference, when it differs from the sole
@@ -140,13 +141,9 @@ def fig9_reach_frames(run_dir: Path, out_dir: Path) -> list[Path]:
         ax.text(x0 + 0.02, 1.37, f"({'xy'[h]} to the right)", ha="left", va="top", fontsize=6)
         if view == "side":
             draw_scale_bar(ax, x0 + 0.02, 1.1)
-        ax.set_xlim(x0, x1)
-        ax.set_ylim(z0, z1)
-        ax.set_aspect("equal")
-        ax.set_axis_off()
+        finish_frame_axes(ax, x0, x1, z0, z1)
     handles = marker_legend_handles() + [Line2D([], [], **TARGET, label="swing target $r_F$.d")]
-    fig.legend(handles, [h.get_label() for h in handles], loc="lower center", ncol=5, bbox_to_anchor=(0.5, 1.0),
-               handletextpad=0.3, columnspacing=1.5)
+    frame_legend(fig, handles, 5)
     status_note(fig, run)
     return [save_png(fig, Path(out_dir) / "fig9_reach_frames.png")]
 

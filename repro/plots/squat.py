@@ -19,7 +19,7 @@ import numpy as np
 from repro.plots.common import (ACTUAL, COLUMN_WIDTH, DESIRED, PAGE_WIDTH, Run, nearest_rows, new_figure,
                                 read_run, save_png, styled)
 from repro.plots.stick import (StickFigure, draw_balance_markers, draw_ground, draw_scale_bar, draw_sole_zoom,
-                               marker_legend_handles)
+                               finish_frame_axes, frame_legend, marker_legend_handles)
 
 # Fig. 7 panels: (trace column, desired column, symbol, unit, minimum span of the y axis).
 # The minimum span keeps a signal that is nearly constant (y_C) from being blown up to noise.
@@ -93,13 +93,9 @@ def fig6_squat_frames(run_dir: Path, out_dir: Path) -> list[Path]:
     draw_scale_bar(ax, x0 + 0.02, 1.25)
     strip_left = -FIG6_ZOOM * 0.1  # m: left of the first strip (half a sole, 0.075 m, magnified, and a gap)
     ax.text(strip_left, FIG6_ZOOM_Z, f"soles ×{FIG6_ZOOM:g}", ha="right", va="center", fontsize=6)
-    ax.set_xlim(x0, x1)
-    ax.set_ylim(z0, z1)
-    ax.set_aspect("equal")
-    ax.set_axis_off()
+    finish_frame_axes(ax, x0, x1, z0, z1)
     handles = marker_legend_handles()
-    fig.legend(handles, [h.get_label() for h in handles], loc="lower center", ncol=4, bbox_to_anchor=(0.5, 1.0),
-               handletextpad=0.3, columnspacing=1.5)
+    frame_legend(fig, handles, 4)
     _status_note(fig, run)
     return [save_png(fig, Path(out_dir) / "fig6_squat_frames.png")]
 

@@ -178,3 +178,17 @@ def draw_ground(ax, x0: float, x1: float) -> None:
     ax.plot([x0, x1], [0.0, 0.0], color="black", lw=0.8, zorder=1)
     ax.add_patch(Rectangle((x0, -0.04), x1 - x0, 0.04, facecolor="none", edgecolor="0.5", hatch="////",
                            lw=0.0, zorder=0))
+
+
+def finish_frame_axes(ax, x0: float, x1: float, z0: float, z1: float) -> None:
+    """An axes of stick-figure frames: limits (m), equal scales, no axis lines."""
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(z0, z1)
+    ax.set_aspect("equal")
+    ax.set_axis_off()
+
+
+def frame_legend(fig, handles, ncol: int) -> None:
+    """The markers' legend in one row above a figure of frames."""
+    fig.legend(handles, [h.get_label() for h in handles], loc="lower center", ncol=ncol, bbox_to_anchor=(0.5, 1.0),
+               handletextpad=0.3, columnspacing=1.5)

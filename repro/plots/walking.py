@@ -38,7 +38,7 @@ from repro.plots.common import (ACTUAL, COLUMN_WIDTH, DESIRED, PAGE_WIDTH, Run, 
                                 read_run, save_png, styled)
 from repro.plots.reach import status_note
 from repro.plots.stick import (LIMB_COLOUR, StickFigure, draw_balance_markers, draw_ground, draw_scale_bar,
-                               marker_legend_handles)
+                               finish_frame_axes, frame_legend, marker_legend_handles)
 
 PUSH_SHADE = {"color": "mistyrose", "lw": 0, "zorder": 0}  # time intervals of the pushes
 PUSH_COLOUR = "tab:red"
@@ -302,14 +302,10 @@ def fig11_push_walking_frames(run_dir: Path, out_dir: Path) -> list[Path]:
                 va="center")
         if r == 0:
             draw_scale_bar(ax, x0 + 0.2, 1.25)
-        ax.set_xlim(x0, x1)
-        ax.set_ylim(z0, z1)
-        ax.set_aspect("equal")
-        ax.set_axis_off()
+        finish_frame_axes(ax, x0, x1, z0, z1)
     handles = marker_legend_handles() + [Line2D([], [], color=PUSH_COLOUR, marker=r"$\rightarrow$", ms=9, ls="none",
                                                 label="push on the base")]
-    fig.legend(handles, [hd.get_label() for hd in handles], loc="lower center", ncol=5, bbox_to_anchor=(0.5, 1.0),
-               handletextpad=0.3, columnspacing=1.5)
+    frame_legend(fig, handles, 5)
     status_note(fig, run)
     return [save_png(fig, Path(out_dir) / "fig11_push_walking_frames.png")]
 

@@ -71,6 +71,10 @@ class CornerSprings:
         V = V6[..., 3:] + cross_rows(V6[..., :3], P - o)
         return P.reshape(-1, 3), V.reshape(-1, 3), O
 
+    def corner_velocities(self) -> np.ndarray:
+        """Velocities of all corners now ((n_feet*4) x 3, m/s, world), as ``evaluate`` records them."""
+        return self._corners()[1]
+
     def evaluate(self) -> ContactState:
         """Corner forces of the ground on the robot for the current state (module docstring)."""
         c = self.cfg

@@ -41,9 +41,10 @@ class EnergyBook:
     """
 
     def __init__(self, robot: Robot, dt: float, contact_model):
-        self.robot, self.dt, self.contact_model = robot, dt, contact_model
+        self.robot, self.dt = robot, dt
         self.pelvis = robot.skel.getBodyNode(0)
-        self.sees_contact = hasattr(contact_model, "_corners")  # corner springs: forces and velocities known
+        # corner springs: forces and corner velocities known; DART's contact: its work is not booked
+        self.corner_velocities = getattr(contact_model, "corner_velocities", None)
         self.e0 = self.energy()
         self.work = [0.0, 0.0, 0.0, 0.0]  # J: joints, contact, push, flow
         skel = robot.skel
@@ -83,7 +84,7 @@ class EnergyBook:
 
     def step(self, contact, tau: np.ndarray, push: np.ndarray) -> None:
         """Before a physics step with these contact state, joint torques (N m) and push (N)."""
-        seen = self.sees_contact and contact.velocities is not None
+        seen = contact.velocities is not None
         dq = self._settle(contact.velocities if seen else None)
         forces = contact.forces if seen else None
         pushed = any(push.tolist())
@@ -94,6 +95,6 @@ class EnergyBook:
     def values(self) -> list[float]:
         """The COLUMNS at the current state (the step just taken settled first)."""
         if self._pending is not None:
-            v = self.contact_model._corners()[1] if self._pending[2] is not None else None
+            v = self.corner_velocities() if self._pending[2] is not None else None
             self._settle(v)
         return [self.energy() - self.e0, *self.work]
