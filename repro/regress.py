@@ -14,8 +14,6 @@ import fnmatch
 import gzip
 import io
 import json
-import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -24,7 +22,7 @@ import pandas as pd
 import yaml
 
 from repro.errors import ConfigError, ReproError, TraceMismatch
-from repro.traces import FLOAT_FORMAT, read_meta, read_trace
+from repro.traces import FLOAT_FORMAT, atomic_write, read_meta, read_trace
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
 REFERENCE_DIR = REPO_ROOT / "data" / "reference"
@@ -103,33 +101,19 @@ def reference_info(name: str, reference_dir: Path | None = None) -> dict:
     return json.loads(p.read_text()) if p.is_file() else {}
 
 
-def _atomic_write_bytes(path: Path, data: bytes) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
 def _write_reference(name: str, trace: pd.DataFrame, meta: dict, reference_dir: Path | None) -> Path:
     """Write the decimated trace and its provenance; only ``update_reference`` calls this."""
     path = reference_path(name, reference_dir)
     ref = decimate(trace)
     buf = io.StringIO()
     ref.to_csv(buf, index=False, float_format=FLOAT_FORMAT, lineterminator="\n")
-    _atomic_write_bytes(path, gzip.compress(buf.getvalue().encode(), compresslevel=9, mtime=0))
+    atomic_write(path, lambda tmp: Path(tmp).write_bytes(gzip.compress(buf.getvalue().encode(), compresslevel=9, mtime=0)))
     info = {
         "made_by": f"repro regress {name} --update",
         "period_s": REFERENCE_PERIOD, "rows": len(ref),
         **{k: meta.get(k) for k in ("status", "t_end", "fall_reason", "config_sha256", "model", "git_commit", "versions")},
     }
-    _atomic_write_bytes(path.with_suffix("").with_suffix(".json"), (json.dumps(info, indent=2, sort_keys=True) + "\n").encode())
+    atomic_write(path.with_suffix("").with_suffix(".json"), lambda tmp: Path(tmp).write_text(json.dumps(info, indent=2, sort_keys=True) + "\n"))
     return path
 
 

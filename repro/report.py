@@ -24,7 +24,7 @@ from pathlib import Path
 from repro.errors import ConfigError
 from repro.metrics import Assessment, assess
 from repro.regress import ReferenceMissing, compare_run
-from repro.traces import _atomic_write, read_meta, read_trace, write_meta
+from repro.traces import atomic_write, read_meta, read_trace, write_meta
 
 IMAGE_SUFFIXES = (".png", ".svg", ".jpg", ".gif")
 META_FILE = "report_meta.json"  # beside the run folders: what is not deterministic
@@ -40,11 +40,7 @@ INTRO = (
 
 
 def _write_text(path: Path, text: str) -> None:
-    """Atomic write, then the permissions of an ordinary file (the temporary file is private)."""
-    _atomic_write(path, lambda fh: fh.write(text))
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(path, 0o666 & ~umask)
+    atomic_write(path, lambda tmp: Path(tmp).write_text(text))
 
 
 def _rel(path: Path, start: Path) -> str:

@@ -21,7 +21,6 @@ import json
 import logging
 import os
 import re
-import tempfile
 import time
 import traceback
 from dataclasses import dataclass
@@ -33,9 +32,8 @@ import pandas as pd
 
 from repro.config import Config
 from repro.studies import Cell
-from repro.traces import read_meta, read_trace
+from repro.traces import FLOAT_FORMAT, atomic_write, read_meta, read_trace
 
-FLOAT_FORMAT = "%.10g"
 RUN_COLUMNS = ["cell_id", "status", "t_end", "fall_reason", "error"]
 STATUSES = ("ok", "fell", "diverged", "error", "pending")
 FINISHED = ("ok", "fell", "diverged")  # a run that produced its trace: reused on a rerun
@@ -202,24 +200,11 @@ def results_table(cells: list[Cell], rows: dict[str, dict]) -> pd.DataFrame:
     return df.reset_index(drop=True)
 
 
-def _atomic(path: Path, write: Callable[[str], None]) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        write(tmp)
-        os.chmod(tmp, 0o644)  # mkstemp makes it private; results are for reading by anyone
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
 def write_results(out: Path, table: pd.DataFrame) -> list[Path]:
     """Write DIR/results.csv and DIR/results.parquet atomically."""
     csv, parquet = Path(out) / "results.csv", Path(out) / "results.parquet"
-    _atomic(csv, lambda tmp: table.to_csv(tmp, index=False, float_format=FLOAT_FORMAT))
-    _atomic(parquet, lambda tmp: table.to_parquet(tmp, index=False))
+    atomic_write(csv, lambda tmp: table.to_csv(tmp, index=False, float_format=FLOAT_FORMAT))
+    atomic_write(parquet, lambda tmp: table.to_parquet(tmp, index=False))
     return [csv, parquet]
 
 
@@ -300,7 +285,7 @@ def run_sweep(cells: list[Cell], out: Path, spec: dict | None = None, *, workers
         client = own_client
     (out / "cells").mkdir(parents=True, exist_ok=True)
     if spec is not None:
-        _atomic(out / "sweep.json", lambda tmp: Path(tmp).write_text(json.dumps(spec, indent=2, sort_keys=True) + "\n"))
+        atomic_write(out / "sweep.json", lambda tmp: Path(tmp).write_text(json.dumps(spec, indent=2, sort_keys=True) + "\n"))
     futures: dict = {}
     try:
         if todo:

@@ -10,6 +10,7 @@ import json
 import os
 import tempfile
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 import pandas as pd
@@ -41,12 +42,19 @@ def trace_columns(joint_names: list[str], extra: list[str] | None = None) -> lis
     return cols + list(extra or [])
 
 
-def _atomic_write(path: Path, write) -> None:
+def atomic_write(path: Path, write: Callable[[str], None]) -> None:
+    """Write ``path`` whole or not at all: ``write(tmp)`` fills a temporary file in the same folder,
+    which then gets an ordinary file's permissions (0666 less the umask; mkstemp makes it private)
+    and replaces ``path``. An interrupted write leaves ``path`` as it was and no temporary file."""
+    path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
     try:
-        with os.fdopen(fd, "w", newline="") as fh:
-            write(fh)
+        write(tmp)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
@@ -57,11 +65,11 @@ def _atomic_write(path: Path, write) -> None:
 def write_trace(path: Path, columns: list[str], rows: np.ndarray) -> None:
     """Write rows (n x len(columns)) as CSV, floats with 10 significant digits (deterministic)."""
     df = pd.DataFrame(np.asarray(rows, dtype=float).reshape(-1, len(columns)), columns=columns)
-    _atomic_write(Path(path), lambda fh: df.to_csv(fh, index=False, float_format=FLOAT_FORMAT))
+    atomic_write(path, lambda tmp: df.to_csv(tmp, index=False, float_format=FLOAT_FORMAT))
 
 
 def write_meta(path: Path, meta: dict) -> None:
-    _atomic_write(Path(path), lambda fh: fh.write(json.dumps(meta, indent=2, sort_keys=True, default=_json_default) + "\n"))
+    atomic_write(path, lambda tmp: Path(tmp).write_text(json.dumps(meta, indent=2, sort_keys=True, default=_json_default) + "\n"))
 
 
 def _json_default(o):

@@ -1,0 +1,30 @@
+"""Atomic writes (repro.traces.atomic_write): an interrupted run leaves no half-written file."""
+import os
+from pathlib import Path
+
+import pytest
+
+from repro.traces import atomic_write
+
+
+def test_an_interrupted_write_leaves_the_old_file_and_no_temporary(tmp_path):
+    path = tmp_path / "trace.csv"
+    path.write_text("good\n")
+
+    def half(tmp):
+        Path(tmp).write_text("half a")
+        raise KeyboardInterrupt  # Ctrl-C in the middle of writing
+
+    with pytest.raises(KeyboardInterrupt):
+        atomic_write(path, half)
+    assert path.read_text() == "good\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["trace.csv"]
+
+
+def test_a_finished_write_replaces_the_file_with_ordinary_permissions(tmp_path):
+    path = tmp_path / "sub" / "meta.json"  # the folder is made
+    atomic_write(path, lambda tmp: Path(tmp).write_text("{}\n"))
+    umask = os.umask(0)
+    os.umask(umask)
+    assert path.read_text() == "{}\n"
+    assert path.stat().st_mode & 0o777 == 0o666 & ~umask  # not mkstemp's private 0600
