@@ -85,6 +85,7 @@ class Controller:
     def compute(self, refs: References) -> Command:
         robot, cfg = self.robot, self.cfg
         r_C, v_C = robot.com(), robot.com_velocity()
+        R_p, w_pel = robot.rotation(self.pelvis), robot.angular_velocity(self.pelvis)  # eq. 19 and the pelvis hold
         dq = robot.velocities()[6:]
 
         f_u = com_pd_force(r_C, v_C, refs.com, refs.com_velocity, self.kp, self.kd)  # eq. 23
@@ -98,13 +99,14 @@ class Controller:
             r_F = robot.points_world(body, ft.points_local)
             v_F = robot.points_velocity(body, ft.points_local)
             f_F = floating_point_forces(r_F, v_F, ft.position, ft.velocity, cfg.swing.kp, cfg.swing.kd)
-            tau_F += robot.points_jacobian(body, ft.points_local).T @ f_F.reshape(-1)
+            J_body = robot.body_jacobian_joints(body)  # once: the points' Jacobian and the sole attitude's
+            tau_F += robot.points_jacobian(body, ft.points_local, J_body).T @ f_F.reshape(-1)
             if ft.flat and (cfg.swing.attitude_kp > 0 or cfg.swing.attitude_kd > 0):
                 # swing-sole attitude: a moment on the sole through its ankle joints (reacted by the shank)
                 M_f = attitude_moment(robot.rotation(body), robot.angular_velocity(body), np.zeros(3), np.zeros(3),
                                       cfg.swing.attitude_kp, cfg.swing.attitude_kd)
                 ankle = self.ankles[ft.body_name]
-                tau_F[ankle] += robot.body_jacobian_joints(body)[:3, ankle].T @ M_f
+                tau_F[ankle] += J_body[:3, ankle].T @ M_f
             r_F_all.append(r_F)
             f_F_all.append(f_F)
         r_F_all, f_F_all = np.vstack(r_F_all), np.vstack(f_F_all)
@@ -126,8 +128,8 @@ class Controller:
         # yaw moments, eqs. 19-21
         tau_z = 0.0
         if cfg.yaw.heading:
-            yaw = rpy_from_matrix(robot.rotation(self.pelvis))[2]
-            tau_z += heading_moment(yaw, refs.yaw, robot.angular_velocity(self.pelvis)[2], cfg.yaw.kp, cfg.yaw.kd)
+            yaw = rpy_from_matrix(R_p)[2]
+            tau_z += heading_moment(yaw, refs.yaw, w_pel[2], cfg.yaw.kp, cfg.yaw.kd)
         if cfg.yaw.compensate_swing and len(f_F_all):
             tau_z += swing_compensation_moment(r_F_all, f_F_all, z.zmp)
         if tau_z != 0.0:
@@ -145,7 +147,6 @@ class Controller:
         tau[tg] += torso_attitude_torques(J_hat[:3][:, tg], M_t)
 
         if cfg.pelvis.enabled and feet:
-            R_p, w_pel = robot.rotation(self.pelvis), robot.angular_velocity(self.pelvis)
             M_p = attitude_moment(R_p, w_pel, np.zeros(3), np.zeros(3), cfg.pelvis.kp, cfg.pelvis.kd, cfg.pelvis.axes)
             load = np.array([-f_S[4 * k:4 * k + 4, 2].sum() for k in range(len(feet))])
             w = np.clip(load, 0, None)
