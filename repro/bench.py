@@ -19,7 +19,10 @@ Four figures, each the median of ``repeats`` measurements made in this one proce
     instead (loading to written files), which moves less with the load of a shared machine.
 
 On a machine shared with other work the figures rise with its load; ``machine`` in the result
-records the load average before and after. See docs/performance.md for measured values.
+records the load average before and after, and ``machine.empty_interval_us`` the machine's own
+timing tail: an empty interval timed many times (wall and thread CPU clock). Its maximum is the
+floor under any measured maximum (a per-tick solve time, say): on the project machine it is
+about 150 us wall and CPU (docs/qp.md). See docs/performance.md for measured values.
 """
 from __future__ import annotations
 
@@ -75,6 +78,29 @@ def bare_step_us(config: Path = BENCH_CONFIG, steps: int = 1000, repeats: int = 
     return out
 
 
+def empty_interval_us(samples: int = 200_000, spike_us: float = 50.0) -> dict:
+    """The machine's timing tail: an empty interval timed ``samples`` times, per clock (us).
+
+    For ``wall`` (``perf_counter_ns``) and ``cpu`` (``thread_time_ns``, this thread's CPU time):
+    median, 99.9th percentile and maximum of the interval, and how many intervals per second of
+    timing exceed ``spike_us`` (time the machine took from the thread). Nothing is computed
+    inside the interval, so whatever it shows is added on top of any timed work.
+    """
+    out = {}
+    for name, clock in (("wall", time.perf_counter_ns), ("cpu", time.thread_time_ns)):
+        ts = np.empty(samples)
+        w0 = time.perf_counter()
+        for i in range(samples):
+            t0 = clock()
+            ts[i] = clock() - t0
+        span = time.perf_counter() - w0
+        ts *= 1e-3
+        out[name] = {"median": float(np.median(ts)), "p99_9": float(np.percentile(ts, 99.9)), "max": float(ts.max()),
+                     "spikes_per_s": float((ts > spike_us).sum() / span)}
+    out["spike_threshold_us"] = spike_us
+    return out
+
+
 def timed_run(config: Path, duration: float) -> dict:
     """One ``run_config`` of ``config`` shortened to ``duration`` s; its timing per step."""
     cfg = load_config(config, [f"duration={duration!r}"])
@@ -124,10 +150,11 @@ def config_paths(only: list[str] | None = None) -> list[Path]:
 
 
 def run_bench(steps: int = 1000, repeats: int = 3, duration: float = 2.0, only: list[str] | None = None,
-              config: Path = BENCH_CONFIG) -> dict:
+              config: Path = BENCH_CONFIG, tail_samples: int = 200_000) -> dict:
     """All figures of the module docstring, as a JSON-ready dict (``KEYS`` plus details)."""
     paths = config_paths(only)
     load0 = os.getloadavg()[0] if hasattr(os, "getloadavg") else None
+    tail = empty_interval_us(tail_samples)
     bare = bare_step_us(config, steps, repeats)
     loop = [timed_run(config, duration) for _ in range(repeats)]
     bench = _median_of(loop)
@@ -151,6 +178,7 @@ def run_bench(steps: int = 1000, repeats: int = 3, duration: float = 2.0, only: 
         "samples": {"bare_step_us": bare, "closed_loop_step_us": [r["closed_loop_step_us"] for r in loop]},
         "configs": per_config,
         "machine": {"cpus": os.cpu_count(), "python": platform.python_version(), "load_avg_1min_before": load0,
+                    "empty_interval_us": tail,
                     "load_avg_1min_after": os.getloadavg()[0] if hasattr(os, "getloadavg") else None},
     }
 
@@ -175,6 +203,10 @@ def format_table(result: dict) -> str:
     m = result["machine"]
     if m["load_avg_1min_before"] is not None:
         lines.append(f"machine: {m['cpus']} cpus, load average {m['load_avg_1min_before']:.2f} before, {m['load_avg_1min_after']:.2f} after")
+    e = m["empty_interval_us"]
+    for name in ("wall", "cpu"):
+        lines.append(f"  empty timed interval, {name:4s} clock: median {e[name]['median']:.2f}, p99.9 {e[name]['p99_9']:.1f}, "
+                     f"max {e[name]['max']:.0f} us; {e[name]['spikes_per_s']:.0f} per s above {e['spike_threshold_us']:g} us")
     return "\n".join(lines)
 
 

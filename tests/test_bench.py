@@ -30,6 +30,11 @@ def test_bench_cli_writes_json_with_the_keys(tmp_path):
     assert data["configs"]["squat"]["t_end"] == pytest.approx(0.05)
     for key in ("bare_step_us", "closed_loop_step_us", "controller_tick_us"):
         assert key in res.output
+    # the machine's timing tail: an empty interval, per clock, ordered statistics
+    for clock in ("wall", "cpu"):
+        e = data["machine"]["empty_interval_us"][clock]
+        assert 0 <= e["median"] <= e["p99_9"] <= e["max"] and e["spikes_per_s"] >= 0
+    assert "empty timed interval" in res.output
 
 
 def test_bench_every_config_by_default_and_unknown_names_rejected():
