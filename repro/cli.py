@@ -32,32 +32,37 @@ def say(msg: str) -> None:
     console.print(msg, markup=False, highlight=False, soft_wrap=True)
 
 
-def _progress_run(cfg, out: Path):
+def _progress_run(cfg, out: Path, controller: str | None = None):
     """run_config with a progress bar (shown on a terminal; runs longer than a second)."""
     from repro.run import run_config
 
     with Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.fields[t]:.2f} / {task.total:.2f} s sim"),
                   TimeRemainingColumn(), console=console, transient=True, disable=not console.is_terminal) as bar:
         task = bar.add_task(cfg.name, total=cfg.duration, t=0.0)
-        return run_config(cfg, out, progress=lambda t, T: bar.update(task, completed=t, t=t))
+        return run_config(cfg, out, progress=lambda t, T: bar.update(task, completed=t, t=t), controller=controller)
 
 
 @app.command()
 def run(config: Path = typer.Argument(..., help="a YAML config, e.g. configs/squat.yaml"),
         out: Path = typer.Option(..., "--out", help="output folder for trace.csv and meta.json"),
-        set_: Optional[List[str]] = typer.Option(None, "--set", help="override, e.g. --set duration=2")):
+        set_: Optional[List[str]] = typer.Option(None, "--set", help="override, e.g. --set duration=2"),
+        controller: Optional[str] = typer.Option(None, "--controller", metavar="MODULE:NAME",
+                                                 help="another controller's factory, e.g. repro.control.custom:JointPD (default: the paper's)")):
     """Run one simulation; writes OUT/trace.csv and OUT/meta.json."""
     from repro.config import load_config
+    from repro.control.custom import make_controller
     from repro.model.robot import load_robot
 
     try:
         cfg = load_config(config, set_ or [])
-        load_robot(cfg.model)  # a broken model is bad input: fail before writing anything
+        robot = load_robot(cfg.model)  # a broken model is bad input: fail before writing anything
+        if controller is not None:
+            make_controller(robot, cfg, controller)  # likewise a controller that cannot be made
     except (ConfigError, ModelError) as exc:
         _fail(str(exc))
-    say(f"read {config}; running {cfg.name} for {cfg.duration:g} s")
+    say(f"read {config}; running {cfg.name} for {cfg.duration:g} s" + (f" with {controller}" if controller else ""))
     try:
-        res = _progress_run(cfg, out)
+        res = _progress_run(cfg, out, controller)
     except ReproError as exc:
         _fail(str(exc))
     wall = res.meta["wall_time_s"]

@@ -17,7 +17,7 @@ import numpy as np
 
 import repro
 from repro.config import Config
-from repro.control.controller import Controller
+from repro.control.custom import PAPER, make_controller
 from repro.control.distribution import centre_of_pressure
 from repro.control import qp as qp_trace
 from repro.sim import energy
@@ -123,10 +123,12 @@ def _fallen(robot, com0_z: float) -> str | None:
     return None
 
 
-def run_config(cfg: Config, out: Path, progress=None) -> RunResult:
+def run_config(cfg: Config, out: Path, progress=None, controller: str | None = None) -> RunResult:
     """Simulate ``cfg`` and write ``out/trace.csv`` and ``out/meta.json``.
 
     ``progress`` is an optional callable ``progress(t, duration)`` called about 100 times.
+    ``controller``: ``MODULE:NAME`` of another controller's factory (``repro.control.custom``);
+    None runs the paper's.
     """
     out = Path(out)
     wall0 = time.perf_counter()
@@ -136,7 +138,8 @@ def run_config(cfg: Config, out: Path, progress=None) -> RunResult:
     sink = REST_PENETRATION if c.model == "dart" else robot.mass * 9.81 / (8 * c.stiffness)  # m, static sole sink
     stand(robot, cfg.initial.knee, sink=sink, com_velocity=cfg.initial.com_velocity,
           feet_y=cfg.initial.feet_y, feet_x=tuple(cfg.initial.feet_x))
-    controller = Controller(robot, cfg.controller)
+    spec = controller or PAPER
+    controller = make_controller(robot, cfg, spec)
     scenario = SCENARIOS[cfg.scenario.type](cfg, robot)
     scenario.start()
     logger = Logger(robot, scenario)
@@ -192,7 +195,7 @@ def run_config(cfg: Config, out: Path, progress=None) -> RunResult:
         progress(t, cfg.duration)
     meta = {
         "status": status, "t_end": round(t, 9), "total_mass": robot.mass, "fall_reason": reason,
-        "config": cfg.model_dump(mode="json"), "config_sha256": config_hash(cfg),
+        "config": cfg.model_dump(mode="json"), "config_sha256": config_hash(cfg), "controller": spec,
         "model": {"path": str(robot.path.resolve().relative_to(REPO_ROOT)) if robot.path.resolve().is_relative_to(REPO_ROOT) else str(robot.path), "sha256": robot.sha256()},
         "control_period": ctrl_every * dt, "physics_step": dt, "log_period": log_every * dt,
         "logging": "one row per log_period; grf_* and push_* are means over the physics steps since the previous row",

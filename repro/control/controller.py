@@ -61,6 +61,13 @@ class Command:
     tau_z: float  # yaw moment wanted on the robot (eqs. 19-20), N m
     qp: QpResult | None = None  # the QP's tick when controller.distribution = qp
 
+    @classmethod
+    def from_torques(cls, tau) -> "Command":
+        """A command of joint torques only (another controller, ``repro.control.custom``): diagnostics NaN or empty."""
+        nan2, empty = np.full(2, np.nan), np.zeros((0, 3))
+        return cls(np.asarray(tau, dtype=float), NAN3.copy(), nan2, nan2.copy(), empty, empty.copy(), empty.copy(),
+                   nan2.copy(), np.nan)
+
 
 class Controller:
     """Composes the layers of the paper for one robot; each layer takes its own config section."""
