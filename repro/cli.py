@@ -121,15 +121,24 @@ def sweep(config: Path = typer.Argument(..., help="a run config (configs/squat.y
           out: Optional[Path] = typer.Option(None, "--out", help="output folder (default for a study: runs/studies/NAME)"),
           workers: Optional[int] = typer.Option(None, "--workers", min=1, help="local Dask worker processes (default: cores)"),
           scheduler: Optional[str] = typer.Option(None, "--scheduler", help="a Dask scheduler, tcp://HOST:PORT (default: a local cluster)"),
-          force: bool = typer.Option(False, "--force", help="rerun finished cells too")):
+          force: bool = typer.Option(False, "--force", help="rerun finished cells too"),
+          controller: Optional[str] = typer.Option(None, "--controller", metavar="MODULE:NAME",
+                                                   help="run another controller in every cell (needs --out; default: the paper's)")):
     """Run every cell of a parameter grid with Dask; writes OUT/results.csv, .parquet and OUT/cells/."""
+    from repro.control.custom import load_factory
     from repro.studies import plan_sweep
     from repro.sweep import run_sweep
 
     try:
         plan = plan_sweep(config, grid or [], set_ or [], seeds)
+        if controller is not None:
+            load_factory(controller)
     except ConfigError as exc:
         _fail(str(exc))
+    if controller is not None:
+        if out is None:
+            _fail(f"--controller {controller}: --out DIR is required (the study's default folder holds the paper's controller)")
+        plan.spec["controller"] = controller
     if out is None:
         if plan.study is None:
             _fail(f"{config}: --out DIR is required (only a study file has a default)")
@@ -150,7 +159,8 @@ def sweep(config: Path = typer.Argument(..., help="a run config (configs/squat.y
                 say(f"cell {cell.id} {cell.params}: {row['status']}" + (f" ({row['error']})" if row.get("error") else ""))
 
         try:
-            res = run_sweep(plan.cells, out, plan.spec, workers=workers, scheduler=scheduler, force=force, on_cell=on_cell)
+            res = run_sweep(plan.cells, out, plan.spec, workers=workers, scheduler=scheduler, force=force, on_cell=on_cell,
+                            controller=controller)
         except KeyboardInterrupt:
             say(f"interrupted: finished cells are kept in {out / 'cells'}; run the same command again to resume")
             raise typer.Exit(1)

@@ -30,6 +30,7 @@ from typing import Any, Callable
 import numpy as np
 import pandas as pd
 
+from repro.control.custom import PAPER
 from repro.config import Config
 from repro.studies import Cell
 from repro.traces import FLOAT_FORMAT, atomic_write, read_meta, read_trace
@@ -112,8 +113,12 @@ def scenario_metrics(trace: pd.DataFrame, meta: dict) -> dict[str, Any]:
 
 
 # --- one cell ------------------------------------------------------------------------------------
-def finished_meta(cell_dir: Path, sha256: str) -> dict | None:
-    """The cell's meta.json when it holds a finished run of this exact config, else None."""
+def finished_meta(cell_dir: Path, sha256: str, controller: str | None = None) -> dict | None:
+    """The cell's meta.json when it holds a finished run of this exact config and controller, else None.
+
+    ``controller``: the ``MODULE:NAME`` the run must have used (None: the paper's); runs written
+    before meta.json recorded the controller count as the paper's.
+    """
     meta_path, trace_path = Path(cell_dir) / "meta.json", Path(cell_dir) / "trace.csv"
     if not (meta_path.is_file() and trace_path.is_file()):
         return None
@@ -122,6 +127,8 @@ def finished_meta(cell_dir: Path, sha256: str) -> dict | None:
     except (OSError, ValueError):
         return None
     if meta.get("config_sha256") != sha256 or meta.get("status") not in FINISHED:
+        return None
+    if meta.get("controller", PAPER) != (controller or PAPER):
         return None
     return meta
 
@@ -142,8 +149,10 @@ def _error_row(message: str) -> dict[str, Any]:
     return {"status": "error", "t_end": float("nan"), "fall_reason": None, "error": message.splitlines()[0][:500]}
 
 
-def run_cell(config: dict, cell_dir: str, sha256: str, force: bool = False) -> dict[str, Any]:
+def run_cell(config: dict, cell_dir: str, sha256: str, force: bool = False, controller: str | None = None) -> dict[str, Any]:
     """Dask task: run one cell into ``cell_dir`` (or reuse it) and return its results row.
+
+    ``controller``: ``MODULE:NAME`` of another controller (``repro.control.custom``), None the paper's.
 
     Never raises: an exception becomes ``status = error`` with its message, and the traceback
     is kept in ``cell_dir/error.txt``.
@@ -155,9 +164,9 @@ def run_cell(config: dict, cell_dir: str, sha256: str, force: bool = False) -> d
         cfg = Config.model_validate(config)
         if config_hash(cfg) != sha256:
             raise RuntimeError("config hash changed on the worker (different repro version?)")
-        meta = None if force else finished_meta(out, sha256)
+        meta = None if force else finished_meta(out, sha256, controller)
         if meta is None:
-            meta = run_config(cfg, out).meta
+            meta = run_config(cfg, out, controller=controller).meta
         (out / "error.txt").unlink(missing_ok=True)
         return _row_from_files(out, meta)
     except Exception as exc:
@@ -258,13 +267,15 @@ def open_client(scheduler: str | None, workers: int | None, n_tasks: int):
 
 def run_sweep(cells: list[Cell], out: Path, spec: dict | None = None, *, workers: int | None = None,
               scheduler: str | None = None, client=None, force: bool = False,
-              on_cell: Callable[[Cell, dict, bool], None] | None = None) -> SweepResult:
+              on_cell: Callable[[Cell, dict, bool], None] | None = None, controller: str | None = None) -> SweepResult:
     """Run every cell (reusing finished ones) and write DIR/results.csv and .parquet.
 
     ``client``: an open distributed.Client to use (else one is made from ``scheduler`` /
     ``workers`` by ``open_client`` and closed at the end). ``on_cell(cell, row, reused)`` is
     called once per cell as its result arrives. ``force`` reruns finished cells too. The table
     is written even when the sweep is interrupted (unfinished cells are ``pending``).
+    ``controller``: ``MODULE:NAME`` run in every cell instead of the paper's controller; a
+    finished cell of another controller is run again, not reused.
     """
     wall0 = time.perf_counter()
     out = Path(out).resolve()
@@ -272,7 +283,7 @@ def run_sweep(cells: list[Cell], out: Path, spec: dict | None = None, *, workers
     todo: list[Cell] = []
     for cell in cells:
         cell_dir = out / "cells" / cell.id
-        meta = None if force else finished_meta(cell_dir, cell.sha256)
+        meta = None if force else finished_meta(cell_dir, cell.sha256, controller)
         if meta is None:
             todo.append(cell)
             continue
@@ -293,7 +304,7 @@ def run_sweep(cells: list[Cell], out: Path, spec: dict | None = None, *, workers
 
             for cell in todo:
                 fut = client.submit(run_cell, cell.config.model_dump(mode="json"), str(out / "cells" / cell.id),
-                                    cell.sha256, force, key=f"cell-{cell.id}-{time.time_ns()}", pure=False)
+                                    cell.sha256, force, controller, key=f"cell-{cell.id}-{time.time_ns()}", pure=False)
                 futures[fut] = cell
             for fut in as_completed(futures):
                 cell = futures[fut]

@@ -159,6 +159,36 @@ def test_cli_sweep_reuses_finished_cells(tmp_path):
     assert res.exit_code == 2 and "swept: duration" in res.output
 
 
+def test_cli_sweep_with_another_controller_never_reuses_the_papers_cells(tmp_path):
+    import json
+    out = tmp_path / "sweep"
+    base = ["sweep", str(SQUAT), "--grid", "duration=0.2,0.25", "--workers", "2", "--out", str(out)]
+    pd_args = base + ["--controller", "repro.control.custom:JointPD"]
+    res = runner.invoke(app, pd_args)
+    assert res.exit_code == 0, res.output
+    assert "2 ok; 0 reused, 2 run" in res.output
+    metas = sorted((out / "cells").glob("*/meta.json"))
+    assert [json.loads(m.read_text())["controller"] for m in metas] == ["repro.control.custom:JointPD"] * 2
+    assert json.loads((out / "sweep.json").read_text())["controller"] == "repro.control.custom:JointPD"
+    res = runner.invoke(app, pd_args)
+    assert "2 ok; 2 reused, 0 run" in res.output
+    # the same grid with the paper's controller: same config hashes, but the cells are run again
+    res = runner.invoke(app, base)
+    assert res.exit_code == 0, res.output
+    assert "2 ok; 0 reused, 2 run" in res.output
+    assert [json.loads(m.read_text())["controller"] for m in metas] == ["repro.control.controller:Controller"] * 2
+
+
+def test_cli_sweep_controller_errors_exit_2(tmp_path):
+    study = ROOT / "configs" / "studies" / "squat_com_gains.yaml"
+    res = runner.invoke(app, ["sweep", str(study), "--controller", "repro.control.custom:JointPD"])
+    assert res.exit_code == 2 and "--out DIR is required" in res.output
+    res = runner.invoke(app, ["sweep", str(SQUAT), "--grid", "duration=0.2", "--out", str(tmp_path / "s"),
+                              "--controller", "nope_module:X"])
+    assert res.exit_code == 2 and "cannot import nope_module" in res.output
+    assert not (tmp_path / "s").exists()
+
+
 def test_heat_map_of_two_keys(tmp_path):
     from repro.plots.sweep import plot_sweep
 
