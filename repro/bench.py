@@ -22,7 +22,7 @@ On a machine shared with other work the figures rise with its load; ``machine`` 
 records the load average before and after, and ``machine.empty_interval_us`` the machine's own
 timing tail: an empty interval timed many times (wall and thread CPU clock). Its maximum is the
 floor under any measured maximum (a per-tick solve time, say): on the project machine it is
-about 150 us wall and CPU (docs/qp.md). See docs/performance.md for measured values.
+100-400 us wall and about 160 us CPU (docs/qp.md). See docs/performance.md for measured values.
 """
 from __future__ import annotations
 

@@ -39,6 +39,11 @@ class NoCompute:
         pass
 
 
+class Broken:
+    def __init__(self, robot, cfg):
+        raise ValueError("no gains given")
+
+
 def test_naming_the_papers_controller_gives_the_default_trace_byte_for_byte(tmp_path):
     cfg = load_config(STAND, SHORT)
     a = run_config(cfg, tmp_path / "a")
@@ -92,7 +97,7 @@ def test_a_controller_that_cannot_be_had_is_a_config_error(spec, msg):
         load_factory(spec)
 
 
-@pytest.mark.parametrize("spec", ["no_such_module_xyz:Thing", f"{__name__}:NoCompute"])
+@pytest.mark.parametrize("spec", ["no_such_module_xyz:Thing", f"{__name__}:NoCompute", f"{__name__}:Broken"])
 def test_cli_bad_controller_exits_2_with_one_line_and_writes_nothing(tmp_path, spec):
     out = tmp_path / "out"
     res = CliRunner().invoke(app, ["run", str(STAND), "--out", str(out), "--set", "duration=0.1", "--controller", spec])

@@ -47,7 +47,11 @@ def make_controller(robot, cfg, spec: str | None):
     """The controller of a run: the paper's (``spec`` None) or the one ``spec`` names."""
     if spec is None or spec == PAPER:
         return Controller(robot, cfg.controller)
-    controller = load_factory(spec)(robot, cfg)
+    factory = load_factory(spec)
+    try:
+        controller = factory(robot, cfg)
+    except Exception as exc:  # the user's constructor failed: bad input, said in one line
+        raise ConfigError(f"--controller {spec!r}: making it failed ({type(exc).__name__}: {exc})") from None
     if not callable(getattr(controller, "compute", None)):
         raise ConfigError(f"--controller {spec!r}: the object it made has no compute(refs) method")
     return controller
