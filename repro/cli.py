@@ -133,12 +133,15 @@ def sweep(config: Path = typer.Argument(..., help="a run config (configs/squat.y
         plan = plan_sweep(config, grid or [], set_ or [], seeds)
         if controller is not None:
             load_factory(controller)
+            if out is None:
+                raise ConfigError(f"--controller {controller}: --out DIR is required (the study's default folder "
+                                  "holds the study's own controller)")
+            plan.spec["controller"] = controller
+        elif plan.study is not None and plan.study.controller is not None:
+            controller = plan.study.controller  # the study names its controller
+            load_factory(controller)
     except ConfigError as exc:
         _fail(str(exc))
-    if controller is not None:
-        if out is None:
-            _fail(f"--controller {controller}: --out DIR is required (the study's default folder holds the paper's controller)")
-        plan.spec["controller"] = controller
     if out is None:
         if plan.study is None:
             _fail(f"{config}: --out DIR is required (only a study file has a default)")

@@ -59,6 +59,7 @@ class Study(BaseModel):
     figure: str | None = Field(None, description="figure path relative to the repository root")
     labels: dict[str, str] = Field(default_factory=dict, description="axis label of a key or metric, with its unit")
     mark: dict[str, Any] = Field(default_factory=dict, description="a cell to outline on the figure, e.g. the paper's values")
+    controller: str | None = Field(None, description="MODULE:NAME of another controller run in every cell (repro.control.custom); none: the paper's")
 
     def base_path(self) -> Path:
         p = Path(self.base)
@@ -254,6 +255,7 @@ def plan_sweep(path: str | Path, grid_options: list[str] | None = None, set_opti
         base = Path(path)
     cells = expand_grid(base, grid, fixed, seeds or 1)
     spec = {"base": _display(base), "grid": grid, "set": fixed, "seeds": seeds or 1, "cells": len(cells),
+            "controller": None if study is None else study.controller,
             "study": None if study is None else {"name": study.name, "file": _display(Path(path)),
                                                  "x": study.x, "y": study.y, "metric": study.metric,
                                                  "labels": study.labels, "mark": study.mark,

@@ -179,6 +179,28 @@ def test_cli_sweep_with_another_controller_never_reuses_the_papers_cells(tmp_pat
     assert [json.loads(m.read_text())["controller"] for m in metas] == ["repro.control.controller:Controller"] * 2
 
 
+def test_a_study_file_names_its_controller(tmp_path):
+    import json
+    study = tmp_path / "pd_study.yaml"
+    study.write_text(f"""name: pd_study
+base: {SQUAT}
+controller: repro.control.custom:JointPD
+set: {{duration: 0.2}}
+grid: {{controller.com.kp_z: [5000]}}
+metric: survived
+x: controller.com.kp_z
+""")
+    out = tmp_path / "out"
+    res = runner.invoke(app, ["sweep", str(study), "--workers", "1", "--out", str(out)])
+    assert res.exit_code == 0, res.output
+    (meta,) = (out / "cells").glob("*/meta.json")
+    assert json.loads(meta.read_text())["controller"] == "repro.control.custom:JointPD"
+    assert json.loads((out / "sweep.json").read_text())["controller"] == "repro.control.custom:JointPD"
+    study.write_text(study.read_text().replace("custom:JointPD", "custom:Nope"))
+    res = runner.invoke(app, ["sweep", str(study), "--workers", "1", "--out", str(tmp_path / "out2")])
+    assert res.exit_code == 2 and "has no callable Nope" in res.output
+
+
 def test_cli_sweep_controller_errors_exit_2(tmp_path):
     study = ROOT / "configs" / "studies" / "squat_com_gains.yaml"
     res = runner.invoke(app, ["sweep", str(study), "--controller", "repro.control.custom:JointPD"])
