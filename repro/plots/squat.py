@@ -44,8 +44,9 @@ def fig7_squat(run_dir: Path, out_dir: Path) -> list[Path]:
     t = run.t
     fig = new_figure(COLUMN_WIDTH, 6.2)
     axes = fig.subplots(len(FIG7_PANELS), 1, sharex=True)
+    frames, _ = fig6_frame_rows(t)  # Fig. 6's window, within the run (a short run would stretch the axis)
     for ax, (col, des, sym, unit, span) in zip(axes, FIG7_PANELS):
-        ax.axvspan(FIG6_TIMES[0], FIG6_TIMES[-1], color="0.92", lw=0, zorder=0)  # the frames of Fig. 6
+        ax.axvspan(frames[0], frames[-1], color="0.92", lw=0, zorder=0)  # the frames of Fig. 6
         y, y_des = run.column(col), run.column(des)
         ax.plot(t, y, label=f"${sym}$", **ACTUAL)
         if np.isfinite(y_des).any():
