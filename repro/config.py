@@ -61,6 +61,7 @@ class ComCfg(Section):
     kd_xy: float = F(50.0, "N s/m", ge=0)
     kp_z: float = F(5000.0, "N/m", ge=0)
     kd_z: float = F(500.0, "N s/m", ge=0)
+    feedforward: bool = F(False, "departure: add M times the reference CoM acceleration to f_u (the paper has no feed-forward)")
 
 
 class GafCfg(Section):

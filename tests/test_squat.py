@@ -82,3 +82,33 @@ def test_a_fall_stops_the_run_writes_both_files_and_exits_1(tmp_path):
     assert meta["status"] == "fell" and meta["fall_reason"]
     d = pd.read_csv(tmp_path / "trace.csv")
     assert d.t.iloc[-1] == pytest.approx(meta["t_end"]) and meta["t_end"] < 3.0
+
+
+def test_reference_acceleration_is_the_derivative_of_the_reference_velocity():
+    """The squat's com_acceleration (used by controller.com.feedforward) against a central difference of com_velocity."""
+    from repro.model.robot import load_robot
+    from repro.scenarios.squat import Squat
+
+    cfg = load_config(SQUAT)
+    robot = load_robot(cfg.model)
+    sc = Squat(cfg, robot)
+    sc.start()
+    h = 1e-5
+    for t in (0.1, 0.5, 0.99, 1.5, 3.7):  # inside and after the 1 s fade-in
+        a = sc.references(t).com_acceleration[2]
+        fd = (sc.references(t + h).com_velocity[2] - sc.references(t - h).com_velocity[2]) / (2 * h)
+        assert a == pytest.approx(fd, rel=1e-5, abs=1e-6)
+
+
+def test_feedforward_departure_tracks_the_height_better_and_is_off_by_default(tmp_path):
+    """controller.com.feedforward adds M z_des'' to eq. 23: a smaller height error than the paper's PD alone."""
+    assert load_config(SQUAT).controller.com.feedforward is False
+    err = {}
+    for ff in (False, True):
+        out = tmp_path / str(ff)
+        run_config(load_config(SQUAT, ["duration=3.0", f"controller.com.feedforward={str(ff).lower()}"]), out)
+        d = pd.read_csv(out / "trace.csv")
+        after = d[d.t > 1.0]  # after the fade-in
+        err[ff] = float(np.sqrt(((after.com_z - after.com_z_des) ** 2).mean()))
+    # measured on the full 10 s squat: 11.3 mm -> 8.6 mm RMS; here on 3 s, at least 15 % less
+    assert err[True] < 0.85 * err[False]

@@ -39,6 +39,7 @@ class References:
 
     com: np.ndarray = field(default_factory=lambda: NAN3.copy())  # m; NaN axis: not controlled
     com_velocity: np.ndarray = field(default_factory=lambda: np.zeros(3))  # m/s; NaN: not damped
+    com_acceleration: np.ndarray = field(default_factory=lambda: np.zeros(3))  # m/s^2, used only by controller.com.feedforward
     torso_rpy: np.ndarray = field(default_factory=lambda: np.zeros(3))  # rad
     torso_rate: np.ndarray = field(default_factory=lambda: np.zeros(3))  # rad/s, world frame
     support: tuple[str, ...] = ("left", "right")  # feet that carry the GAF
@@ -96,6 +97,8 @@ class Controller:
         dq = robot.velocities()[6:]
 
         f_u = com_pd_force(r_C, v_C, refs.com, refs.com_velocity, self.kp, self.kd)  # eq. 23
+        if cfg.com.feedforward:  # departure: M r_C,des'' added to eq. 23 (the paper: "no feed-forward")
+            f_u = f_u + robot.mass * np.nan_to_num(refs.com_acceleration)
         f_P = desired_gaf(f_u, robot.mass, cfg.gaf.fz_min)  # eq. 13
 
         # floating points, eq. 14, and their compensation in the GAF, eq. 15

@@ -17,6 +17,13 @@ def smoothstep(t: float, T: float) -> tuple[float, float]:
     return 3 * u * u - 2 * u ** 3, (6 * u - 6 * u * u) / T
 
 
+def smoothstep_accel(t: float, T: float) -> float:
+    """d2s/dt2 of ``smoothstep`` (1/s^2); 0 outside (0, T)."""
+    if T <= 0 or t >= T or t <= 0:
+        return 0.0
+    return (6 - 12 * t / T) / (T * T)
+
+
 class Scenario:
     """Base class: one per paper figure, registered in ``repro.scenarios.SCENARIOS``."""
 

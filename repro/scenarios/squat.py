@@ -2,14 +2,15 @@
 
 "We use x_C = y_C = 0 and give some reference trajectory for z_C in (23)"; the CoM height and
 the torso pitch follow sinusoids (amplitudes and frequencies: the paper does not state them; the
-config does), both feet support, no feed-forward.
+config does), both feet support, no feed-forward (the reference acceleration is given to the controller, which
+uses it only with the departure ``controller.com.feedforward``).
 """
 from __future__ import annotations
 
 import numpy as np
 
 from repro.control.controller import References
-from repro.scenarios.base import Scenario, smoothstep
+from repro.scenarios.base import Scenario, smoothstep, smoothstep_accel
 
 
 class Squat(Scenario):
@@ -21,8 +22,10 @@ class Squat(Scenario):
         wz, wp = 2 * np.pi * p.z_frequency, 2 * np.pi * p.pitch_frequency
         z = p.z_amplitude * s * np.sin(wz * t)
         dz = p.z_amplitude * (ds * np.sin(wz * t) + s * wz * np.cos(wz * t))
+        ddz = p.z_amplitude * (smoothstep_accel(t, p.ramp) * np.sin(wz * t) + 2 * ds * wz * np.cos(wz * t)
+                               - s * wz * wz * np.sin(wz * t))
         pitch = p.pitch_amplitude * s * np.sin(wp * t)
         dpitch = p.pitch_amplitude * (ds * np.sin(wp * t) + s * wp * np.cos(wp * t))
         com = np.array([0.0, 0.0, self.com0[2] + z])  # origin: the centre of the feet
-        return References(com=com, com_velocity=np.array([0.0, 0.0, dz]),
+        return References(com=com, com_velocity=np.array([0.0, 0.0, dz]), com_acceleration=np.array([0.0, 0.0, ddz]),
                           torso_rpy=np.array([0.0, pitch, 0.0]), torso_rate=np.array([0.0, dpitch, 0.0]))
