@@ -61,10 +61,11 @@ class JointPD:
     """Baseline: tau = -K_P (q - q_0) - K_D q', q_0 the joint angles at the first tick (no model, no references).
 
     Gains in N m/rad and N m s/rad: ``kp``, ``kd`` for the hip, knee and torso joints,
-    ``kp_ankle``, ``kd_ankle`` for the three ankle joints of each leg. The ankle damping has to be
-    small: the light sole between the ankle and the contact springs makes an explicit damping
-    of 1-50 N m s/rad at the 1 ms control period drive the ankles into DART's 30 rad/s velocity
-    limit (measured on stand_push); with the defaults no joint exceeds 0.7 rad/s there. It does
+    ``kp_ankle``, ``kd_ankle`` for the three ankle joints of each leg. The damping has to be
+    small, at the ankles most (measured on stand_push, 1 ms control period): with K_D = 5-50 at
+    every joint, or 50 at the hips and knees whatever the ankles have, the light soles chatter
+    and the ankles run into DART's 30 rad/s velocity limit; with the defaults (and with 20 / 1)
+    no joint exceeds 0.7 rad/s there. It does
     not track the squat's or the reach's references; it is what a stiff position-controlled
     robot does when pushed.
     """
