@@ -29,6 +29,12 @@ def test_seven_dof_legs_and_three_dof_torso(robot):
     assert robot.n_joints == 17
 
 
+def test_ankle_group_is_the_three_ankle_joints_of_each_leg(robot):
+    """groups["ankles"] is where sim.ankle_damping and the JointPD ankle gains act."""
+    names = [robot.joint_names[i] for i in robot.groups["ankles"]]
+    assert names == [f"{s}_ankle_{a}" for s in ("left", "right") for a in ("yaw", "pitch", "roll")]
+
+
 def test_hip_height_and_sole(robot):
     stand(robot, knee=0.0)
     hip = np.asarray(robot.skel.getBodyNode("left_hip_yaw_link").getWorldTransform().translation())

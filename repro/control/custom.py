@@ -72,9 +72,10 @@ class JointPD:
 
     def __init__(self, robot, cfg, kp: float = 2000.0, kd: float = 20.0, kp_ankle: float = 500.0, kd_ankle: float = 0.5):
         self.robot = robot
-        ankle = np.array(["ankle" in n for n in robot.joint_names])
-        self.kp = np.where(ankle, kp_ankle, kp)
-        self.kd = np.where(ankle, kd_ankle, kd)
+        self.kp = np.full(robot.n_joints, kp)
+        self.kd = np.full(robot.n_joints, kd)
+        self.kp[robot.groups["ankles"]] = kp_ankle
+        self.kd[robot.groups["ankles"]] = kd_ankle
         self.q0: np.ndarray | None = None
 
     def compute(self, refs: References) -> Command:

@@ -201,6 +201,7 @@ def load_robot(name_or_path: str | Path) -> Robot:
     groups = {side: indices(side + "_", ("hip", "knee", "ankle")) for side in SIDES}
     groups["torso"] = np.array([i for i, n in enumerate(names) if n.startswith("torso_")])
     groups["legs"] = np.concatenate([groups["left"], groups["right"]])
+    groups["ankles"] = np.array([i for i, n in enumerate(names) if "ankle" in n], dtype=int)  # yaw, pitch, roll of each leg
     for side in SIDES:
         groups[side + "_arm"] = indices(side + "_", ("shoulder", "elbow", "wrist"))
     groups["arms"] = np.concatenate([groups["left_arm"], groups["right_arm"]])

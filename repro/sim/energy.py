@@ -15,8 +15,9 @@ residual E(t) - E(0) - W measures exactly those. The integrator's share is known
 DART's semi-implicit Euler step raises the kinetic energy by m g dt (v_n + v_n+1) / 2 but lowers
 the potential energy by m g dt v_n+1, so E drifts by -m g^2 dt^2 / 2 per step (-1.8 J per second
 of free fall for 75 kg at 0.5 ms; tests/test_energy.py). Measured: 0.23 J at most over the 10 s
-corner-spring squat (0.03 % of its 743 J energy flow); in walking, where the ankles run into
-DART's 30 rad/s velocity limit, far more (docs/walking.md).
+corner-spring squat (0.03 % of its 743 J energy flow) and 0.07-0.09 % in the walking configs up
+to their first fall; without ``sim.ankle_damping`` the walking ankles ran into DART's 30 rad/s
+velocity limit, which took out 766 J unbooked (docs/walking.md).
 """
 from __future__ import annotations
 

@@ -29,10 +29,8 @@ class Simulation:
         self._after_step = getattr(self.contact, "after_step", None)
         # a model departure (docs/walking.md): passive damping in the ankle joints, which DART
         # integrates implicitly (stable on the light soles where an explicit term would not be)
-        for i in range(N_BASE, robot.skel.getNumDofs()):
-            dof = robot.skel.getDof(i)
-            if "ankle" in dof.getName():
-                dof.setDampingCoefficient(cfg.ankle_damping)
+        for i in robot.groups["ankles"]:
+            robot.skel.getDof(N_BASE + int(i)).setDampingCoefficient(cfg.ankle_damping)
         self.tau = np.zeros(robot.n_joints)
         self.push = np.zeros(3)  # N, world-frame force on the pelvis
         self.pelvis = robot.skel.getBodyNode(0)
