@@ -28,7 +28,7 @@ test: $(STAMP) verify  ## run the symbolic checks, then the test suite (fast; sl
 test-slow: $(STAMP)  ## run only the slow, long-horizon tests
 	$(BIN)/python -m pytest -q -m slow
 
-bench: $(STAMP)  ## time bare DART steps, the closed loop and each config's real-time factor; writes runs/bench.json
+bench: $(STAMP)  ## time bare DART steps, the closed loop, each config's real-time factor and the QP step per tick; writes runs/bench.json
 	$(BIN)/repro bench --json runs/bench.json
 
 reproduce-all: $(STAMP)  ## run every figure config, regenerate figures/, REPORT.md and README.md's results

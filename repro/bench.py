@@ -22,7 +22,9 @@ On a machine shared with other work the figures rise with its load; ``machine`` 
 records the load average before and after, and ``machine.empty_interval_us`` the machine's own
 timing tail: an empty interval timed many times (wall and thread CPU clock). Its maximum is the
 floor under any measured maximum (a per-tick solve time, say): on the project machine it is
-100-400 us wall and about 160 us CPU (docs/qp.md). See docs/performance.md for measured values.
+100-400 us wall and about 160 us CPU (docs/qp.md). ``qp_step_us`` times the QP step per tick
+over identical runs, whose per-tick minimum leaves those pauses out (``qp_step_us``'s docstring).
+See docs/performance.md for measured values.
 """
 from __future__ import annotations
 
@@ -127,6 +129,86 @@ def timed_run(config: Path, duration: float) -> dict:
     }
 
 
+QP_CASES = (
+    ("stand_push both feet, 150 N at 90 deg", "stand_push.yaml",
+     ["duration=4.5", "scenario.push_start=2.5", "scenario.support=both", "scenario.push_force=150",
+      "scenario.push_direction=90"]),
+    ("stand_push left foot, 150 N at 225 deg", "stand_push.yaml",
+     ["duration=4.5", "scenario.push_start=2.5", "scenario.support=left", "scenario.push_force=150",
+      "scenario.push_direction=225"]),
+    ("stand_push left foot, 400 N at 0 deg", "stand_push.yaml",
+     ["duration=4.5", "scenario.push_start=2.5", "scenario.support=left", "scenario.push_force=400",
+      "scenario.push_direction=0"]),
+    ("push_walking", "push_walking.yaml", []),
+)
+"""The runs whose QP step is timed (``qp_step_us``): the three stand_push runs of docs/qp.md and
+the shipped push_walking (to its fall), each with ``controller.distribution=qp``."""
+
+
+def _stats(x: np.ndarray) -> dict:
+    if not len(x):
+        return {"median": float("nan"), "p99": float("nan"), "max": float("nan")}
+    return {"median": float(np.median(x)), "p99": float(np.percentile(x, 99)), "max": float(x.max())}
+
+
+def qp_step_us(runs: int = 3, cases=QP_CASES, duration: float | None = None) -> dict:
+    """The QP step's wall time per control tick (us), per case: as measured, and its minimum over runs.
+
+    Each case is run ``runs`` times with ``controller.distribution=qp``, its timing logged on
+    every tick (``controller.qp.log_timing``, ``sim.log_period`` = the control period). A run is
+    deterministic, so tick k of every run solves the same problem from the same warm start, in
+    the same closed loop (checked: the traces agree in every column but the timing ones, else
+    ConfigError). The machine pauses whatever runs for 50-400 us about 100 times a second
+    (``machine.empty_interval_us``); the minimum over runs of one tick's time is that tick's own
+    cost with a pause only if every run was paused there. ``solved`` are the ticks where daqp
+    ran (the paper's forces were infeasible); ``budget_us`` is 20 % of the control period
+    (issue 10). ``duration`` (s) shortens every case (tests).
+    """
+    import pandas as pd
+
+    out = {"runs": runs, "cases": {}}
+    worst, medians, budgets = [], [], []
+    for label, name, overrides in cases:
+        path = CONFIG_DIR / name if not Path(name).is_absolute() else Path(name)
+        base = load_config(path, list(overrides))
+        sets = list(overrides) + ["controller.distribution=qp", "controller.qp.log_timing=true",
+                                  f"sim.log_period={base.sim.control_period!r}"]
+        if duration is not None:
+            sets.append(f"duration={duration!r}")
+        cfg = load_config(path, sets)
+        walls, solved, reference = [], None, None
+        for _ in range(runs):
+            with tempfile.TemporaryDirectory(prefix="repro-bench-qp-") as tmp:
+                run_config(cfg, Path(tmp))
+                tr = pd.read_csv(Path(tmp) / "trace.csv")
+            timing = tr[["qp_wall_us", "qp_solver_us"]].to_numpy()
+            rest = tr.drop(columns=["qp_wall_us", "qp_cpu_us", "qp_solver_us"])
+            if reference is None:
+                reference, solved = rest, timing[:, 1] > 0
+            elif not rest.equals(reference):
+                from repro.errors import ConfigError
+                raise ConfigError(f"{path}: two runs of {label!r} differ; the per-tick minimum needs identical runs")
+            walls.append(timing[:, 0])
+        W = np.vstack(walls)
+        low = W.min(axis=0)
+        budget = 0.2 * cfg.sim.control_period * 1e6
+        case = {"config": name, "overrides": list(overrides), "ticks": int(W.shape[1]), "solved_ticks": int(solved.sum()),
+                "levels": {str(int(k)): int(v) for k, v in tr["qp_fallback"].value_counts().sort_index().items()},
+                "budget_us": budget,
+                "measured_solved": [_stats(w[solved]) for w in W],
+                "measured_all_max": [float(w.max()) for w in W],
+                "min_over_runs_solved": _stats(low[solved]),
+                "min_over_runs_all_max": float(low.max())}
+        out["cases"][label] = case
+        worst.append(case["min_over_runs_all_max"])
+        medians.append(case["min_over_runs_solved"]["median"])
+        budgets.append(budget)
+    out["budget_us"] = min(budgets) if budgets else float("nan")
+    out["max_us"] = max(worst) if worst else float("nan")
+    out["within_budget"] = bool(worst) and out["max_us"] <= out["budget_us"]
+    return out
+
+
 def _median_of(runs: list[dict]) -> dict:
     out = dict(runs[-1])
     for k, v in runs[0].items():
@@ -150,8 +232,13 @@ def config_paths(only: list[str] | None = None) -> list[Path]:
 
 
 def run_bench(steps: int = 1000, repeats: int = 3, duration: float = 2.0, only: list[str] | None = None,
-              config: Path = BENCH_CONFIG, tail_samples: int = 200_000) -> dict:
-    """All figures of the module docstring, as a JSON-ready dict (``KEYS`` plus details)."""
+              config: Path = BENCH_CONFIG, tail_samples: int = 200_000, qp_runs: int = 3,
+              qp_duration: float | None = None) -> dict:
+    """All figures of the module docstring, as a JSON-ready dict (``KEYS`` plus details).
+
+    ``qp_runs`` runs of each of ``QP_CASES`` time the QP step (``qp_step_us``; 0 leaves it out),
+    each case shortened to ``qp_duration`` s if given.
+    """
     paths = config_paths(only)
     load0 = os.getloadavg()[0] if hasattr(os, "getloadavg") else None
     tail = empty_interval_us(tail_samples)
@@ -163,7 +250,9 @@ def run_bench(steps: int = 1000, repeats: int = 3, duration: float = 2.0, only: 
         runs = loop if path.resolve() == Path(config).resolve() else [timed_run(path, duration) for _ in range(repeats)]
         per_config[path.stem] = _median_of(runs)
     b = statistics.median(bare)
+    qp = qp_step_us(qp_runs, duration=qp_duration) if qp_runs > 0 else None
     return {
+        "qp_step_us": qp,
         "bare_step_us": b,
         "closed_loop_step_us": bench["closed_loop_step_us"],
         "controller_tick_us": bench["controller_tick_us"],
@@ -200,6 +289,17 @@ def format_table(result: dict) -> str:
     for name, r in result["configs"].items():
         lines.append(f"  {name:22s} {r['realtime_factor']:9.2f}   ({r['realtime_factor_cpu']:.2f} per CPU s) {r['status']}, control {r['controller_tick_us']:.0f} us/tick, "
                      f"contact {r['contact_step_us']:.0f} + physics {r['physics_step_us']:.0f} + other {r['other_step_us']:.0f} us/step")
+    qp = result.get("qp_step_us")
+    if qp:
+        lines.append(f"QP step per control tick, wall (us), controller.distribution=qp; the minimum over "
+                     f"{qp['runs']} identical runs, and as measured in each run; budget {qp['budget_us']:.0f} us (20 % of the control period):")
+        for label, c in qp["cases"].items():
+            low = c["min_over_runs_solved"]
+            lines.append(f"  {label:40s} {c['solved_ticks']:5d} of {c['ticks']} ticks solved: min over runs median {low['median']:5.1f}, "
+                         f"p99 {low['p99']:5.1f}, max {c['min_over_runs_all_max']:5.1f}; measured max "
+                         + ", ".join(f"{m:.0f}" for m in c["measured_all_max"]))
+        lines.append(f"  {'qp max (min over runs)':40s} {qp['max_us']:.1f} us: "
+                     + ("within" if qp["within_budget"] else "over") + " the budget")
     m = result["machine"]
     if m["load_avg_1min_before"] is not None:
         lines.append(f"machine: {m['cpus']} cpus, load average {m['load_avg_1min_before']:.2f} before, {m['load_avg_1min_after']:.2f} after")

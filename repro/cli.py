@@ -340,12 +340,15 @@ def bench(json_out: Optional[Path] = typer.Option(None, "--json", help="also wri
           steps: int = typer.Option(1000, "--steps", min=1, help="world.step() calls per bare-step measurement"),
           repeats: int = typer.Option(3, "--repeats", min=1, help="measurements per figure (the median is reported)"),
           duration: float = typer.Option(2.0, "--duration", min=0.001, help="simulated seconds of each timed run, s"),
-          only: Optional[List[str]] = typer.Option(None, "--only", help="time only these configs (repeatable), e.g. --only squat")):
+          only: Optional[List[str]] = typer.Option(None, "--only", help="time only these configs (repeatable), e.g. --only squat"),
+          qp_runs: int = typer.Option(3, "--qp-runs", min=0, help="identical runs of each QP timing case (0: no QP timing)"),
+          qp_duration: Optional[float] = typer.Option(None, "--qp-duration", min=0.001, help="shorten each QP timing case to this many s")):
     """Time bare DART steps, the closed loop, a control tick and each config's real-time factor."""
     from repro.bench import format_table, run_bench, write_json
 
     try:
-        result = run_bench(steps=steps, repeats=repeats, duration=duration, only=only or None)
+        result = run_bench(steps=steps, repeats=repeats, duration=duration, only=only or None, qp_runs=qp_runs,
+                           qp_duration=qp_duration)
     except (ConfigError, ModelError) as exc:
         _fail(str(exc))
     typer.echo(format_table(result))

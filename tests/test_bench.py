@@ -10,11 +10,11 @@ import json
 import pytest
 from typer.testing import CliRunner
 
-from repro.bench import KEYS, config_paths, run_bench
+from repro.bench import KEYS, QP_CASES, config_paths, qp_step_us, run_bench
 from repro.cli import app
 from repro.errors import ConfigError
 
-TINY = ["--steps", "20", "--repeats", "1", "--duration", "0.05", "--only", "squat"]
+TINY = ["--steps", "20", "--repeats", "1", "--duration", "0.05", "--only", "squat", "--qp-runs", "2", "--qp-duration", "0.05"]
 
 
 def test_bench_cli_writes_json_with_the_keys(tmp_path):
@@ -35,6 +35,7 @@ def test_bench_cli_writes_json_with_the_keys(tmp_path):
         e = data["machine"]["empty_interval_us"][clock]
         assert 0 <= e["median"] <= e["p99_9"] <= e["max"] and e["spikes_per_s"] >= 0
     assert "empty timed interval" in res.output
+    assert set(data["qp_step_us"]["cases"]) == {c[0] for c in QP_CASES} and "QP step per control tick" in res.output
 
 
 def test_bench_every_config_by_default_and_unknown_names_rejected():
@@ -43,3 +44,19 @@ def test_bench_every_config_by_default_and_unknown_names_rejected():
         run_bench(steps=1, repeats=1, duration=0.001, only=["no-such-config"])
     res = CliRunner().invoke(app, ["bench", "--only", "no-such-config", "--repeats", "1", "--steps", "1"])
     assert res.exit_code == 2
+
+
+def test_qp_step_timing_takes_the_per_tick_minimum_of_identical_runs():
+    """Two runs of a short push with the QP: the same ticks solve in both (the runs are identical
+    but for the timing columns), and the per-tick minimum is at most what either run measured."""
+    case = ("short push", "stand_push.yaml", ["duration=0.3", "scenario.push_start=0.05", "scenario.push_force=400",
+                                              "scenario.push_direction=0"])
+    r = qp_step_us(2, cases=[case])
+    c = r["cases"]["short push"]
+    assert c["ticks"] == 301 and 0 < c["solved_ticks"] < c["ticks"]
+    assert sum(c["levels"].values()) == c["ticks"] and c["budget_us"] == pytest.approx(200.0)
+    low = c["min_over_runs_solved"]
+    assert 0 < low["median"] <= low["p99"] <= low["max"] <= c["min_over_runs_all_max"] == r["max_us"]
+    for measured, run_max in zip(c["measured_solved"], c["measured_all_max"]):
+        assert low["median"] <= measured["median"] and low["max"] <= measured["max"] <= run_max
+    assert r["within_budget"] == (r["max_us"] <= 200.0)

@@ -10,8 +10,11 @@ from repro.config import ControllerCfg, QpCfg, load_config
 from repro.control.distribution import centre_of_pressure, distribute_contact_forces
 from repro.control.qp import (QpWorkspace, _cop_reachable, commanded_force_checks, distribute, project_contact_forces,
                               wrench_rows)
+from repro.control import qp as qp_module
+from repro.control.controller import Controller
 from repro.control.support import convex_hull, inside_polygon, project_to_polygon
 from repro.control.yaw import yaw_contact_forces
+from repro.model.robot import load_robot
 
 CONFIGS = Path(__file__).resolve().parent.parent / "configs"
 # both soles of model I, feet 0.18 m apart (m): heel at x = -0.05, toe at x = +0.10
@@ -189,6 +192,33 @@ def test_warm_started_workspace_gives_the_cold_answer_in_fewer_iterations():
         levels.add(warm.level)
     assert levels == {0, 1}
     assert warm_its < 0.6 * cold_its
+
+
+def test_prepared_workspace_sets_up_every_model_before_the_run_and_gives_the_cold_answer():
+    """``QpWorkspace.prepare`` sets up a model per (point count, level), so no tick pays daqp's setup;
+    solving from a prepared workspace then creates no model and gives a cold solve's forces."""
+    ws = QpWorkspace()
+    ws.prepare((4, 8), CFG)
+    keys = set(ws._models)
+    assert keys == {(a, level) for a in (4, 8) for level in range(len(qp_module._LEVEL_ROWS))}
+    levels = set()
+    for t in np.linspace(0.0, 1.0, 60):
+        f_P = np.array([80.0 * np.sin(6 * t), 40.0 * np.cos(5 * t), -600.0])
+        zmp = np.array([0.025 + 0.12 * np.sin(4 * t), 0.2 * np.sin(3 * t)])
+        f_ref = distribute_contact_forces(f_P, zmp, FEET)
+        cold = project_contact_forces(f_ref, FEET, CFG, shortcut=False)
+        warm = project_contact_forces(f_ref, FEET, CFG, shortcut=False, workspace=ws)
+        assert warm.level == cold.level and warm.exitflag == 1
+        np.testing.assert_allclose(warm.f_S, cold.f_S, atol=FORCE_TOL)
+        levels.add(warm.level)
+    assert levels == {0, 1} and set(ws._models) == keys
+
+
+def test_qp_controller_prepares_its_workspace():
+    robot = load_robot("model_i")
+    ctrl = Controller(robot, ControllerCfg(distribution="qp"))
+    assert {a for a, _ in ctrl.qp_workspace._models} == {4, 8}
+    assert not Controller(robot, ControllerCfg(distribution="pinv")).qp_workspace._models
 
 
 def test_pinv_dispatch_is_the_identity_and_counts_pulls():

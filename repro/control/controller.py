@@ -89,6 +89,9 @@ class Controller:
         self.hat = robot.skel.getBodyNode("hat")
         self.pelvis = robot.skel.getBodyNode(0)
         self.qp_workspace = QpWorkspace()  # daqp models warm-started from this run's previous ticks
+        if cfg.distribution == "qp":  # set up before the run: one sole's corners, or both soles'
+            n = len(next(iter(robot.feet.values())).corners_local)
+            self.qp_workspace.prepare((n, 2 * n), cfg.qp)
 
     def compute(self, refs: References) -> Command:
         robot, cfg = self.robot, self.cfg

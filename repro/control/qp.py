@@ -165,6 +165,25 @@ class QpWorkspace:
     def __init__(self):
         self._models: dict[tuple[int, int], list] = {}  # (alpha, level) -> [model, start warm]
 
+    def prepare(self, alphas, cfg: QpCfg) -> None:
+        """Set up every (alpha, level) model before the run, so that no tick pays daqp's setup.
+
+        A model's first setup allocates its workspace and costs about 100 us more than an update;
+        taken on the tick where a sole lifts off or a level is first used, it was the slowest
+        solving tick of the stand_push runs (docs/qp.md). Each prepared model starts its first
+        real solve cold (its sense, the active set, is reset from the level's template then), as
+        an unprepared one does.
+        """
+        for alpha in alphas:
+            eye = _constants(alpha, cfg.cone_faces, cfg.mu)[2]
+            for level in range(len(_LEVEL_ROWS)):
+                if (alpha, level) in self._models:
+                    continue
+                A, upper, lower, sense = _template(alpha, cfg.cone_faces, cfg.mu, cfg.fz_min, level)
+                model = daqp.Model()
+                model.setup(eye.copy(), np.zeros(3 * alpha), A.copy(), upper.copy(), lower.copy(), sense.copy())
+                self._models[(alpha, level)] = [model, False]
+
     def solve(self, key, H, c, A, upper, lower, sense, update_H: bool):
         """daqp on one level's data: (x, exitflag, iterations, daqp update + solve wall time [s])."""
         t0 = time.perf_counter()
