@@ -1,5 +1,6 @@
 """`repro reproduce-all` (repro/reproduce.py, repro/report.py): the config registry, the run cache,
 and REPORT.md numbers that come from the traces."""
+import importlib
 import json
 import re
 from pathlib import Path
@@ -36,7 +37,7 @@ def test_post_processing_is_not_a_simulation_source():
 
 
 def test_imported_sources_are_what_this_process_imported():
-    import repro.run  # noqa: F401  (pulls in the controller, the simulator and the scenarios)
+    importlib.import_module("repro.run")  # pulls in the controller, the simulator and the scenarios
 
     used = imported_sources()
     assert {"run.py", "control/controller.py", "sim/world.py"} <= set(used)

@@ -220,6 +220,16 @@ def test_heat_map_of_two_keys(tmp_path):
     assert path.stat().st_size > 1000
 
 
+def test_heat_map_slants_x_labels_only_when_they_would_overlap():
+    from repro.plots.sweep import x_tick_style
+
+    assert x_tick_style(["1", "2", "3"])["rotation"] == 0
+    # push_recovery_walking's nine force labels (37 characters) overlapped side by side
+    wide = ["-3000", "-2000", "-1500", "-1000", "0", "1000", "1500", "2000", "3000"]
+    assert x_tick_style(wide)["rotation"] == 45 and x_tick_style(wide)["ha"] == "right"
+    assert x_tick_style([str(i) for i in range(10)])["rotation"] == 45
+
+
 def test_a_number_in_a_key_indexes_a_list(tmp_path):
     cfg = tmp_path / "squat.yaml"
     cfg.write_text(SQUAT.read_text().replace("\ninitial:\n", "\ninitial:\n  com_velocity: [0.0, 0.0, 0.0]\n"))

@@ -28,3 +28,17 @@ def test_a_finished_write_replaces_the_file_with_ordinary_permissions(tmp_path):
     os.umask(umask)
     assert path.read_text() == "{}\n"
     assert path.stat().st_mode & 0o777 == 0o666 & ~umask  # not mkstemp's private 0600
+
+
+def test_a_figure_is_written_atomically_with_ordinary_permissions(tmp_path):
+    """Figures go through the same writer: readable by others (the PNGs used to be mkstemp's 0600)."""
+    from repro.plots.common import new_figure, save_png
+
+    fig = new_figure(2.0, 1.5)
+    fig.add_subplot(1, 1, 1).plot([0, 1], [0, 1])
+    path = save_png(fig, tmp_path / "f.png")
+    umask = os.umask(0)
+    os.umask(umask)
+    assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert path.stat().st_mode & 0o777 == 0o666 & ~umask
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["f.png"]

@@ -8,8 +8,6 @@ from __future__ import annotations
 
 import functools
 import hashlib
-import os
-import tempfile
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
@@ -21,7 +19,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from repro.errors import ReproError
-from repro.traces import read_meta, read_trace
+from repro.traces import atomic_write, read_meta, read_trace
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 DPI = 300  # dots per inch of the written PNGs
@@ -138,19 +136,15 @@ def styled(func):
 
 
 def save_png(fig: Figure, path: Path) -> Path:
-    """Write ``fig`` as a PNG at ``path`` atomically (temporary file in the same folder, then rename)."""
+    """Write ``fig`` as a PNG at ``path`` atomically (``repro.traces.atomic_write``: a temporary
+    file in the same folder, an ordinary file's permissions, then a rename)."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=".png.tmp")
-    os.close(fd)
-    try:
+
+    def write(tmp: str) -> None:
         with mpl.rc_context(STYLE):
             fig.savefig(tmp, format="png", metadata={"Software": None})
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+
+    atomic_write(path, write)
     return path
 
 

@@ -101,6 +101,17 @@ def plot_line(table: pd.DataFrame, x: str, metric: str, out: Path, source: str =
     return save_png(fig, out)
 
 
+def x_tick_style(labels: list[str], width_chars: int = 36) -> dict:
+    """Tick label keywords for a heat map's x axis: slanted when the labels would not fit side by side.
+
+    About ``width_chars`` characters fit across the column-wide axis; more than 9 cells, or cells
+    whose widest label times their count exceeds that, get labels slanted by 45 deg, anchored at
+    their tick.
+    """
+    if len(labels) > 9 or len(labels) * max((len(t) for t in labels), default=0) > width_chars:
+        return {"rotation": 45, "ha": "right", "rotation_mode": "anchor"}
+    return {"rotation": 0}
+
 @styled
 def plot_heatmap(table: pd.DataFrame, x: str, y: str, metric: str, out: Path, source: str = "results.csv",
                  labels: dict[str, str] | None = None, mark: dict | None = None) -> Path:
@@ -134,8 +145,8 @@ def plot_heatmap(table: pd.DataFrame, x: str, y: str, metric: str, out: Path, so
 
         ax.add_patch(Rectangle((xs.index(mark[x]) - 0.5, ys.index(mark[y]) - 0.5), 1.0, 1.0, fill=False,
                                edgecolor="white", linewidth=1.5))
-    ax.set_xticks(range(len(xs)), [f"{v:g}" if isinstance(v, (int, float)) else str(v) for v in xs],
-                  rotation=45 if len(xs) > 9 else 0)  # long axes: slanted labels do not overlap
+    xlabels = [f"{v:g}" if isinstance(v, (int, float)) else str(v) for v in xs]
+    ax.set_xticks(range(len(xs)), xlabels, **x_tick_style(xlabels))
     ax.set_yticks(range(len(ys)), [f"{v:g}" if isinstance(v, (int, float)) else str(v) for v in ys])
     ax.set_xlabel(_label(x, labels))
     ax.set_ylabel(_label(y, labels))
