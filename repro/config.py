@@ -111,6 +111,8 @@ class SwingCfg(Section):
     kd: float = F(10.0, "N s/m per floating point", ge=0)
     points: Literal["corners", "centre"] = F("corners", "the swing sole's 4 corners (Fig. 4(b)) or its centre")
     compensate: bool = F(True, "eq. 15: subtract the floating-point forces from the GAF")
+    kp_z: float | None = F(None, "N/m per floating point, vertical K_PF (departure; null: kp, as printed)", ge=0)
+    kd_z: float | None = F(None, "N s/m per floating point, vertical K_DF (departure; null: kd, as printed)", ge=0)
     attitude_kp: float = F(0.0, "N m/rad, swing-sole orientation PD through its ankle joints (departure; paper: omitted)", ge=0)
     attitude_kd: float = F(0.0, "N m s/rad", ge=0)
 

@@ -70,6 +70,21 @@ class Command:
                    nan2.copy(), np.nan)
 
 
+def swing_gains(swing) -> tuple:
+    """(K_PF, K_DF) of eq. 14 for ``controller.swing``: scalars, or (x, y, z) 3-vectors when the vertical has its own.
+
+    Differs from the paper (when ``kp_z`` or ``kd_z`` is set): eq. 14's gains are equal on the three
+    axes. A stiffer vertical pair brings the swing sole down in time at walking speeds above
+    0.5 m/s without the larger horizontal forces whose eq. 15 compensation the ZMP truncation
+    cuts (docs/walking.md, fourth round).
+    """
+    if swing.kp_z is None and swing.kd_z is None:
+        return swing.kp, swing.kd
+    kp_z = swing.kp if swing.kp_z is None else swing.kp_z
+    kd_z = swing.kd if swing.kd_z is None else swing.kd_z
+    return np.array([swing.kp, swing.kp, kp_z]), np.array([swing.kd, swing.kd, kd_z])
+
+
 class Controller:
     """Composes the layers of the paper for one robot; each layer takes its own config section."""
 
@@ -108,7 +123,7 @@ class Controller:
             body = robot.skel.getBodyNode(ft.body_name)
             r_F = robot.points_world(body, ft.points_local)
             v_F = robot.points_velocity(body, ft.points_local)
-            f_F = floating_point_forces(r_F, v_F, ft.position, ft.velocity, cfg.swing.kp, cfg.swing.kd)
+            f_F = floating_point_forces(r_F, v_F, ft.position, ft.velocity, *swing_gains(cfg.swing))
             J_body = robot.body_jacobian_joints(body)  # once: the points' Jacobian and the sole attitude's
             tau_F += robot.points_jacobian(body, ft.points_local, J_body).T @ f_F.reshape(-1)
             if ft.flat and (cfg.swing.attitude_kp > 0 or cfg.swing.attitude_kd > 0):

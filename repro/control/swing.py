@@ -21,8 +21,10 @@ class FloatingTarget:
     flat: bool = False  # also hold the body level with zero yaw (swing sole attitude, a departure)
 
 
-def floating_point_forces(r_F, v_F, r_des, v_des, kp: float, kd: float) -> np.ndarray:
+def floating_point_forces(r_F, v_F, r_des, v_des, kp, kd) -> np.ndarray:
     """f_F of eq. 14 (k x 3, N): -K_PF (r_F - r_F,des) - K_DF (r_F' - r_F,des').
+
+    ``kp`` (N/m) and ``kd`` (N s/m) are scalars (the paper's equal diagonal) or (x, y, z) 3-vectors.
 
     The forces the robot applies at its floating points (the same convention as f_S: mapped to
     torques by tau = J_F^T f_F with J_F the Jacobian relative to the CoM, they act on the point
