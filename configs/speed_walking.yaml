@@ -47,6 +47,9 @@ controller:
   swing:                  # eq. 14 on the 4 swing-sole corners, eq. 15 on
     kp: 1000.0            # N/m per corner (paper)
     kd: 50.0              # N s/m per corner (departure: paper 10, the sole oscillates)
+    kp_z: 2000.0          # N/m per corner, departure: a stiffer vertical swing (eq. 14 has one gain on all axes)
+    kd_z: 70.0            # N s/m per corner, so that the sole lands within the step above 0.5 m/s
+                          # (without it this config falls at 4.0 s unpushed: docs/walking.md, fourth round)
     points: corners
     compensate: true
     attitude_kp: 50.0     # N m/rad, departure: swing-sole level through its ankle
@@ -70,6 +73,10 @@ scenario:
   land_on_stride: true    # departure: the sole comes to rest on the stride circle
   lateral_velocity_gain: 1.0   # departure: lateral capture-point feedback on the swing target
   min_swing_time: 0.15    # s
+  stride_per_speed: 0.35  # s, footnote 5 ("the switching stride may vary acc. the walking speed"):
+                          # stride = max(0.15 m, 0.35 s x |v_C|); without it this config falls at 3.3 s unpushed
+  step_width: [0.0, 0.14] # m, departure: the swing target at most 0.14 m sideways of the stance sole
+                          # (without it this config falls at 4.6 s unpushed)
   first_stance: left
   speed: 1.0              # m/s, desired forward CoM velocity (paper)
   speed_ramp: 3.0         # s, departure: the reference ramps from 0.5 to 1 m/s (a step fell within 1.1 s)

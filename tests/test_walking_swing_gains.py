@@ -16,7 +16,7 @@ CONFIGS = Path(__file__).resolve().parent.parent / "configs"
 def _swing_forces(overrides, offset, target_velocity=(0.0, 0.0, 0.0)):
     """f_F (4 x 3, N) the controller commands at the left sole's corners, standing at rest on the right sole,
     with each corner's target displaced by ``offset`` (m) and moving at ``target_velocity`` (m/s)."""
-    cfg = load_config(CONFIGS / "speed_walking.yaml", ["scenario.pushes=[]", *overrides])
+    cfg = load_config(CONFIGS / "push_walking.yaml", ["scenario.pushes=[]", *overrides])
     robot = load_robot(cfg.model)
     stand(robot, cfg.initial.knee)
     foot = robot.feet["left"]
@@ -29,10 +29,13 @@ def _swing_forces(overrides, offset, target_velocity=(0.0, 0.0, 0.0)):
 
 
 def test_swing_gains_are_the_papers_scalars_unless_the_vertical_is_set():
-    cfg = load_config(CONFIGS / "speed_walking.yaml")
-    assert cfg.controller.swing.kp_z is None and cfg.controller.swing.kd_z is None  # the shipped config: as printed
+    cfg = load_config(CONFIGS / "push_walking.yaml")
+    assert cfg.controller.swing.kp_z is None and cfg.controller.swing.kd_z is None  # Fig. 11's config: as printed
     assert swing_gains(cfg.controller.swing) == (1000.0, 50.0)
-    cfg = load_config(CONFIGS / "speed_walking.yaml", ["controller.swing.kp_z=2000"])
+    kp, kd = swing_gains(load_config(CONFIGS / "speed_walking.yaml").controller.swing)  # Fig. 12's: the departure
+    np.testing.assert_array_equal(kp, [1000.0, 1000.0, 2000.0])
+    np.testing.assert_array_equal(kd, [50.0, 50.0, 70.0])
+    cfg = load_config(CONFIGS / "push_walking.yaml", ["controller.swing.kp_z=2000"])
     kp, kd = swing_gains(cfg.controller.swing)
     np.testing.assert_array_equal(kp, [1000.0, 1000.0, 2000.0])
     np.testing.assert_array_equal(kd, [50.0, 50.0, 50.0])  # kd_z unset: the horizontal kd
