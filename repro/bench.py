@@ -158,7 +158,7 @@ def qp_step_us(runs: int = 3, cases=QP_CASES, duration: float | None = None) -> 
     every tick (``controller.qp.log_timing``, ``sim.log_period`` = the control period). A run is
     deterministic, so tick k of every run solves the same problem from the same warm start, in
     the same closed loop (checked: the traces agree in every column but the timing ones, else
-    ConfigError). The machine pauses whatever runs for 50-400 us about 100 times a second
+    RuntimeError). The machine pauses whatever runs for 50-400 us about 100 times a second
     (``machine.empty_interval_us``); the minimum over runs of one tick's time is that tick's own
     cost with a pause only if every run was paused there. ``solved`` are the ticks where daqp
     ran (the paper's forces were infeasible); ``budget_us`` is 20 % of the control period
@@ -167,7 +167,7 @@ def qp_step_us(runs: int = 3, cases=QP_CASES, duration: float | None = None) -> 
     import pandas as pd
 
     out = {"runs": runs, "cases": {}}
-    worst, medians, budgets = [], [], []
+    worst, budgets = [], []
     for label, name, overrides in cases:
         path = CONFIG_DIR / name if not Path(name).is_absolute() else Path(name)
         base = load_config(path, list(overrides))
@@ -185,9 +185,8 @@ def qp_step_us(runs: int = 3, cases=QP_CASES, duration: float | None = None) -> 
             rest = tr.drop(columns=["qp_wall_us", "qp_cpu_us", "qp_solver_us"])
             if reference is None:
                 reference, solved = rest, timing[:, 1] > 0
-            elif not rest.equals(reference):
-                from repro.errors import ConfigError
-                raise ConfigError(f"{path}: two runs of {label!r} differ; the per-tick minimum needs identical runs")
+            elif not rest.equals(reference):  # a determinism bug, not bad input
+                raise RuntimeError(f"{path}: two runs of {label!r} differ; the per-tick minimum needs identical runs")
             walls.append(timing[:, 0])
         W = np.vstack(walls)
         low = W.min(axis=0)
@@ -201,7 +200,6 @@ def qp_step_us(runs: int = 3, cases=QP_CASES, duration: float | None = None) -> 
                 "min_over_runs_all_max": float(low.max())}
         out["cases"][label] = case
         worst.append(case["min_over_runs_all_max"])
-        medians.append(case["min_over_runs_solved"]["median"])
         budgets.append(budget)
     out["budget_us"] = min(budgets) if budgets else float("nan")
     out["max_us"] = max(worst) if worst else float("nan")
