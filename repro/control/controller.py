@@ -103,6 +103,7 @@ class Controller:
                        for side in ("left", "right")}
         self.hat = robot.skel.getBodyNode("hat")
         self.pelvis = robot.skel.getBodyNode(0)
+        self.swing_kp, self.swing_kd = swing_gains(cfg.swing)  # eq. 14's K_PF, K_DF (fixed for the run)
         self.qp_workspace = QpWorkspace()  # daqp models warm-started from this run's previous ticks
         if cfg.distribution == "qp":  # set up before the run: one sole's corners, or both soles'
             n = len(next(iter(robot.feet.values())).corners_local)
@@ -126,7 +127,7 @@ class Controller:
             body = robot.skel.getBodyNode(ft.body_name)
             r_F = robot.points_world(body, ft.points_local)
             v_F = robot.points_velocity(body, ft.points_local)
-            f_F = floating_point_forces(r_F, v_F, ft.position, ft.velocity, *swing_gains(cfg.swing))
+            f_F = floating_point_forces(r_F, v_F, ft.position, ft.velocity, self.swing_kp, self.swing_kd)
             J_body = robot.body_jacobian_joints(body)  # once: the points' Jacobian and the sole attitude's
             tau_F += robot.points_jacobian(body, ft.points_local, J_body).T @ f_F.reshape(-1)
             if ft.flat and (cfg.swing.attitude_kp > 0 or cfg.swing.attitude_kd > 0):

@@ -65,9 +65,8 @@ class JointPD:
     small, at the ankles most (measured on stand_push, 1 ms control period): with K_D = 5-50 at
     every joint, or 50 at the hips and knees whatever the ankles have, the light soles chatter
     and the ankles run into DART's 30 rad/s velocity limit; with the defaults (and with 20 / 1)
-    no joint exceeds 0.7 rad/s there. It does
-    not track the squat's or the reach's references; it is what a stiff position-controlled
-    robot does when pushed.
+    no joint exceeds 0.7 rad/s there. It does not track the squat's or the reach's references;
+    it is what a stiff position-controlled robot does when pushed.
     """
 
     def __init__(self, robot, cfg, kp: float = 2000.0, kd: float = 20.0, kp_ankle: float = 500.0, kd_ankle: float = 0.5):
