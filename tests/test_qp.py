@@ -214,6 +214,38 @@ def test_prepared_workspace_sets_up_every_model_before_the_run_and_gives_the_col
     assert levels == {0, 1} and set(ws._models) == keys
 
 
+def test_tick_tables_give_the_plain_formulas_bit_for_bit():
+    """The tick fills the wrench rows in place from Python floats (``_Tables``); they are the same
+    bits as ``wrench_rows`` of the points about their numpy centroid, on random yawed soles."""
+    r = np.random.default_rng(17)
+    ws = QpWorkspace()
+    for _ in range(50):
+        yaw = r.uniform(-np.pi, np.pi)
+        R = np.array([[np.cos(yaw), -np.sin(yaw)], [np.sin(yaw), np.cos(yaw)]])
+        pts = FEET.copy()
+        pts[:, :2] = FEET[:, :2] @ R.T + r.uniform(-1, 1, size=2)
+        f_ref = distribute_contact_forces(np.array([30.0, -20.0, -650.0]), pts[:, :2].mean(axis=0) + [0.0, 0.13], pts)
+        project_contact_forces(f_ref, pts, CFG, shortcut=False, workspace=ws)
+        xy = pts[:, :2]
+        expected = wrench_rows(xy - xy.sum(axis=0) / len(xy))
+        assert np.array_equal(ws.tables(len(pts), CFG).E, expected)
+        assert _cop_reachable([tuple(q) for q in (xy - xy.mean(axis=0)).tolist()], np.zeros(2))
+
+
+def test_workspace_serves_a_new_qp_config_with_that_configs_answer():
+    """A workspace used with a second QpCfg rebuilds its tables and models: each answer is its config's cold one."""
+    other = QpCfg(mu=0.4, cone_faces=6, fz_min=20.0)
+    ws = QpWorkspace()
+    f_ref = distribute_contact_forces(np.array([120.0, 0.0, -600.0]), np.array([0.02, 0.12]), FEET)
+    for cfg in (CFG, other, CFG):
+        warm = project_contact_forces(f_ref, FEET, cfg, workspace=ws)
+        cold = project_contact_forces(f_ref, FEET, cfg)
+        assert warm.level == cold.level
+        np.testing.assert_allclose(warm.f_S, cold.f_S, atol=FORCE_TOL)
+        _assert_feasible(warm.f_S, cfg)
+    assert not np.allclose(project_contact_forces(f_ref, FEET, other).f_S, project_contact_forces(f_ref, FEET, CFG).f_S)
+
+
 def test_qp_controller_prepares_its_workspace():
     robot = load_robot("model_i")
     ctrl = Controller(robot, ControllerCfg(distribution="qp"))

@@ -135,15 +135,19 @@ def clip_to_constraints(f_S: np.ndarray, cfg: QpCfg) -> np.ndarray:
     return f
 
 
-def _cop_reachable(p: np.ndarray, q: np.ndarray) -> bool:
-    """True when the point q (2) lies in the convex hull of the points p (alpha x 2), no hull built.
+def _cop_reachable(p, q) -> bool:
+    """True when the point q (2) lies in the convex hull of the points p (alpha x 2, or (x, y) pairs), no hull built.
 
     q is in the hull exactly when no half-plane bounded by a line through q holds every point,
     i.e. when the directions from q to the points leave no angular gap wider than pi. Plain
     Python: for 4-8 points it is several times faster than the numpy equivalent.
     """
     qx, qy = float(q[0]), float(q[1])
-    d = [(x - qx, y - qy) for x, y in p.tolist()]
+    pts = p.tolist() if isinstance(p, np.ndarray) else p
+    xs, ys = [x for x, _ in pts], [y for _, y in pts]
+    if qx < min(xs) - 1e-9 or qx > max(xs) + 1e-9 or qy < min(ys) - 1e-9 or qy > max(ys) + 1e-9:
+        return False  # outside the bounding box (by more than the angle test's tolerance): the cheap exit
+    d = [(x - qx, y - qy) for x, y in pts]
     if any(abs(dx) + abs(dy) < 1e-12 for dx, dy in d):
         return True
     a = sorted(math.atan2(dy, dx) for dx, dy in d)
@@ -151,19 +155,80 @@ def _cop_reachable(p: np.ndarray, q: np.ndarray) -> bool:
     return widest <= math.pi + 1e-12
 
 
+class _Level:
+    """One fallback level of one point count: its constant data and the buffers a tick fills."""
+
+    __slots__ = ("hard", "soft", "w", "n_eq", "A", "upper", "lower", "sense")
+
+    def __init__(self, alpha: int, cfg: QpCfg, level: int):
+        hard, soft = _LEVEL_ROWS[level]
+        A, upper, lower, sense = _template(alpha, cfg.cone_faces, cfg.mu, cfg.fz_min, level)
+        self.n_eq = len(hard)
+        self.hard = _as_slice(hard)  # rows of E in the hard block: a slice selects the same values as the index
+        self.soft = _as_slice(soft) if len(soft) else None
+        self.w = np.where(soft < 3, cfg.w_force, cfg.w_moment) if len(soft) else None
+        # the tick writes its hard rows and their targets into these in place and hands them to daqp
+        self.A, self.upper, self.lower, self.sense = A.copy(), upper.copy(), lower.copy(), sense
+
+
+def _as_slice(rows: np.ndarray):
+    """``rows`` (increasing indices) as a slice when they are contiguous, else as they are."""
+    r = rows.tolist()
+    if not r:
+        return slice(0, 0)
+    return slice(r[0], r[-1] + 1) if r == list(range(r[0], r[-1] + 1)) else rows
+
+
+class _Tables:
+    """What one point count needs on every tick and that no tick changes: built once per workspace."""
+
+    __slots__ = ("G", "E", "E_slots", "eye", "G_xy", "mu_in", "levels", "n_min")
+
+    def __init__(self, alpha: int, cfg: QpCfg):
+        self.G, E0, self.eye, G_xy, self.mu_in = _constants(alpha, cfg.cone_faces, cfg.mu)
+        self.G_xy = [tuple(row) for row in G_xy.tolist()]
+        self.E = E0.copy()  # the wrench rows; the tick overwrites the point-dependent entries:
+        # flat indices of E[3, 2::3], E[5, 1::3] (x_j), E[4, 2::3] (y_j), E[5, 0::3] (-y_j)
+        n = 3 * alpha
+        j = np.arange(alpha)
+        self.E_slots = np.concatenate([3 * n + 3 * j + 2, 5 * n + 3 * j + 1, 4 * n + 3 * j + 2, 5 * n + 3 * j])
+        self.levels = [_Level(alpha, cfg, level) for level in range(len(_LEVEL_ROWS))]
+        self.n_min = alpha * cfg.fz_min  # N, least total normal force
+
+
+def _cfg_key(cfg: QpCfg) -> tuple:
+    return cfg.cone_faces, cfg.mu, cfg.fz_min, cfg.w_force, cfg.w_moment
+
+
 class QpWorkspace:
     """The daqp models of one controller, kept between its ticks (one per point count and level).
 
-    Each (alpha, level) gets a ``daqp.Model`` set up on its first tick and updated in place after
-    that: no workspace allocation per tick, and every solve starts from the active set of the
-    last solve of that model (daqp's warm start), which cuts the iterations from about 4 to about
-    1 (docs/qp.md). A model whose solve failed starts its next solve cold. One workspace belongs to
-    one run: a module-level cache would make a trace depend on the runs before it in the process.
-    The answers equal a cold ``daqp.solve`` of the same problem to 1e-12 N (test).
+    Each (alpha, level) gets a ``daqp.Model`` set up once and updated in place after that: no
+    workspace allocation per tick, and every solve starts from the active set of the last solve of
+    that model (daqp's warm start), which cuts the iterations from about 4 to about 1
+    (docs/qp.md). A model whose solve failed starts its next solve cold. The workspace also keeps,
+    per point count, the constant matrices and the buffers the ticks fill in place (``_Tables``).
+    One workspace belongs to one run: a module-level cache would make a trace depend on the runs
+    before it in the process. The answers equal a cold ``daqp.solve`` of the same problem to
+    1e-12 N (test).
     """
 
     def __init__(self):
         self._models: dict[tuple[int, int], list] = {}  # (alpha, level) -> [model, start warm]
+        self._tables: dict[int, _Tables] = {}
+        self._key = None  # the QpCfg values the tables were built for
+
+    def tables(self, alpha: int, cfg: QpCfg) -> _Tables:
+        """The point count's ``_Tables`` (built on first use; a workspace serves one QpCfg, a new one rebuilds)."""
+        key = _cfg_key(cfg)
+        if key != self._key:
+            self._models.clear()
+            self._tables.clear()
+            self._key = key
+        t = self._tables.get(alpha)
+        if t is None:
+            t = self._tables[alpha] = _Tables(alpha, cfg)
+        return t
 
     def prepare(self, alphas, cfg: QpCfg) -> None:
         """Set up every (alpha, level) model before the run, so that no tick pays daqp's setup.
@@ -175,13 +240,13 @@ class QpWorkspace:
         an unprepared one does.
         """
         for alpha in alphas:
-            eye = _constants(alpha, cfg.cone_faces, cfg.mu)[2]
-            for level in range(len(_LEVEL_ROWS)):
+            t = self.tables(alpha, cfg)
+            for level, lv in enumerate(t.levels):
                 if (alpha, level) in self._models:
                     continue
-                A, upper, lower, sense = _template(alpha, cfg.cone_faces, cfg.mu, cfg.fz_min, level)
                 model = daqp.Model()
-                model.setup(eye.copy(), np.zeros(3 * alpha), A.copy(), upper.copy(), lower.copy(), sense.copy())
+                model.setup(t.eye.copy(), np.zeros(3 * alpha), lv.A.copy(), lv.upper.copy(), lv.lower.copy(),
+                            lv.sense.copy())
                 self._models[(alpha, level)] = [model, False]
 
     def solve(self, key, H, c, A, upper, lower, sense, update_H: bool):
@@ -190,7 +255,7 @@ class QpWorkspace:
         entry = self._models.get(key)
         if entry is None:
             model = daqp.Model()
-            model.setup(H.copy(), c, A, upper, lower, sense.copy())
+            model.setup(H.copy(), c, A.copy(), upper.copy(), lower.copy(), sense.copy())
             entry = self._models[key] = [model, True]
         elif entry[1]:
             entry[0].update(H=H if update_H else None, f=c, A=A, bupper=upper, blower=lower)
@@ -222,49 +287,61 @@ def project_contact_forces(f_ref: np.ndarray, points: np.ndarray, cfg: QpCfg, sh
     its yaw moment. With ``shortcut`` a feasible f_ref is returned without calling the solver (it
     is the optimum, cost zero); ``shortcut=False`` always solves (the tests compare both).
     ``workspace``: the run's QpWorkspace (warm-started models); None solves cold in a new one.
+
+    Written for the control tick's time budget (docs/qp.md, "Fewer calls per tick"): constant
+    data and buffers come from the workspace, scalar tests run on Python floats, and every number
+    handed to daqp is computed by the same operations as in the plain formulation (the traces are
+    the same bytes).
     """
     t0, c0 = time.perf_counter(), time.thread_time()
     f_ref = np.asarray(f_ref, dtype=float)
     points = np.asarray(points, dtype=float)
     alpha = len(points)
-    G, E0, eye, G_xy, mu_in = _constants(alpha, cfg.cone_faces, cfg.mu)
-    x_ref = f_ref.reshape(-1)
-    if shortcut and x_ref[2::3].max() <= -cfg.fz_min and (G @ x_ref).max() <= 0.0:
-        # f_ref meets every constraint: it is the optimum (zero cost), no solve needed
-        return QpResult(f_ref.copy(), 0, 1, 0, 0.0, time.perf_counter() - t0, time.thread_time() - c0)
     if workspace is None:
         workspace = QpWorkspace()
-    p = points[:, :2] - points[:, :2].sum(axis=0) / alpha  # about the centroid: well-scaled moment rows
-    E = E0.copy()  # wrench_rows(p), its four point-dependent rows filled in place
-    E[3, 2::3] = E[5, 1::3] = p[:, 0]
-    E[4, 2::3] = p[:, 1]
-    E[5, 0::3] = -p[:, 1]
+    tb = workspace.tables(alpha, cfg)
+    x_ref = f_ref.reshape(-1)
+    if shortcut and max(x_ref[2::3].tolist()) <= -cfg.fz_min and (tb.G @ x_ref).max() <= 0.0:
+        # f_ref meets every constraint: it is the optimum (zero cost), no solve needed
+        return QpResult(f_ref.copy(), 0, 1, 0, 0.0, time.perf_counter() - t0, time.thread_time() - c0)
+    # the points about their centroid (well-scaled moment rows), on Python floats: the same sums,
+    # in the same order, as points[:, :2] - points[:, :2].sum(axis=0) / alpha
+    pts = points.tolist()
+    sx = sy = 0.0
+    for x, y, _ in pts:
+        sx += x
+        sy += y
+    sx, sy = sx / alpha, sy / alpha
+    p = [(x - sx, y - sy) for x, y, _ in pts]
+    px, py = [x for x, _ in p], [y for _, y in p]
+    E = tb.E  # wrench_rows(p), its four point-dependent rows filled in place
+    E.flat[tb.E_slots] = px + px + py + [-y for y in py]  # rows 3, 5 (f_y) <- x; rows 4, 5 (f_x) <- y, -y
     e = E @ x_ref
-    n_z = -e[2]  # total normal force, N
+    ex, ey, n_z, mx, my = e[:5].tolist()
+    n_z = -n_z  # total normal force, N
     # Which levels can hold (exact tests, so no level that could hold is skipped):
     # the vertical GAF row needs n_z >= alpha fz_min; the horizontal GAF rows need f_P,xy inside the
     # K-gon of n_z (the Minkowski sum of the points' pyramids); the CoP rows need the CoP of the
     # forces above fz_min, q = (n_z CoP - fz_min sum p_j) / (n_z - alpha fz_min), inside the hull.
-    vertical_ok = n_z >= alpha * cfg.fz_min
-    gaf_ok = vertical_ok and (G_xy @ e[:2]).max() <= mu_in * n_z
-    cop_ok = gaf_ok and (n_z - alpha * cfg.fz_min > 0 and _cop_reachable(p, -e[3:5] / (n_z - alpha * cfg.fz_min)))
+    vertical_ok = n_z >= tb.n_min
+    gaf_ok = vertical_ok and max(cx * ex + cy * ey for cx, cy in tb.G_xy) <= tb.mu_in * n_z
+    spare = n_z - tb.n_min
+    cop_ok = gaf_ok and spare > 0 and _cop_reachable(p, (-mx / spare, -my / spare))
     first = 0 if cop_ok else 1 if gaf_ok else 2 if vertical_ok else 3
     iterations, solver_s = 0, 0.0
     for level in range(first, len(_LEVEL_ROWS)):
-        hard, soft = _LEVEL_ROWS[level]
-        A0, upper0, lower0, sense0 = _template(alpha, cfg.cone_faces, cfg.mu, cfg.fz_min, level)
-        H, c = eye, -x_ref
-        if len(soft):
-            Es = E[soft]
-            w = np.where(soft < 3, cfg.w_force, cfg.w_moment)
-            H = eye + (Es.T * w) @ Es
-            c = c - Es.T @ (w * e[soft])
-        A, upper, lower = A0.copy(), upper0.copy(), lower0.copy()
-        n_eq = len(hard)
-        if n_eq:
-            A[-n_eq:] = E[hard]
-            upper[-n_eq:] = lower[-n_eq:] = e[hard]
-        x, exitflag, its, dt = workspace.solve((alpha, level), H, c, A, upper, lower, sense0, update_H=len(soft) > 0)
+        lv = tb.levels[level]
+        if lv.soft is None:
+            H, c = tb.eye, -x_ref
+        else:
+            Es = E[lv.soft]
+            H = tb.eye + (Es.T * lv.w) @ Es
+            c = -x_ref - Es.T @ (lv.w * e[lv.soft])
+        if lv.n_eq:
+            lv.A[-lv.n_eq:] = E[lv.hard]
+            lv.upper[-lv.n_eq:] = lv.lower[-lv.n_eq:] = e[lv.hard]
+        x, exitflag, its, dt = workspace.solve((alpha, level), H, c, lv.A, lv.upper, lv.lower, lv.sense,
+                                               update_H=lv.soft is not None)
         iterations += its
         solver_s += dt
         if exitflag == 1:
