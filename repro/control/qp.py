@@ -235,12 +235,19 @@ class QpWorkspace:
 
         A model's first setup allocates its workspace and costs about 100 us more than an update;
         taken on the tick where a sole lifts off or a level is first used, it was the slowest
-        solving tick of the stand_push runs (docs/qp.md). Each prepared model starts its first
-        real solve cold (its sense, the active set, is reset from the level's template then), as
-        an unprepared one does.
+        solving tick of the stand_push runs (docs/qp.md). Each model is then solved once on a
+        problem with a known answer, since its first solve is 50-100 us slower than later ones.
+        Each prepared model still starts its first real solve cold (its sense, the active set, is
+        reset from the level's template then), as an unprepared one does: the traces are the same.
         """
         for alpha in alphas:
             t = self.tables(alpha, cfg)
+            # a problem whose answer is known, to run every model once: alpha points on a 0.1 m
+            # circle, each loaded with 100 N; its wrench rows are the tick's (wrench_rows)
+            th = 2 * np.pi * np.arange(alpha) / alpha
+            E = wrench_rows(0.1 * np.column_stack([np.cos(th), np.sin(th)]))
+            x0 = np.tile([0.0, 0.0, -100.0], alpha)
+            e = E @ x0
             for level, lv in enumerate(t.levels):
                 if (alpha, level) in self._models:
                     continue
@@ -248,6 +255,13 @@ class QpWorkspace:
                 model.setup(t.eye.copy(), np.zeros(3 * alpha), lv.A.copy(), lv.upper.copy(), lv.lower.copy(),
                             lv.sense.copy())
                 self._models[(alpha, level)] = [model, False]
+                # one solve now: daqp's first solve of a model costs 50-100 us more than later ones
+                # (first touch of its workspace), which the first tick at this level would pay
+                H, c = _level_terms(t.eye, lv, E, x0, e)
+                x, flag = self.solve((alpha, level), H, c, lv.A, lv.upper, lv.lower, lv.sense, update_H=True)[:2]
+                if flag != 1 or not np.allclose(x, x0, atol=1e-6):  # the answer is x0 (feasible, cost 0)
+                    raise RuntimeError(f"daqp: warm-up solve of level {level} for {alpha} points failed (exit {flag})")
+                self._models[(alpha, level)][1] = False  # the first real solve starts cold, as before
 
     def solve(self, key, H, c, A, upper, lower, sense, update_H: bool):
         """daqp on one level's data: (x, exitflag, iterations, daqp update + solve wall time [s])."""
@@ -264,6 +278,23 @@ class QpWorkspace:
         x, _, exitflag, info = entry[0].solve()
         entry[1] = exitflag == 1
         return x, exitflag, int(info["iterations"]), time.perf_counter() - t0
+
+
+def _level_terms(eye: np.ndarray, lv: _Level, E: np.ndarray, x_ref: np.ndarray, e: np.ndarray):
+    """One level's cost (H, c) of min 1/2 f'Hf + c'f, its hard rows and targets written into ``lv``'s buffers.
+
+    H = I + E_s' W E_s, c = -f_ref - E_s' W e_s over the level's soft rows s (none: H = I, c = -f_ref).
+    """
+    if lv.soft is None:
+        H, c = eye, -x_ref
+    else:
+        Es = E[lv.soft]
+        H = eye + (Es.T * lv.w) @ Es
+        c = -x_ref - Es.T @ (lv.w * e[lv.soft])
+    if lv.n_eq:
+        lv.A[-lv.n_eq:] = E[lv.hard]
+        lv.upper[-lv.n_eq:] = lv.lower[-lv.n_eq:] = e[lv.hard]
+    return H, c
 
 
 @lru_cache(maxsize=32)
@@ -331,15 +362,7 @@ def project_contact_forces(f_ref: np.ndarray, points: np.ndarray, cfg: QpCfg, sh
     iterations, solver_s = 0, 0.0
     for level in range(first, len(_LEVEL_ROWS)):
         lv = tb.levels[level]
-        if lv.soft is None:
-            H, c = tb.eye, -x_ref
-        else:
-            Es = E[lv.soft]
-            H = tb.eye + (Es.T * lv.w) @ Es
-            c = -x_ref - Es.T @ (lv.w * e[lv.soft])
-        if lv.n_eq:
-            lv.A[-lv.n_eq:] = E[lv.hard]
-            lv.upper[-lv.n_eq:] = lv.lower[-lv.n_eq:] = e[lv.hard]
+        H, c = _level_terms(tb.eye, lv, E, x_ref, e)
         x, exitflag, its, dt = workspace.solve((alpha, level), H, c, lv.A, lv.upper, lv.lower, lv.sense,
                                                update_H=lv.soft is not None)
         iterations += its
