@@ -246,6 +246,15 @@ def test_workspace_serves_a_new_qp_config_with_that_configs_answer():
     assert not np.allclose(project_contact_forces(f_ref, FEET, other).f_S, project_contact_forces(f_ref, FEET, CFG).f_S)
 
 
+@pytest.mark.parametrize("cfg", [CFG, QpCfg(), QpCfg(mu=0.3, cone_faces=4, fz_min=50.0)])
+def test_warm_up_problems_run_every_level(cfg):
+    """``QpWorkspace.prepare`` runs the tick on one problem per level: each starts at its level and is solved."""
+    for alpha in (4, 8):
+        res = [project_contact_forces(f, p, cfg, shortcut=False) for f, p in qp_module._warm_up_problems(alpha, cfg)]
+        assert [r.level for r in res] == [0, 1, 2, 3]
+        assert all(r.exitflag == 1 for r in res)
+
+
 def test_qp_controller_prepares_its_workspace():
     robot = load_robot("model_i")
     ctrl = Controller(robot, ControllerCfg(distribution="qp"))

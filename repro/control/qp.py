@@ -200,6 +200,27 @@ def _cfg_key(cfg: QpCfg) -> tuple:
     return cfg.cone_faces, cfg.mu, cfg.fz_min, cfg.w_force, cfg.w_moment
 
 
+WARM_UP_CALLS = 12  # calls of each warm-up problem in QpWorkspace.prepare
+
+
+def _warm_up_problems(alpha: int, cfg: QpCfg) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Forces and points (alpha points on a 0.1 m circle) whose QP starts at each level 0-3 (docstring of the module).
+
+    Level 0: every point loaded by N; 1: the CoP outside the points (one point pushes 3N, the
+    opposite one pulls N); 2: level 0 plus a horizontal force twice the cone's; 3: every point pulls.
+    N grows with fz_min so that the levels hold for any config.
+    """
+    th = 2 * np.pi * np.arange(alpha) / alpha
+    points = np.column_stack([0.1 * np.cos(th), 0.1 * np.sin(th), np.zeros(alpha)])
+    N = 100.0 + 10.0 * alpha * cfg.fz_min
+    load = np.tile([0.0, 0.0, -N], (alpha, 1))
+    off = load * 0.0
+    off[0, 2], off[alpha // 2, 2] = -3 * N, N
+    sliding = load.copy()
+    sliding[:, 0] = 2 * cfg.mu * N
+    return [(load, points), (off, points), (sliding, points), (-load, points)]
+
+
 class QpWorkspace:
     """The daqp models of one controller, kept between its ticks (one per point count and level).
 
@@ -235,19 +256,13 @@ class QpWorkspace:
 
         A model's first setup allocates its workspace and costs about 100 us more than an update;
         taken on the tick where a sole lifts off or a level is first used, it was the slowest
-        solving tick of the stand_push runs (docs/qp.md). Each model is then solved once on a
-        problem with a known answer, since its first solve is 50-100 us slower than later ones.
+        solving tick of the stand_push runs (docs/qp.md). The whole tick is then run on problems
+        of each level (``_warm_up_problems``), since its first calls are slower than later ones.
         Each prepared model still starts its first real solve cold (its sense, the active set, is
         reset from the level's template then), as an unprepared one does: the traces are the same.
         """
         for alpha in alphas:
             t = self.tables(alpha, cfg)
-            # a problem whose answer is known, to run every model once: alpha points on a 0.1 m
-            # circle, each loaded with 100 N; its wrench rows are the tick's (wrench_rows)
-            th = 2 * np.pi * np.arange(alpha) / alpha
-            E = wrench_rows(0.1 * np.column_stack([np.cos(th), np.sin(th)]))
-            x0 = np.tile([0.0, 0.0, -100.0], alpha)
-            e = E @ x0
             for level, lv in enumerate(t.levels):
                 if (alpha, level) in self._models:
                     continue
@@ -255,13 +270,15 @@ class QpWorkspace:
                 model.setup(t.eye.copy(), np.zeros(3 * alpha), lv.A.copy(), lv.upper.copy(), lv.lower.copy(),
                             lv.sense.copy())
                 self._models[(alpha, level)] = [model, False]
-                # one solve now: daqp's first solve of a model costs 50-100 us more than later ones
-                # (first touch of its workspace), which the first tick at this level would pay
-                H, c = _level_terms(t.eye, lv, E, x0, e)
-                x, flag = self.solve((alpha, level), H, c, lv.A, lv.upper, lv.lower, lv.sense, update_H=True)[:2]
-                if flag != 1 or not np.allclose(x, x0, atol=1e-6):  # the answer is x0 (feasible, cost 0)
-                    raise RuntimeError(f"daqp: warm-up solve of level {level} for {alpha} points failed (exit {flag})")
-                self._models[(alpha, level)][1] = False  # the first real solve starts cold, as before
+            # Run the whole tick a few times per level before the run: the first calls of this code
+            # path cost 30-70 us more than later ones (daqp's first solve of a model, the
+            # interpreter's specialisation of the code, numpy's first calls), and the first solving
+            # tick of a run, often seconds after the start, would pay that on top of its own cost.
+            for _ in range(WARM_UP_CALLS):
+                for f_ref, points in _warm_up_problems(alpha, cfg):
+                    project_contact_forces(f_ref, points, cfg, shortcut=False, workspace=self)
+            for entry in self._models.values():
+                entry[1] = False  # so every model's first real solve still starts cold, as before
 
     def solve(self, key, H, c, A, upper, lower, sense, update_H: bool):
         """daqp on one level's data: (x, exitflag, iterations, daqp update + solve wall time [s])."""
