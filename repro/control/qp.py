@@ -214,7 +214,7 @@ def _warm_up_problems(alpha: int, cfg: QpCfg) -> list[tuple[np.ndarray, np.ndarr
     points = np.column_stack([0.1 * np.cos(th), 0.1 * np.sin(th), np.zeros(alpha)])
     N = 100.0 + 10.0 * alpha * cfg.fz_min
     load = np.tile([0.0, 0.0, -N], (alpha, 1))
-    off = load * 0.0
+    off = np.zeros_like(load)
     off[0, 2], off[alpha // 2, 2] = -3 * N, N
     sliding = load.copy()
     sliding[:, 0] = 2 * cfg.mu * N
