@@ -277,8 +277,8 @@ class QpWorkspace:
             for _ in range(WARM_UP_CALLS):
                 for f_ref, points in _warm_up_problems(alpha, cfg):
                     project_contact_forces(f_ref, points, cfg, shortcut=False, workspace=self)
-            for entry in self._models.values():
-                entry[1] = False  # so every model's first real solve still starts cold, as before
+        for entry in self._models.values():
+            entry[1] = False  # so every model's first real solve still starts cold, as before
 
     def solve(self, key, H, c, A, upper, lower, sense, update_H: bool):
         """daqp on one level's data: (x, exitflag, iterations, daqp update + solve wall time [s])."""

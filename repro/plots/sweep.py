@@ -112,6 +112,12 @@ def x_tick_style(labels: list[str], width_chars: int = 36) -> dict:
         return {"rotation": 45, "ha": "right", "rotation_mode": "anchor"}
     return {"rotation": 0}
 
+
+def _tick_labels(values) -> list[str]:
+    """A heat map axis's tick labels: numbers in %g, anything else as its string."""
+    return [f"{v:g}" if isinstance(v, (int, float)) else str(v) for v in values]
+
+
 @styled
 def plot_heatmap(table: pd.DataFrame, x: str, y: str, metric: str, out: Path, source: str = "results.csv",
                  labels: dict[str, str] | None = None, mark: dict | None = None) -> Path:
@@ -145,9 +151,9 @@ def plot_heatmap(table: pd.DataFrame, x: str, y: str, metric: str, out: Path, so
 
         ax.add_patch(Rectangle((xs.index(mark[x]) - 0.5, ys.index(mark[y]) - 0.5), 1.0, 1.0, fill=False,
                                edgecolor="white", linewidth=1.5))
-    xlabels = [f"{v:g}" if isinstance(v, (int, float)) else str(v) for v in xs]
+    xlabels = _tick_labels(xs)
     ax.set_xticks(range(len(xs)), xlabels, **x_tick_style(xlabels))
-    ax.set_yticks(range(len(ys)), [f"{v:g}" if isinstance(v, (int, float)) else str(v) for v in ys])
+    ax.set_yticks(range(len(ys)), _tick_labels(ys))
     ax.set_xlabel(_label(x, labels))
     ax.set_ylabel(_label(y, labels))
     if others:
