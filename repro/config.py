@@ -44,6 +44,7 @@ class SimCfg(Section):
     log_period: float = F(0.005, "s", gt=0)
     contact: ContactCfg = ContactCfg()
     ankle_damping: float = F(0.0, "N m s/rad, passive viscous damping in every ankle joint, integrated by DART (a model departure; 0: none, as the paper's model)", ge=0)
+    loop: Literal["python", "compiled"] = F("python", "the reference Python loop, or the compiled one (repro.fast: the same laws in numba, issue 9)")
 
 
 class InitialCfg(Section):

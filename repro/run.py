@@ -123,33 +123,24 @@ def _fallen(robot, com0_z: float) -> str | None:
     return None
 
 
-def run_config(cfg: Config, out: Path, progress=None, controller: str | None = None) -> RunResult:
-    """Simulate ``cfg`` and write ``out/trace.csv`` and ``out/meta.json``.
+@dataclass
+class LoopResult:
+    """What a simulation loop hands back to ``run_config``."""
 
-    ``progress`` is an optional callable ``progress(t, duration)`` called about 100 times.
-    ``controller``: ``MODULE:NAME`` of another controller's factory (``repro.control.custom``);
-    None runs the paper's.
-    """
-    out = Path(out)
-    wall0 = time.perf_counter()
-    robot = load_robot(cfg.model)
-    sim = Simulation(robot, cfg.sim)
-    c = cfg.sim.contact
-    sink = REST_PENETRATION if c.model == "dart" else robot.mass * 9.81 / (8 * c.stiffness)  # m, static sole sink
-    stand(robot, cfg.initial.knee, sink=sink, com_velocity=cfg.initial.com_velocity,
-          feet_y=cfg.initial.feet_y, feet_x=tuple(cfg.initial.feet_x))
-    spec = controller or PAPER
-    controller = make_controller(robot, cfg, spec)
-    scenario = SCENARIOS[cfg.scenario.type](cfg, robot)
-    scenario.start()
+    status: str
+    reason: str | None
+    t: float
+    columns: list[str]
+    rows: list[np.ndarray]
+    timing: dict  # s: controller, contact, physics
+
+
+def python_loop(cfg: Config, robot, sim: Simulation, controller, scenario, progress=None) -> LoopResult:
+    """The reference loop: the controller of ``repro.control``, the contact of ``repro.sim``, DART stepping."""
     logger = Logger(robot, scenario)
     book = energy.EnergyBook(robot, cfg.sim.physics_step, sim.contact)
-
     dt = cfg.sim.physics_step
-    n_steps = int(round(cfg.duration / dt))
-    ctrl_every = max(1, int(round(cfg.sim.control_period / dt)))
-    log_every = max(1, int(round(cfg.sim.log_period / dt)))
-    prog_every = max(1, n_steps // 100)
+    n_steps, ctrl_every, log_every, prog_every = step_counts(cfg)
     com0_z = float(robot.com()[2])
     timing = {"controller_s": 0.0, "contact_s": 0.0, "physics_s": 0.0}
     status, reason, t = "ok", None, 0.0
@@ -190,18 +181,61 @@ def run_config(cfg: Config, out: Path, progress=None, controller: str | None = N
         timing["contact_s"] += t1 - t0
         timing["physics_s"] += t2 - t1b
         logger.accumulate(contact, sim.push)
+    return LoopResult(status, reason, t, logger.columns, logger.rows, timing)
+
+
+def step_counts(cfg: Config) -> tuple[int, int, int, int]:
+    """(physics steps, steps per control tick, steps per log row, steps per progress call) of a run."""
+    dt = cfg.sim.physics_step
+    n_steps = int(round(cfg.duration / dt))
+    return (n_steps, max(1, int(round(cfg.sim.control_period / dt))), max(1, int(round(cfg.sim.log_period / dt))),
+            max(1, n_steps // 100))
+
+
+def run_config(cfg: Config, out: Path, progress=None, controller: str | None = None) -> RunResult:
+    """Simulate ``cfg`` and write ``out/trace.csv`` and ``out/meta.json``.
+
+    ``progress`` is an optional callable ``progress(t, duration)`` called about 100 times.
+    ``controller``: ``MODULE:NAME`` of another controller's factory (``repro.control.custom``);
+    None runs the paper's. ``sim.loop: compiled`` runs ``repro.fast.loop`` instead of
+    ``python_loop`` (the paper's controller only; a config it does not support is a ConfigError,
+    raised before anything is written).
+    """
+    out = Path(out)
+    wall0 = time.perf_counter()
+    if cfg.sim.loop == "compiled":
+        from repro.fast.loop import check_supported
+        check_supported(cfg, controller)
+    robot = load_robot(cfg.model)
+    sim = Simulation(robot, cfg.sim)
+    c = cfg.sim.contact
+    sink = REST_PENETRATION if c.model == "dart" else robot.mass * 9.81 / (8 * c.stiffness)  # m, static sole sink
+    stand(robot, cfg.initial.knee, sink=sink, com_velocity=cfg.initial.com_velocity,
+          feet_y=cfg.initial.feet_y, feet_x=tuple(cfg.initial.feet_x))
+    spec = controller or PAPER
+    compiled = cfg.sim.loop == "compiled"
+    controller = None if compiled else make_controller(robot, cfg, spec)
+    scenario = SCENARIOS[cfg.scenario.type](cfg, robot)
+    scenario.start()
+    if compiled:
+        from repro.fast.loop import compiled_loop
+        res = compiled_loop(cfg, robot, sim, scenario, progress)
+    else:
+        res = python_loop(cfg, robot, sim, controller, scenario, progress)
     wall = time.perf_counter() - wall0
     if progress is not None:
-        progress(t, cfg.duration)
+        progress(res.t, cfg.duration)
+    n_steps, ctrl_every, log_every, _ = step_counts(cfg)
+    dt = cfg.sim.physics_step
     meta = {
-        "status": status, "t_end": round(t, 9), "total_mass": robot.mass, "fall_reason": reason,
+        "status": res.status, "t_end": round(res.t, 9), "total_mass": robot.mass, "fall_reason": res.reason,
         "config": cfg.model_dump(mode="json"), "config_sha256": config_hash(cfg), "controller": spec,
         "model": {"path": str(robot.path.resolve().relative_to(REPO_ROOT)) if robot.path.resolve().is_relative_to(REPO_ROOT) else str(robot.path), "sha256": robot.sha256()},
         "control_period": ctrl_every * dt, "physics_step": dt, "log_period": log_every * dt,
         "logging": "one row per log_period; grf_* and push_* are means over the physics steps since the previous row",
         "versions": _versions(), "git_commit": _git_commit(),
-        "wall_time_s": round(wall, 3), "timing_s": {k: round(v, 3) for k, v in timing.items()},
+        "wall_time_s": round(wall, 3), "timing_s": {k: round(v, 3) for k, v in res.timing.items()},
     }
-    write_trace(out / "trace.csv", logger.columns, np.array(logger.rows))
+    write_trace(out / "trace.csv", res.columns, np.array(res.rows))
     write_meta(out / "meta.json", meta)
-    return RunResult(status, t, reason, out, meta)
+    return RunResult(res.status, res.t, res.reason, out, meta)
