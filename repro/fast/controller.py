@@ -1,0 +1,368 @@
+"""The paper's controller as one numba function: ``Controller.compute`` without dartpy or allocation.
+
+``repro.control.controller.Controller`` is the reference; ``tick`` computes its layers, in its
+order, from the kinematic state given as arrays (``CompiledController.sense`` lists them):
+eq. 23 CoM PD (NaN axes off; plus M r_C,des'' with ``controller.com.feedforward``), eq. 13 with
+its fz_min bound, the support polygon (convex hull of the supporting corners), the ZMP truncated
+to it (footnote 2, shrunk by ``controller.gaf.zmp_margin``), eqs. 10-11, the eq. 19 heading
+moment as eq. 21's couple (``controller.yaw.heading``), eq. 12, eq. 24 and the pelvis hold.
+
+Supported: ``controller.distribution: pinv`` and references without floating points (eqs. 14-15,
+20 are absent): the squat configs and stand_push on both feet; ``unsupported_reason`` names the
+first field that is not. Not bit-identical to numpy: (A_z A_z^T)^-1 is the closed-form inverse
+(LAPACK's LU in Python), the products' sums run in a fixed order (BLAS's may differ or use FMA),
+math's acos/atan2 for numpy's; tests/test_compiled_controller.py holds every output to the
+Python controller at rounding level. Division by zero gives inf or NaN, as numpy's
+(``error_model="numpy"``). A tick costs about 1 us called from compiled code (the Python one 250 us).
+"""
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+from numpy.linalg import LinAlgError
+
+from repro.config import Config, ControllerCfg
+from repro.control.controller import Command
+from repro.model.robot import N_BASE, SIDES, Robot
+
+# refs: the References of one tick as a vector
+R_COM, R_VEL, R_ACC, R_RPY, R_RATE, R_YAW, N_REFS = 0, 3, 6, 9, 12, 15, 16
+# par: the controller config as a vector (flags 0.0 / 1.0)
+(P_KP, P_KD, P_MASS, P_FZ_MIN, P_MARGIN, P_ATT_KP, P_ATT_KD, P_PELVIS, P_PEL_KP, P_PEL_KD, P_PEL_AXES,
+ P_HEADING, P_YAW_KP, P_YAW_KD, P_FEEDFORWARD, N_PAR) = 0, 3, 6, 7, 8, 9, 10, 11, 12, 13, 14, 17, 18, 19, 20, 21
+GRAVITY_Z = -9.81  # m/s^2, repro.control.gaf.GRAVITY[2]
+MAX_POINTS = 8  # two soles of 4 corners
+
+
+def unsupported_reason(cfg: Config) -> str | None:
+    """The first config field the compiled controller does not support, None when it supports the config."""
+    if cfg.controller.distribution != "pinv":
+        return f"controller.distribution = {cfg.controller.distribution}"
+    s = cfg.scenario
+    if s.type in ("reach", "walking"):
+        return f"floating points (scenario type {s.type})"
+    if s.type == "stand_push" and s.support != "both":
+        return f"floating points (scenario type stand_push, scenario.support = {s.support})"
+    return None
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _rpy_matrix(r, p, y):
+    """``matrix_from_rpy``: R = Rz(yaw) Ry(pitch) Rx(roll), rows as tuples."""
+    cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
+    return ((cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr),
+            (sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr),
+            (-sp, cp * sr, cp * cr))
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _dot3(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _attitude_moment(R, w, rpy_des, w_des, kp, kd, axes):
+    """``attitude_moment``: axes * (-kp e - kd (w - w_des)), N m, e the ``rotation_error`` of R against rpy_des."""
+    D = _rpy_matrix(rpy_des[0], rpy_des[1], rpy_des[2])
+    R0, R1, R2 = R[0], R[1], R[2]  # E = R D^T: E_ij = R_i . D_j
+    c = min(max((_dot3(R0, D[0]) + _dot3(R1, D[1]) + _dot3(R2, D[2]) - 1.0) / 2.0, -1.0), 1.0)
+    angle = math.acos(c)
+    s = 0.5 if angle < 1e-9 else angle / (2.0 * math.sin(angle))
+    e = ((_dot3(R2, D[1]) - _dot3(R1, D[2])) * s, (_dot3(R0, D[2]) - _dot3(R2, D[0])) * s,
+         (_dot3(R1, D[0]) - _dot3(R0, D[1])) * s)
+    return (axes[0] * (-kp * e[0] - kd * (w[0] - w_des[0])), axes[1] * (-kp * e[1] - kd * (w[1] - w_des[1])),
+            axes[2] * (-kp * e[2] - kd * (w[2] - w_des[2])))
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _turn(hull, k, px, py):
+    """The cross product of support.py's ``half``: > 0 when hull[k-2], hull[k-1], p turn left."""
+    return ((hull[k - 1, 0] - hull[k - 2, 0]) * (py - hull[k - 2, 1])
+            - (hull[k - 1, 1] - hull[k - 2, 1]) * (px - hull[k - 2, 0]))
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _convex_hull(points, alpha, pts, hull):
+    """``convex_hull`` of points[:alpha] (x, y) into hull (counter-clockwise); returns its vertex count.
+
+    pts (alpha x 2) receives the distinct points sorted by (x, y); hull needs 2 alpha rows.
+    """
+    m = 0
+    for j in range(alpha):  # insertion sort, exact duplicates dropped (the set of support.py)
+        x, y = points[j, 0], points[j, 1]
+        dup = False
+        for i in range(m):
+            dup = dup or (pts[i, 0] == x and pts[i, 1] == y)
+        if dup:
+            continue
+        i = m
+        while i > 0 and (x < pts[i - 1, 0] or (x == pts[i - 1, 0] and y < pts[i - 1, 1])):
+            pts[i, 0], pts[i, 1] = pts[i - 1, 0], pts[i - 1, 1]
+            i -= 1
+        pts[i, 0], pts[i, 1] = x, y
+        m += 1
+    if m <= 2:
+        hull[:m] = pts[:m]
+        return m
+    k = 0  # Andrew's monotone chain, the upper half continuing in place: lower[:-1] + upper[:-1]
+    for i in range(m):
+        while k >= 2 and _turn(hull, k, pts[i, 0], pts[i, 1]) <= 0:
+            k -= 1
+        hull[k, 0], hull[k, 1] = pts[i, 0], pts[i, 1]
+        k += 1
+    lower = k
+    for i in range(m - 2, -1, -1):
+        while k > lower and _turn(hull, k, pts[i, 0], pts[i, 1]) <= 0:
+            k -= 1
+        hull[k, 0], hull[k, 1] = pts[i, 0], pts[i, 1]
+        k += 1
+    return k - 1
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _shrink(hull, k, margin):
+    """``shrink_polygon`` in place: scaled towards the vertex mean so its edges move in by about margin (m)."""
+    if margin <= 0 or k < 3:
+        return
+    cx, cy = 0.0, 0.0
+    for i in range(k):
+        cx += hull[i, 0]
+        cy += hull[i, 1]
+    cx, cy = cx / k, cy / k
+    r = math.inf
+    for i in range(k):
+        r = min(r, math.sqrt((hull[i, 0] - cx) ** 2 + (hull[i, 1] - cy) ** 2))
+    s = max(0.0, 1.0 - margin / max(r, 1e-9))
+    for i in range(k):
+        hull[i, 0], hull[i, 1] = cx + (hull[i, 0] - cx) * s, cy + (hull[i, 1] - cy) * s
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _project(px, py, hull, k):
+    """``project_to_polygon``: the point itself when ``inside_polygon``, else the nearest point of the edges."""
+    inside = k >= 3
+    for i in range(k):
+        b = (i + 1) % k
+        inside = inside and ((hull[b, 0] - hull[i, 0]) * (py - hull[i, 1])
+                             - (hull[b, 1] - hull[i, 1]) * (px - hull[i, 0])) >= 0.0
+    if inside:
+        return px, py
+    best, zx, zy = math.inf, math.nan, math.nan
+    for i in range(k):  # first minimum wins, as np.argmin
+        b = (i + 1) % k
+        ax, ay = hull[i, 0], hull[i, 1]
+        abx, aby = hull[b, 0] - ax, hull[b, 1] - ay
+        t = min(max(((px - ax) * abx + (py - ay) * aby) / max(abx * abx + aby * aby, 1e-300), 0.0), 1.0)
+        cx, cy = ax + t * abx, ay + t * aby
+        d = (cx - px) ** 2 + (cy - py) ** 2
+        if d < best:
+            best, zx, zy = d, cx, cy
+    return zx, zy
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _load(f_S, nc, f):
+    """The f-th supporting foot's vertical load -sum f_zS over its corners, clipped at 0 (N)."""
+    fz = 0.0
+    for j in range(nc * f, nc * f + nc):
+        fz += f_S[j, 2]
+    return max(-fz, 0.0)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def tick(r_C, v_C, Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, support, refs,
+         corners, par, damping, torso, tau, f_P, zmp_des, zmp_raw, zmp_balance, f_S, points, work):
+    """One control tick of ``Controller.compute``; writes the outputs, returns (alpha, tau_z).
+
+    Inputs (world frame, DART's conventions, n actuated joints, Jacobians' joint columns only):
+    r_C, v_C (3) CoM and its velocity; Jc (3 x n) CoM Jacobian; T_feet (2 x 4 x 4) and J_feet
+    (2 x 6 x n, [angular; linear] at the body origin) of the left and right foot; R_pel, w_pel and
+    R_hat, w_hat, J_hat (6 x n) of the pelvis and the HAT; dq (n) joint rates; support: indices of
+    the supporting feet (0 left, 1 right) in refs.support's order; refs (N_REFS) and par (N_PAR)
+    laid out by the R_* and P_* offsets; corners (2 x c x 3) the soles' corners in the foot frame;
+    damping (n) the diagonal of D; torso the torso joints' indices.
+    Outputs: tau (n), f_P (3) after truncation, zmp_des, zmp_raw, zmp_balance (2), f_S and points
+    (their first alpha = c len(support) rows of MAX_POINTS x 3); work (3 MAX_POINTS x 2) is scratch.
+    """
+    n, nc = dq.shape[0], corners.shape[1]
+    mass = par[P_MASS]
+    for a in range(3):  # eq. 23, NaN axes not controlled (not damped); eq. 13
+        e = 0.0 if math.isnan(refs[R_COM + a]) else r_C[a] - refs[R_COM + a]
+        de = 0.0 if math.isnan(refs[R_VEL + a]) else v_C[a] - refs[R_VEL + a]
+        f_u = -par[P_KP + a] * e - par[P_KD + a] * de
+        if par[P_FEEDFORWARD] != 0.0:  # np.nan_to_num: NaN -> 0 (references are finite otherwise)
+            f_u = f_u + mass * (0.0 if math.isnan(refs[R_ACC + a]) else refs[R_ACC + a])
+        f_P[a] = mass * (GRAVITY_Z if a == 2 else 0.0) - f_u
+    f_P[2] = min(f_P[2], -par[P_FZ_MIN])
+
+    alpha = 0  # the supporting corners in the world
+    for k in support:
+        T = T_feet[k]
+        for j in range(nc):
+            for i in range(3):
+                points[alpha, i] = (corners[k, j, 0] * T[i, 0] + corners[k, j, 1] * T[i, 1] + corners[k, j, 2] * T[i, 2]
+                                    + T[i, 3])
+            alpha += 1
+
+    # footnote 2: the ZMP of f_P, truncated to the (shrunk) support polygon, f_P recomputed
+    hull = work[MAX_POINTS:]
+    nh = _convex_hull(points, alpha, work[:MAX_POINTS], hull)
+    _shrink(hull, nh, par[P_MARGIN])
+    h = r_C[2] - 0.0
+    for a in range(2):
+        zmp_raw[a] = r_C[a] + h * f_P[a] / (-f_P[2])
+    zmp_des[0], zmp_des[1] = _project(zmp_raw[0], zmp_raw[1], hull, nh)
+    if abs(zmp_des[0] - zmp_raw[0]) > 1e-12 or abs(zmp_des[1] - zmp_raw[1]) > 1e-12:
+        for a in range(2):
+            f_P[a] = (zmp_des[a] - r_C[a]) * (-f_P[2]) / h
+    zmp_balance[:] = zmp_des  # no floating points: eq. 15 leaves the GAF as it is
+
+    # eqs. 10-11: f_S,j = w_j f_P, w = A_z^T (A_z A_z^T)^-1 [x_P, y_P, 1]^T
+    sxx = sxy = syy = sx = sy = 0.0
+    for j in range(alpha):
+        x, y = points[j, 0], points[j, 1]
+        sxx, sxy, syy, sx, sy = sxx + x * x, sxy + x * y, syy + y * y, sx + x, sy + y
+    c00, c01, c02 = syy * alpha - sy * sy, sx * sy - sxy * alpha, sxy * sy - syy * sx  # cofactors (symmetric)
+    c11, c12, c22 = sxx * alpha - sx * sx, sxy * sx - sxx * sy, sxx * syy - sxy * sxy
+    det = sxx * c00 + sxy * c01 + sx * c02
+    if det == 0.0:
+        raise LinAlgError("Singular matrix")
+    zx, zy = zmp_des[0], zmp_des[1]
+    y0, y1, y2 = (c00 * zx + c01 * zy + c02) / det, (c01 * zx + c11 * zy + c12) / det, (c02 * zx + c12 * zy + c22) / det
+    for j in range(alpha):
+        w = points[j, 0] * y0 + points[j, 1] * y1 + y2
+        for a in range(3):
+            f_S[j, a] = w * f_P[a]
+
+    tau_z = 0.0  # eq. 19, added as eq. 21's couple B^# (-tau_z) about the corners' centroid
+    if par[P_HEADING] != 0.0:
+        yaw = math.atan2(R_pel[1, 0], R_pel[0, 0])  # rpy_from_matrix(R_pel)[2]
+        tau_z += -par[P_YAW_KP] * ((yaw - refs[R_YAW] + math.pi) % (2 * math.pi) - math.pi) - par[P_YAW_KD] * w_pel[2]
+    if tau_z != 0.0:
+        mx, my = 0.0, 0.0
+        for j in range(alpha):
+            mx += points[j, 0]
+            my += points[j, 1]
+        mx, my = mx / alpha, my / alpha
+        bb = 0.0
+        for j in range(alpha):
+            bb += (points[j, 1] - my) ** 2
+            bb += (points[j, 0] - mx) ** 2
+        s = -tau_z / bb
+        for j in range(alpha):
+            f_S[j, 0] += -(points[j, 1] - my) * s
+            f_S[j, 1] += (points[j, 0] - mx) * s
+
+    # eq. 12: tau = J_S^T f_S - D q', J_S,j = J_v - [r_j - o]x J_w - J_C per corner
+    tau[:] = 0.0
+    j = 0
+    for k in support:
+        J = J_feet[k]
+        for _ in range(nc):
+            rx, ry, rz = points[j, 0] - T_feet[k, 0, 3], points[j, 1] - T_feet[k, 1, 3], points[j, 2] - T_feet[k, 2, 3]
+            fx, fy, fz = f_S[j, 0], f_S[j, 1], f_S[j, 2]
+            for i in range(n):
+                jx = J[3, i] - (-rz * J[1, i] + ry * J[2, i]) - Jc[0, i]
+                jy = J[4, i] - (rz * J[0, i] - rx * J[2, i]) - Jc[1, i]
+                jz = J[5, i] - (-ry * J[0, i] + rx * J[1, i]) - Jc[2, i]
+                tau[i] += jx * fx + jy * fy + jz * fz
+            j += 1
+    for i in range(n):
+        tau[i] = tau[i] - damping[i] * dq[i]
+
+    # eq. 24: torso attitude through the torso joints, tau_A = J_w,hat^T M
+    M = _attitude_moment(R_hat, w_hat, refs[R_RPY:R_RPY + 3], refs[R_RATE:R_RATE + 3], par[P_ATT_KP], par[P_ATT_KD],
+                         (1.0, 1.0, 1.0))
+    for t in torso:
+        tau[t] += J_hat[0, t] * M[0] + J_hat[1, t] * M[1] + J_hat[2, t] * M[2]
+
+    if par[P_PELVIS] != 0.0:  # pelvis hold: -J_w,foot^T M shared by the feet's vertical loads
+        M = _attitude_moment(R_pel, w_pel, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), par[P_PEL_KP], par[P_PEL_KD],
+                             par[P_PEL_AXES:P_PEL_AXES + 3])
+        wsum = 0.0
+        for f in range(len(support)):
+            wsum += _load(f_S, nc, f)
+        for f in range(len(support)):
+            w = _load(f_S, nc, f) / wsum if wsum > 0 else 1.0 / len(support)
+            J = J_feet[support[f]]
+            for i in range(n):
+                tau[i] = tau[i] - w * (J[0, i] * M[0] + J[1, i] * M[1] + J[2, i] * M[2])
+    return alpha, tau_z
+
+
+class CompiledController:
+    """``Controller(robot, cfg)`` with the compiled ``tick``: parameters and buffers made once.
+
+    ``compute(kin, refs)`` returns tau, a buffer the next tick overwrites; ``kin`` is the tuple of
+    ``tick``'s kinematic inputs (float64, C-contiguous: another layout compiles another
+    specialisation), as ``sense`` reads them from DART. The diagnostics of the tick are the
+    attributes f_P, zmp_des, zmp_raw, zmp_balance, tau_z and alpha with f_S[:alpha] and
+    points[:alpha]; ``command`` copies them into a ``Command``.
+    """
+
+    def __init__(self, robot: Robot, cfg: ControllerCfg):
+        if cfg.distribution != "pinv":
+            raise ValueError(f"compiled controller: controller.distribution = {cfg.distribution} is not supported")
+        self.robot, n = robot, robot.n_joints
+        c, g = cfg.com, robot.groups
+        par = np.zeros(N_PAR)
+        par[P_KP:P_KP + 3], par[P_KD:P_KD + 3] = (c.kp_xy, c.kp_xy, c.kp_z), (c.kd_xy, c.kd_xy, c.kd_z)
+        par[[P_MASS, P_FZ_MIN, P_MARGIN]] = robot.mass, cfg.gaf.fz_min, cfg.gaf.zmp_margin
+        par[[P_ATT_KP, P_ATT_KD]] = cfg.attitude.kp, cfg.attitude.kd
+        par[[P_PELVIS, P_PEL_KP, P_PEL_KD]] = cfg.pelvis.enabled, cfg.pelvis.kp, cfg.pelvis.kd
+        par[P_PEL_AXES:P_PEL_AXES + 3] = cfg.pelvis.axes
+        par[[P_HEADING, P_YAW_KP, P_YAW_KD, P_FEEDFORWARD]] = cfg.yaw.heading, cfg.yaw.kp, cfg.yaw.kd, c.feedforward
+        damping = np.zeros(n)
+        damping[g["legs"]], damping[g["torso"]] = cfg.damping.legs, cfg.damping.torso
+        if len(g["arms"]):
+            damping[g["arms"]] = cfg.damping.arms
+        corners = np.ascontiguousarray([robot.feet[s].corners_local for s in SIDES], dtype=float)
+        self._fixed = (corners, par, damping, np.ascontiguousarray(g["torso"], dtype=np.int64))
+        self._support = {s: np.array([SIDES.index(x) for x in s], dtype=np.int64)
+                         for s in (("left", "right"), ("right", "left"), ("left",), ("right",))}
+        self.refs = np.zeros(N_REFS)
+        self.tau, self.f_P, self.zmp_des, self.zmp_raw, self.zmp_balance = (np.zeros(k) for k in (n, 3, 2, 2, 2))
+        self.f_S, self.points = np.zeros((MAX_POINTS, 3)), np.zeros((MAX_POINTS, 3))
+        self.work = np.zeros((3 * MAX_POINTS, 2))
+        self._out = (self.tau, self.f_P, self.zmp_des, self.zmp_raw, self.zmp_balance, self.f_S, self.points, self.work)
+        self.alpha, self.tau_z = 0, 0.0
+        self._feet = [robot.feet[s].body for s in SIDES]
+        self._pelvis, self._hat = robot.skel.getBodyNode(0), robot.skel.getBodyNode("hat")
+        self.kin = (np.zeros(3), np.zeros(3), np.zeros((3, n)), np.zeros((2, 4, 4)), np.zeros((2, 6, n)),
+                    np.zeros((3, 3)), np.zeros(3), np.zeros((3, 3)), np.zeros(3), np.zeros((6, n)), np.zeros(n))
+
+    def sense(self) -> tuple:
+        """``self.kin`` filled from DART through ``Robot``'s kinematics, the arrays ``Controller.compute`` reads.
+
+        r_C, v_C, Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, as in ``tick``.
+        """
+        r = self.robot
+        r_C, v_C, Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq = self.kin
+        r_C[:], v_C[:], Jc[:] = r.com(), r.com_velocity(), r.com_jacobian_joints()
+        for k, body in enumerate(self._feet):
+            T_feet[k], J_feet[k] = r.world_transform(body), r.body_jacobian_joints(body)
+        R_pel[:], w_pel[:] = r.rotation(self._pelvis), r.angular_velocity(self._pelvis)
+        R_hat[:], w_hat[:] = r.rotation(self._hat), r.angular_velocity(self._hat)
+        J_hat[:] = r.body_jacobian_joints(self._hat)
+        dq[:] = r.velocities()[N_BASE:]
+        return self.kin
+
+    def compute(self, kin: tuple, refs) -> np.ndarray:
+        """Joint torques (N m) of ``Controller.compute(refs)`` at the state ``kin``; no floating points."""
+        if refs.floating:
+            raise ValueError("compiled controller: floating points are not supported")
+        b = self.refs
+        b[R_COM:R_COM + 3], b[R_VEL:R_VEL + 3] = refs.com, refs.com_velocity
+        b[R_ACC:R_ACC + 3] = refs.com_acceleration
+        b[R_RPY:R_RPY + 3], b[R_RATE:R_RATE + 3], b[R_YAW] = refs.torso_rpy, refs.torso_rate, refs.yaw
+        self.alpha, self.tau_z = tick(*kin, self._support[tuple(refs.support)], b, *self._fixed, *self._out)
+        return self.tau
+
+    def command(self) -> Command:
+        """The last tick as a ``Command`` (copies; f_F empty, no QP)."""
+        a = self.alpha
+        return Command(self.tau.copy(), self.f_P.copy(), self.zmp_des.copy(), self.zmp_raw.copy(),
+                       self.f_S[:a].copy(), self.points[:a].copy(), np.zeros((0, 3)), self.zmp_balance.copy(),
+                       self.tau_z)

@@ -1,0 +1,182 @@
+"""The compiled controller (repro/fast/controller.py) equals ``Controller.compute``, the reference.
+
+Both run at the same 11 states of model I standing as configs/squat.yaml starts (q and q'
+perturbed, seeded) under squat references and hand-made ones: raw ZMP outside the polygon (the
+truncation acts), the fz_min bound, one foot (left and right), NaN axes, the feet in reversed
+order, and a second config with the eq. 19 heading, the CoM feed-forward and a ZMP margin.
+
+Tolerance: RTOL relative to the quantity's largest entry (at least 1 in its unit: N, N m, m).
+The two differ only in rounding (sums in another order, a closed-form 3 x 3 inverse for LAPACK's,
+math's transcendentals for numpy's): 1e-16 relative per operation over a few hundred operations,
+amplified by the condition (2e2 to 4e2) of A_z A_z^T, stays below 1e-12. Measured on this
+machine, the largest difference over the cases: tau 3.4e-13 N m (1.7e-15 relative), f_S 6.0e-13 N, f_P
+1.4e-14 N, the ZMPs 6.9e-18 m (raw: 0), points 2.8e-17 m, tau_z 0. A wrong term shows at 1e-6
+or more. Cost (median, 2 shared cores): 0.95 us per tick called from compiled code, 4.5 us
+through ``CompiledController.compute`` (numba's dispatch of 25 arrays), 26 us for ``sense``
+(dartpy), 250 us for the Python controller; first compilation 9 s, 0.2 s from numba's cache.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from repro.config import load_config
+from repro.control.controller import Controller, References
+from repro.control.distribution import distribute_contact_forces
+from repro.control.swing import FloatingTarget
+from repro.fast.controller import CompiledController, tick, unsupported_reason
+from repro.model.pose import stand
+from repro.model.robot import load_robot
+from repro.scenarios import SCENARIOS
+
+CONFIGS = Path(__file__).resolve().parent.parent / "configs"
+RTOL = 1e-9
+VARIANT = ["controller.yaw.heading=true", "controller.com.feedforward=true", "controller.gaf.zmp_margin=0.01"]
+
+
+def _refs(com, **kw) -> References:
+    return References(com=np.asarray(com, dtype=float), **kw)
+
+
+@pytest.fixture(scope="module")
+def setup():
+    cfg = load_config(CONFIGS / "squat.yaml")
+    robot = load_robot(cfg.model)
+    c = cfg.sim.contact
+    stand(robot, cfg.initial.knee, sink=robot.mass * 9.81 / (8 * c.stiffness))  # as repro/run.py
+    squat = SCENARIOS["squat"](cfg, robot)
+    squat.start()
+    variant = load_config(CONFIGS / "squat.yaml", VARIANT).controller
+    pairs = {name: (Controller(robot, ccfg), CompiledController(robot, ccfg))
+             for name, ccfg in (("paper", cfg.controller), ("variant", variant))}
+    return robot, squat, pairs
+
+
+def _cases(robot, squat):
+    """(name, controller pair, references) for each state."""
+    com0 = squat.com0
+    left = robot.points_world(robot.feet["left"].body, robot.feet["left"].centre_local[None])[0]
+    return [
+        ("squat t=0.4", "paper", squat.references(0.4)),
+        ("squat t=1.7", "paper", squat.references(1.7)),
+        ("squat t=3.3", "paper", squat.references(3.3)),
+        ("squat t=6.1", "paper", squat.references(6.1)),
+        ("raw ZMP outside", "paper", _refs(com0 + [2.0, 1.5, 0.0])),
+        ("fz_min bound", "paper", _refs(com0 - [0.0, 0.0, 0.3])),
+        ("left foot", "paper", _refs([left[0], left[1], com0[2]], support=("left",))),
+        ("right foot, ZMP outside", "paper", _refs(com0, support=("right",))),
+        ("NaN axes, feet reversed", "paper", _refs([np.nan, com0[1], com0[2] + 0.02], support=("right", "left"),
+                                                   com_velocity=np.array([np.nan, np.nan, 0.0]))),
+        ("heading, feed-forward, margin", "variant", References(**{**vars(squat.references(2.2)), "yaw": 0.3})),
+        ("heading, left foot, truncated", "variant", _refs(com0 + [0.5, 0.0, 0.0], support=("left",), yaw=-0.2)),
+    ]
+
+
+@pytest.fixture(scope="module")
+def results(setup):
+    """(name, Python Command, compiled Command) per case, at seeded perturbed states."""
+    robot, squat, pairs = setup
+    skel = robot.skel
+    q0, dq0 = np.array(skel.getPositions()), np.array(skel.getVelocities())
+    out = []
+    for seed, (name, pair, refs) in enumerate(_cases(robot, squat)):
+        rng = np.random.default_rng(seed)
+        skel.setPositions(q0 + rng.normal(0.0, 0.03, q0.size))
+        skel.setVelocities(dq0 + rng.normal(0.0, 0.3, dq0.size))
+        py, cc = pairs[pair]
+        cmd = py.compute(refs)
+        cc.compute(cc.sense(), refs)
+        out.append((name, cmd, cc.command()))
+    skel.setPositions(q0)
+    skel.setVelocities(dq0)
+    return out
+
+
+def _check(results, field):
+    for name, a, b in results:
+        ref, got = np.asarray(getattr(a, field), dtype=float), np.asarray(getattr(b, field), dtype=float)
+        assert got.shape == ref.shape, (name, field)
+        scale = max(1.0, float(np.abs(ref).max()))
+        assert float(np.abs(got - ref).max()) <= RTOL * scale, (name, field, float(np.abs(got - ref).max()))
+
+
+def test_joint_torques(results):
+    _check(results, "tau")
+
+
+def test_gaf_after_truncation(results):
+    _check(results, "f_P")
+
+
+def test_desired_zmp(results):
+    _check(results, "zmp_des")
+
+
+def test_raw_zmp(results):
+    _check(results, "zmp_raw")
+
+
+def test_balance_zmp(results):
+    _check(results, "zmp_balance")
+
+
+def test_contact_forces(results):
+    _check(results, "f_S")
+
+
+def test_support_points(results):
+    _check(results, "support_points")
+
+
+def test_yaw_moment(results):
+    _check(results, "tau_z")
+
+
+def test_cases_cover_truncation_fz_bound_one_foot_and_heading(results, setup):
+    by = {name: a for name, a, _ in results}
+    fz_min = setup[2]["paper"][0].cfg.gaf.fz_min
+    truncated = [n for n, a in by.items() if np.abs(a.zmp_des - a.zmp_raw).max() > 1e-6]
+    assert {"raw ZMP outside", "right foot, ZMP outside", "heading, left foot, truncated"} <= set(truncated)
+    assert by["fz_min bound"].f_P[2] == -fz_min
+    assert len(by["left foot"].support_points) == 4
+    assert by["heading, feed-forward, margin"].tau_z != 0.0
+
+
+def test_singular_distribution_raises_linalg_error(setup):
+    """All corners at the origin: A_z A_z^T is singular; LinAlgError, as np.linalg.inv raises in Python."""
+    cc = setup[2]["paper"][1]
+    with pytest.raises(np.linalg.LinAlgError):
+        distribute_contact_forces(np.array([0.0, 0.0, -700.0]), np.zeros(2), np.zeros((4, 3)))
+    kin = list(cc.sense())
+    kin[3] = kin[3].copy()
+    kin[3][:, :3, 3] = 0.0  # the feet's origins
+    corners, par, damping, torso = cc._fixed
+    with pytest.raises(np.linalg.LinAlgError):
+        tick(*kin, cc._support[("left",)], cc.refs, np.zeros_like(corners), par, damping, torso, *cc._out)
+
+
+def test_floating_points_and_qp_are_refused(setup):
+    robot, _, pairs = setup
+    cc = pairs["paper"][1]
+    ft = FloatingTarget("right_foot", robot.feet["right"].corners_local, np.zeros((4, 3)), np.zeros((4, 3)))
+    with pytest.raises(ValueError, match="floating"):
+        cc.compute(cc.sense(), References(support=("left",), floating=[ft]))
+    qp = load_config(CONFIGS / "squat.yaml", ["controller.distribution=qp"]).controller
+    with pytest.raises(ValueError, match="distribution = qp"):
+        CompiledController(robot, qp)
+
+
+@pytest.mark.parametrize("name, overrides, reason", [
+    ("squat.yaml", [], None),
+    ("squat_full_body.yaml", [], None),
+    ("stand_push.yaml", [], None),
+    ("stand_push.yaml", ["scenario.support=left"],
+     "floating points (scenario type stand_push, scenario.support = left)"),
+    ("reach.yaml", [], "floating points (scenario type reach)"),
+    ("push_walking.yaml", [], "controller.distribution = qp"),
+    ("push_walking.yaml", ["controller.distribution=pinv"], "floating points (scenario type walking)"),
+])
+def test_unsupported_reason(name, overrides, reason):
+    assert unsupported_reason(load_config(CONFIGS / name, overrides)) == reason
