@@ -11,12 +11,15 @@ Four figures, each the median of ``repeats`` measurements made in this one proce
     ``timing_s`` of a real run of the bench config (controller time spread over the physics
     steps of its control period). Logging and fall checks are not included.
 ``controller_tick_us``
-    one control tick of that run (references + ``Controller.compute``).
+    one control tick of that run (references + ``Controller.compute``; under ``sim.loop:
+    compiled``, where one compiled call per step does the controller with the contact, the
+    references plus the extra time of a control step over a plain one, ``repro.fast.loop``).
 ``realtime_factor``
     simulated seconds per wall second of ``run_config`` (robot loading through the last step,
     ``meta.json``'s ``wall_time_s``; writing the files excluded), for each ``configs/*.yaml``
-    shortened to ``duration`` s. ``realtime_factor_cpu`` divides by this process's CPU time
-    instead (loading to written files), which moves less with the load of a shared machine.
+    shortened to ``duration`` s, after one untimed 5 ms run of it (``warm_up_s``: the compiled
+    loop's code is loaded once per process). ``realtime_factor_cpu`` divides by this process's
+    CPU time instead (loading to written files), which moves less with the load of a shared machine.
 
 On a machine shared with other work the figures rise with its load; ``machine`` in the result
 records the load average before and after, and ``machine.empty_interval_us`` the machine's own
@@ -117,7 +120,7 @@ def timed_run(config: Path, duration: float) -> dict:
     tim = meta["timing_s"]
     loop_s = tim["controller_s"] + tim["contact_s"] + tim["physics_s"]
     return {
-        "status": res.status, "t_end": res.t_end, "wall_s": meta["wall_time_s"],
+        "status": res.status, "t_end": res.t_end, "wall_s": meta["wall_time_s"], "loop": cfg.sim.loop,
         "realtime_factor": res.t_end / meta["wall_time_s"] if meta["wall_time_s"] > 0 else float("nan"),
         "realtime_factor_cpu": res.t_end / cpu if cpu > 0 else float("nan"),  # per CPU second of this process
         "physics_step": dt, "control_period": period,
@@ -127,6 +130,18 @@ def timed_run(config: Path, duration: float) -> dict:
         "physics_step_us": tim["physics_s"] / steps * 1e6,
         "other_step_us": (meta["wall_time_s"] - loop_s) / steps * 1e6,  # logging, fall checks, setup
     }
+
+
+def warm_up_s(config: Path) -> float:
+    """Wall time (s) of one 5 ms run of ``config``, untimed otherwise: the one-off costs before its timed runs.
+
+    Under ``sim.loop: compiled`` the first run in a process loads the compiled code from numba's
+    cache (0.2-0.4 s), or compiles it when there is none (10-20 s, once per checkout and source
+    change); the real-time factors are of the runs after it.
+    """
+    t0 = time.perf_counter()
+    timed_run(config, 0.005)
+    return time.perf_counter() - t0
 
 
 QP_CASES = (
@@ -241,12 +256,13 @@ def run_bench(steps: int = 1000, repeats: int = 3, duration: float = 2.0, only: 
     load0 = os.getloadavg()[0] if hasattr(os, "getloadavg") else None
     tail = empty_interval_us(tail_samples)
     bare = bare_step_us(config, steps, repeats)
+    warm = {path.stem: warm_up_s(path) for path in dict.fromkeys([Path(config), *paths])}
     loop = [timed_run(config, duration) for _ in range(repeats)]
     bench = _median_of(loop)
     per_config = {}
     for path in paths:
         runs = loop if path.resolve() == Path(config).resolve() else [timed_run(path, duration) for _ in range(repeats)]
-        per_config[path.stem] = _median_of(runs)
+        per_config[path.stem] = _median_of(runs) | {"warm_up_s": warm[path.stem]}
     b = statistics.median(bare)
     qp = qp_step_us(qp_runs, duration=qp_duration) if qp_runs > 0 else None
     return {
@@ -273,19 +289,22 @@ def run_bench(steps: int = 1000, repeats: int = 3, duration: float = 2.0, only: 
 def format_table(result: dict) -> str:
     """The result as a plain-text table (the stdout of ``repro bench``)."""
     s = result["settings"]
+    compiled = result["configs"].get(Path(result["bench_config"]).stem, {}).get("loop") == "compiled"
     lines = [
-        f"repro bench: {result['bench_config']}, physics step {s['physics_step_s'] * 1e3:g} ms, control period "
+        f"repro bench: {result['bench_config']} ({'compiled' if compiled else 'Python'} loop), physics step {s['physics_step_s'] * 1e3:g} ms, control period "
         f"{s['control_period_s'] * 1e3:g} ms; median of {s['repeats']}",
         f"  {'bare_step_us':22s} {result['bare_step_us']:9.1f}   world.step() alone, standing, forces applied",
         f"  {'closed_loop_step_us':22s} {result['closed_loop_step_us']:9.1f}   controller (amortised) + contact + step "
         f"= {result['ratio_closed_to_bare']:.1f} x bare",
-        f"  {'  contact_step_us':22s} {result['contact_step_us']:9.1f}   corner springs: evaluate + apply",
+        f"  {'  contact_step_us':22s} {result['contact_step_us']:9.1f}   "
+        + ("compiled: kinematics, corner springs, energy book" if compiled else "corner springs: evaluate + apply"),
         f"  {'  physics_step_us':22s} {result['physics_step_us']:9.1f}   push, torques, world.step()",
-        f"  {'controller_tick_us':22s} {result['controller_tick_us']:9.1f}   references + Controller.compute, per tick",
+        f"  {'controller_tick_us':22s} {result['controller_tick_us']:9.1f}   references + "
+        + ("the compiled tick (estimated: control steps less plain steps)" if compiled else "Controller.compute") + ", per tick",
         f"realtime_factor (simulated s per wall s, {s['duration_s']:g} s runs):",
     ]
     for name, r in result["configs"].items():
-        lines.append(f"  {name:22s} {r['realtime_factor']:9.2f}   ({r['realtime_factor_cpu']:.2f} per CPU s) {r['status']}, control {r['controller_tick_us']:.0f} us/tick, "
+        lines.append(f"  {name:22s} {r['realtime_factor']:9.2f}   ({r['realtime_factor_cpu']:.2f} per CPU s) {r['status']}, {r['loop']} loop, control {r['controller_tick_us']:.0f} us/tick, "
                      f"contact {r['contact_step_us']:.0f} + physics {r['physics_step_us']:.0f} + other {r['other_step_us']:.0f} us/step")
     qp = result.get("qp_step_us")
     if qp:

@@ -44,7 +44,7 @@ class SimCfg(Section):
     log_period: float = F(0.005, "s", gt=0)
     contact: ContactCfg = ContactCfg()
     ankle_damping: float = F(0.0, "N m s/rad, passive viscous damping in every ankle joint, integrated by DART (a model departure; 0: none, as the paper's model)", ge=0)
-    loop: Literal["python", "compiled"] = F("python", "the reference Python loop, or the compiled one (repro.fast: the same laws in numba, issue 9)")
+    loop: Literal["python", "compiled"] = F("python", "how the paper's controller runs: the reference Python loop, or compiled (repro.fast: the same laws in numba; another --controller always runs in Python)")
 
 
 class InitialCfg(Section):
@@ -329,4 +329,9 @@ def config_from_dict(raw: dict, source: str = "<config>", overrides: list[str] |
         cfg = Config.model_validate(raw)
     except ValidationError as err:
         raise ConfigError(_format_error(source, err)) from None
+    if cfg.sim.loop == "compiled":
+        from repro.fast import unsupported_reason
+        reason = unsupported_reason(cfg)
+        if reason is not None:
+            raise ConfigError(f"{source}: sim.loop = compiled does not support {reason}; use sim.loop: python")
     return cfg

@@ -197,15 +197,12 @@ def run_config(cfg: Config, out: Path, progress=None, controller: str | None = N
 
     ``progress`` is an optional callable ``progress(t, duration)`` called about 100 times.
     ``controller``: ``MODULE:NAME`` of another controller's factory (``repro.control.custom``);
-    None runs the paper's. ``sim.loop: compiled`` runs ``repro.fast.loop`` instead of
-    ``python_loop`` (the paper's controller only; a config it does not support is a ConfigError,
-    raised before anything is written).
+    None runs the paper's. ``sim.loop: compiled`` runs the paper's controller in
+    ``repro.fast.loop`` instead of ``python_loop`` (``load_config`` refuses the configs it does not
+    support); another controller always runs in ``python_loop``. ``meta.json``'s ``loop`` says which ran.
     """
     out = Path(out)
     wall0 = time.perf_counter()
-    if cfg.sim.loop == "compiled":
-        from repro.fast.loop import check_supported
-        check_supported(cfg, controller)
     robot = load_robot(cfg.model)
     sim = Simulation(robot, cfg.sim)
     c = cfg.sim.contact
@@ -213,7 +210,7 @@ def run_config(cfg: Config, out: Path, progress=None, controller: str | None = N
     stand(robot, cfg.initial.knee, sink=sink, com_velocity=cfg.initial.com_velocity,
           feet_y=cfg.initial.feet_y, feet_x=tuple(cfg.initial.feet_x))
     spec = controller or PAPER
-    compiled = cfg.sim.loop == "compiled"
+    compiled = cfg.sim.loop == "compiled" and controller is None
     controller = None if compiled else make_controller(robot, cfg, spec)
     scenario = SCENARIOS[cfg.scenario.type](cfg, robot)
     scenario.start()
@@ -231,7 +228,7 @@ def run_config(cfg: Config, out: Path, progress=None, controller: str | None = N
         "status": res.status, "t_end": round(res.t, 9), "total_mass": robot.mass, "fall_reason": res.reason,
         "config": cfg.model_dump(mode="json"), "config_sha256": config_hash(cfg), "controller": spec,
         "model": {"path": str(robot.path.resolve().relative_to(REPO_ROOT)) if robot.path.resolve().is_relative_to(REPO_ROOT) else str(robot.path), "sha256": robot.sha256()},
-        "control_period": ctrl_every * dt, "physics_step": dt, "log_period": log_every * dt,
+        "loop": "compiled" if compiled else "python", "control_period": ctrl_every * dt, "physics_step": dt, "log_period": log_every * dt,
         "logging": "one row per log_period; grf_* and push_* are means over the physics steps since the previous row",
         "versions": _versions(), "git_commit": _git_commit(),
         "wall_time_s": round(wall, 3), "timing_s": {k: round(v, 3) for k, v in res.timing.items()},

@@ -26,7 +26,8 @@ from repro.config import load_config
 from repro.control.controller import Controller, References
 from repro.control.distribution import distribute_contact_forces
 from repro.control.swing import FloatingTarget
-from repro.fast.controller import CompiledController, tick, unsupported_reason
+from repro.fast import unsupported_reason
+from repro.fast.controller import CompiledController, tick
 from repro.model.pose import stand
 from repro.model.robot import load_robot
 from repro.scenarios import SCENARIOS
@@ -163,20 +164,20 @@ def test_floating_points_and_qp_are_refused(setup):
     ft = FloatingTarget("right_foot", robot.feet["right"].corners_local, np.zeros((4, 3)), np.zeros((4, 3)))
     with pytest.raises(ValueError, match="floating"):
         cc.compute(cc.sense(), References(support=("left",), floating=[ft]))
-    qp = load_config(CONFIGS / "squat.yaml", ["controller.distribution=qp"]).controller
+    qp = load_config(CONFIGS / "squat.yaml", ["controller.distribution=qp", "sim.loop=python"]).controller
     with pytest.raises(ValueError, match="distribution = qp"):
         CompiledController(robot, qp)
 
 
 @pytest.mark.parametrize("name, overrides, reason", [
     ("squat.yaml", [], None),
-    ("squat_full_body.yaml", [], None),
     ("stand_push.yaml", [], None),
-    ("stand_push.yaml", ["scenario.support=left"],
-     "floating points (scenario type stand_push, scenario.support = left)"),
-    ("reach.yaml", [], "floating points (scenario type reach)"),
-    ("push_walking.yaml", [], "controller.distribution = qp"),
-    ("push_walking.yaml", ["controller.distribution=pinv"], "floating points (scenario type walking)"),
+    ("squat_full_body.yaml", [], "sim.contact.model = dart (the compiled loop has the corner springs only)"),
+    ("stand_push.yaml", ["scenario.support=left"], "scenario.support = left (floating points, eq. 14: the lifted sole)"),
+    ("reach.yaml", [], "scenario.type = reach (floating points, eq. 14; compiled: squat, stand_push on both feet)"),
+    ("push_walking.yaml", [], "controller.distribution = qp (the compiled controller has eq. 10's pseudo-inverse only)"),
+    ("push_walking.yaml", ["controller.distribution=pinv"],
+     "scenario.type = walking (floating points, eq. 14; compiled: squat, stand_push on both feet)"),
 ])
 def test_unsupported_reason(name, overrides, reason):
     assert unsupported_reason(load_config(CONFIGS / name, overrides)) == reason

@@ -318,8 +318,8 @@ def test_squat_with_qp_is_the_squat_with_pinv_while_pinv_pushes(tmp_path):
     from repro.run import run_config
 
     a, b = tmp_path / "pinv", tmp_path / "qp"
-    run_config(load_config(CONFIGS / "squat.yaml", ["duration=1.0"]), a)
-    run_config(load_config(CONFIGS / "squat.yaml", ["duration=1.0", "controller.distribution=qp"]), b)
+    run_config(load_config(CONFIGS / "squat.yaml", ["duration=1.0", "sim.loop=python"]), a)
+    run_config(load_config(CONFIGS / "squat.yaml", ["duration=1.0", "sim.loop=python", "controller.distribution=qp"]), b)
     import pandas as pd
     ta, tb = pd.read_csv(a / "trace.csv"), pd.read_csv(b / "trace.csv")
     assert (ta.pull_corners == 0).all()

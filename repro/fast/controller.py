@@ -8,8 +8,8 @@ to it (footnote 2, shrunk by ``controller.gaf.zmp_margin``), eqs. 10-11, the eq.
 moment as eq. 21's couple (``controller.yaw.heading``), eq. 12, eq. 24 and the pelvis hold.
 
 Supported: ``controller.distribution: pinv`` and references without floating points (eqs. 14-15,
-20 are absent): the squat configs and stand_push on both feet; ``unsupported_reason`` names the
-first field that is not. Not bit-identical to numpy: (A_z A_z^T)^-1 is the closed-form inverse
+20 are absent): the squat configs and stand_push on both feet; ``repro.fast.unsupported_reason`` names
+the first field that is not. Not bit-identical to numpy: (A_z A_z^T)^-1 is the closed-form inverse
 (LAPACK's LU in Python), the products' sums run in a fixed order (BLAS's may differ or use FMA),
 math's acos/atan2 for numpy's; tests/test_compiled_controller.py holds every output to the
 Python controller at rounding level. Division by zero gives inf or NaN, as numpy's
@@ -23,7 +23,7 @@ import numba
 import numpy as np
 from numpy.linalg import LinAlgError
 
-from repro.config import Config, ControllerCfg
+from repro.config import ControllerCfg
 from repro.control.controller import Command
 from repro.model.robot import N_BASE, SIDES, Robot
 
@@ -34,18 +34,6 @@ R_COM, R_VEL, R_ACC, R_RPY, R_RATE, R_YAW, N_REFS = 0, 3, 6, 9, 12, 15, 16
  P_HEADING, P_YAW_KP, P_YAW_KD, P_FEEDFORWARD, N_PAR) = 0, 3, 6, 7, 8, 9, 10, 11, 12, 13, 14, 17, 18, 19, 20, 21
 GRAVITY_Z = -9.81  # m/s^2, repro.control.gaf.GRAVITY[2]
 MAX_POINTS = 8  # two soles of 4 corners
-
-
-def unsupported_reason(cfg: Config) -> str | None:
-    """The first config field the compiled controller does not support, None when it supports the config."""
-    if cfg.controller.distribution != "pinv":
-        return f"controller.distribution = {cfg.controller.distribution}"
-    s = cfg.scenario
-    if s.type in ("reach", "walking"):
-        return f"floating points (scenario type {s.type})"
-    if s.type == "stand_push" and s.support != "both":
-        return f"floating points (scenario type stand_push, scenario.support = {s.support})"
-    return None
 
 
 @numba.njit(cache=True, error_model="numpy")

@@ -1,0 +1,375 @@
+"""The compiled loop (``sim.loop: compiled``): one run of ``repro.run.python_loop``'s steps, compiled.
+
+Per physics step the Python side makes five calls: read q and dq from DART, one compiled
+function for the kinematics (``repro.fast.kinematics``), the corners, the corner forces, the
+energy book and the generalized forces (``repro.fast.contact``), ``setForces`` and
+``world.step()``. Per control tick the scenario's references (Python, as in the reference loop)
+and the compiled controller (``repro.fast.controller``). The trace has the reference loop's
+columns and meanings; its numbers agree with the reference loop's to rounding at first and then
+as two runs of a dynamical system whose floating-point rounding differs
+(tests/test_compiled_loop.py, docs/performance.md).
+
+Supported: the paper's controller with ``controller.distribution: pinv``, the corner-spring
+contact and a scenario whose support is both feet with no floating points
+(``repro.fast.unsupported_reason``, which ``load_config`` applies).
+"""
+from __future__ import annotations
+
+import math
+import time
+
+import numba
+import numpy as np
+from numpy.linalg import LinAlgError
+
+from repro.control.qp import TRACE_COLUMNS as QP_COLUMNS
+from repro.errors import ConfigError
+from repro.fast import contact as fc
+from repro.fast.controller import (N_PAR, N_REFS, R_ACC, R_COM, R_RATE, R_RPY, R_VEL, R_YAW, CompiledController,
+                                   tick)
+from repro.fast.kinematics import kinematics, tree_from_skeleton
+from repro.model.robot import SIDES
+from repro.sim import energy
+
+class Block:
+    """Named arrays laid out in one flat array, so that a compiled function gets them as one argument.
+
+    ``Block(float, [("T", (18, 4, 4)), ...])``: ``block.T`` is a view into ``block.data``, and
+    ``block.offsets[i]`` the start of the i-th array, which the compiled side reshapes again.
+    """
+
+    def __init__(self, dtype, spec):
+        sizes = [int(np.prod(shape)) for _, shape in spec]
+        self.offsets = np.concatenate([[0], np.cumsum(sizes)]).astype(np.int64)
+        self.data = np.zeros(int(self.offsets[-1]), dtype=dtype)
+        for (name, shape), o, size in zip(spec, self.offsets, sizes):
+            setattr(self, name, self.data[o:o + size].reshape(shape))
+
+
+# the float arrays of one run, in this order (their offsets index ``Block.offsets``)
+(F_T_PJ, F_T_CJ_INV, F_AXIS, F_MASS, F_COM_LOCAL, F_T, F_J, F_V, F_COM, F_COM_VEL, F_J_COM, F_CORNERS, F_CENTRES,
+ F_P, F_VC, F_P_LAST, F_CONTACT, F_ANCHOR, F_F, F_BOOK, F_DAMPING, F_TAU0, F_DQ0, F_F0, F_PUSH0, F_R_C, F_V_C, F_JC,
+ F_T_FEET, F_J_FEET, F_R_PEL, F_W_PEL, F_R_HAT, F_W_HAT, F_J_HAT, F_DQ_J, F_REFS, F_PAR, F_DAMPING_C, F_TAU, F_F_P,
+ F_ZMP_DES, F_ZMP_RAW, F_ZMP_BAL, F_F_S, F_POINTS, F_WORK, F_ROW, F_PUSH, F_GEN, F_ACC, F_SCALARS) = range(52)
+S_DT, S_DAMPED, S_MU, S_ALPHA, S_TAU_Z = range(5)  # F_SCALARS
+# the int arrays: the tree's, the feet's body indices, the support (count first), the torso joints, the HAT
+I_PARENT, I_DOF, I_JTYPE, I_FEET, I_SUPPORT, I_TORSO, I_HAT = range(7)
+ROW_FIXED = 43  # kinematic row entries besides q, dq, tau (``row_fill``)
+
+
+@numba.njit(cache=True)
+def _v1(a, off, i, n0):
+    return a[off[i]:off[i] + n0]
+
+
+@numba.njit(cache=True)
+def _v2(a, off, i, n0, n1):
+    return a[off[i]:off[i] + n0 * n1].reshape((n0, n1))
+
+
+@numba.njit(cache=True)
+def _v3(a, off, i, n0, n1, n2):
+    return a[off[i]:off[i] + n0 * n1 * n2].reshape((n0, n1, n2))
+
+
+@numba.njit(cache=True)
+def _rpy(R, out, o):
+    """``repro.control.rotations.rpy_from_matrix`` into out[o:o+3]."""
+    out[o + 1] = math.asin(min(max(-R[2, 0], -1.0), 1.0))
+    out[o] = math.atan2(R[2, 1], R[2, 2])
+    out[o + 2] = math.atan2(R[1, 0], R[0, 0])
+
+
+@numba.njit(cache=True)
+def _quaternion(R, out, o):
+    """``repro.control.rotations.quaternion_from_matrix`` (w, x, y, z), w >= 0, into out[o:o+4]."""
+    w = math.sqrt(max(0.0, 1.0 + R[0, 0] + R[1, 1] + R[2, 2])) / 2.0
+    x = math.copysign(math.sqrt(max(0.0, 1.0 + R[0, 0] - R[1, 1] - R[2, 2])) / 2.0, R[2, 1] - R[1, 2])
+    y = math.copysign(math.sqrt(max(0.0, 1.0 - R[0, 0] + R[1, 1] - R[2, 2])) / 2.0, R[0, 2] - R[2, 0])
+    z = math.copysign(math.sqrt(max(0.0, 1.0 - R[0, 0] - R[1, 1] + R[2, 2])) / 2.0, R[1, 0] - R[0, 1])
+    norm = math.sqrt(w * w + x * x + y * y + z * z)
+    out[o], out[o + 1], out[o + 2], out[o + 3] = w / norm, x / norm, y / norm, z / norm
+
+
+@numba.njit(cache=True)
+def row_fill(row, T, V, com, com_vel, q, dq, tau, F, P_last, active, acc, zmp_des, f_S, alpha, mu, feet, centres,
+             hat, nc_foot):
+    """The kinematic entries of a trace row (``repro.run.Logger.row``'s), in the order ``compiled_loop`` splices.
+
+    com (3), com velocity (3); mean ground force since the last row (3), measured ZMP (2, NaN when
+    the feet carry 1 N or less), desired ZMP (2); HAT roll, pitch, yaw (3); base position (3),
+    quaternion (4), yaw (1); per foot sole centre (3), roll, pitch, yaw (3), contact (1); mean
+    push (3); q, dq, tau of the joints; pulling points and cone violations of the commanded f_S.
+    """
+    for a in range(3):
+        row[a], row[3 + a] = com[a], com_vel[a]
+    m = max(acc[6], 1.0)
+    for a in range(3):
+        row[6 + a] = acc[a] / m
+    fz, mx, my = 0.0, 0.0, 0.0
+    for r in range(F.shape[0]):
+        if active[r]:
+            fz += F[r, 2]
+    if fz > 1.0:
+        for r in range(F.shape[0]):
+            if active[r]:
+                mx += P_last[r, 0] * F[r, 2]
+                my += P_last[r, 1] * F[r, 2]
+        row[9], row[10] = mx / fz, my / fz
+    else:
+        row[9], row[10] = np.nan, np.nan
+    row[11], row[12] = zmp_des[0], zmp_des[1]
+    _rpy(T[hat], row, 13)
+    for a in range(3):
+        row[16 + a] = T[0, a, 3]
+    _quaternion(T[0], row, 19)
+    row[23] = math.atan2(T[0, 1, 0], T[0, 0, 0])  # base yaw, as rpy_from_matrix
+    o = 24
+    for k in range(feet.shape[0]):
+        Tb = T[feet[k]]
+        c = centres[k]
+        for a in range(3):
+            row[o + a] = Tb[a, 0] * c[0] + Tb[a, 1] * c[1] + Tb[a, 2] * c[2] + Tb[a, 3]
+        _rpy(Tb, row, o + 3)
+        touching = False
+        for i in range(nc_foot):
+            touching = touching or active[k * nc_foot + i]
+        row[o + 6] = 1.0 if touching else 0.0
+        o += 7
+    for a in range(3):
+        row[o + a] = acc[3 + a] / m
+    o += 3
+    n = tau.shape[0]
+    nb = q.shape[0] - n
+    for j in range(n):
+        row[o + j], row[o + n + j], row[o + 2 * n + j] = q[nb + j], dq[nb + j], tau[j]
+    o += 3 * n
+    pull, outside = 0, 0
+    for r in range(alpha):
+        normal = -f_S[r, 2]
+        if normal < 0:
+            pull += 1
+        elif math.sqrt(f_S[r, 0] * f_S[r, 0] + f_S[r, 1] * f_S[r, 1]) > mu * normal + 1e-9:
+            outside += 1
+    row[o], row[o + 1] = pull, outside
+    for a in range(7):
+        acc[a] = 0.0
+
+
+@numba.njit(cache=True)
+def controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, hat, r_C, v_C, Jc, T_feet, J_feet, R_pel, w_pel,
+                      R_hat, w_hat, J_hat, dq_joints):
+    """The kinematic inputs of ``repro.fast.controller.tick`` (joint columns only) from the kinematics' buffers."""
+    n_base = dq.shape[0] - dq_joints.shape[0]
+    for a in range(3):
+        r_C[a], v_C[a] = com[a], com_vel[a]
+        w_pel[a], w_hat[a] = V[0, a], V[hat, a]
+        for b in range(3):
+            R_pel[a, b], R_hat[a, b] = T[0, a, b], T[hat, a, b]
+        for j in range(dq_joints.shape[0]):
+            Jc[a, j] = J_com[a, n_base + j]
+    for k in range(feet.shape[0]):
+        for a in range(4):
+            for b in range(4):
+                T_feet[k, a, b] = T[feet[k], a, b]
+        for a in range(6):
+            for j in range(dq_joints.shape[0]):
+                J_feet[k, a, j] = J[feet[k], a, n_base + j]
+    for a in range(6):
+        for j in range(dq_joints.shape[0]):
+            J_hat[a, j] = J[hat, a, n_base + j]
+    for j in range(dq_joints.shape[0]):
+        dq_joints[j] = dq[n_base + j]
+
+
+@numba.njit(cache=True)
+def step(fb, ib, fo, io, dims, q, dq, active, control, log, push):
+    """One physics step's compiled work, before ``world.step()``: the kinematics of (q, dq), the
+    controller on a control tick (its references already in the refs buffer), the kinematic part of
+    a trace row on a log tick, then the corner forces, the energy book and the generalized forces.
+
+    ``fb`` / ``ib`` the float / int blocks with offsets ``fo`` / ``io`` (the F_* / I_* orders);
+    ``dims`` = (bodies, dofs, joints, feet, corners per foot).
+    """
+    nb, nd, n, nf, ncf = dims[0], dims[1], dims[2], dims[3], dims[4]
+    nc = nf * ncf
+    sc = _v1(fb, fo, F_SCALARS, 5)
+    T, J, V = _v3(fb, fo, F_T, nb, 4, 4), _v3(fb, fo, F_J, nb, 6, nd), _v2(fb, fo, F_V, nb, 6)
+    com, com_vel, J_com = _v1(fb, fo, F_COM, 3), _v1(fb, fo, F_COM_VEL, 3), _v2(fb, fo, F_J_COM, 3, nd)
+    kinematics(_v1(ib, io, I_PARENT, nb), _v1(ib, io, I_DOF, nb), _v1(ib, io, I_JTYPE, nb),
+               _v3(fb, fo, F_T_PJ, nb, 4, 4), _v3(fb, fo, F_T_CJ_INV, nb, 4, 4), _v2(fb, fo, F_AXIS, nb, 3),
+               _v1(fb, fo, F_MASS, nb), _v2(fb, fo, F_COM_LOCAL, nb, 3), q, dq, T, J, V, com, com_vel, J_com)
+    feet = _v1(ib, io, I_FEET, nf)
+    corners_local = _v3(fb, fo, F_CORNERS, nf, ncf, 3)
+    P, Vc, F = _v2(fb, fo, F_P, nc, 3), _v2(fb, fo, F_VC, nc, 3), _v2(fb, fo, F_F, nc, 3)
+    fc.corners(T, V, feet, corners_local, P, Vc)
+    hat = ib[io[I_HAT]]
+    tau = _v1(fb, fo, F_TAU, n)
+    f_S, zmp_des = _v2(fb, fo, F_F_S, 2 * ncf, 3), _v1(fb, fo, F_ZMP_DES, 2)
+    if control:
+        r_C, v_C, Jc = _v1(fb, fo, F_R_C, 3), _v1(fb, fo, F_V_C, 3), _v2(fb, fo, F_JC, 3, n)
+        T_feet, J_feet = _v3(fb, fo, F_T_FEET, nf, 4, 4), _v3(fb, fo, F_J_FEET, nf, 6, n)
+        R_pel, w_pel, R_hat = _v2(fb, fo, F_R_PEL, 3, 3), _v1(fb, fo, F_W_PEL, 3), _v2(fb, fo, F_R_HAT, 3, 3)
+        w_hat, J_hat, dq_j = _v1(fb, fo, F_W_HAT, 3), _v2(fb, fo, F_J_HAT, 6, n), _v1(fb, fo, F_DQ_J, n)
+        controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, hat, r_C, v_C, Jc, T_feet, J_feet, R_pel, w_pel,
+                          R_hat, w_hat, J_hat, dq_j)
+        ns = ib[io[I_SUPPORT]]
+        alpha, tau_z = tick(r_C, v_C, Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq_j,
+                            ib[io[I_SUPPORT] + 1:io[I_SUPPORT] + 1 + ns], _v1(fb, fo, F_REFS, N_REFS), corners_local,
+                            _v1(fb, fo, F_PAR, N_PAR), _v1(fb, fo, F_DAMPING_C, n), ib[io[I_TORSO]:io[I_TORSO + 1]],
+                            tau, _v1(fb, fo, F_F_P, 3), zmp_des, _v1(fb, fo, F_ZMP_RAW, 2), _v1(fb, fo, F_ZMP_BAL, 2),
+                            f_S, _v2(fb, fo, F_POINTS, 2 * ncf, 3), _v2(fb, fo, F_WORK, 6 * ncf, 2))
+        sc[S_ALPHA], sc[S_TAU_Z] = alpha, tau_z
+    acc, P_last = _v1(fb, fo, F_ACC, 7), _v2(fb, fo, F_P_LAST, nc, 3)
+    if log:
+        row_fill(_v1(fb, fo, F_ROW, ROW_FIXED + 3 * n), T, V, com, com_vel, q, dq, tau, F, P_last, active, acc,
+                 zmp_des, f_S, int(sc[S_ALPHA]), sc[S_MU], feet, _v2(fb, fo, F_CENTRES, nf, 3), hat, ncf)
+    fc.corner_forces(P, Vc, _v1(fb, fo, F_CONTACT, 6), _v2(fb, fo, F_ANCHOR, nc, 2), F, active)
+    fc.book_step(_v1(fb, fo, F_BOOK, fc.BOOK_SIZE), sc[S_DT], dq[nd - n:], Vc, V[0, 3:], _v1(fb, fo, F_DAMPING, n),
+                 sc[S_DAMPED] != 0.0, tau, F, push, _v1(fb, fo, F_TAU0, n), _v1(fb, fo, F_DQ0, n),
+                 _v2(fb, fo, F_F0, nc, 3), _v1(fb, fo, F_PUSH0, 3))
+    fc.generalized_forces(T, J, feet, ncf, P, F, push, 0, tau, _v1(fb, fo, F_GEN, nd))
+    for r in range(nc):
+        for a in range(3):
+            P_last[r, a] = P[r, a]
+            acc[a] += F[r, a]
+    for a in range(3):
+        acc[3 + a] += push[a]
+    acc[6] += 1.0
+
+
+def compiled_loop(cfg, robot, sim, scenario, progress=None):
+    """``repro.run.python_loop`` with the compiled kinematics, contact, energy book and controller (``step``)."""
+    from repro.run import FALL_BODIES, FALL_CLEARANCE, FALL_HEIGHT_RATIO, LoopResult, step_counts
+    from repro.traces import trace_columns
+
+    skel, world = robot.skel, sim.world
+    tree = tree_from_skeleton(skel)
+    ctrl = CompiledController(robot, cfg.controller)
+    corners_, par, damping_c, torso = ctrl._fixed
+    feet_ = [robot.feet[s] for s in SIDES]
+    nb, nd, n = len(tree.parent), skel.getNumDofs(), robot.n_joints
+    nf, ncf = len(feet_), len(feet_[0].corners_local)
+    nc = nf * ncf
+    fb = Block(np.float64, [
+        ("T_pj", (nb, 4, 4)), ("T_cj_inv", (nb, 4, 4)), ("axis", (nb, 3)), ("mass", nb), ("com_local", (nb, 3)),
+        ("T", (nb, 4, 4)), ("J", (nb, 6, nd)), ("V", (nb, 6)), ("com", 3), ("com_vel", 3), ("J_com", (3, nd)),
+        ("corners", (nf, ncf, 3)), ("centres", (nf, 3)), ("P", (nc, 3)), ("Vc", (nc, 3)), ("P_last", (nc, 3)),
+        ("contact", 6), ("anchor", (nc, 2)), ("F", (nc, 3)), ("book", fc.BOOK_SIZE), ("damping", n), ("tau0", n),
+        ("dq0", n), ("F0", (nc, 3)), ("push0", 3), ("r_C", 3), ("v_C", 3), ("Jc", (3, n)), ("T_feet", (nf, 4, 4)),
+        ("J_feet", (nf, 6, n)), ("R_pel", (3, 3)), ("w_pel", 3), ("R_hat", (3, 3)), ("w_hat", 3), ("J_hat", (6, n)),
+        ("dq_j", n), ("refs", N_REFS), ("par", N_PAR), ("damping_c", n), ("tau", n), ("f_P", 3), ("zmp_des", 2),
+        ("zmp_raw", 2), ("zmp_bal", 2), ("f_S", (2 * ncf, 3)), ("points", (2 * ncf, 3)), ("work", (6 * ncf, 2)),
+        ("row", ROW_FIXED + 3 * n), ("push", 3), ("gen", nd), ("acc", 7), ("scalars", 5)])
+    fb.T_pj[:], fb.T_cj_inv[:], fb.axis[:], fb.mass[:], fb.com_local[:] = (tree.T_pj, tree.T_cj_inv, tree.axis,
+                                                                          tree.mass, tree.com_local)
+    fb.corners[:], fb.centres[:] = corners_, [f.centre_local for f in feet_]
+    c = cfg.sim.contact
+    fb.contact[:] = 0.0, c.stiffness, c.damping, c.tangential_stiffness, c.tangential_damping, c.friction
+    fb.anchor[:] = np.nan
+    fb.damping[:] = [skel.getDof(i).getDampingCoefficient() for i in range(nd - n, nd)]
+    fb.par[:], fb.damping_c[:] = par, damping_c
+    fb.scalars[:] = cfg.sim.physics_step, float(fb.damping.any()), c.friction, 0.0, 0.0
+    ib = Block(np.int64, [("parent", nb), ("dof", nb), ("jtype", nb), ("feet", nf), ("support", 1 + nf),  # the support's count, then its feet (0 left, 1 right)
+                         
+                          ("torso", len(torso)), ("hat", 1)])
+    ib.parent[:], ib.dof[:], ib.jtype[:] = tree.parent, tree.dof, tree.jtype
+    ib.feet[:] = [f.body.getIndexInSkeleton() for f in feet_]
+    ib.torso[:], ib.hat[:] = torso, skel.getBodyNode("hat").getIndexInSkeleton()
+    dims = np.array([nb, nd, n, nf, ncf], dtype=np.int64)
+    active = np.zeros(nc, dtype=np.bool_)
+    columns = trace_columns(robot.joint_names, list(QP_COLUMNS) + energy.COLUMNS + list(scenario.extra_columns))
+    fall = [(skel.getBodyNode(name).getIndexInSkeleton(), name) for name in FALL_BODIES if skel.getBodyNode(name) is not None]
+    refs_buf, row, book, gen = fb.refs, fb.row, fb.book, fb.gen
+    supports = {}
+    nan4 = [np.nan] * 4
+    mass, g = robot.mass, energy.G
+    no_push = np.zeros(3)
+
+    def sense(q, dq, control=False, log=False, push=no_push):
+        step(fb.data, ib.data, fb.offsets, ib.offsets, dims, q, dq, active, control, log, push)
+
+    q, dq = np.asarray(skel.getPositions()), np.asarray(skel.getVelocities())
+    sense(q, dq)  # the contact state before the first step (as the reference loop's first evaluate)
+    book[:] = 0.0  # ... which books no work
+    e0 = float(skel.computeKineticEnergy()) + mass * g * float(fb.com[2])
+    fb.acc[:] = 0.0
+    n_steps, ctrl_every, log_every, prog_every = step_counts(cfg)
+    com0_z = float(fb.com[2])
+    timing = {"controller_s": 0.0, "contact_s": 0.0, "physics_s": 0.0}
+    status, reason, t = "ok", None, 0.0
+    rows = []
+    refs = None
+    clock = time.perf_counter
+    dt = cfg.sim.physics_step
+    t_refs = t_dart = 0.0
+    t_step, n_step = [0.0, 0.0, 0.0], [0, 0, 0]  # compiled step time and count: plain, control, log steps
+    for k in range(n_steps + 1):
+        t = k * dt
+        control, log = k % ctrl_every == 0, k % log_every == 0
+        t0 = clock()
+        if control:
+            act = active.tolist()
+            refs = scenario.references(t, {"left": any(act[:ncf]), "right": any(act[ncf:2 * ncf])}, None)
+            if refs.floating:
+                raise ConfigError(f"{cfg.name}: sim.loop = compiled: the scenario asked for floating points at t = {t:.3f} s")
+            refs_buf[R_COM:R_COM + 3], refs_buf[R_VEL:R_VEL + 3] = refs.com, refs.com_velocity
+            refs_buf[R_ACC:R_ACC + 3], refs_buf[R_RPY:R_RPY + 3] = refs.com_acceleration, refs.torso_rpy
+            refs_buf[R_RATE:R_RATE + 3], refs_buf[R_YAW] = refs.torso_rate, refs.yaw
+            s = supports.get(refs.support)
+            if s is None:
+                s = supports[refs.support] = [len(refs.support)] + [SIDES.index(x) for x in refs.support]
+            ib.support[:len(s)] = s
+        push = scenario.push(t) if k < n_steps else no_push
+        t1 = clock()
+        q, dq = np.asarray(skel.getPositions()), np.asarray(skel.getVelocities())
+        try:
+            sense(q, dq, control, log, push)
+        except LinAlgError as exc:  # e.g. a support polygon degenerated to a line
+            status, reason = "diverged", f"diverged: controller failed ({exc})"
+            break
+        t2 = clock()
+        if log:
+            e = float(skel.computeKineticEnergy()) + mass * g * float(fb.com[2])
+            r = row.tolist()
+            rows.append(np.array([t, *r[:6], *refs.com, refs.com_velocity[0], *r[6:16], *refs.torso_rpy, *r[16:38],
+                                  *scenario.swing_target(), *r[38:], *nan4, e - e0, *book[:4].tolist(),
+                                  *scenario.extra_values()]))
+            reason = _fallen(fb, dq, com0_z, fall, FALL_HEIGHT_RATIO, FALL_CLEARANCE)
+            if reason is not None:
+                status = "diverged" if reason.startswith("diverged") else "fell"
+                break
+        if k == n_steps:
+            break
+        if progress is not None and k % prog_every == 0:
+            progress(t, cfg.duration)
+        t3 = clock()
+        skel.setForces(gen)
+        world.step()
+        t4 = clock()
+        t_refs += t1 - t0
+        kind = 2 if log else int(control)
+        t_step[kind] += t2 - t1
+        n_step[kind] += 1
+        t_dart += t4 - t3
+    # The compiled step does the controller and the contact in one call: the controller's share is
+    # estimated as (mean control step - mean plain step) per tick, log steps at the control-step mean.
+    extra = max(0.0, t_step[1] / max(n_step[1], 1) - t_step[0] / max(n_step[0], 1)) if n_step[0] and n_step[1] else 0.0
+    ctrl_s = t_refs + extra * (n_step[1] + n_step[2])
+    timing.update(controller_s=ctrl_s, contact_s=sum(t_step) - extra * (n_step[1] + n_step[2]), physics_s=t_dart)
+    return LoopResult(status, reason, t, columns, rows, timing)
+
+
+def _fallen(fb, dq, com0_z, fall, ratio, clearance) -> str | None:
+    """``repro.run._fallen`` on the compiled kinematics."""
+    com = fb.com
+    if not np.all(np.isfinite(com)):
+        return "diverged: non-finite state"
+    if com[2] < ratio * com0_z:
+        return f"CoM height {com[2]:.3f} m below {ratio:.0%} of its initial {com0_z:.3f} m"
+    for b, name in fall:
+        if fb.T[b, 2, 3] < clearance:
+            return f"{name} touched the ground"
+    if np.abs(dq).max() > 1e3:
+        return "diverged: velocity above 1e3"
+    return None

@@ -1,0 +1,96 @@
+"""The compiled loop (sim.loop: compiled) against the reference Python loop, on whole runs."""
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from repro.config import load_config
+from repro.errors import ConfigError
+from repro.run import REPO_ROOT, run_config
+from repro.traces import read_trace
+
+SQUAT = REPO_ROOT / "configs" / "squat.yaml"
+
+
+def _run(tmp_path, name, loop, duration=1.0, extra=()):
+    cfg = load_config(SQUAT, [f"duration={duration}", f"sim.loop={loop}", *extra])
+    res = run_config(cfg, tmp_path / name)
+    return res, read_trace(tmp_path / name / "trace.csv")
+
+
+@pytest.fixture(scope="module")
+def squat_pair(tmp_path_factory):
+    """1.5 s of the squat (the ramp and half a squat period) in both loops."""
+    tmp = tmp_path_factory.mktemp("loops")
+    return _run(tmp, "python", "python", 1.5), _run(tmp, "compiled", "compiled", 1.5)
+
+
+def test_compiled_squat_writes_the_reference_loops_columns(squat_pair):
+    """Same columns, same log grid, same status."""
+    (rp, tp), (rc, tc) = squat_pair
+    assert list(tc.columns) == list(tp.columns)
+    np.testing.assert_array_equal(tc["t"].to_numpy(), tp["t"].to_numpy())
+    assert rc.status == rp.status == "ok"
+
+
+def test_compiled_squat_follows_the_python_loop_to_rounding(squat_pair):
+    """After 1.5 s the two loops' CoM, torso, torques and forces agree far inside the regression tolerances.
+
+    The two compute the same laws with different rounding (numba's loops vs numpy's BLAS), so they
+    start equal to ~1e-15 and drift apart as two runs of the closed loop do. Measured over 1.5 s
+    (the trace's 10 significant digits included): CoM 1.4e-9 m and m/s, torso 2e-10 rad, torques
+    5.8e-7 N m, ground force 3e-5 N (the 1e5 N/m corner springs turn 1e-10 m into 1e-5 N), ZMP
+    2.9e-9 m, energy and works 2e-8 J. Each bound is 10 x that; the regression tolerances
+    (data/reference/tolerances.yaml) are 1e5-1e6 x larger.
+    """
+    (_, tp), (_, tc) = squat_pair
+
+    def worst(pattern):
+        cols = [c for c in tp.columns if c.startswith(pattern)]
+        return float(np.nanmax(np.abs(tc[cols].to_numpy() - tp[cols].to_numpy())))
+    assert worst("com_") < 1.5e-8  # m, m/s (regression: 1 mm, 5 mm/s)
+    assert worst("torso_") < 2e-9  # rad (2 mrad)
+    assert worst("tau_") < 6e-6  # N m
+    assert worst("grf_") < 3e-4  # N (5 N)
+    assert worst("zmp_") < 3e-8  # m (2 mm)
+    assert worst("energy_change") < 2e-7 and worst("work_") < 2e-7  # J
+    assert worst("pull_corners") == 0 and worst("cone_violations") == 0
+    # and the run does something: the squat moves the CoM by centimetres
+    assert np.ptp(tc["com_z"].to_numpy()) > 0.01
+
+
+def test_compiled_runs_are_byte_identical(tmp_path):
+    """The same config twice in the compiled loop: the same trace, byte for byte."""
+    _run(tmp_path, "a", "compiled", 0.3)
+    _run(tmp_path, "b", "compiled", 0.3)
+    assert (tmp_path / "a" / "trace.csv").read_bytes() == (tmp_path / "b" / "trace.csv").read_bytes()
+
+
+@pytest.mark.parametrize("config, field", [
+    ("reach.yaml", "scenario.type = reach"),
+    ("squat_full_body.yaml", "sim.contact.model = dart"),
+    ("push_walking.yaml", "controller.distribution = qp"),
+])
+def test_unsupported_configs_are_refused_naming_the_field(tmp_path, config, field):
+    """A config the compiled loop does not run is a ConfigError at load time, naming the file and the field."""
+    path = REPO_ROOT / "configs" / config
+    with pytest.raises(ConfigError, match=f"{path}: sim.loop = compiled does not support {field}".replace(".", r"\.")):
+        load_config(path, ["sim.loop=compiled"])
+
+
+def test_another_controller_runs_in_the_python_loop(tmp_path):
+    """--controller with a compiled config: the other controller runs, in the Python loop, and meta.json says so."""
+    cfg = load_config(SQUAT, ["sim.loop=compiled", "duration=0.05"])
+    res = run_config(cfg, tmp_path / "out", controller="repro.control.custom:JointPD")
+    assert res.meta["loop"] == "python" and res.meta["controller"] == "repro.control.custom:JointPD"
+    assert run_config(cfg, tmp_path / "paper").meta["loop"] == "compiled"
+
+
+def test_cli_refuses_an_unsupported_compiled_run_with_exit_2(tmp_path):
+    out = tmp_path / "out"
+    p = subprocess.run([sys.executable, "-m", "repro", "run", str(REPO_ROOT / "configs" / "reach.yaml"), "--out", str(out),
+                        "--set", "sim.loop=compiled"], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 2
+    assert "scenario.type = reach" in p.stderr and len(p.stderr.strip().splitlines()) == 1
+    assert not out.exists()
