@@ -281,16 +281,15 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
     columns = trace_columns(robot.joint_names, list(QP_COLUMNS) + energy.COLUMNS + list(scenario.extra_columns))
     fall = [(skel.getBodyNode(name).getIndexInSkeleton(), name) for name in FALL_BODIES if skel.getBodyNode(name) is not None]
     refs_buf, row, book, gen = fb.refs, fb.row, fb.book, fb.gen
-    supports = {}
+    support = ()
     nan4 = [np.nan] * 4
     mass, g = robot.mass, energy.G
     no_push = np.zeros(3)
 
-    def sense(q, dq, control=False, log=False, push=no_push):
-        step(fb.data, ib.data, fb.offsets, ib.offsets, dims, q, dq, active, control, log, push)
-
+    blocks = fb.data, ib.data, fb.offsets, ib.offsets, dims
     q, dq = np.asarray(skel.getPositions()), np.asarray(skel.getVelocities())
-    sense(q, dq)  # the contact state before the first step (as the reference loop's first evaluate)
+    step(*blocks, q, dq, active, False, False, no_push)  # the contact state before the first step (the
+    # reference loop's first evaluate)
     book[:] = 0.0  # ... which books no work
     e0 = float(skel.computeKineticEnergy()) + mass * g * float(fb.com[2])
     fb.acc[:] = 0.0
@@ -316,15 +315,14 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
             refs_buf[R_COM:R_COM + 3], refs_buf[R_VEL:R_VEL + 3] = refs.com, refs.com_velocity
             refs_buf[R_ACC:R_ACC + 3], refs_buf[R_RPY:R_RPY + 3] = refs.com_acceleration, refs.torso_rpy
             refs_buf[R_RATE:R_RATE + 3], refs_buf[R_YAW] = refs.torso_rate, refs.yaw
-            s = supports.get(refs.support)
-            if s is None:
-                s = supports[refs.support] = [len(refs.support)] + [SIDES.index(x) for x in refs.support]
-            ib.support[:len(s)] = s
+            if refs.support != support:
+                support = refs.support
+                ib.support[:1 + len(support)] = [len(support)] + [SIDES.index(x) for x in support]
         push = scenario.push(t) if k < n_steps else no_push
         t1 = clock()
         q, dq = np.asarray(skel.getPositions()), np.asarray(skel.getVelocities())
         try:
-            sense(q, dq, control, log, push)
+            step(*blocks, q, dq, active, control, log, push)
         except LinAlgError as exc:  # e.g. a support polygon degenerated to a line
             status, reason = "diverged", f"diverged: controller failed ({exc})"
             break

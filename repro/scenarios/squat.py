@@ -20,12 +20,12 @@ class Squat(Scenario):
         p = self.params
         s, ds = smoothstep(t, p.ramp)
         wz, wp = 2 * np.pi * p.z_frequency, 2 * np.pi * p.pitch_frequency
-        z = p.z_amplitude * s * np.sin(wz * t)
-        dz = p.z_amplitude * (ds * np.sin(wz * t) + s * wz * np.cos(wz * t))
-        ddz = p.z_amplitude * (smoothstep_accel(t, p.ramp) * np.sin(wz * t) + 2 * ds * wz * np.cos(wz * t)
-                               - s * wz * wz * np.sin(wz * t))
-        pitch = p.pitch_amplitude * s * np.sin(wp * t)
-        dpitch = p.pitch_amplitude * (ds * np.sin(wp * t) + s * wp * np.cos(wp * t))
+        sz, cz, sp = np.sin(wz * t), np.cos(wz * t), np.sin(wp * t)  # each once (the compiled loop's tick budget)
+        z = p.z_amplitude * s * sz
+        dz = p.z_amplitude * (ds * sz + s * wz * cz)
+        ddz = p.z_amplitude * (smoothstep_accel(t, p.ramp) * sz + 2 * ds * wz * cz - s * wz * wz * sz)
+        pitch = p.pitch_amplitude * s * sp
+        dpitch = p.pitch_amplitude * (ds * sp + s * wp * np.cos(wp * t))
         com = np.array([0.0, 0.0, self.com0[2] + z])  # origin: the centre of the feet
         return References(com=com, com_velocity=np.array([0.0, 0.0, dz]), com_acceleration=np.array([0.0, 0.0, ddz]),
                           torso_rpy=np.array([0.0, pitch, 0.0]), torso_rate=np.array([0.0, dpitch, 0.0]))
