@@ -94,3 +94,11 @@ def test_cli_refuses_an_unsupported_compiled_run_with_exit_2(tmp_path):
     assert p.returncode == 2
     assert "scenario.type = reach" in p.stderr and len(p.stderr.strip().splitlines()) == 1
     assert not out.exists()
+
+
+def test_block_index_constants_name_their_arrays():
+    """Each F_* / I_* constant of repro.fast.loop is the position of the array it names in FLOATS / INTS."""
+    from repro.fast import loop
+    for prefix, names in (("F_", loop.FLOATS), ("I_", loop.INTS)):
+        consts = {k: v for k, v in vars(loop).items() if k.startswith(prefix) and isinstance(v, int)}
+        assert consts == {prefix + name.upper(): i for i, name in enumerate(names)}

@@ -1,10 +1,11 @@
 """The compiled loop (``sim.loop: compiled``): one run of ``repro.run.python_loop``'s steps, compiled.
 
-Per physics step the Python side makes five calls: read q and dq from DART, one compiled
-function for the kinematics (``repro.fast.kinematics``), the corners, the corner forces, the
-energy book and the generalized forces (``repro.fast.contact``), ``setForces`` and
-``world.step()``. Per control tick the scenario's references (Python, as in the reference loop)
-and the compiled controller (``repro.fast.controller``). The trace has the reference loop's
+Per physics step the Python side reads q and dq from DART, makes one compiled call (``step``:
+the kinematics of ``repro.fast.kinematics``, on a control tick the controller of
+``repro.fast.controller``, on a log tick the row's kinematic entries, then the corner springs,
+the energy book and the generalized forces of ``repro.fast.contact``), and hands the forces to
+DART (``setForces``, ``world.step()``). Per control tick the scenario's references come from
+Python, as in the reference loop. The trace has the reference loop's
 columns and meanings; its numbers agree with the reference loop's to rounding at first and then
 as two runs of a dynamical system whose floating-point rounding differs
 (tests/test_compiled_loop.py, docs/performance.md).
@@ -31,6 +32,7 @@ from repro.fast.kinematics import kinematics, tree_from_skeleton
 from repro.model.robot import SIDES
 from repro.sim import energy
 
+
 class Block:
     """Named arrays laid out in one flat array, so that a compiled function gets them as one argument.
 
@@ -39,6 +41,7 @@ class Block:
     """
 
     def __init__(self, dtype, spec):
+        self.names = [name for name, _ in spec]
         sizes = [int(np.prod(shape)) for _, shape in spec]
         self.offsets = np.concatenate([[0], np.cumsum(sizes)]).astype(np.int64)
         self.data = np.zeros(int(self.offsets[-1]), dtype=dtype)
@@ -46,14 +49,21 @@ class Block:
             setattr(self, name, self.data[o:o + size].reshape(shape))
 
 
-# the float arrays of one run, in this order (their offsets index ``Block.offsets``)
+# The arrays of one run, in block order; ``step`` finds the i-th at ``offsets[i]`` (F_*, I_*).
+FLOATS = ("T_pj", "T_cj_inv", "axis", "mass", "com_local",  # the tree (repro.fast.kinematics)
+          "T", "J", "V", "com", "com_vel", "J_com",  # its kinematics
+          "corners", "centres", "P", "Vc", "P_last", "contact", "anchor", "F",  # the soles and the corner springs
+          "book", "damping", "tau0", "dq0", "F0", "push0",  # the energy book (DART's passive joint damping)
+          "r_C", "v_C", "Jc", "T_feet", "J_feet", "R_pel", "w_pel", "R_hat", "w_hat", "J_hat", "dq_j",  # tick's inputs
+          "refs", "par", "damping_c", "tau", "f_P", "zmp_des", "zmp_raw", "zmp_bal", "f_S", "points", "work",  # tick's
+          "row", "gen", "acc", "scalars")  # a row's kinematic entries, the generalized forces, the row's sums
 (F_T_PJ, F_T_CJ_INV, F_AXIS, F_MASS, F_COM_LOCAL, F_T, F_J, F_V, F_COM, F_COM_VEL, F_J_COM, F_CORNERS, F_CENTRES,
  F_P, F_VC, F_P_LAST, F_CONTACT, F_ANCHOR, F_F, F_BOOK, F_DAMPING, F_TAU0, F_DQ0, F_F0, F_PUSH0, F_R_C, F_V_C, F_JC,
  F_T_FEET, F_J_FEET, F_R_PEL, F_W_PEL, F_R_HAT, F_W_HAT, F_J_HAT, F_DQ_J, F_REFS, F_PAR, F_DAMPING_C, F_TAU, F_F_P,
- F_ZMP_DES, F_ZMP_RAW, F_ZMP_BAL, F_F_S, F_POINTS, F_WORK, F_ROW, F_PUSH, F_GEN, F_ACC, F_SCALARS) = range(52)
-S_DT, S_DAMPED, S_MU, S_ALPHA, S_TAU_Z = range(5)  # F_SCALARS
-# the int arrays: the tree's, the feet's body indices, the support (count first), the torso joints, the HAT
-I_PARENT, I_DOF, I_JTYPE, I_FEET, I_SUPPORT, I_TORSO, I_HAT = range(7)
+ F_ZMP_DES, F_ZMP_RAW, F_ZMP_BAL, F_F_S, F_POINTS, F_WORK, F_ROW, F_GEN, F_ACC, F_SCALARS) = range(len(FLOATS))
+S_DT, S_DAMPED, S_MU, S_ALPHA, S_TAU_Z = range(5)  # the entries of ``scalars``
+INTS = ("parent", "dof", "jtype", "feet", "support", "torso", "hat")  # the tree's, the soles' bodies, the support
+I_PARENT, I_DOF, I_JTYPE, I_FEET, I_SUPPORT, I_TORSO, I_HAT = range(len(INTS))  # (its count, then 0 left / 1 right)
 ROW_FIXED = 43  # kinematic row entries besides q, dq, tau (``row_fill``)
 
 
@@ -251,16 +261,18 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
     nb, nd, n = len(tree.parent), skel.getNumDofs(), robot.n_joints
     nf, ncf = len(feet_), len(feet_[0].corners_local)
     nc = nf * ncf
-    fb = Block(np.float64, [
-        ("T_pj", (nb, 4, 4)), ("T_cj_inv", (nb, 4, 4)), ("axis", (nb, 3)), ("mass", nb), ("com_local", (nb, 3)),
-        ("T", (nb, 4, 4)), ("J", (nb, 6, nd)), ("V", (nb, 6)), ("com", 3), ("com_vel", 3), ("J_com", (3, nd)),
-        ("corners", (nf, ncf, 3)), ("centres", (nf, 3)), ("P", (nc, 3)), ("Vc", (nc, 3)), ("P_last", (nc, 3)),
-        ("contact", 6), ("anchor", (nc, 2)), ("F", (nc, 3)), ("book", fc.BOOK_SIZE), ("damping", n), ("tau0", n),
-        ("dq0", n), ("F0", (nc, 3)), ("push0", 3), ("r_C", 3), ("v_C", 3), ("Jc", (3, n)), ("T_feet", (nf, 4, 4)),
-        ("J_feet", (nf, 6, n)), ("R_pel", (3, 3)), ("w_pel", 3), ("R_hat", (3, 3)), ("w_hat", 3), ("J_hat", (6, n)),
-        ("dq_j", n), ("refs", N_REFS), ("par", N_PAR), ("damping_c", n), ("tau", n), ("f_P", 3), ("zmp_des", 2),
-        ("zmp_raw", 2), ("zmp_bal", 2), ("f_S", (2 * ncf, 3)), ("points", (2 * ncf, 3)), ("work", (6 * ncf, 2)),
-        ("row", ROW_FIXED + 3 * n), ("push", 3), ("gen", nd), ("acc", 7), ("scalars", 5)])
+    shapes = {"T_pj": (nb, 4, 4), "T_cj_inv": (nb, 4, 4), "axis": (nb, 3), "mass": nb, "com_local": (nb, 3),
+              "T": (nb, 4, 4), "J": (nb, 6, nd), "V": (nb, 6), "com": 3, "com_vel": 3, "J_com": (3, nd),
+              "corners": (nf, ncf, 3), "centres": (nf, 3), "P": (nc, 3), "Vc": (nc, 3), "P_last": (nc, 3),
+              "contact": 6, "anchor": (nc, 2), "F": (nc, 3), "book": fc.BOOK_SIZE, "damping": n, "tau0": n,
+              "dq0": n, "F0": (nc, 3), "push0": 3, "r_C": 3, "v_C": 3, "Jc": (3, n), "T_feet": (nf, 4, 4),
+              "J_feet": (nf, 6, n), "R_pel": (3, 3), "w_pel": 3, "R_hat": (3, 3), "w_hat": 3, "J_hat": (6, n),
+              "dq_j": n, "refs": N_REFS, "par": N_PAR, "damping_c": n, "tau": n, "f_P": 3, "zmp_des": 2,
+              "zmp_raw": 2, "zmp_bal": 2, "f_S": (2 * ncf, 3), "points": (2 * ncf, 3), "work": (6 * ncf, 2),
+              "row": ROW_FIXED + 3 * n, "gen": nd, "acc": 7, "scalars": 5,
+              "parent": nb, "dof": nb, "jtype": nb, "feet": nf, "support": 1 + nf, "torso": len(torso), "hat": 1}
+    fb = Block(np.float64, [(name, shapes[name]) for name in FLOATS])
+    ib = Block(np.int64, [(name, shapes[name]) for name in INTS])
     fb.T_pj[:], fb.T_cj_inv[:], fb.axis[:], fb.mass[:], fb.com_local[:] = (tree.T_pj, tree.T_cj_inv, tree.axis,
                                                                           tree.mass, tree.com_local)
     fb.corners[:], fb.centres[:] = corners_, [f.centre_local for f in feet_]
@@ -270,9 +282,6 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
     fb.damping[:] = [skel.getDof(i).getDampingCoefficient() for i in range(nd - n, nd)]
     fb.par[:], fb.damping_c[:] = par, damping_c
     fb.scalars[:] = cfg.sim.physics_step, float(fb.damping.any()), c.friction, 0.0, 0.0
-    ib = Block(np.int64, [("parent", nb), ("dof", nb), ("jtype", nb), ("feet", nf), ("support", 1 + nf),  # the support's count, then its feet (0 left, 1 right)
-                         
-                          ("torso", len(torso)), ("hat", 1)])
     ib.parent[:], ib.dof[:], ib.jtype[:] = tree.parent, tree.dof, tree.jtype
     ib.feet[:] = [f.body.getIndexInSkeleton() for f in feet_]
     ib.torso[:], ib.hat[:] = torso, skel.getBodyNode("hat").getIndexInSkeleton()
