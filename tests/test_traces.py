@@ -1,4 +1,4 @@
-"""Atomic writes (repro.traces.atomic_write): an interrupted run leaves no half-written file."""
+"""Trace writing: atomic writes (an interrupted run leaves no half-written file) and the CSV bytes."""
 import os
 from pathlib import Path
 
@@ -42,3 +42,21 @@ def test_a_figure_is_written_atomically_with_ordinary_permissions(tmp_path):
     assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert path.stat().st_mode & 0o777 == 0o666 & ~umask
     assert sorted(p.name for p in tmp_path.iterdir()) == ["f.png"]
+
+
+def test_csv_text_is_the_bytes_pandas_writes():
+    """csv_text equals pandas' to_csv with FLOAT_FORMAT on values of every kind: NaN, +-inf, -0, subnormal, large, small."""
+    import numpy as np
+    import pandas as pd
+
+    from repro.traces import FLOAT_FORMAT, csv_text
+
+    rng = np.random.default_rng(7)
+    rows = rng.normal(0, 1, (200, 9)) * 10.0 ** rng.integers(-12, 12, (200, 9))
+    rows[::7, 1] = np.nan
+    rows[3, :] = [np.inf, -np.inf, -0.0, 5e-324, 1e300, -1.5e-7, 123456789012.0, 0.1, np.nan]
+    cols = ["t", "com_x", "q_a", "b", "c", "d", "e", "f", "g"]
+    expected = pd.DataFrame(rows, columns=cols).to_csv(index=False, float_format=FLOAT_FORMAT)
+    assert csv_text(cols, rows) == expected
+    assert csv_text(["a,b", "c"], rows[:, :2]) == pd.DataFrame(rows[:, :2], columns=["a,b", "c"]).to_csv(
+        index=False, float_format=FLOAT_FORMAT)
