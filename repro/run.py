@@ -108,19 +108,28 @@ class Logger:
         self.rows.append(np.asarray(vals, dtype=float))
 
 
-def _fallen(robot, com0_z: float) -> str | None:
-    com = robot.com()
+def fall_reason(com, com0_z: float, heights, velocities) -> str | None:
+    """Why a run has fallen or diverged (CONTRACT.md), or None.
+
+    ``com`` (m) the CoM now, ``com0_z`` its initial height; ``heights`` (name, m) pairs of the
+    FALL_BODIES' origin heights, read lazily; ``velocities`` the generalized velocities.
+    """
     if not np.all(np.isfinite(com)):
         return "diverged: non-finite state"
     if com[2] < FALL_HEIGHT_RATIO * com0_z:
         return f"CoM height {com[2]:.3f} m below {FALL_HEIGHT_RATIO:.0%} of its initial {com0_z:.3f} m"
-    for name in FALL_BODIES:
-        b = robot.skel.getBodyNode(name)
-        if b is not None and b.getWorldTransform().translation()[2] < FALL_CLEARANCE:
+    for name, z in heights:
+        if z < FALL_CLEARANCE:
             return f"{name} touched the ground"
-    if np.abs(robot.velocities()).max() > 1e3:
+    if np.abs(velocities).max() > 1e3:
         return "diverged: velocity above 1e3"
     return None
+
+
+def _fallen(robot, com0_z: float) -> str | None:
+    bodies = ((name, robot.skel.getBodyNode(name)) for name in FALL_BODIES)
+    heights = ((name, b.getWorldTransform().translation()[2]) for name, b in bodies if b is not None)
+    return fall_reason(robot.com(), com0_z, heights, robot.velocities())
 
 
 @dataclass

@@ -102,3 +102,19 @@ def test_block_index_constants_name_their_arrays():
     for prefix, names in (("F_", loop.FLOATS), ("I_", loop.INTS)):
         consts = {k: v for k, v in vars(loop).items() if k.startswith(prefix) and isinstance(v, int)}
         assert consts == {prefix + name.upper(): i for i, name in enumerate(names)}
+
+
+def test_a_compiled_run_that_falls_stops_as_the_python_loop_does(tmp_path):
+    """stand_push on both feet (200 N) falls in both loops: status fell, the same reason, within one log row.
+
+    The two agree to 1e-9 m of CoM until the fall begins at about 2.1 s (measured), where rounding
+    differences grow; the fall is seen at 2.300 s compiled and 2.305 s in Python.
+    """
+    cfgs = [load_config(REPO_ROOT / "configs" / "stand_push.yaml", [f"sim.loop={loop}"]) for loop in ("python", "compiled")]
+    (py, co) = [run_config(c, tmp_path / c.sim.loop) for c in cfgs]
+    assert py.status == co.status == "fell"
+    assert py.fall_reason.split()[:2] == co.fall_reason.split()[:2] == ["CoM", "height"]
+    assert abs(py.t_end - co.t_end) <= 2 * cfgs[0].sim.log_period
+    tp, tc = (read_trace(tmp_path / c.sim.loop / "trace.csv") for c in cfgs)
+    before = tp["t"] < 2.0
+    assert float(np.abs(tc["com_x"][before] - tp["com_x"][before]).max()) < 1e-8

@@ -250,7 +250,7 @@ def step(fb, ib, fo, io, dims, q, dq, active, control, log, push):
 
 def compiled_loop(cfg, robot, sim, scenario, progress=None):
     """``repro.run.python_loop`` with the compiled kinematics, contact, energy book and controller (``step``)."""
-    from repro.run import FALL_BODIES, FALL_CLEARANCE, FALL_HEIGHT_RATIO, LoopResult, step_counts
+    from repro.run import FALL_BODIES, LoopResult, fall_reason, step_counts
     from repro.traces import trace_columns
 
     skel, world = robot.skel, sim.world
@@ -342,7 +342,7 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
             rows.append(np.array([t, *r[:6], *refs.com, refs.com_velocity[0], *r[6:16], *refs.torso_rpy, *r[16:38],
                                   *scenario.swing_target(), *r[38:], *nan4, e - e0, *book[:4].tolist(),
                                   *scenario.extra_values()]))
-            reason = _fallen(fb, dq, com0_z, fall, FALL_HEIGHT_RATIO, FALL_CLEARANCE)
+            reason = fall_reason(fb.com, com0_z, ((name, fb.T[b, 2, 3]) for b, name in fall), dq)
             if reason is not None:
                 status = "diverged" if reason.startswith("diverged") else "fell"
                 break
@@ -366,17 +366,3 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
     timing.update(controller_s=ctrl_s, contact_s=sum(t_step) - extra * (n_step[1] + n_step[2]), physics_s=t_dart)
     return LoopResult(status, reason, t, columns, rows, timing)
 
-
-def _fallen(fb, dq, com0_z, fall, ratio, clearance) -> str | None:
-    """``repro.run._fallen`` on the compiled kinematics."""
-    com = fb.com
-    if not np.all(np.isfinite(com)):
-        return "diverged: non-finite state"
-    if com[2] < ratio * com0_z:
-        return f"CoM height {com[2]:.3f} m below {ratio:.0%} of its initial {com0_z:.3f} m"
-    for b, name in fall:
-        if fb.T[b, 2, 3] < clearance:
-            return f"{name} touched the ground"
-    if np.abs(dq).max() > 1e3:
-        return "diverged: velocity above 1e3"
-    return None
