@@ -7,6 +7,7 @@ sim:
   physics_step: 0.0005    # s
   control_period: 0.001   # s
   log_period: 0.005       # s
+  loop: compiled          # repro.fast: the Python loop's laws in numba, 8x faster (docs/performance.md); python: the reference
   contact:
     model: corner_springs
     stiffness: 1.0e5      # N/m per corner

@@ -1,19 +1,26 @@
 """The compiled controller (repro/fast/controller.py) equals ``Controller.compute``, the reference.
 
-Both run at the same 11 states of model I standing as configs/squat.yaml starts (q and q'
+Both run at the same 23 states of model I standing as configs/squat.yaml starts (q and q'
 perturbed, seeded) under squat references and hand-made ones: raw ZMP outside the polygon (the
 truncation acts), the fz_min bound, one foot (left and right), NaN axes, the feet in reversed
 order, and a second config with the eq. 19 heading, the CoM feed-forward and a ZMP margin.
+Floating points (eqs. 14-15, 20): configs/reach.yaml's references at four times (lift and reach),
+stand_push on the right foot, per-axis swing gains, a flat sole with and without the sole
+attitude gains, eqs. 15 and 20 off, the sole's centre as the one point, a target below the sole
+(eq. 15's GAF meets the fz_min bound) and one far aside.
 
 Tolerance: RTOL relative to the quantity's largest entry (at least 1 in its unit: N, N m, m).
 The two differ only in rounding (sums in another order, a closed-form 3 x 3 inverse for LAPACK's,
 math's transcendentals for numpy's): 1e-16 relative per operation over a few hundred operations,
 amplified by the condition (2e2 to 4e2) of A_z A_z^T, stays below 1e-12. Measured on this
-machine, the largest difference over the cases: tau 3.4e-13 N m (1.7e-15 relative), f_S 6.0e-13 N, f_P
-1.4e-14 N, the ZMPs 6.9e-18 m (raw: 0), points 2.8e-17 m, tau_z 0. A wrong term shows at 1e-6
-or more. Cost (median, 2 shared cores): 0.95 us per tick called from compiled code, 4.5 us
-through ``CompiledController.compute`` (numba's dispatch of 25 arrays), 26 us for ``sense``
-(dartpy), 250 us for the Python controller; first compilation 9 s, 0.2 s from numba's cache.
+machine, the largest difference over the cases without floating points: tau 3.4e-13 N m
+(1.7e-15 relative), f_S 6.0e-13 N, f_P 1.4e-14 N, the ZMPs 6.9e-18 m (raw: 0), points 2.8e-17 m,
+tau_z 0; with them: tau 7.7e-13 N m, f_S 3.2e-12 N, f_F 2.8e-14 N, f_P 5.7e-14 N, the ZMPs
+8.9e-16 m, tau_z 3.6e-15 N m. A wrong term shows at 1e-6 or more. Cost (median, 2 shared
+cores): 0.95 us per tick called from compiled code, 5.1 us through ``CompiledController.compute``
+(numba's dispatch of 30 arrays; 6.2 us with a floating foot, its packing included), 26 us for
+``sense`` (dartpy), 270 us for the Python controller (410 us with a floating foot); first
+compilation 9 s, 0.2 s from numba's cache.
 """
 from __future__ import annotations
 
@@ -27,7 +34,7 @@ from repro.control.controller import Controller, References
 from repro.control.distribution import distribute_contact_forces
 from repro.control.swing import FloatingTarget
 from repro.fast import unsupported_reason
-from repro.fast.controller import CompiledController, tick
+from repro.fast.controller import FL_FOOT, CompiledController, tick
 from repro.model.pose import stand
 from repro.model.robot import load_robot
 from repro.scenarios import SCENARIOS
@@ -35,6 +42,11 @@ from repro.scenarios import SCENARIOS
 CONFIGS = Path(__file__).resolve().parent.parent / "configs"
 RTOL = 1e-9
 VARIANT = ["controller.yaw.heading=true", "controller.com.feedforward=true", "controller.gaf.zmp_margin=0.01"]
+REACH_VARIANTS = {  # configs/reach.yaml's controller (eqs. 14-15, 19-20 on) and variants of it
+    "reach": [], "per-axis": ["controller.swing.kp_z=3000", "controller.swing.kd_z=80"],
+    "attitude": ["controller.swing.attitude_kp=50", "controller.swing.attitude_kd=2"],
+    "no eq. 15": ["controller.swing.compensate=false", "controller.yaw.compensate_swing=false"],
+    "centre": ["controller.swing.points=centre"]}
 
 
 def _refs(com, **kw) -> References:
@@ -48,15 +60,24 @@ def setup():
     c = cfg.sim.contact
     stand(robot, cfg.initial.knee, sink=robot.mass * 9.81 / (8 * c.stiffness))  # as repro/run.py
     squat = SCENARIOS["squat"](cfg, robot)
-    squat.start()
     variant = load_config(CONFIGS / "squat.yaml", VARIANT).controller
-    pairs = {name: (Controller(robot, ccfg), CompiledController(robot, ccfg))
-             for name, ccfg in (("paper", cfg.controller), ("variant", variant))}
-    return robot, squat, pairs
+    configs = {"paper": cfg.controller, "variant": variant,
+               "stand_push": load_config(CONFIGS / "stand_push.yaml", ["scenario.support=right"]).controller}
+    scen = {"squat": squat}
+    for name, overrides in REACH_VARIANTS.items():
+        rcfg = load_config(CONFIGS / "reach.yaml", overrides)
+        configs[name], scen[name] = rcfg.controller, SCENARIOS["reach"](rcfg, robot)
+    scen["stand_push"] = SCENARIOS["stand_push"](load_config(CONFIGS / "stand_push.yaml", ["scenario.support=right"]),
+                                                 robot)
+    for sc in scen.values():
+        sc.start()
+    pairs = {name: (Controller(robot, ccfg), CompiledController(robot, ccfg)) for name, ccfg in configs.items()}
+    return robot, scen, pairs
 
 
-def _cases(robot, squat):
+def _cases(robot, scen):
     """(name, controller pair, references) for each state."""
+    squat, reach = scen["squat"], scen["reach"]
     com0 = squat.com0
     left = robot.points_world(robot.feet["left"].body, robot.feet["left"].centre_local[None])[0]
     return [
@@ -72,17 +93,39 @@ def _cases(robot, squat):
                                                    com_velocity=np.array([np.nan, np.nan, 0.0]))),
         ("heading, feed-forward, margin", "variant", References(**{**vars(squat.references(2.2)), "yaw": 0.3})),
         ("heading, left foot, truncated", "variant", _refs(com0 + [0.5, 0.0, 0.0], support=("left",), yaw=-0.2)),
+        ("reach t=1.8 (lift)", "reach", reach.references(1.8)),
+        ("reach t=2.4", "reach", reach.references(2.4)),
+        ("reach t=7.3", "reach", reach.references(7.3)),
+        ("reach t=15.9", "reach", reach.references(15.9)),
+        ("stand_push right foot t=2.2", "stand_push", scen["stand_push"].references(2.2)),
+        ("reach, per-axis gains", "per-axis", reach.references(4.1)),
+        ("reach, flat, attitude", "attitude", _flat(reach.references(5.0))),
+        ("reach, flat, attitude off", "reach", _flat(reach.references(5.0))),
+        ("reach, eqs. 15, 20 off", "no eq. 15", reach.references(3.0)),
+        ("reach, centre point", "centre", scen["centre"].references(6.2)),
+        ("swing target below: eq. 15's bound", "reach", _shifted(reach.references(2.0), [0.0, 0.0, -0.3])),
+        ("swing target aside: truncated", "reach", _shifted(reach.references(2.0), [0.0, -0.6, 0.0])),
     ]
+
+
+def _flat(refs) -> References:
+    (ft,) = refs.floating
+    return References(**{**vars(refs), "floating": [FloatingTarget(**{**vars(ft), "flat": True})]})
+
+
+def _shifted(refs, offset) -> References:
+    (ft,) = refs.floating
+    return References(**{**vars(refs), "floating": [FloatingTarget(**{**vars(ft), "position": ft.position + offset})]})
 
 
 @pytest.fixture(scope="module")
 def results(setup):
     """(name, Python Command, compiled Command) per case, at seeded perturbed states."""
-    robot, squat, pairs = setup
+    robot, scen, pairs = setup
     skel = robot.skel
     q0, dq0 = np.array(skel.getPositions()), np.array(skel.getVelocities())
     out = []
-    for seed, (name, pair, refs) in enumerate(_cases(robot, squat)):
+    for seed, (name, pair, refs) in enumerate(_cases(robot, scen)):
         rng = np.random.default_rng(seed)
         skel.setPositions(q0 + rng.normal(0.0, 0.03, q0.size))
         skel.setVelocities(dq0 + rng.normal(0.0, 0.3, dq0.size))
@@ -99,6 +142,8 @@ def _check(results, field):
     for name, a, b in results:
         ref, got = np.asarray(getattr(a, field), dtype=float), np.asarray(getattr(b, field), dtype=float)
         assert got.shape == ref.shape, (name, field)
+        if ref.size == 0:
+            continue
         scale = max(1.0, float(np.abs(ref).max()))
         assert float(np.abs(got - ref).max()) <= RTOL * scale, (name, field, float(np.abs(got - ref).max()))
 
@@ -135,6 +180,10 @@ def test_yaw_moment(results):
     _check(results, "tau_z")
 
 
+def test_floating_point_forces(results):
+    _check(results, "f_F")
+
+
 def test_cases_cover_truncation_fz_bound_one_foot_and_heading(results, setup):
     by = {name: a for name, a, _ in results}
     fz_min = setup[2]["paper"][0].cfg.gaf.fz_min
@@ -143,6 +192,23 @@ def test_cases_cover_truncation_fz_bound_one_foot_and_heading(results, setup):
     assert by["fz_min bound"].f_P[2] == -fz_min
     assert len(by["left foot"].support_points) == 4
     assert by["heading, feed-forward, margin"].tau_z != 0.0
+    assert by["swing target below: eq. 15's bound"].f_P[2] == -fz_min
+    assert np.array_equal(by["reach, eqs. 15, 20 off"].zmp_balance, by["reach, eqs. 15, 20 off"].zmp_des)
+    assert np.abs(by["reach t=7.3"].zmp_balance - by["reach t=7.3"].zmp_des).max() > 1e-3  # eq. 15 moved the ZMP
+    assert len(by["reach, centre point"].f_F) == 1 and len(by["reach t=2.4"].f_F) == 4
+
+
+def test_sole_attitude_acts_through_the_swing_ankle_only(setup):
+    """The attitude case exercises the flat-sole term: at a perturbed state Python's torques with and
+    without its gains differ only at the right ankle's joints."""
+    robot, scen, pairs = setup
+    q0 = np.array(robot.skel.getPositions())
+    robot.skel.setPositions(q0 + np.random.default_rng(0).normal(0.0, 0.03, q0.size))
+    refs = _flat(scen["reach"].references(5.0))
+    d = pairs["attitude"][0].compute(refs).tau - pairs["reach"][0].compute(refs).tau
+    robot.skel.setPositions(q0)
+    ankle = [robot.joint_index(f"right_ankle_{a}") for a in ("yaw", "pitch", "roll")]
+    assert np.abs(d[ankle]).max() > 1e-3 and np.abs(np.delete(d, ankle)).max() == 0.0
 
 
 def test_singular_distribution_raises_linalg_error(setup):
@@ -153,17 +219,21 @@ def test_singular_distribution_raises_linalg_error(setup):
     kin = list(cc.sense())
     kin[3] = kin[3].copy()
     kin[3][:, :3, 3] = 0.0  # the feet's origins
-    corners, par, damping, torso = cc._fixed
+    corners, *fixed = cc._fixed
+    cc.floating[FL_FOOT] = -1
     with pytest.raises(np.linalg.LinAlgError):
-        tick(*kin, cc._support[("left",)], cc.refs, np.zeros_like(corners), par, damping, torso, *cc._out)
+        tick(*kin, cc._support[("left",)], cc.floating, cc.refs, cc.flo, np.zeros_like(corners), *fixed, *cc._out)
 
 
-def test_floating_points_and_qp_are_refused(setup):
+def test_two_floating_bodies_a_non_foot_and_qp_are_refused(setup):
     robot, _, pairs = setup
     cc = pairs["paper"][1]
-    ft = FloatingTarget("right_foot", robot.feet["right"].corners_local, np.zeros((4, 3)), np.zeros((4, 3)))
-    with pytest.raises(ValueError, match="floating"):
-        cc.compute(cc.sense(), References(support=("left",), floating=[ft]))
+    zeros = np.zeros((4, 3))
+    fts = [FloatingTarget(f"{s}_foot", robot.feet[s].corners_local, zeros, zeros) for s in ("left", "right")]
+    with pytest.raises(ValueError, match="floating points on 2 bodies"):
+        cc.compute(cc.sense(), References(support=("left",), floating=fts))
+    with pytest.raises(ValueError, match="floating points on hat"):
+        cc.compute(cc.sense(), References(floating=[FloatingTarget("hat", zeros, zeros, zeros)]))
     qp = load_config(CONFIGS / "squat.yaml", ["controller.distribution=qp", "sim.loop=python"]).controller
     with pytest.raises(ValueError, match="distribution = qp"):
         CompiledController(robot, qp)
@@ -173,11 +243,12 @@ def test_floating_points_and_qp_are_refused(setup):
     ("squat.yaml", [], None),
     ("stand_push.yaml", [], None),
     ("squat_full_body.yaml", [], "sim.contact.model = dart (the compiled loop has the corner springs only)"),
-    ("stand_push.yaml", ["scenario.support=left"], "scenario.support = left (floating points, eq. 14: the lifted sole)"),
-    ("reach.yaml", [], "scenario.type = reach (floating points, eq. 14; compiled: squat, stand_push on both feet)"),
+    ("stand_push.yaml", ["scenario.support=left"], None),
+    ("reach.yaml", [], None),
+    ("reach.yaml", ["controller.swing.points=centre", "controller.swing.kp_z=2000"], None),
     ("push_walking.yaml", [], "controller.distribution = qp (the compiled controller has eq. 10's pseudo-inverse only)"),
     ("push_walking.yaml", ["controller.distribution=pinv"],
-     "scenario.type = walking (floating points, eq. 14; compiled: squat, stand_push on both feet)"),
+     "scenario.type = walking (its references read the last tick's Command; compiled: squat, stand_push, reach)"),
 ])
 def test_unsupported_reason(name, overrides, reason):
     assert unsupported_reason(load_config(CONFIGS / name, overrides)) == reason

@@ -11,10 +11,11 @@ from repro.run import REPO_ROOT, run_config
 from repro.traces import read_trace
 
 SQUAT = REPO_ROOT / "configs" / "squat.yaml"
+REACH = REPO_ROOT / "configs" / "reach.yaml"
 
 
-def _run(tmp_path, name, loop, duration=1.0, extra=()):
-    cfg = load_config(SQUAT, [f"duration={duration}", f"sim.loop={loop}", *extra])
+def _run(tmp_path, name, loop, duration=1.0, extra=(), config=SQUAT):
+    cfg = load_config(config, [f"duration={duration}", f"sim.loop={loop}", *extra])
     res = run_config(cfg, tmp_path / name)
     return res, read_trace(tmp_path / name / "trace.csv")
 
@@ -60,6 +61,45 @@ def test_compiled_squat_follows_the_python_loop_to_rounding(squat_pair):
     assert np.ptp(tc["com_z"].to_numpy()) > 0.01
 
 
+def _worst(tp, tc, pattern):
+    cols = [c for c in tp.columns if c.startswith(pattern)]
+    return float(np.nanmax(np.abs(tc[cols].to_numpy() - tp[cols].to_numpy())))
+
+
+@pytest.fixture(scope="module")
+def reach_pair(tmp_path_factory):
+    """2.5 s of configs/reach.yaml (the CoM shift on both feet, the lift, the first 0.5 s of the reach) in both loops."""
+    tmp = tmp_path_factory.mktemp("reach")
+    return _run(tmp, "python", "python", 2.5, config=REACH), _run(tmp, "compiled", "compiled", 2.5, config=REACH)
+
+
+def test_compiled_reach_follows_the_python_loop_to_rounding(reach_pair):
+    """The floating points (eqs. 14-15, 20) in the compiled loop: the reach agrees with the Python loop's.
+
+    Measured over 2.5 s (support both feet, then the left; the right sole's corners floating from
+    1.5 s): CoM 1.4e-9 m and m/s, torso 2e-10 rad, torques 3e-7 N m, ground force 2.2e-5 N, ZMP
+    4.9e-10 m, the swing sole 2.2e-10 m and rad, its target 0, energy 1e-8 J and works 4.9e-8 J (the
+    trace's 10 significant digits). Each bound is 10 x that. Over 3 s: CoM 1.4e-9, torques 5.6e-7,
+    ground force 2.2e-5; over the full 22 s the compiled run's largest deviation from
+    data/reference/reach.csv.gz (made by the Python loop) is 3.3e-6 of its column's tolerance.
+    """
+    (rp, tp), (rc, tc) = reach_pair
+    assert rc.status == rp.status == "ok" and rc.meta["loop"] == "compiled"
+    assert list(tc.columns) == list(tp.columns)
+    assert _worst(tp, tc, "com_") < 1.4e-8  # m, m/s
+    assert _worst(tp, tc, "torso_") < 2e-9  # rad
+    assert _worst(tp, tc, "tau_") < 3e-6  # N m
+    assert _worst(tp, tc, "grf_") < 2.2e-4  # N
+    assert _worst(tp, tc, "zmp_") < 5e-9  # m
+    assert _worst(tp, tc, "rfoot_") < 2.2e-9 and _worst(tp, tc, "swing_") == 0  # m, rad
+    assert _worst(tp, tc, "energy_change") < 1e-7 and _worst(tp, tc, "work_") < 5e-7  # J
+    assert _worst(tp, tc, "pull_corners") == 0 and _worst(tp, tc, "cone_violations") == 0
+    # and the run lifts the right sole: off the ground, 5 cm up, on the left foot alone
+    late = tc[tc.t >= 2.2]
+    assert (late.rfoot_contact == 0).all() and (late.lfoot_contact == 1).all()
+    assert late.rfoot_z.min() - tc.rfoot_z.iloc[0] > 0.05
+
+
 def test_compiled_runs_are_byte_identical(tmp_path):
     """The same config twice in the compiled loop: the same trace, byte for byte."""
     _run(tmp_path, "a", "compiled", 0.3)
@@ -68,7 +108,6 @@ def test_compiled_runs_are_byte_identical(tmp_path):
 
 
 @pytest.mark.parametrize("config, field", [
-    ("reach.yaml", "scenario.type = reach"),
     ("squat_full_body.yaml", "sim.contact.model = dart"),
     ("push_walking.yaml", "controller.distribution = qp"),
 ])
@@ -77,6 +116,19 @@ def test_unsupported_configs_are_refused_naming_the_field(tmp_path, config, fiel
     path = REPO_ROOT / "configs" / config
     with pytest.raises(ConfigError, match=f"{path}: sim.loop = compiled does not support {field}".replace(".", r"\.")):
         load_config(path, ["sim.loop=compiled"])
+
+
+def test_floating_points_on_two_bodies_stop_the_compiled_run(tmp_path, monkeypatch):
+    """A scenario asking for two floating bodies (the compiled controller has one floating foot): a ConfigError."""
+    from repro.control.controller import References
+    from repro.control.swing import FloatingTarget
+    from repro.scenarios.stand_push import StandPush
+    z = np.zeros((1, 3))
+    two = References(com=np.zeros(3), floating=[FloatingTarget(f"{s}_foot", z, z, z) for s in ("left", "right")])
+    monkeypatch.setattr(StandPush, "references", lambda self, t, sensed=None, last=None: two)
+    cfg = load_config(REPO_ROOT / "configs" / "stand_push.yaml", ["sim.loop=compiled", "duration=0.01"])
+    with pytest.raises(ConfigError, match="at t = 0.000 s: floating points on 2 bodies"):
+        run_config(cfg, tmp_path / "out")
 
 
 def test_another_controller_runs_in_the_python_loop(tmp_path):
@@ -89,10 +141,11 @@ def test_another_controller_runs_in_the_python_loop(tmp_path):
 
 def test_cli_refuses_an_unsupported_compiled_run_with_exit_2(tmp_path):
     out = tmp_path / "out"
-    p = subprocess.run([sys.executable, "-m", "repro", "run", str(REPO_ROOT / "configs" / "reach.yaml"), "--out", str(out),
-                        "--set", "sim.loop=compiled"], capture_output=True, text=True, timeout=120)
+    p = subprocess.run([sys.executable, "-m", "repro", "run", str(REPO_ROOT / "configs" / "push_walking.yaml"), "--out",
+                        str(out), "--set", "sim.loop=compiled", "--set", "controller.distribution=pinv"],
+                       capture_output=True, text=True, timeout=120)
     assert p.returncode == 2
-    assert "scenario.type = reach" in p.stderr and len(p.stderr.strip().splitlines()) == 1
+    assert "scenario.type = walking" in p.stderr and len(p.stderr.strip().splitlines()) == 1
     assert not out.exists()
 
 

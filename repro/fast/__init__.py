@@ -12,9 +12,7 @@ def unsupported_reason(cfg) -> str | None:
         return f"sim.contact.model = {cfg.sim.contact.model} (the compiled loop has the corner springs only)"
     if cfg.controller.distribution != "pinv":
         return f"controller.distribution = {cfg.controller.distribution} (the compiled controller has eq. 10's pseudo-inverse only)"
-    s = cfg.scenario
-    if s.type not in ("squat", "stand_push"):
-        return f"scenario.type = {s.type} (floating points, eq. 14; compiled: squat, stand_push on both feet)"
-    if s.type == "stand_push" and s.support != "both":
-        return f"scenario.support = {s.support} (floating points, eq. 14: the lifted sole)"
+    if cfg.scenario.type not in ("squat", "stand_push", "reach"):
+        return (f"scenario.type = {cfg.scenario.type} (its references read the last tick's Command; "
+                "compiled: squat, stand_push, reach)")
     return None

@@ -3,13 +3,17 @@
 ``repro.control.controller.Controller`` is the reference; ``tick`` computes its layers, in its
 order, from the kinematic state given as arrays (``CompiledController.sense`` lists them):
 eq. 23 CoM PD (NaN axes off; plus M r_C,des'' with ``controller.com.feedforward``), eq. 13 with
-its fz_min bound, the support polygon (convex hull of the supporting corners), the ZMP truncated
-to it (footnote 2, shrunk by ``controller.gaf.zmp_margin``), eqs. 10-11, the eq. 19 heading
-moment as eq. 21's couple (``controller.yaw.heading``), eq. 12, eq. 24 and the pelvis hold.
+its fz_min bound, eq. 14 at the floating points of one foot (``swing_gains``: scalars or per
+axis), eq. 15 (``controller.swing.compensate``) and the bound again, the support polygon (convex
+hull of the supporting corners), the ZMP truncated to it (footnote 2, shrunk by
+``controller.gaf.zmp_margin``) and the balance layer's ZMP before eq. 15, eqs. 10-11, the
+eq. 19 heading and eq. 20 swing moments as eq. 21's couple, eq. 12 plus J_F^T f_F and the
+swing-sole attitude through the ankle (``ft.flat``, ``controller.swing.attitude_kp/kd``),
+eq. 24 and the pelvis hold.
 
-Supported: ``controller.distribution: pinv`` and references without floating points (eqs. 14-15,
-20 are absent): the squat configs and stand_push on both feet; ``repro.fast.unsupported_reason`` names
-the first field that is not. Not bit-identical to numpy: (A_z A_z^T)^-1 is the closed-form inverse
+Supported: ``controller.distribution: pinv`` and floating points on at most one foot (the
+squat, stand_push, reach); ``repro.fast.unsupported_reason`` names the first field that is not.
+Not bit-identical to numpy: (A_z A_z^T)^-1 is the closed-form inverse
 (LAPACK's LU in Python), the products' sums run in a fixed order (BLAS's may differ or use FMA),
 math's acos/atan2 for numpy's; tests/test_compiled_controller.py holds every output to the
 Python controller at rounding level. Division by zero gives inf or NaN, as numpy's
@@ -19,21 +23,27 @@ from __future__ import annotations
 
 import math
 
+import dartpy
 import numba
 import numpy as np
 from numpy.linalg import LinAlgError
 
 from repro.config import ControllerCfg
-from repro.control.controller import Command
+from repro.control.controller import Command, swing_gains
 from repro.model.robot import N_BASE, SIDES, Robot
 
 # refs: the References of one tick as a vector
 R_COM, R_VEL, R_ACC, R_RPY, R_RATE, R_YAW, N_REFS = 0, 3, 6, 9, 12, 15, 16
 # par: the controller config as a vector (flags 0.0 / 1.0)
 (P_KP, P_KD, P_MASS, P_FZ_MIN, P_MARGIN, P_ATT_KP, P_ATT_KD, P_PELVIS, P_PEL_KP, P_PEL_KD, P_PEL_AXES,
- P_HEADING, P_YAW_KP, P_YAW_KD, P_FEEDFORWARD, N_PAR) = 0, 3, 6, 7, 8, 9, 10, 11, 12, 13, 14, 17, 18, 19, 20, 21
+ P_HEADING, P_YAW_KP, P_YAW_KD, P_FEEDFORWARD, P_SW_KP, P_SW_KD, P_SW_ATT_KP, P_SW_ATT_KD, P_COMPENSATE,
+ P_YAW_SWING, N_PAR) = 0, 3, 6, 7, 8, 9, 10, 11, 12, 13, 14, 17, 18, 19, 20, 21, 24, 27, 28, 29, 30, 31
+# floating: the floating body of one tick as ints (its foot, 0 left / 1 right, or -1: none; its
+# point count k; the flat flag); flo (3 x c x 3): its points in the foot frame, targets, target rates
+FL_FOOT, FL_K, FL_FLAT = 0, 1, 2
 GRAVITY_Z = -9.81  # m/s^2, repro.control.gaf.GRAVITY[2]
 MAX_POINTS = 8  # two soles of 4 corners
+WORLD = dartpy.dynamics.Frame.World()
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -62,6 +72,23 @@ def _attitude_moment(R, w, rpy_des, w_des, kp, kd, axes):
          (_dot3(R1, D[0]) - _dot3(R0, D[1])) * s)
     return (axes[0] * (-kp * e[0] - kd * (w[0] - w_des[0])), axes[1] * (-kp * e[1] - kd * (w[1] - w_des[1])),
             axes[2] * (-kp * e[2] - kd * (w[2] - w_des[2])))
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _point(T, c):
+    """``points_world`` of one point c (body frame) of the body at T (4 x 4): R c + o, m."""
+    return (c[0] * T[0, 0] + c[1] * T[0, 1] + c[2] * T[0, 2] + T[0, 3], c[0] * T[1, 0] + c[1] * T[1, 1] + c[2] * T[1, 2]
+            + T[1, 3], c[0] * T[2, 0] + c[1] * T[2, 1] + c[2] * T[2, 2] + T[2, 3])
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _add_points_jt(tau, J, Jc, rx, ry, rz, fx, fy, fz):
+    """tau += J_p^T f for one body point at r = p - o from the origin of the body (T, J): J_p = J_v - [r]x J_w - J_C."""
+    for i in range(tau.shape[0]):
+        jx = J[3, i] - (-rz * J[1, i] + ry * J[2, i]) - Jc[0, i]
+        jy = J[4, i] - (rz * J[0, i] - rx * J[2, i]) - Jc[1, i]
+        jz = J[5, i] - (-ry * J[0, i] + rx * J[1, i]) - Jc[2, i]
+        tau[i] += jx * fx + jy * fy + jz * fz
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -160,19 +187,22 @@ def _load(f_S, nc, f):
 
 
 @numba.njit(cache=True, error_model="numpy")
-def tick(r_C, v_C, Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, support, refs,
-         corners, par, damping, torso, tau, f_P, zmp_des, zmp_raw, zmp_balance, f_S, points, work):
+def tick(r_C, v_C, Jc, T_feet, J_feet, V_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, support, floating, refs, flo,
+         corners, par, damping, torso, ankles, tau, f_P, zmp_des, zmp_raw, zmp_balance, f_S, f_F, points, work):
     """One control tick of ``Controller.compute``; writes the outputs, returns (alpha, tau_z).
 
     Inputs (world frame, DART's conventions, n actuated joints, Jacobians' joint columns only):
-    r_C, v_C (3) CoM and its velocity; Jc (3 x n) CoM Jacobian; T_feet (2 x 4 x 4) and J_feet
-    (2 x 6 x n, [angular; linear] at the body origin) of the left and right foot; R_pel, w_pel and
-    R_hat, w_hat, J_hat (6 x n) of the pelvis and the HAT; dq (n) joint rates; support: indices of
-    the supporting feet (0 left, 1 right) in refs.support's order; refs (N_REFS) and par (N_PAR)
-    laid out by the R_* and P_* offsets; corners (2 x c x 3) the soles' corners in the foot frame;
-    damping (n) the diagonal of D; torso the torso joints' indices.
+    r_C, v_C (3) CoM and its velocity; Jc (3 x n) CoM Jacobian; T_feet (2 x 4 x 4), J_feet
+    (2 x 6 x n, [angular; linear] at the body origin) and V_feet (2 x 6, [w; v of the origin]) of
+    the left and right foot; R_pel, w_pel and R_hat, w_hat, J_hat (6 x n) of the pelvis and the
+    HAT; dq (n) joint rates; support: indices of the supporting feet (0 left, 1 right) in
+    refs.support's order; floating (FL_*) and flo: the floating foot, if any; refs (N_REFS) and
+    par (N_PAR) laid out by the R_* and P_* offsets; corners (2 x c x 3) the soles' corners in the
+    foot frame; damping (n) the diagonal of D; torso the torso joints' indices; ankles (2 x 3)
+    each foot's ankle joints.
     Outputs: tau (n), f_P (3) after truncation, zmp_des, zmp_raw, zmp_balance (2), f_S and points
-    (their first alpha = c len(support) rows of MAX_POINTS x 3); work (3 MAX_POINTS x 2) is scratch.
+    (their first alpha = c len(support) rows of MAX_POINTS x 3), f_F (its first k rows of c x 3);
+    work (3 MAX_POINTS x 2) is scratch.
     """
     n, nc = dq.shape[0], corners.shape[1]
     mass = par[P_MASS]
@@ -185,13 +215,30 @@ def tick(r_C, v_C, Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, su
         f_P[a] = mass * (GRAVITY_Z if a == 2 else 0.0) - f_u
     f_P[2] = min(f_P[2], -par[P_FZ_MIN])
 
+    # eq. 14: f_F = -K_PF (r_F - r_F,des) - K_DF (r_F' - r_F,des') at the floating foot's k points
+    ff = floating[FL_FOOT]
+    kf = floating[FL_K] if ff >= 0 else 0
+    for j in range(kf):
+        T, V = T_feet[ff], V_feet[ff]
+        p = _point(T, flo[0, j])
+        dx, dy, dz = p[0] - T[0, 3], p[1] - T[1, 3], p[2] - T[2, 3]
+        v = (V[3] + (V[1] * dz - V[2] * dy), V[4] + (V[2] * dx - V[0] * dz), V[5] + (V[0] * dy - V[1] * dx))
+        for a in range(3):
+            f_F[j, a] = -par[P_SW_KP + a] * (p[a] - flo[1, j, a]) - par[P_SW_KD + a] * (v[a] - flo[2, j, a])
+    fb0, fb1, fb2 = f_P[0], f_P[1], f_P[2]  # the balance layer's GAF
+    if par[P_COMPENSATE] != 0.0 and kf > 0:  # eq. 15: f_P - sum_j f_Fj, its vertical bounded again
+        for a in range(3):
+            s = 0.0
+            for j in range(kf):
+                s += f_F[j, a]
+            f_P[a] = f_P[a] - s
+        f_P[2] = min(f_P[2], -par[P_FZ_MIN])
+    compensated = f_P[0] != fb0 or f_P[1] != fb1 or f_P[2] != fb2
+
     alpha = 0  # the supporting corners in the world
     for k in support:
-        T = T_feet[k]
         for j in range(nc):
-            for i in range(3):
-                points[alpha, i] = (corners[k, j, 0] * T[i, 0] + corners[k, j, 1] * T[i, 1] + corners[k, j, 2] * T[i, 2]
-                                    + T[i, 3])
+            points[alpha, 0], points[alpha, 1], points[alpha, 2] = _point(T_feet[k], corners[k, j])
             alpha += 1
 
     # footnote 2: the ZMP of f_P, truncated to the (shrunk) support polygon, f_P recomputed
@@ -205,7 +252,10 @@ def tick(r_C, v_C, Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, su
     if abs(zmp_des[0] - zmp_raw[0]) > 1e-12 or abs(zmp_des[1] - zmp_raw[1]) > 1e-12:
         for a in range(2):
             f_P[a] = (zmp_des[a] - r_C[a]) * (-f_P[2]) / h
-    zmp_balance[:] = zmp_des  # no floating points: eq. 15 leaves the GAF as it is
+    if compensated:  # the balance layer's ZMP: that of the GAF before eq. 15, truncated
+        zmp_balance[0], zmp_balance[1] = _project(r_C[0] + h * fb0 / (-fb2), r_C[1] + h * fb1 / (-fb2), hull, nh)
+    else:
+        zmp_balance[:] = zmp_des
 
     # eqs. 10-11: f_S,j = w_j f_P, w = A_z^T (A_z A_z^T)^-1 [x_P, y_P, 1]^T
     sxx = sxy = syy = sx = sy = 0.0
@@ -224,10 +274,16 @@ def tick(r_C, v_C, Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, su
         for a in range(3):
             f_S[j, a] = w * f_P[a]
 
-    tau_z = 0.0  # eq. 19, added as eq. 21's couple B^# (-tau_z) about the corners' centroid
+    tau_z = 0.0  # eqs. 19-20, added as eq. 21's couple B^# (-tau_z) about the corners' centroid
     if par[P_HEADING] != 0.0:
         yaw = math.atan2(R_pel[1, 0], R_pel[0, 0])  # rpy_from_matrix(R_pel)[2]
         tau_z += -par[P_YAW_KP] * ((yaw - refs[R_YAW] + math.pi) % (2 * math.pi) - math.pi) - par[P_YAW_KD] * w_pel[2]
+    if par[P_YAW_SWING] != 0.0 and kf > 0:  # eq. 20: minus the yaw moment of f_F about the ZMP
+        s = 0.0
+        for j in range(kf):
+            p = _point(T_feet[ff], flo[0, j])
+            s += (p[0] - zmp_des[0]) * f_F[j, 1] - (p[1] - zmp_des[1]) * f_F[j, 0]
+        tau_z += -s
     if tau_z != 0.0:
         mx, my = 0.0, 0.0
         for j in range(alpha):
@@ -243,22 +299,30 @@ def tick(r_C, v_C, Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, su
             f_S[j, 0] += -(points[j, 1] - my) * s
             f_S[j, 1] += (points[j, 0] - mx) * s
 
-    # eq. 12: tau = J_S^T f_S - D q', J_S,j = J_v - [r_j - o]x J_w - J_C per corner
+    # eq. 12: tau = J_S^T f_S - D q' + tau_F, J_S,j = J_v - [r_j - o]x J_w - J_C per corner
     tau[:] = 0.0
     j = 0
     for k in support:
-        J = J_feet[k]
+        T = T_feet[k]
         for _ in range(nc):
-            rx, ry, rz = points[j, 0] - T_feet[k, 0, 3], points[j, 1] - T_feet[k, 1, 3], points[j, 2] - T_feet[k, 2, 3]
-            fx, fy, fz = f_S[j, 0], f_S[j, 1], f_S[j, 2]
-            for i in range(n):
-                jx = J[3, i] - (-rz * J[1, i] + ry * J[2, i]) - Jc[0, i]
-                jy = J[4, i] - (rz * J[0, i] - rx * J[2, i]) - Jc[1, i]
-                jz = J[5, i] - (-ry * J[0, i] + rx * J[1, i]) - Jc[2, i]
-                tau[i] += jx * fx + jy * fy + jz * fz
+            _add_points_jt(tau, J_feet[k], Jc, points[j, 0] - T[0, 3], points[j, 1] - T[1, 3], points[j, 2] - T[2, 3],
+                           f_S[j, 0], f_S[j, 1], f_S[j, 2])
             j += 1
     for i in range(n):
         tau[i] = tau[i] - damping[i] * dq[i]
+    for j in range(kf):  # tau_F = J_F^T f_F (eq. 14's forces through the points' Jacobian relative to the CoM)
+        T = T_feet[ff]
+        p = _point(T, flo[0, j])
+        _add_points_jt(tau, J_feet[ff], Jc, p[0] - T[0, 3], p[1] - T[1, 3], p[2] - T[2, 3], f_F[j, 0], f_F[j, 1],
+                       f_F[j, 2])
+    if kf > 0 and floating[FL_FLAT] != 0 and (par[P_SW_ATT_KP] > 0 or par[P_SW_ATT_KD] > 0):
+        # the swing sole held level, zero yaw: J_w^T M through its ankle joints (a departure); R, w: T's
+        # first three rows and columns, V's angular part
+        M = _attitude_moment(T_feet[ff], V_feet[ff], (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), par[P_SW_ATT_KP],
+                             par[P_SW_ATT_KD], (1.0, 1.0, 1.0))
+        J = J_feet[ff]
+        for t in ankles[ff]:
+            tau[t] += J[0, t] * M[0] + J[1, t] * M[1] + J[2, t] * M[2]
 
     # eq. 24: torso attitude through the torso joints, tau_A = J_w,hat^T M
     M = _attitude_moment(R_hat, w_hat, refs[R_RPY:R_RPY + 3], refs[R_RATE:R_RATE + 3], par[P_ATT_KP], par[P_ATT_KD],
@@ -287,7 +351,7 @@ class CompiledController:
     ``tick``'s kinematic inputs (float64, C-contiguous: another layout compiles another
     specialisation), as ``sense`` reads them from DART. The diagnostics of the tick are the
     attributes f_P, zmp_des, zmp_raw, zmp_balance, tau_z and alpha with f_S[:alpha] and
-    points[:alpha]; ``command`` copies them into a ``Command``.
+    points[:alpha], and f_F[:k]; ``command`` copies them into a ``Command``.
     """
 
     def __init__(self, robot: Robot, cfg: ControllerCfg):
@@ -302,55 +366,82 @@ class CompiledController:
         par[[P_PELVIS, P_PEL_KP, P_PEL_KD]] = cfg.pelvis.enabled, cfg.pelvis.kp, cfg.pelvis.kd
         par[P_PEL_AXES:P_PEL_AXES + 3] = cfg.pelvis.axes
         par[[P_HEADING, P_YAW_KP, P_YAW_KD, P_FEEDFORWARD]] = cfg.yaw.heading, cfg.yaw.kp, cfg.yaw.kd, c.feedforward
+        par[P_SW_KP:P_SW_KP + 3], par[P_SW_KD:P_SW_KD + 3] = swing_gains(cfg.swing)  # eq. 14, scalars broadcast
+        s = cfg.swing
+        par[[P_SW_ATT_KP, P_SW_ATT_KD, P_COMPENSATE, P_YAW_SWING]] = (s.attitude_kp, s.attitude_kd, s.compensate,
+                                                                       cfg.yaw.compensate_swing)
         damping = np.zeros(n)
         damping[g["legs"]], damping[g["torso"]] = cfg.damping.legs, cfg.damping.torso
         if len(g["arms"]):
             damping[g["arms"]] = cfg.damping.arms
         corners = np.ascontiguousarray([robot.feet[s].corners_local for s in SIDES], dtype=float)
-        self._fixed = (corners, par, damping, np.ascontiguousarray(g["torso"], dtype=np.int64))
+        ankles = np.array([[robot.joint_index(f"{s}_ankle_{a}") for a in ("yaw", "pitch", "roll")] for s in SIDES],
+                          dtype=np.int64)
+        self._fixed = (corners, par, damping, np.ascontiguousarray(g["torso"], dtype=np.int64), ankles)
         self._support = {s: np.array([SIDES.index(x) for x in s], dtype=np.int64)
                          for s in (("left", "right"), ("right", "left"), ("left",), ("right",))}
-        self.refs = np.zeros(N_REFS)
+        self.foot_index = {robot.feet[s].body.getName(): k for k, s in enumerate(SIDES)}
+        nc = corners.shape[1]
+        self.refs, self.floating, self.flo = np.zeros(N_REFS), np.zeros(3, dtype=np.int64), np.zeros((3, nc, 3))
         self.tau, self.f_P, self.zmp_des, self.zmp_raw, self.zmp_balance = (np.zeros(k) for k in (n, 3, 2, 2, 2))
-        self.f_S, self.points = np.zeros((MAX_POINTS, 3)), np.zeros((MAX_POINTS, 3))
+        self.f_S, self.points, self.f_F = np.zeros((MAX_POINTS, 3)), np.zeros((MAX_POINTS, 3)), np.zeros((nc, 3))
         self.work = np.zeros((3 * MAX_POINTS, 2))
-        self._out = (self.tau, self.f_P, self.zmp_des, self.zmp_raw, self.zmp_balance, self.f_S, self.points, self.work)
+        self._out = (self.tau, self.f_P, self.zmp_des, self.zmp_raw, self.zmp_balance, self.f_S, self.f_F, self.points,
+                     self.work)
         self.alpha, self.tau_z = 0, 0.0
         self._feet = [robot.feet[s].body for s in SIDES]
         self._pelvis, self._hat = robot.skel.getBodyNode(0), robot.skel.getBodyNode("hat")
         self.kin = (np.zeros(3), np.zeros(3), np.zeros((3, n)), np.zeros((2, 4, 4)), np.zeros((2, 6, n)),
-                    np.zeros((3, 3)), np.zeros(3), np.zeros((3, 3)), np.zeros(3), np.zeros((6, n)), np.zeros(n))
+                    np.zeros((2, 6)), np.zeros((3, 3)), np.zeros(3), np.zeros((3, 3)), np.zeros(3), np.zeros((6, n)),
+                    np.zeros(n))
 
     def sense(self) -> tuple:
         """``self.kin`` filled from DART through ``Robot``'s kinematics, the arrays ``Controller.compute`` reads.
 
-        r_C, v_C, Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, as in ``tick``.
+        r_C, v_C, Jc, T_feet, J_feet, V_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, as in ``tick``.
         """
         r = self.robot
-        r_C, v_C, Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq = self.kin
+        r_C, v_C, Jc, T_feet, J_feet, V_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq = self.kin
         r_C[:], v_C[:], Jc[:] = r.com(), r.com_velocity(), r.com_jacobian_joints()
         for k, body in enumerate(self._feet):
             T_feet[k], J_feet[k] = r.world_transform(body), r.body_jacobian_joints(body)
+            V_feet[k] = body.getSpatialVelocity(WORLD, WORLD)
         R_pel[:], w_pel[:] = r.rotation(self._pelvis), r.angular_velocity(self._pelvis)
         R_hat[:], w_hat[:] = r.rotation(self._hat), r.angular_velocity(self._hat)
         J_hat[:] = r.body_jacobian_joints(self._hat)
         dq[:] = r.velocities()[N_BASE:]
         return self.kin
 
+    def pack_floating(self, floating, floating_buf, flo) -> None:
+        """refs.floating into ``tick``'s floating (FL_*) and flo; ValueError for two bodies or more, or not a foot."""
+        if not floating:
+            floating_buf[FL_FOOT] = -1
+            return
+        if len(floating) > 1:
+            names = ", ".join(ft.body_name for ft in floating)
+            raise ValueError(f"floating points on {len(floating)} bodies ({names}): the compiled controller has one "
+                             "floating foot")
+        ft = floating[0]
+        if ft.body_name not in self.foot_index:
+            raise ValueError(f"floating points on {ft.body_name}: the compiled controller has a floating foot only")
+        k = len(ft.points_local)
+        flo[0, :k], flo[1, :k], flo[2, :k] = ft.points_local, ft.position, ft.velocity
+        floating_buf[FL_FOOT], floating_buf[FL_K], floating_buf[FL_FLAT] = self.foot_index[ft.body_name], k, ft.flat
+
     def compute(self, kin: tuple, refs) -> np.ndarray:
-        """Joint torques (N m) of ``Controller.compute(refs)`` at the state ``kin``; no floating points."""
-        if refs.floating:
-            raise ValueError("compiled controller: floating points are not supported")
+        """Joint torques (N m) of ``Controller.compute(refs)`` at the state ``kin``."""
         b = self.refs
         b[R_COM:R_COM + 3], b[R_VEL:R_VEL + 3] = refs.com, refs.com_velocity
         b[R_ACC:R_ACC + 3] = refs.com_acceleration
         b[R_RPY:R_RPY + 3], b[R_RATE:R_RATE + 3], b[R_YAW] = refs.torso_rpy, refs.torso_rate, refs.yaw
-        self.alpha, self.tau_z = tick(*kin, self._support[tuple(refs.support)], b, *self._fixed, *self._out)
+        self.pack_floating(refs.floating, self.floating, self.flo)
+        self.alpha, self.tau_z = tick(*kin, self._support[tuple(refs.support)], self.floating, b, self.flo,
+                                      *self._fixed, *self._out)
         return self.tau
 
     def command(self) -> Command:
-        """The last tick as a ``Command`` (copies; f_F empty, no QP)."""
-        a = self.alpha
+        """The last tick as a ``Command`` (copies; no QP)."""
+        a, k = self.alpha, (self.floating[FL_K] if self.floating[FL_FOOT] >= 0 else 0)
         return Command(self.tau.copy(), self.f_P.copy(), self.zmp_des.copy(), self.zmp_raw.copy(),
-                       self.f_S[:a].copy(), self.points[:a].copy(), np.zeros((0, 3)), self.zmp_balance.copy(),
+                       self.f_S[:a].copy(), self.points[:a].copy(), self.f_F[:k].copy(), self.zmp_balance.copy(),
                        self.tau_z)

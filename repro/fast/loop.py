@@ -11,8 +11,8 @@ as two runs of a dynamical system whose floating-point rounding differs
 (tests/test_compiled_loop.py, docs/performance.md).
 
 Supported: the paper's controller with ``controller.distribution: pinv``, the corner-spring
-contact and a scenario whose support is both feet with no floating points
-(``repro.fast.unsupported_reason``, which ``load_config`` applies).
+contact and a scenario with floating points (eqs. 14-15, 20) on at most one foot: the squat,
+stand_push, reach (``repro.fast.unsupported_reason``, which ``load_config`` applies).
 """
 from __future__ import annotations
 
@@ -54,16 +54,20 @@ FLOATS = ("T_pj", "T_cj_inv", "axis", "mass", "com_local",  # the tree (repro.fa
           "T", "J", "V", "com", "com_vel", "J_com",  # its kinematics
           "corners", "centres", "P", "Vc", "P_last", "contact", "anchor", "F",  # the soles and the corner springs
           "book", "damping", "tau0", "dq0", "F0", "push0",  # the energy book (DART's passive joint damping)
-          "r_C", "v_C", "Jc", "T_feet", "J_feet", "R_pel", "w_pel", "R_hat", "w_hat", "J_hat", "dq_j",  # tick's inputs
-          "refs", "par", "damping_c", "tau", "f_P", "zmp_des", "zmp_raw", "zmp_bal", "f_S", "points", "work",  # tick's
+          "r_C", "v_C", "Jc", "T_feet", "J_feet", "V_feet", "R_pel", "w_pel", "R_hat", "w_hat", "J_hat",  # tick's
+          "dq_j", "refs", "flo", "par", "damping_c",  # inputs
+          "tau", "f_P", "zmp_des", "zmp_raw", "zmp_bal", "f_S", "f_F", "points", "work",  # and outputs
           "row", "gen", "acc", "scalars")  # a row's kinematic entries, the generalized forces, the row's sums
 (F_T_PJ, F_T_CJ_INV, F_AXIS, F_MASS, F_COM_LOCAL, F_T, F_J, F_V, F_COM, F_COM_VEL, F_J_COM, F_CORNERS, F_CENTRES,
  F_P, F_VC, F_P_LAST, F_CONTACT, F_ANCHOR, F_F, F_BOOK, F_DAMPING, F_TAU0, F_DQ0, F_F0, F_PUSH0, F_R_C, F_V_C, F_JC,
- F_T_FEET, F_J_FEET, F_R_PEL, F_W_PEL, F_R_HAT, F_W_HAT, F_J_HAT, F_DQ_J, F_REFS, F_PAR, F_DAMPING_C, F_TAU, F_F_P,
- F_ZMP_DES, F_ZMP_RAW, F_ZMP_BAL, F_F_S, F_POINTS, F_WORK, F_ROW, F_GEN, F_ACC, F_SCALARS) = range(len(FLOATS))
+ F_T_FEET, F_J_FEET, F_V_FEET, F_R_PEL, F_W_PEL, F_R_HAT, F_W_HAT, F_J_HAT, F_DQ_J, F_REFS, F_FLO, F_PAR, F_DAMPING_C,
+ F_TAU, F_F_P, F_ZMP_DES, F_ZMP_RAW, F_ZMP_BAL, F_F_S, F_F_F, F_POINTS, F_WORK, F_ROW, F_GEN, F_ACC,
+ F_SCALARS) = range(len(FLOATS))
 S_DT, S_DAMPED, S_MU, S_ALPHA, S_TAU_Z = range(5)  # the entries of ``scalars``
-INTS = ("parent", "dof", "jtype", "feet", "support", "torso", "hat")  # the tree's, the soles' bodies, the support
-I_PARENT, I_DOF, I_JTYPE, I_FEET, I_SUPPORT, I_TORSO, I_HAT = range(len(INTS))  # (its count, then 0 left / 1 right)
+# the tree's, the soles' bodies, the support (its count, then 0 left / 1 right), the floating foot (tick's FL_*),
+# the torso joints, the ankle joints (2 x 3), the HAT body
+INTS = ("parent", "dof", "jtype", "feet", "support", "floating", "torso", "ankles", "hat")
+I_PARENT, I_DOF, I_JTYPE, I_FEET, I_SUPPORT, I_FLOATING, I_TORSO, I_ANKLES, I_HAT = range(len(INTS))
 ROW_FIXED = 43  # kinematic row entries besides q, dq, tau (``row_fill``)
 
 
@@ -167,8 +171,8 @@ def row_fill(row, T, V, com, com_vel, q, dq, tau, F, P_last, active, acc, zmp_de
 
 
 @numba.njit(cache=True)
-def controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, hat, r_C, v_C, Jc, T_feet, J_feet, R_pel, w_pel,
-                      R_hat, w_hat, J_hat, dq_joints):
+def controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, hat, r_C, v_C, Jc, T_feet, J_feet, V_feet, R_pel,
+                      w_pel, R_hat, w_hat, J_hat, dq_joints):
     """The kinematic inputs of ``repro.fast.controller.tick`` (joint columns only) from the kinematics' buffers."""
     n_base = dq.shape[0] - dq_joints.shape[0]
     for a in range(3):
@@ -183,6 +187,7 @@ def controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, hat, r_C, v_C, Jc,
             for b in range(4):
                 T_feet[k, a, b] = T[feet[k], a, b]
         for a in range(6):
+            V_feet[k, a] = V[feet[k], a]
             for j in range(dq_joints.shape[0]):
                 J_feet[k, a, j] = J[feet[k], a, n_base + j]
     for a in range(6):
@@ -219,16 +224,19 @@ def step(fb, ib, fo, io, dims, q, dq, active, control, log, push):
     if control:
         r_C, v_C, Jc = _v1(fb, fo, F_R_C, 3), _v1(fb, fo, F_V_C, 3), _v2(fb, fo, F_JC, 3, n)
         T_feet, J_feet = _v3(fb, fo, F_T_FEET, nf, 4, 4), _v3(fb, fo, F_J_FEET, nf, 6, n)
+        V_feet = _v2(fb, fo, F_V_FEET, nf, 6)
         R_pel, w_pel, R_hat = _v2(fb, fo, F_R_PEL, 3, 3), _v1(fb, fo, F_W_PEL, 3), _v2(fb, fo, F_R_HAT, 3, 3)
         w_hat, J_hat, dq_j = _v1(fb, fo, F_W_HAT, 3), _v2(fb, fo, F_J_HAT, 6, n), _v1(fb, fo, F_DQ_J, n)
-        controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, hat, r_C, v_C, Jc, T_feet, J_feet, R_pel, w_pel,
-                          R_hat, w_hat, J_hat, dq_j)
+        controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, hat, r_C, v_C, Jc, T_feet, J_feet, V_feet, R_pel,
+                          w_pel, R_hat, w_hat, J_hat, dq_j)
         ns = ib[io[I_SUPPORT]]
-        alpha, tau_z = tick(r_C, v_C, Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq_j,
-                            ib[io[I_SUPPORT] + 1:io[I_SUPPORT] + 1 + ns], _v1(fb, fo, F_REFS, N_REFS), corners_local,
+        alpha, tau_z = tick(r_C, v_C, Jc, T_feet, J_feet, V_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq_j,
+                            ib[io[I_SUPPORT] + 1:io[I_SUPPORT] + 1 + ns], _v1(ib, io, I_FLOATING, 3),
+                            _v1(fb, fo, F_REFS, N_REFS), _v3(fb, fo, F_FLO, 3, ncf, 3), corners_local,
                             _v1(fb, fo, F_PAR, N_PAR), _v1(fb, fo, F_DAMPING_C, n), ib[io[I_TORSO]:io[I_TORSO + 1]],
-                            tau, _v1(fb, fo, F_F_P, 3), zmp_des, _v1(fb, fo, F_ZMP_RAW, 2), _v1(fb, fo, F_ZMP_BAL, 2),
-                            f_S, _v2(fb, fo, F_POINTS, 2 * ncf, 3), _v2(fb, fo, F_WORK, 6 * ncf, 2))
+                            _v2(ib, io, I_ANKLES, nf, 3), tau, _v1(fb, fo, F_F_P, 3), zmp_des,
+                            _v1(fb, fo, F_ZMP_RAW, 2), _v1(fb, fo, F_ZMP_BAL, 2), f_S, _v2(fb, fo, F_F_F, ncf, 3),
+                            _v2(fb, fo, F_POINTS, 2 * ncf, 3), _v2(fb, fo, F_WORK, 6 * ncf, 2))
         sc[S_ALPHA], sc[S_TAU_Z] = alpha, tau_z
     acc, P_last = _v1(fb, fo, F_ACC, 7), _v2(fb, fo, F_P_LAST, nc, 3)
     if log:
@@ -256,7 +264,7 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
     skel, world = robot.skel, sim.world
     tree = tree_from_skeleton(skel)
     ctrl = CompiledController(robot, cfg.controller)
-    corners_, par, damping_c, torso = ctrl._fixed
+    corners_, par, damping_c, torso, ankles = ctrl._fixed
     feet_ = [robot.feet[s] for s in SIDES]
     nb, nd, n = len(tree.parent), skel.getNumDofs(), robot.n_joints
     nf, ncf = len(feet_), len(feet_[0].corners_local)
@@ -266,11 +274,13 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
               "corners": (nf, ncf, 3), "centres": (nf, 3), "P": (nc, 3), "Vc": (nc, 3), "P_last": (nc, 3),
               "contact": 6, "anchor": (nc, 2), "F": (nc, 3), "book": fc.BOOK_SIZE, "damping": n, "tau0": n,
               "dq0": n, "F0": (nc, 3), "push0": 3, "r_C": 3, "v_C": 3, "Jc": (3, n), "T_feet": (nf, 4, 4),
-              "J_feet": (nf, 6, n), "R_pel": (3, 3), "w_pel": 3, "R_hat": (3, 3), "w_hat": 3, "J_hat": (6, n),
-              "dq_j": n, "refs": N_REFS, "par": N_PAR, "damping_c": n, "tau": n, "f_P": 3, "zmp_des": 2,
-              "zmp_raw": 2, "zmp_bal": 2, "f_S": (2 * ncf, 3), "points": (2 * ncf, 3), "work": (6 * ncf, 2),
+              "J_feet": (nf, 6, n), "V_feet": (nf, 6), "R_pel": (3, 3), "w_pel": 3, "R_hat": (3, 3), "w_hat": 3,
+              "J_hat": (6, n), "dq_j": n, "refs": N_REFS, "flo": (3, ncf, 3), "par": N_PAR, "damping_c": n, "tau": n,
+              "f_P": 3, "zmp_des": 2, "zmp_raw": 2, "zmp_bal": 2, "f_S": (2 * ncf, 3), "f_F": (ncf, 3),
+              "points": (2 * ncf, 3), "work": (6 * ncf, 2),
               "row": ROW_FIXED + 3 * n, "gen": nd, "acc": 7, "scalars": 5,
-              "parent": nb, "dof": nb, "jtype": nb, "feet": nf, "support": 1 + nf, "torso": len(torso), "hat": 1}
+              "parent": nb, "dof": nb, "jtype": nb, "feet": nf, "support": 1 + nf, "floating": 3, "torso": len(torso),
+              "ankles": (nf, 3), "hat": 1}
     fb = Block(np.float64, [(name, shapes[name]) for name in FLOATS])
     ib = Block(np.int64, [(name, shapes[name]) for name in INTS])
     fb.T_pj[:], fb.T_cj_inv[:], fb.axis[:], fb.mass[:], fb.com_local[:] = (tree.T_pj, tree.T_cj_inv, tree.axis,
@@ -284,12 +294,12 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
     fb.scalars[:] = cfg.sim.physics_step, float(fb.damping.any()), c.friction, 0.0, 0.0
     ib.parent[:], ib.dof[:], ib.jtype[:] = tree.parent, tree.dof, tree.jtype
     ib.feet[:] = [f.body.getIndexInSkeleton() for f in feet_]
-    ib.torso[:], ib.hat[:] = torso, skel.getBodyNode("hat").getIndexInSkeleton()
+    ib.torso[:], ib.ankles[:], ib.hat[:] = torso, ankles, skel.getBodyNode("hat").getIndexInSkeleton()
     dims = np.array([nb, nd, n, nf, ncf], dtype=np.int64)
     active = np.zeros(nc, dtype=np.bool_)
     columns = trace_columns(robot.joint_names, list(QP_COLUMNS) + energy.COLUMNS + list(scenario.extra_columns))
     fall = [(skel.getBodyNode(name).getIndexInSkeleton(), name) for name in FALL_BODIES if skel.getBodyNode(name) is not None]
-    refs_buf, row, book, gen = fb.refs, fb.row, fb.book, fb.gen
+    refs_buf, flo, floating, row, book, gen = fb.refs, fb.flo, ib.floating, fb.row, fb.book, fb.gen
     support = ()
     nan4 = [np.nan] * 4
     mass, g = robot.mass, energy.G
@@ -319,8 +329,10 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
         if control:
             act = active.tolist()
             refs = scenario.references(t, {"left": any(act[:ncf]), "right": any(act[ncf:2 * ncf])}, None)
-            if refs.floating:
-                raise ConfigError(f"{cfg.name}: sim.loop = compiled: the scenario asked for floating points at t = {t:.3f} s")
+            try:
+                ctrl.pack_floating(refs.floating, floating, flo)
+            except ValueError as exc:
+                raise ConfigError(f"{cfg.name}: sim.loop = compiled at t = {t:.3f} s: {exc}") from None
             refs_buf[R_COM:R_COM + 3], refs_buf[R_VEL:R_VEL + 3] = refs.com, refs.com_velocity
             refs_buf[R_ACC:R_ACC + 3], refs_buf[R_RPY:R_RPY + 3] = refs.com_acceleration, refs.torso_rpy
             refs_buf[R_RATE:R_RATE + 3], refs_buf[R_YAW] = refs.torso_rate, refs.yaw
