@@ -14,7 +14,7 @@ from repro.bench import KEYS, QP_CASES, config_paths, qp_step_us, run_bench
 from repro.cli import app
 from repro.errors import ConfigError
 
-TINY = ["--steps", "20", "--repeats", "1", "--duration", "0.05", "--only", "squat", "--qp-runs", "2", "--qp-duration", "0.05"]
+TINY = ["--steps", "300", "--repeats", "1", "--duration", "0.05", "--only", "squat", "--qp-runs", "2", "--qp-duration", "0.05"]
 
 
 def test_bench_cli_writes_json_with_the_keys(tmp_path):
