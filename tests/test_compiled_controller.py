@@ -7,7 +7,10 @@ order, and a second config with the eq. 19 heading, the CoM feed-forward and a Z
 Floating points (eqs. 14-15, 20): configs/reach.yaml's references at four times (lift and reach),
 stand_push on the right foot, per-axis swing gains, a flat sole with and without the sole
 attitude gains, eqs. 15 and 20 off, the sole's centre as the one point, a target below the sole
-(eq. 15's GAF meets the fz_min bound) and one far aside.
+(eq. 15's GAF meets the fz_min bound) and one far aside. The QP (``controller.distribution: qp``,
+``distribute`` between ``tick_forces`` and ``tick_torques``): configs/push_walking.yaml's controller under
+its walking references (one sole, a floating foot), on both feet with the ZMP inside and outside, and with
+fz_min 300 N; the QP solves at levels 0 and 1 and takes its shortcut.
 
 Tolerance: RTOL relative to the quantity's largest entry (at least 1 in its unit: N, N m, m).
 The two differ only in rounding (sums in another order, a closed-form 3 x 3 inverse for LAPACK's,
@@ -16,7 +19,8 @@ amplified by the condition (2e2 to 4e2) of A_z A_z^T, stays below 1e-12. Measure
 machine, the largest difference over the cases without floating points: tau 3.4e-13 N m
 (1.7e-15 relative), f_S 6.0e-13 N, f_P 1.4e-14 N, the ZMPs 6.9e-18 m (raw: 0), points 2.8e-17 m,
 tau_z 0; with them: tau 7.7e-13 N m, f_S 3.2e-12 N, f_F 2.8e-14 N, f_P 5.7e-14 N, the ZMPs
-8.9e-16 m, tau_z 3.6e-15 N m. A wrong term shows at 1e-6 or more. Cost (median, 2 shared
+8.9e-16 m, tau_z 3.6e-15 N m; with the QP: tau 4.5e-13 N m, f_S 5.2e-11 N (daqp's answers to problems
+that differ at 1e-13), f_F 2.8e-14 N, the ZMPs 6.9e-18 m. A wrong term shows at 1e-6 or more. Cost (median, 2 shared
 cores): 0.95 us per tick called from compiled code, 5.1 us through ``CompiledController.compute``
 (numba's dispatch of 30 arrays; 6.2 us with a floating foot, its packing included), 26 us for
 ``sense`` (dartpy), 270 us for the Python controller (410 us with a floating foot); first
@@ -47,6 +51,7 @@ REACH_VARIANTS = {  # configs/reach.yaml's controller (eqs. 14-15, 19-20 on) and
     "attitude": ["controller.swing.attitude_kp=50", "controller.swing.attitude_kd=2"],
     "no eq. 15": ["controller.swing.compensate=false", "controller.yaw.compensate_swing=false"],
     "centre": ["controller.swing.points=centre"]}
+QP_VARIANTS = {"walking": [], "walking, fz_min 300": ["controller.gaf.fz_min=300", "controller.yaw.heading=false"]}
 
 
 def _refs(com, **kw) -> References:
@@ -69,6 +74,9 @@ def setup():
         configs[name], scen[name] = rcfg.controller, SCENARIOS["reach"](rcfg, robot)
     scen["stand_push"] = SCENARIOS["stand_push"](load_config(CONFIGS / "stand_push.yaml", ["scenario.support=right"]),
                                                  robot)
+    for name, overrides in QP_VARIANTS.items():  # the QP between tick_forces and tick_torques
+        wcfg = load_config(CONFIGS / "push_walking.yaml", overrides)
+        configs[name], scen[name] = wcfg.controller, SCENARIOS["walking"](wcfg, robot)
     for sc in scen.values():
         sc.start()
     pairs = {name: (Controller(robot, ccfg), CompiledController(robot, ccfg)) for name, ccfg in configs.items()}
@@ -105,6 +113,13 @@ def _cases(robot, scen):
         ("reach, centre point", "centre", scen["centre"].references(6.2)),
         ("swing target below: eq. 15's bound", "reach", _shifted(reach.references(2.0), [0.0, 0.0, -0.3])),
         ("swing target aside: truncated", "reach", _shifted(reach.references(2.0), [0.0, -0.6, 0.0])),
+        ("qp: walking t=0", "walking", scen["walking"].references(0.0)),
+        ("qp: walking t=0.2", "walking", scen["walking"].references(0.2)),
+        ("qp: walking, swing aside", "walking", _shifted(scen["walking"].references(0.3), [0.0, -0.3, 0.0])),
+        ("qp: both feet, ZMP outside", "walking", _refs(com0 + [0.3, 0.2, 0.0])),
+        ("qp: both feet, squat", "walking", squat.references(1.7)),
+        ("qp: fz_min 300, left foot", "walking, fz_min 300", scen["walking, fz_min 300"].references(0.1)),
+        ("qp: both feet, ZMP inside", "walking", _refs(com0)),
     ]
 
 
@@ -225,7 +240,7 @@ def test_singular_distribution_raises_linalg_error(setup):
         tick(*kin, cc._support[("left",)], cc.floating, cc.refs, cc.flo, np.zeros_like(corners), *fixed, *cc._out)
 
 
-def test_two_floating_bodies_a_non_foot_and_qp_are_refused(setup):
+def test_two_floating_bodies_and_a_non_foot_are_refused(setup):
     robot, _, pairs = setup
     cc = pairs["paper"][1]
     zeros = np.zeros((4, 3))
@@ -234,9 +249,6 @@ def test_two_floating_bodies_a_non_foot_and_qp_are_refused(setup):
         cc.compute(cc.sense(), References(support=("left",), floating=fts))
     with pytest.raises(ValueError, match="floating points on hat"):
         cc.compute(cc.sense(), References(floating=[FloatingTarget("hat", zeros, zeros, zeros)]))
-    qp = load_config(CONFIGS / "squat.yaml", ["controller.distribution=qp", "sim.loop=python"]).controller
-    with pytest.raises(ValueError, match="distribution = qp"):
-        CompiledController(robot, qp)
 
 
 @pytest.mark.parametrize("name, overrides, reason", [
@@ -246,9 +258,17 @@ def test_two_floating_bodies_a_non_foot_and_qp_are_refused(setup):
     ("stand_push.yaml", ["scenario.support=left"], None),
     ("reach.yaml", [], None),
     ("reach.yaml", ["controller.swing.points=centre", "controller.swing.kp_z=2000"], None),
-    ("push_walking.yaml", [], "controller.distribution = qp (the compiled controller has eq. 10's pseudo-inverse only)"),
-    ("push_walking.yaml", ["controller.distribution=pinv"],
-     "scenario.type = walking (its references read the last tick's Command; compiled: squat, stand_push, reach)"),
+    ("push_walking.yaml", [], None),
+    ("push_walking.yaml", ["controller.distribution=pinv"], None),
+    ("squat.yaml", ["controller.distribution=qp"], None),
 ])
 def test_unsupported_reason(name, overrides, reason):
     assert unsupported_reason(load_config(CONFIGS / name, overrides)) == reason
+
+
+def test_qp_levels_equal_and_cover_the_fallbacks(results):
+    """The QP cases (``distribute`` between ``tick_forces`` and ``tick_torques``): the same fallback level as
+    Python's, and the cases reach the shortcut (level 0, no solve), a solve at level 0 and level 1."""
+    qp = [(name, a.qp, b.qp) for name, a, b in results if name.startswith("qp:")]
+    assert all(a is not None and b is not None and a.level == b.level for _, a, b in qp), qp
+    assert {(a.level, a.iterations > 0) for _, a, _ in qp} >= {(0, False), (0, True), (1, True)}

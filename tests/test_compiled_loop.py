@@ -8,10 +8,13 @@ import pytest
 from repro.config import load_config
 from repro.errors import ConfigError
 from repro.run import REPO_ROOT, run_config
+from repro.scenarios.walking import Walking
 from repro.traces import read_trace
 
 SQUAT = REPO_ROOT / "configs" / "squat.yaml"
 REACH = REPO_ROOT / "configs" / "reach.yaml"
+PUSH_WALKING = REPO_ROOT / "configs" / "push_walking.yaml"
+SPEED_WALKING = REPO_ROOT / "configs" / "speed_walking.yaml"
 
 
 def _run(tmp_path, name, loop, duration=1.0, extra=(), config=SQUAT):
@@ -107,13 +110,9 @@ def test_compiled_runs_are_byte_identical(tmp_path):
     assert (tmp_path / "a" / "trace.csv").read_bytes() == (tmp_path / "b" / "trace.csv").read_bytes()
 
 
-@pytest.mark.parametrize("config, field", [
-    ("squat_full_body.yaml", "sim.contact.model = dart"),
-    ("push_walking.yaml", "controller.distribution = qp"),
-])
-def test_unsupported_configs_are_refused_naming_the_field(tmp_path, config, field):
+def test_unsupported_configs_are_refused_naming_the_field(tmp_path):
     """A config the compiled loop does not run is a ConfigError at load time, naming the file and the field."""
-    path = REPO_ROOT / "configs" / config
+    path, field = REPO_ROOT / "configs" / "squat_full_body.yaml", "sim.contact.model = dart"
     with pytest.raises(ConfigError, match=f"{path}: sim.loop = compiled does not support {field}".replace(".", r"\.")):
         load_config(path, ["sim.loop=compiled"])
 
@@ -141,11 +140,10 @@ def test_another_controller_runs_in_the_python_loop(tmp_path):
 
 def test_cli_refuses_an_unsupported_compiled_run_with_exit_2(tmp_path):
     out = tmp_path / "out"
-    p = subprocess.run([sys.executable, "-m", "repro", "run", str(REPO_ROOT / "configs" / "push_walking.yaml"), "--out",
-                        str(out), "--set", "sim.loop=compiled", "--set", "controller.distribution=pinv"],
-                       capture_output=True, text=True, timeout=120)
+    p = subprocess.run([sys.executable, "-m", "repro", "run", str(REPO_ROOT / "configs" / "squat_full_body.yaml"),
+                        "--out", str(out), "--set", "sim.loop=compiled"], capture_output=True, text=True, timeout=120)
     assert p.returncode == 2
-    assert "scenario.type = walking" in p.stderr and len(p.stderr.strip().splitlines()) == 1
+    assert "sim.contact.model = dart" in p.stderr and len(p.stderr.strip().splitlines()) == 1
     assert not out.exists()
 
 
@@ -171,3 +169,56 @@ def test_a_compiled_run_that_falls_stops_as_the_python_loop_does(tmp_path):
     tp, tc = (read_trace(tmp_path / c.sim.loop / "trace.csv") for c in cfgs)
     before = tp["t"] < 2.0
     assert float(np.abs(tc["com_x"][before] - tp["com_x"][before]).max()) < 1e-8
+
+
+@pytest.fixture(scope="module")
+def walking_pair(tmp_path_factory):
+    """2.5 s of configs/push_walking.yaml (before its first push at 4 s; 9 touchdowns) in both loops."""
+    tmp = tmp_path_factory.mktemp("walking")
+    return (_run(tmp, "python", "python", 2.5, config=PUSH_WALKING),
+            _run(tmp, "compiled", "compiled", 2.5, config=PUSH_WALKING))
+
+
+def test_compiled_walking_follows_the_python_loop_to_rounding(walking_pair):
+    """Walking with the QP (controller.distribution: qp, in Python between the tick's two compiled parts) and the
+    references reading the last tick's Command: the compiled loop agrees with the Python loop's.
+
+    Measured over 2.5 s (9 support exchanges, the QP at levels 0 and 1): the differences are those of the
+    trace's 10 significant digits: CoM 1e-10 m and m/s, torso 1e-11 rad, torques 1.4e-7 N m, ground force
+    1e-6 N, ZMPs 1e-9 m, soles 1e-9 m and rad, swing target and eq. 14's forces 1e-7, energy 1e-8 J and works
+    1e-7 J, d_xy 1e-10 m, yaw moment 1e-8 N m. Each bound is 10 x that. Over the whole run both loops fall at
+    7.63 s after 26 touchdowns, the touchdowns and QP levels on the same rows; the CoM agrees to 8.5e-9 m and the
+    torques to 1.9e-5 N m up to the second push (7 s; the first at 4 s included), then the differences grow
+    through the fall (0.19 N m by 7.5 s, 2.3e-5 m of CoM at its end). configs/speed_walking.yaml: 12 s, 43
+    touchdowns in both, CoM 1e-9 m, torques 3e-6 N m.
+    """
+    (rp, tp), (rc, tc) = walking_pair
+    assert rp.status == rc.status == "ok" and rc.meta["loop"] == "compiled"
+    assert list(tc.columns) == list(tp.columns)
+    assert _worst(tp, tc, "com_") < 1e-9  # m, m/s
+    assert _worst(tp, tc, "torso_") < 1e-10  # rad
+    assert _worst(tp, tc, "tau_") < 1.4e-6  # N m
+    assert _worst(tp, tc, "grf_") < 1e-5  # N
+    assert _worst(tp, tc, "zmp_") < 1e-8  # m, the balance layer's ZMP included
+    assert _worst(tp, tc, "lfoot_") < 1e-8 and _worst(tp, tc, "rfoot_") < 1e-8  # m, rad
+    assert _worst(tp, tc, "swing_") < 1e-6  # m, N
+    assert _worst(tp, tc, "energy_change") < 1e-7 and _worst(tp, tc, "work_") < 1e-6  # J
+    assert _worst(tp, tc, "d_xy") < 1e-9 and _worst(tp, tc, "yaw_moment") < 1e-7
+    # the gait's exchanges on the same rows, and the QP columns equal
+    for col in ("stance", "touchdowns", "pull_corners", "cone_violations", "qp_fallback"):
+        np.testing.assert_array_equal(tc[col].to_numpy(), tp[col].to_numpy(), err_msg=col)
+    assert tc.touchdowns.iloc[-1] >= 8 and set(tc.qp_fallback) == {0, 1}
+    assert tc[["qp_wall_us", "qp_cpu_us", "qp_solver_us"]].isna().all().all()  # controller.qp.log_timing off
+
+
+def test_compiled_speed_walking_runs_with_the_walking_columns(tmp_path):
+    """configs/speed_walking.yaml (eq. 23 on the forward velocity) for 1 s compiled: it walks, with the walking
+    extra columns filled from the last tick's Command, and the QP timing columns with controller.qp.log_timing."""
+    res, tr = _run(tmp_path, "speed", "compiled", 1.0, ["controller.qp.log_timing=true"], config=SPEED_WALKING)
+    assert res.status == "ok" and res.meta["loop"] == "compiled"
+    assert list(tr.columns[-len(Walking.extra_columns):]) == list(Walking.extra_columns)
+    assert tr.touchdowns.iloc[-1] >= 2
+    later = tr.iloc[1:]  # the first row has no last tick: its eq. 14 forces, balance ZMP and yaw moment are NaN
+    assert tr[["swing_fx", "zmp_balance_x", "yaw_moment"]].iloc[0].isna().all()
+    assert np.isfinite(later[["swing_fx", "swing_fz", "zmp_balance_x", "zmp_balance_y", "yaw_moment"]]).all().all()
+    assert (later.qp_wall_us > 0).all() and (later.qp_solver_us >= 0).all()

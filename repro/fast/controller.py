@@ -1,4 +1,4 @@
-"""The paper's controller as one numba function: ``Controller.compute`` without dartpy or allocation.
+"""The paper's controller in numba: ``Controller.compute`` without dartpy or allocation.
 
 ``repro.control.controller.Controller`` is the reference; ``tick`` computes its layers, in its
 order, from the kinematic state given as arrays (``CompiledController.sense`` lists them):
@@ -11,8 +11,10 @@ eq. 19 heading and eq. 20 swing moments as eq. 21's couple, eq. 12 plus J_F^T f_
 swing-sole attitude through the ankle (``ft.flat``, ``controller.swing.attitude_kp/kd``),
 eq. 24 and the pelvis hold.
 
-Supported: ``controller.distribution: pinv`` and floating points on at most one foot (the
-squat, stand_push, reach); ``repro.fast.unsupported_reason`` names the first field that is not.
+``tick`` is the whole tick with eq. 10's distribution (pinv); ``tick_forces`` and ``tick_torques``
+are its two parts, before and after ``distribute``, between which ``controller.distribution: qp``
+runs the QP in Python (daqp). Floating points on at most one foot (the squat, stand_push, reach,
+walking).
 Not bit-identical to numpy: (A_z A_z^T)^-1 is the closed-form inverse
 (LAPACK's LU in Python), the products' sums run in a fixed order (BLAS's may differ or use FMA),
 math's acos/atan2 for numpy's; tests/test_compiled_controller.py holds every output to the
@@ -30,6 +32,7 @@ from numpy.linalg import LinAlgError
 
 from repro.config import ControllerCfg
 from repro.control.controller import Command, swing_gains
+from repro.control.qp import QpWorkspace, distribute
 from repro.model.robot import N_BASE, SIDES, Robot
 
 # refs: the References of one tick as a vector
@@ -189,7 +192,8 @@ def _load(f_S, nc, f):
 @numba.njit(cache=True, error_model="numpy")
 def tick(r_C, v_C, Jc, T_feet, J_feet, V_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, support, floating, refs, flo,
          corners, par, damping, torso, ankles, tau, f_P, zmp_des, zmp_raw, zmp_balance, f_S, f_F, points, work):
-    """One control tick of ``Controller.compute``; writes the outputs, returns (alpha, tau_z).
+    """One control tick of ``Controller.compute`` with eq. 10's distribution (pinv); writes the outputs, returns
+    (alpha, tau_z): ``tick_forces`` then ``tick_torques``.
 
     Inputs (world frame, DART's conventions, n actuated joints, Jacobians' joint columns only):
     r_C, v_C (3) CoM and its velocity; Jc (3 x n) CoM Jacobian; T_feet (2 x 4 x 4), J_feet
@@ -204,7 +208,19 @@ def tick(r_C, v_C, Jc, T_feet, J_feet, V_feet, R_pel, w_pel, R_hat, w_hat, J_hat
     (their first alpha = c len(support) rows of MAX_POINTS x 3), f_F (its first k rows of c x 3);
     work (3 MAX_POINTS x 2) is scratch.
     """
-    n, nc = dq.shape[0], corners.shape[1]
+    alpha, tau_z = tick_forces(r_C, v_C, T_feet, V_feet, R_pel, w_pel, support, floating, refs, flo, corners, par,
+                               f_P, zmp_des, zmp_raw, zmp_balance, f_S, f_F, points, work)
+    tick_torques(Jc, T_feet, J_feet, V_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, support, floating, refs, flo,
+                 corners.shape[1], par, damping, torso, ankles, tau, f_S, f_F, points)
+    return alpha, tau_z
+
+
+@numba.njit(cache=True, error_model="numpy")
+def tick_forces(r_C, v_C, T_feet, V_feet, R_pel, w_pel, support, floating, refs, flo, corners, par, f_P, zmp_des,
+                zmp_raw, zmp_balance, f_S, f_F, points, work):
+    """``Controller.compute`` up to ``distribute``: eqs. 23, 13, 14-15, the truncation, eqs. 10-11 and the yaw
+    forces of eqs. 19-21 in f_S; returns (alpha, tau_z). Arguments as ``tick``'s."""
+    nc = corners.shape[1]
     mass = par[P_MASS]
     for a in range(3):  # eq. 23, NaN axes not controlled (not damped); eq. 13
         e = 0.0 if math.isnan(refs[R_COM + a]) else r_C[a] - refs[R_COM + a]
@@ -298,6 +314,17 @@ def tick(r_C, v_C, Jc, T_feet, J_feet, V_feet, R_pel, w_pel, R_hat, w_hat, J_hat
         for j in range(alpha):
             f_S[j, 0] += -(points[j, 1] - my) * s
             f_S[j, 1] += (points[j, 0] - mx) * s
+    return alpha, tau_z
+
+
+@numba.njit(cache=True, error_model="numpy")
+def tick_torques(Jc, T_feet, J_feet, V_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, support, floating, refs, flo, nc,
+                 par, damping, torso, ankles, tau, f_S, f_F, points):
+    """``Controller.compute`` after ``distribute``: tau of eq. 12 with the distributed f_S, J_F^T f_F and the sole
+    attitude, eq. 24 and the pelvis hold weighted by f_S's vertical loads. nc corners per sole; else as ``tick``."""
+    n = dq.shape[0]
+    ff = floating[FL_FOOT]
+    kf = floating[FL_K] if ff >= 0 else 0
 
     # eq. 12: tau = J_S^T f_S - D q' + tau_F, J_S,j = J_v - [r_j - o]x J_w - J_C per corner
     tau[:] = 0.0
@@ -341,7 +368,6 @@ def tick(r_C, v_C, Jc, T_feet, J_feet, V_feet, R_pel, w_pel, R_hat, w_hat, J_hat
             J = J_feet[support[f]]
             for i in range(n):
                 tau[i] = tau[i] - w * (J[0, i] * M[0] + J[1, i] * M[1] + J[2, i] * M[2])
-    return alpha, tau_z
 
 
 class CompiledController:
@@ -351,13 +377,13 @@ class CompiledController:
     ``tick``'s kinematic inputs (float64, C-contiguous: another layout compiles another
     specialisation), as ``sense`` reads them from DART. The diagnostics of the tick are the
     attributes f_P, zmp_des, zmp_raw, zmp_balance, tau_z and alpha with f_S[:alpha] and
-    points[:alpha], and f_F[:k]; ``command`` copies them into a ``Command``.
+    points[:alpha], f_F[:k] and qp; ``command`` copies them into a ``Command``. With
+    ``controller.distribution: qp`` the QP runs in Python between ``tick_forces`` and
+    ``tick_torques`` (``distribute``, on ``qp_workspace`` prepared as ``Controller``'s).
     """
 
     def __init__(self, robot: Robot, cfg: ControllerCfg):
-        if cfg.distribution != "pinv":
-            raise ValueError(f"compiled controller: controller.distribution = {cfg.distribution} is not supported")
-        self.robot, n = robot, robot.n_joints
+        self.robot, self.cfg, n = robot, cfg, robot.n_joints
         c, g = cfg.com, robot.groups
         par = np.zeros(N_PAR)
         par[P_KP:P_KP + 3], par[P_KD:P_KD + 3] = (c.kp_xy, c.kp_xy, c.kp_z), (c.kd_xy, c.kd_xy, c.kd_z)
@@ -388,7 +414,10 @@ class CompiledController:
         self.work = np.zeros((3 * MAX_POINTS, 2))
         self._out = (self.tau, self.f_P, self.zmp_des, self.zmp_raw, self.zmp_balance, self.f_S, self.f_F, self.points,
                      self.work)
-        self.alpha, self.tau_z = 0, 0.0
+        self.alpha, self.tau_z, self.qp = 0, 0.0, None
+        self.qp_workspace = QpWorkspace()
+        if cfg.distribution == "qp":  # as Controller.__init__: one sole's corners, or both soles'
+            self.qp_workspace.prepare((nc, 2 * nc), cfg.qp)
         self._feet = [robot.feet[s].body for s in SIDES]
         self._pelvis, self._hat = robot.skel.getBodyNode(0), robot.skel.getBodyNode("hat")
         self.kin = (np.zeros(3), np.zeros(3), np.zeros((3, n)), np.zeros((2, 4, 4)), np.zeros((2, 6, n)),
@@ -435,13 +464,37 @@ class CompiledController:
         b[R_ACC:R_ACC + 3] = refs.com_acceleration
         b[R_RPY:R_RPY + 3], b[R_RATE:R_RATE + 3], b[R_YAW] = refs.torso_rpy, refs.torso_rate, refs.yaw
         self.pack_floating(refs.floating, self.floating, self.flo)
-        self.alpha, self.tau_z = tick(*kin, self._support[tuple(refs.support)], self.floating, b, self.flo,
-                                      *self._fixed, *self._out)
+        support = self._support[tuple(refs.support)]
+        if self.cfg.distribution != "qp":
+            self.alpha, self.tau_z = tick(*kin, support, self.floating, b, self.flo, *self._fixed, *self._out)
+            return self.tau
+        r_C, v_C, Jc, T_feet, J_feet, V_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq = kin
+        corners, par, damping, torso, ankles = self._fixed
+        self.alpha, self.tau_z = tick_forces(r_C, v_C, T_feet, V_feet, R_pel, w_pel, support, self.floating, b,
+                                             self.flo, corners, par, self.f_P, self.zmp_des, self.zmp_raw,
+                                             self.zmp_balance, self.f_S, self.f_F, self.points, self.work)
+        self.qp = distribute_qp(self.cfg, self.f_S, self.points, self.alpha, self.qp_workspace)
+        tick_torques(Jc, T_feet, J_feet, V_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, support, self.floating, b,
+                     self.flo, corners.shape[1], par, damping, torso, ankles, self.tau, self.f_S, self.f_F,
+                     self.points)
         return self.tau
 
     def command(self) -> Command:
-        """The last tick as a ``Command`` (copies; no QP)."""
-        a, k = self.alpha, (self.floating[FL_K] if self.floating[FL_FOOT] >= 0 else 0)
-        return Command(self.tau.copy(), self.f_P.copy(), self.zmp_des.copy(), self.zmp_raw.copy(),
-                       self.f_S[:a].copy(), self.points[:a].copy(), self.f_F[:k].copy(), self.zmp_balance.copy(),
-                       self.tau_z)
+        """The last tick as a ``Command`` (copies)."""
+        return snapshot(self.tau, self.f_P, self.zmp_des, self.zmp_raw, self.f_S, self.points, self.f_F,
+                        self.zmp_balance, self.alpha, self.tau_z, self.floating, self.qp)
+
+
+def distribute_qp(cfg: ControllerCfg, f_S: np.ndarray, points: np.ndarray, alpha: int, workspace: QpWorkspace):
+    """``distribute`` (qp) of f_S[:alpha] at points[:alpha] written back into f_S; returns the ``QpResult``."""
+    f, res = distribute(cfg, f_S[:alpha], points[:alpha], workspace)
+    f_S[:alpha] = f
+    return res
+
+
+def snapshot(tau, f_P, zmp_des, zmp_raw, f_S, points, f_F, zmp_balance, alpha, tau_z, floating, qp) -> Command:
+    """A tick's outputs (``tick``'s buffers, alpha, tau_z, its floating ints, its ``QpResult`` or None) as a
+    ``Command`` of copies, which the next tick does not overwrite."""
+    k = floating[FL_K] if floating[FL_FOOT] >= 0 else 0
+    return Command(tau.copy(), f_P.copy(), zmp_des.copy(), zmp_raw.copy(), f_S[:alpha].copy(), points[:alpha].copy(),
+                   f_F[:k].copy(), zmp_balance.copy(), float(tau_z), qp)

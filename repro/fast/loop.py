@@ -5,14 +5,17 @@ the kinematics of ``repro.fast.kinematics``, on a control tick the controller of
 ``repro.fast.controller``, on a log tick the row's kinematic entries, then the corner springs,
 the energy book and the generalized forces of ``repro.fast.contact``), and hands the forces to
 DART (``setForces``, ``world.step()``). Per control tick the scenario's references come from
-Python, as in the reference loop. The trace has the reference loop's
+Python, as in the reference loop (walking's read the last tick's Command, a ``snapshot`` of
+copies). With ``controller.distribution: qp`` a control step is two compiled calls with the QP
+in Python between them: ``step_forces`` up to f_S of eqs. 10-11 and 21, ``distribute`` (daqp),
+``step_torques`` with the QP's f_S for the rest. The trace has the reference loop's
 columns and meanings; its numbers agree with the reference loop's to rounding at first and then
 as two runs of a dynamical system whose floating-point rounding differs
 (tests/test_compiled_loop.py, docs/performance.md).
 
-Supported: the paper's controller with ``controller.distribution: pinv``, the corner-spring
-contact and a scenario with floating points (eqs. 14-15, 20) on at most one foot: the squat,
-stand_push, reach (``repro.fast.unsupported_reason``, which ``load_config`` applies).
+Supported: the paper's controller with either distribution, the corner-spring contact and a
+scenario with floating points (eqs. 14-15, 20) on at most one foot: the squat, stand_push,
+reach, walking (``repro.fast.unsupported_reason``, which ``load_config`` applies).
 """
 from __future__ import annotations
 
@@ -27,7 +30,7 @@ from repro.control.qp import TRACE_COLUMNS as QP_COLUMNS
 from repro.errors import ConfigError
 from repro.fast import contact as fc
 from repro.fast.controller import (N_PAR, N_REFS, R_ACC, R_COM, R_RATE, R_RPY, R_VEL, R_YAW, CompiledController,
-                                   tick)
+                                   distribute_qp, snapshot, tick_forces, tick_torques)
 from repro.fast.kinematics import kinematics, tree_from_skeleton
 from repro.model.robot import SIDES
 from repro.sim import energy
@@ -69,6 +72,8 @@ S_DT, S_DAMPED, S_MU, S_ALPHA, S_TAU_Z = range(5)  # the entries of ``scalars``
 INTS = ("parent", "dof", "jtype", "feet", "support", "floating", "torso", "ankles", "hat")
 I_PARENT, I_DOF, I_JTYPE, I_FEET, I_SUPPORT, I_FLOATING, I_TORSO, I_ANKLES, I_HAT = range(len(INTS))
 ROW_FIXED = 43  # kinematic row entries besides q, dq, tau (``row_fill``)
+LAST_COMMAND_READERS = ("walking",)  # scenarios whose references read the last tick's Command (the others get None)
+NAN4 = [math.nan] * 4
 
 
 @numba.njit(cache=True)
@@ -198,50 +203,75 @@ def controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, hat, r_C, v_C, Jc,
 
 
 @numba.njit(cache=True)
-def step(fb, ib, fo, io, dims, q, dq, active, control, log, push):
-    """One physics step's compiled work, before ``world.step()``: the kinematics of (q, dq), the
-    controller on a control tick (its references already in the refs buffer), the kinematic part of
-    a trace row on a log tick, then the corner forces, the energy book and the generalized forces.
-
-    ``fb`` / ``ib`` the float / int blocks with offsets ``fo`` / ``io`` (the F_* / I_* orders);
-    ``dims`` = (bodies, dofs, joints, feet, corners per foot).
-    """
+def _sense(fb, ib, fo, io, dims, q, dq, control):
+    """The kinematics of (q, dq), the sole corners and, on a control tick, the controller's inputs."""
     nb, nd, n, nf, ncf = dims[0], dims[1], dims[2], dims[3], dims[4]
     nc = nf * ncf
-    sc = _v1(fb, fo, F_SCALARS, 5)
     T, J, V = _v3(fb, fo, F_T, nb, 4, 4), _v3(fb, fo, F_J, nb, 6, nd), _v2(fb, fo, F_V, nb, 6)
     com, com_vel, J_com = _v1(fb, fo, F_COM, 3), _v1(fb, fo, F_COM_VEL, 3), _v2(fb, fo, F_J_COM, 3, nd)
     kinematics(_v1(ib, io, I_PARENT, nb), _v1(ib, io, I_DOF, nb), _v1(ib, io, I_JTYPE, nb),
                _v3(fb, fo, F_T_PJ, nb, 4, 4), _v3(fb, fo, F_T_CJ_INV, nb, 4, 4), _v2(fb, fo, F_AXIS, nb, 3),
                _v1(fb, fo, F_MASS, nb), _v2(fb, fo, F_COM_LOCAL, nb, 3), q, dq, T, J, V, com, com_vel, J_com)
     feet = _v1(ib, io, I_FEET, nf)
-    corners_local = _v3(fb, fo, F_CORNERS, nf, ncf, 3)
-    P, Vc, F = _v2(fb, fo, F_P, nc, 3), _v2(fb, fo, F_VC, nc, 3), _v2(fb, fo, F_F, nc, 3)
-    fc.corners(T, V, feet, corners_local, P, Vc)
-    hat = ib[io[I_HAT]]
-    tau = _v1(fb, fo, F_TAU, n)
-    f_S, zmp_des = _v2(fb, fo, F_F_S, 2 * ncf, 3), _v1(fb, fo, F_ZMP_DES, 2)
+    fc.corners(T, V, feet, _v3(fb, fo, F_CORNERS, nf, ncf, 3), _v2(fb, fo, F_P, nc, 3), _v2(fb, fo, F_VC, nc, 3))
     if control:
-        r_C, v_C, Jc = _v1(fb, fo, F_R_C, 3), _v1(fb, fo, F_V_C, 3), _v2(fb, fo, F_JC, 3, n)
-        T_feet, J_feet = _v3(fb, fo, F_T_FEET, nf, 4, 4), _v3(fb, fo, F_J_FEET, nf, 6, n)
-        V_feet = _v2(fb, fo, F_V_FEET, nf, 6)
-        R_pel, w_pel, R_hat = _v2(fb, fo, F_R_PEL, 3, 3), _v1(fb, fo, F_W_PEL, 3), _v2(fb, fo, F_R_HAT, 3, 3)
-        w_hat, J_hat, dq_j = _v1(fb, fo, F_W_HAT, 3), _v2(fb, fo, F_J_HAT, 6, n), _v1(fb, fo, F_DQ_J, n)
-        controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, hat, r_C, v_C, Jc, T_feet, J_feet, V_feet, R_pel,
-                          w_pel, R_hat, w_hat, J_hat, dq_j)
-        ns = ib[io[I_SUPPORT]]
-        alpha, tau_z = tick(r_C, v_C, Jc, T_feet, J_feet, V_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq_j,
-                            ib[io[I_SUPPORT] + 1:io[I_SUPPORT] + 1 + ns], _v1(ib, io, I_FLOATING, 3),
-                            _v1(fb, fo, F_REFS, N_REFS), _v3(fb, fo, F_FLO, 3, ncf, 3), corners_local,
-                            _v1(fb, fo, F_PAR, N_PAR), _v1(fb, fo, F_DAMPING_C, n), ib[io[I_TORSO]:io[I_TORSO + 1]],
-                            _v2(ib, io, I_ANKLES, nf, 3), tau, _v1(fb, fo, F_F_P, 3), zmp_des,
-                            _v1(fb, fo, F_ZMP_RAW, 2), _v1(fb, fo, F_ZMP_BAL, 2), f_S, _v2(fb, fo, F_F_F, ncf, 3),
-                            _v2(fb, fo, F_POINTS, 2 * ncf, 3), _v2(fb, fo, F_WORK, 6 * ncf, 2))
-        sc[S_ALPHA], sc[S_TAU_Z] = alpha, tau_z
+        controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, ib[io[I_HAT]], _v1(fb, fo, F_R_C, 3),
+                          _v1(fb, fo, F_V_C, 3), _v2(fb, fo, F_JC, 3, n), _v3(fb, fo, F_T_FEET, nf, 4, 4),
+                          _v3(fb, fo, F_J_FEET, nf, 6, n), _v2(fb, fo, F_V_FEET, nf, 6), _v2(fb, fo, F_R_PEL, 3, 3),
+                          _v1(fb, fo, F_W_PEL, 3), _v2(fb, fo, F_R_HAT, 3, 3), _v1(fb, fo, F_W_HAT, 3),
+                          _v2(fb, fo, F_J_HAT, 6, n), _v1(fb, fo, F_DQ_J, n))
+
+
+@numba.njit(cache=True)
+def _support(ib, io):
+    """The supporting feet's indices (refs.support's order)."""
+    return ib[io[I_SUPPORT] + 1:io[I_SUPPORT] + 1 + ib[io[I_SUPPORT]]]
+
+
+@numba.njit(cache=True)
+def _forces(fb, ib, fo, io, dims):
+    """``repro.fast.controller.tick_forces`` on the block: f_S of eqs. 10-11 and 21, the support points; alpha
+    and tau_z into the scalars."""
+    nf, ncf = dims[3], dims[4]
+    sc = _v1(fb, fo, F_SCALARS, 5)
+    sc[S_ALPHA], sc[S_TAU_Z] = tick_forces(
+        _v1(fb, fo, F_R_C, 3), _v1(fb, fo, F_V_C, 3), _v3(fb, fo, F_T_FEET, nf, 4, 4), _v2(fb, fo, F_V_FEET, nf, 6),
+        _v2(fb, fo, F_R_PEL, 3, 3), _v1(fb, fo, F_W_PEL, 3), _support(ib, io), _v1(ib, io, I_FLOATING, 3),
+        _v1(fb, fo, F_REFS, N_REFS), _v3(fb, fo, F_FLO, 3, ncf, 3), _v3(fb, fo, F_CORNERS, nf, ncf, 3),
+        _v1(fb, fo, F_PAR, N_PAR), _v1(fb, fo, F_F_P, 3), _v1(fb, fo, F_ZMP_DES, 2), _v1(fb, fo, F_ZMP_RAW, 2),
+        _v1(fb, fo, F_ZMP_BAL, 2), _v2(fb, fo, F_F_S, 2 * ncf, 3), _v2(fb, fo, F_F_F, ncf, 3),
+        _v2(fb, fo, F_POINTS, 2 * ncf, 3), _v2(fb, fo, F_WORK, 6 * ncf, 2))
+
+
+@numba.njit(cache=True)
+def _torques(fb, ib, fo, io, dims):
+    """``repro.fast.controller.tick_torques`` on the block: tau from the (distributed) f_S."""
+    n, nf, ncf = dims[2], dims[3], dims[4]
+    tick_torques(_v2(fb, fo, F_JC, 3, n), _v3(fb, fo, F_T_FEET, nf, 4, 4), _v3(fb, fo, F_J_FEET, nf, 6, n),
+                 _v2(fb, fo, F_V_FEET, nf, 6), _v2(fb, fo, F_R_PEL, 3, 3), _v1(fb, fo, F_W_PEL, 3),
+                 _v2(fb, fo, F_R_HAT, 3, 3), _v1(fb, fo, F_W_HAT, 3), _v2(fb, fo, F_J_HAT, 6, n),
+                 _v1(fb, fo, F_DQ_J, n), _support(ib, io), _v1(ib, io, I_FLOATING, 3), _v1(fb, fo, F_REFS, N_REFS),
+                 _v3(fb, fo, F_FLO, 3, ncf, 3), ncf, _v1(fb, fo, F_PAR, N_PAR), _v1(fb, fo, F_DAMPING_C, n),
+                 ib[io[I_TORSO]:io[I_TORSO + 1]], _v2(ib, io, I_ANKLES, nf, 3), _v1(fb, fo, F_TAU, n),
+                 _v2(fb, fo, F_F_S, 2 * ncf, 3), _v2(fb, fo, F_F_F, ncf, 3), _v2(fb, fo, F_POINTS, 2 * ncf, 3))
+
+
+@numba.njit(cache=True)
+def _finish(fb, ib, fo, io, dims, q, dq, active, log, push):
+    """The rest of a physics step: on a log tick the row's kinematic entries, then the corner forces, the
+    energy book, the generalized forces and the row's sums."""
+    nb, nd, n, nf, ncf = dims[0], dims[1], dims[2], dims[3], dims[4]
+    nc = nf * ncf
+    sc = _v1(fb, fo, F_SCALARS, 5)
+    T, J, V = _v3(fb, fo, F_T, nb, 4, 4), _v3(fb, fo, F_J, nb, 6, nd), _v2(fb, fo, F_V, nb, 6)
+    feet = _v1(ib, io, I_FEET, nf)
+    P, Vc, F = _v2(fb, fo, F_P, nc, 3), _v2(fb, fo, F_VC, nc, 3), _v2(fb, fo, F_F, nc, 3)
+    tau = _v1(fb, fo, F_TAU, n)
     acc, P_last = _v1(fb, fo, F_ACC, 7), _v2(fb, fo, F_P_LAST, nc, 3)
     if log:
-        row_fill(_v1(fb, fo, F_ROW, ROW_FIXED + 3 * n), T, V, com, com_vel, q, dq, tau, F, P_last, active, acc,
-                 zmp_des, f_S, int(sc[S_ALPHA]), sc[S_MU], feet, _v2(fb, fo, F_CENTRES, nf, 3), hat, ncf)
+        row_fill(_v1(fb, fo, F_ROW, ROW_FIXED + 3 * n), T, V, _v1(fb, fo, F_COM, 3), _v1(fb, fo, F_COM_VEL, 3), q,
+                 dq, tau, F, P_last, active, acc, _v1(fb, fo, F_ZMP_DES, 2), _v2(fb, fo, F_F_S, 2 * ncf, 3),
+                 int(sc[S_ALPHA]), sc[S_MU], feet, _v2(fb, fo, F_CENTRES, nf, 3), ib[io[I_HAT]], ncf)
     fc.corner_forces(P, Vc, _v1(fb, fo, F_CONTACT, 6), _v2(fb, fo, F_ANCHOR, nc, 2), F, active)
     fc.book_step(_v1(fb, fo, F_BOOK, fc.BOOK_SIZE), sc[S_DT], dq[nd - n:], Vc, V[0, 3:], _v1(fb, fo, F_DAMPING, n),
                  sc[S_DAMPED] != 0.0, tau, F, push, _v1(fb, fo, F_TAU0, n), _v1(fb, fo, F_DQ0, n),
@@ -254,6 +284,39 @@ def step(fb, ib, fo, io, dims, q, dq, active, control, log, push):
     for a in range(3):
         acc[3 + a] += push[a]
     acc[6] += 1.0
+
+
+@numba.njit(cache=True)
+def step(fb, ib, fo, io, dims, q, dq, active, control, log, push):
+    """One physics step's compiled work, before ``world.step()``: the kinematics of (q, dq), the
+    controller on a control tick (its references already in the refs buffer; eq. 10's distribution),
+    the kinematic part of a trace row on a log tick, then the corner forces, the energy book and the
+    generalized forces.
+
+    ``fb`` / ``ib`` the float / int blocks with offsets ``fo`` / ``io`` (the F_* / I_* orders);
+    ``dims`` = (bodies, dofs, joints, feet, corners per foot).
+    """
+    _sense(fb, ib, fo, io, dims, q, dq, control)
+    if control:
+        _forces(fb, ib, fo, io, dims)
+        _torques(fb, ib, fo, io, dims)
+    _finish(fb, ib, fo, io, dims, q, dq, active, log, push)
+
+
+@numba.njit(cache=True)
+def step_forces(fb, ib, fo, io, dims, q, dq):
+    """A control step with the QP, first part: ``step`` up to f_S of eqs. 10-11 and 21; returns alpha."""
+    _sense(fb, ib, fo, io, dims, q, dq, True)
+    _forces(fb, ib, fo, io, dims)
+    return int(fb[fo[F_SCALARS] + S_ALPHA])
+
+
+@numba.njit(cache=True)
+def step_torques(fb, ib, fo, io, dims, q, dq, active, log, push):
+    """A control step with the QP, second part, the QP's f_S in the block: tau (eqs. 12, 24, the pelvis hold),
+    then the rest of ``step``."""
+    _torques(fb, ib, fo, io, dims)
+    _finish(fb, ib, fo, io, dims, q, dq, active, log, push)
 
 
 def compiled_loop(cfg, robot, sim, scenario, progress=None):
@@ -301,9 +364,9 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
     fall = [(skel.getBodyNode(name).getIndexInSkeleton(), name) for name in FALL_BODIES if skel.getBodyNode(name) is not None]
     refs_buf, flo, floating, row, book, gen = fb.refs, fb.flo, ib.floating, fb.row, fb.book, fb.gen
     support = ()
-    nan4 = [np.nan] * 4
     mass, g = robot.mass, energy.G
     no_push = np.zeros(3)
+    with_qp, reads_last = cfg.controller.distribution == "qp", cfg.scenario.type in LAST_COMMAND_READERS
 
     blocks = fb.data, ib.data, fb.offsets, ib.offsets, dims
     q, dq = np.asarray(skel.getPositions()), np.asarray(skel.getVelocities())
@@ -317,10 +380,10 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
     timing = {"controller_s": 0.0, "contact_s": 0.0, "physics_s": 0.0}
     status, reason, t = "ok", None, 0.0
     rows = []
-    refs = None
+    refs = last = qp = None
     clock = time.perf_counter
     dt = cfg.sim.physics_step
-    t_refs = t_dart = 0.0
+    t_refs = t_qp = t_dart = 0.0
     t_step, n_step = [0.0, 0.0, 0.0], [0, 0, 0]  # compiled step time and count: plain, control, log steps
     for k in range(n_steps + 1):
         t = k * dt
@@ -328,7 +391,7 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
         t0 = clock()
         if control:
             act = active.tolist()
-            refs = scenario.references(t, {"left": any(act[:ncf]), "right": any(act[ncf:2 * ncf])}, None)
+            refs = scenario.references(t, {"left": any(act[:ncf]), "right": any(act[ncf:2 * ncf])}, last)
             try:
                 ctrl.pack_floating(refs.floating, floating, flo)
             except ValueError as exc:
@@ -342,18 +405,29 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
         push = scenario.push(t) if k < n_steps else no_push
         t1 = clock()
         q, dq = np.asarray(skel.getPositions()), np.asarray(skel.getVelocities())
+        t_solve = 0.0
         try:
-            step(*blocks, q, dq, active, control, log, push)
+            if control and with_qp:  # the QP in Python between the two compiled parts of the tick
+                alpha = step_forces(*blocks, q, dq)
+                t_solve = clock()
+                qp = distribute_qp(cfg.controller, fb.f_S, fb.points, alpha, ctrl.qp_workspace)
+                t_solve = clock() - t_solve
+                step_torques(*blocks, q, dq, active, log, push)
+            else:
+                step(*blocks, q, dq, active, control, log, push)
         except LinAlgError as exc:  # e.g. a support polygon degenerated to a line
             status, reason = "diverged", f"diverged: controller failed ({exc})"
             break
         t2 = clock()
+        if control and reads_last:  # the Command the next tick's references read
+            last = snapshot(fb.tau, fb.f_P, fb.zmp_des, fb.zmp_raw, fb.f_S, fb.points, fb.f_F, fb.zmp_bal,
+                            int(fb.scalars[S_ALPHA]), fb.scalars[S_TAU_Z], floating, qp)
         if log:
             e = float(skel.computeKineticEnergy()) + mass * g * float(fb.com[2])
             r = row.tolist()
             rows.append(np.array([t, *r[:6], *refs.com, refs.com_velocity[0], *r[6:16], *refs.torso_rpy, *r[16:38],
-                                  *scenario.swing_target(), *r[38:], *nan4, e - e0, *book[:4].tolist(),
-                                  *scenario.extra_values()]))
+                                  *scenario.swing_target(), *r[38:], *qp_values(qp, cfg.controller.qp.log_timing),
+                                  e - e0, *book[:4].tolist(), *scenario.extra_values()]))
             reason = fall_reason(fb.com, com0_z, ((name, fb.T[b, 2, 3]) for b, name in fall), dq)
             if reason is not None:
                 status = "diverged" if reason.startswith("diverged") else "fell"
@@ -367,14 +441,26 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
         world.step()
         t4 = clock()
         t_refs += t1 - t0
+        t_qp += t_solve
         kind = 2 if log else int(control)
-        t_step[kind] += t2 - t1
+        t_step[kind] += t2 - t1 - t_solve
         n_step[kind] += 1
         t_dart += t4 - t3
     # The compiled step does the controller and the contact in one call: the controller's share is
     # estimated as (mean control step - mean plain step) per tick, log steps at the control-step mean.
     extra = max(0.0, t_step[1] / max(n_step[1], 1) - t_step[0] / max(n_step[0], 1)) if n_step[0] and n_step[1] else 0.0
-    ctrl_s = t_refs + extra * (n_step[1] + n_step[2])
+    ctrl_s = t_refs + t_qp + extra * (n_step[1] + n_step[2])
     timing.update(controller_s=ctrl_s, contact_s=sum(t_step) - extra * (n_step[1] + n_step[2]), physics_s=t_dart)
+    if with_qp:
+        timing["qp_s"] = t_qp  # of controller_s: the QP step (``distribute``) in Python
     return LoopResult(status, reason, t, columns, rows, timing)
 
+
+def qp_values(qp, log_timing: bool) -> list[float]:
+    """The qp_fallback and timing columns of ``repro.control.qp.trace_values`` from the tick's ``QpResult``
+    (None: pinv); the pull and cone columns come from the commanded f_S in ``row_fill``."""
+    if qp is None:
+        return NAN4
+    if not log_timing:
+        return [qp.level, math.nan, math.nan, math.nan]
+    return [qp.level, qp.wall_s * 1e6, qp.cpu_s * 1e6, qp.solver_s * 1e6]
