@@ -38,6 +38,18 @@ def test_compiled_squat_writes_the_reference_loops_columns(squat_pair):
     assert rc.status == rp.status == "ok"
 
 
+def _worst(tp, tc, pattern):
+    """Largest |compiled - Python| over the columns whose names start with ``pattern``."""
+    cols = [c for c in tp.columns if c.startswith(pattern)]
+    return float(np.nanmax(np.abs(tc[cols].to_numpy() - tp[cols].to_numpy())))
+
+
+def _assert_within(tp, tc, bounds: dict) -> None:
+    """Every column group's largest |compiled - Python| at most its bound (name prefix -> bound, the group's unit)."""
+    over = {p: (w, b) for p, b in bounds.items() if not (w := _worst(tp, tc, p)) <= b}
+    assert not over, f"over their bounds (worst, bound): {over}"
+
+
 def test_compiled_squat_follows_the_python_loop_to_rounding(squat_pair):
     """After 1.5 s the two loops' CoM, torso, torques and forces agree far inside the regression tolerances.
 
@@ -49,24 +61,10 @@ def test_compiled_squat_follows_the_python_loop_to_rounding(squat_pair):
     (data/reference/tolerances.yaml) are 1e5-1e6 x larger.
     """
     (_, tp), (_, tc) = squat_pair
-
-    def worst(pattern):
-        cols = [c for c in tp.columns if c.startswith(pattern)]
-        return float(np.nanmax(np.abs(tc[cols].to_numpy() - tp[cols].to_numpy())))
-    assert worst("com_") < 1.5e-8  # m, m/s (regression: 1 mm, 5 mm/s)
-    assert worst("torso_") < 2e-9  # rad (2 mrad)
-    assert worst("tau_") < 6e-6  # N m
-    assert worst("grf_") < 3e-4  # N (5 N)
-    assert worst("zmp_") < 3e-8  # m (2 mm)
-    assert worst("energy_change") < 2e-7 and worst("work_") < 2e-7  # J
-    assert worst("pull_corners") == 0 and worst("cone_violations") == 0
+    _assert_within(tp, tc, {"com_": 1.5e-8, "torso_": 2e-9, "tau_": 6e-6, "grf_": 3e-4, "zmp_": 3e-8,
+                            "energy_change": 2e-7, "work_": 2e-7, "pull_corners": 0, "cone_violations": 0})
     # and the run does something: the squat moves the CoM by centimetres
     assert np.ptp(tc["com_z"].to_numpy()) > 0.01
-
-
-def _worst(tp, tc, pattern):
-    cols = [c for c in tp.columns if c.startswith(pattern)]
-    return float(np.nanmax(np.abs(tc[cols].to_numpy() - tp[cols].to_numpy())))
 
 
 @pytest.fixture(scope="module")
@@ -89,14 +87,9 @@ def test_compiled_reach_follows_the_python_loop_to_rounding(reach_pair):
     (rp, tp), (rc, tc) = reach_pair
     assert rc.status == rp.status == "ok" and rc.meta["loop"] == "compiled"
     assert list(tc.columns) == list(tp.columns)
-    assert _worst(tp, tc, "com_") < 1.4e-8  # m, m/s
-    assert _worst(tp, tc, "torso_") < 2e-9  # rad
-    assert _worst(tp, tc, "tau_") < 3e-6  # N m
-    assert _worst(tp, tc, "grf_") < 2.2e-4  # N
-    assert _worst(tp, tc, "zmp_") < 5e-9  # m
-    assert _worst(tp, tc, "rfoot_") < 2.2e-9 and _worst(tp, tc, "swing_") == 0  # m, rad
-    assert _worst(tp, tc, "energy_change") < 1e-7 and _worst(tp, tc, "work_") < 5e-7  # J
-    assert _worst(tp, tc, "pull_corners") == 0 and _worst(tp, tc, "cone_violations") == 0
+    _assert_within(tp, tc, {"com_": 1.4e-8, "torso_": 2e-9, "tau_": 3e-6, "grf_": 2.2e-4, "zmp_": 5e-9,
+                            "rfoot_": 2.2e-9, "swing_": 0, "energy_change": 1e-7, "work_": 5e-7,
+                            "pull_corners": 0, "cone_violations": 0})
     # and the run lifts the right sole: off the ground, 5 cm up, on the left foot alone
     late = tc[tc.t >= 2.2]
     assert (late.rfoot_contact == 0).all() and (late.lfoot_contact == 1).all()
@@ -195,15 +188,10 @@ def test_compiled_walking_follows_the_python_loop_to_rounding(walking_pair):
     (rp, tp), (rc, tc) = walking_pair
     assert rp.status == rc.status == "ok" and rc.meta["loop"] == "compiled"
     assert list(tc.columns) == list(tp.columns)
-    assert _worst(tp, tc, "com_") < 1e-9  # m, m/s
-    assert _worst(tp, tc, "torso_") < 1e-10  # rad
-    assert _worst(tp, tc, "tau_") < 1.4e-6  # N m
-    assert _worst(tp, tc, "grf_") < 1e-5  # N
-    assert _worst(tp, tc, "zmp_") < 1e-8  # m, the balance layer's ZMP included
-    assert _worst(tp, tc, "lfoot_") < 1e-8 and _worst(tp, tc, "rfoot_") < 1e-8  # m, rad
-    assert _worst(tp, tc, "swing_") < 1e-6  # m, N
-    assert _worst(tp, tc, "energy_change") < 1e-7 and _worst(tp, tc, "work_") < 1e-6  # J
-    assert _worst(tp, tc, "d_xy") < 1e-9 and _worst(tp, tc, "yaw_moment") < 1e-7
+    _assert_within(tp, tc, {"com_": 1e-9, "torso_": 1e-10, "tau_": 1.4e-6, "grf_": 1e-5,
+                            "zmp_": 1e-8,  # the balance layer's ZMP included
+                            "lfoot_": 1e-8, "rfoot_": 1e-8, "swing_": 1e-6, "energy_change": 1e-7, "work_": 1e-6,
+                            "d_xy": 1e-9, "yaw_moment": 1e-7})
     # the gait's exchanges on the same rows, and the QP columns equal
     for col in ("stance", "touchdowns", "pull_corners", "cone_violations", "qp_fallback"):
         np.testing.assert_array_equal(tc[col].to_numpy(), tp[col].to_numpy(), err_msg=col)
