@@ -136,7 +136,7 @@ def warm_up_s(config: Path) -> float:
     """Wall time (s) of one 5 ms run of ``config``, untimed otherwise: the one-off costs before its timed runs.
 
     Under ``sim.loop: compiled`` the first run in a process loads the compiled code from numba's
-    cache (0.2-0.4 s), or compiles it when there is none (10-20 s, once per checkout and source
+    cache (0.2-0.4 s), or compiles it when there is none (10-40 s, once per checkout and source
     change); the real-time factors are of the runs after it.
     """
     t0 = time.perf_counter()
