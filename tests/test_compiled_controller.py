@@ -234,7 +234,7 @@ def test_singular_distribution_raises_linalg_error(setup):
     kin = list(cc.sense())
     kin[3] = kin[3].copy()
     kin[3][:, :3, 3] = 0.0  # the feet's origins
-    corners, *fixed = cc._fixed
+    corners, *fixed = cc.fixed
     cc.floating[FL_FOOT] = -1
     with pytest.raises(np.linalg.LinAlgError):
         tick(*kin, cc._support[("left",)], cc.floating, cc.refs, cc.flo, np.zeros_like(corners), *fixed, *cc._out)

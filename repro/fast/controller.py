@@ -403,7 +403,8 @@ class CompiledController:
         corners = np.ascontiguousarray([robot.feet[s].corners_local for s in SIDES], dtype=float)
         ankles = np.array([[robot.joint_index(f"{s}_ankle_{a}") for a in ("yaw", "pitch", "roll")] for s in SIDES],
                           dtype=np.int64)
-        self._fixed = (corners, par, damping, np.ascontiguousarray(g["torso"], dtype=np.int64), ankles)
+        # the arrays every tick reads, fixed for the run: the soles' corners, par, D, the torso and ankle joints
+        self.fixed = (corners, par, damping, np.ascontiguousarray(g["torso"], dtype=np.int64), ankles)
         self._support = {s: np.array([SIDES.index(x) for x in s], dtype=np.int64)
                          for s in (("left", "right"), ("right", "left"), ("left",), ("right",))}
         self.foot_index = {robot.feet[s].body.getName(): k for k, s in enumerate(SIDES)}
@@ -466,10 +467,10 @@ class CompiledController:
         self.pack_floating(refs.floating, self.floating, self.flo)
         support = self._support[tuple(refs.support)]
         if self.cfg.distribution != "qp":
-            self.alpha, self.tau_z = tick(*kin, support, self.floating, b, self.flo, *self._fixed, *self._out)
+            self.alpha, self.tau_z = tick(*kin, support, self.floating, b, self.flo, *self.fixed, *self._out)
             return self.tau
         r_C, v_C, Jc, T_feet, J_feet, V_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq = kin
-        corners, par, damping, torso, ankles = self._fixed
+        corners, par, damping, torso, ankles = self.fixed
         self.alpha, self.tau_z = tick_forces(r_C, v_C, T_feet, V_feet, R_pel, w_pel, support, self.floating, b,
                                              self.flo, corners, par, self.f_P, self.zmp_des, self.zmp_raw,
                                              self.zmp_balance, self.f_S, self.f_F, self.points, self.work)
