@@ -89,6 +89,7 @@ def test_compiled_reach_follows_the_python_loop_to_rounding(reach_pair):
     assert list(tc.columns) == list(tp.columns)
     _assert_within(tp, tc, {"com_": 1.4e-8, "torso_": 2e-9, "tau_": 3e-6, "grf_": 2.2e-4, "zmp_": 5e-9,
                             "rfoot_": 2.2e-9, "swing_": 0, "energy_change": 1e-7, "work_": 5e-7,
+                            "base_": 1.3e-8,  # m, quaternion, rad (measured 1.24e-9: the base's frame pinned)
                             "pull_corners": 0, "cone_violations": 0})
     # and the run lifts the right sole: off the ground, 5 cm up, on the left foot alone
     late = tc[tc.t >= 2.2]
@@ -191,7 +192,8 @@ def test_compiled_walking_follows_the_python_loop_to_rounding(walking_pair):
     _assert_within(tp, tc, {"com_": 1e-9, "torso_": 1e-10, "tau_": 1.4e-6, "grf_": 1e-5,
                             "zmp_": 1e-8,  # the balance layer's ZMP included
                             "lfoot_": 1e-8, "rfoot_": 1e-8, "swing_": 1e-6, "energy_change": 1e-7, "work_": 1e-6,
-                            "d_xy": 1e-9, "yaw_moment": 1e-7})
+                            "d_xy": 1e-9, "yaw_moment": 1e-7,
+                            "base_": 1e-8})  # m, quaternion, rad (measured 1e-9 over a 0.1 rad yaw range)
     # the gait's exchanges on the same rows, and the QP columns equal
     for col in ("stance", "touchdowns", "pull_corners", "cone_violations", "qp_fallback"):
         np.testing.assert_array_equal(tc[col].to_numpy(), tp[col].to_numpy(), err_msg=col)

@@ -85,6 +85,17 @@ def swing_gains(swing) -> tuple:
     return np.array([swing.kp, swing.kp, kp_z]), np.array([swing.kd, swing.kd, kd_z])
 
 
+def joint_damping(robot: Robot, damping) -> np.ndarray:
+    """The diagonal of eq. 12's D (N m s/rad per joint) from ``controller.damping``: legs, torso, arms."""
+    g = robot.groups
+    d = np.zeros(robot.n_joints)
+    d[g["legs"]] = damping.legs
+    d[g["torso"]] = damping.torso
+    if len(g["arms"]):
+        d[g["arms"]] = damping.arms
+    return d
+
+
 class Controller:
     """Composes the layers of the paper for one robot; each layer takes its own config section."""
 
@@ -93,12 +104,7 @@ class Controller:
         c = cfg.com
         self.kp = np.array([c.kp_xy, c.kp_xy, c.kp_z])
         self.kd = np.array([c.kd_xy, c.kd_xy, c.kd_z])
-        g = robot.groups
-        self.damping = np.zeros(robot.n_joints)
-        self.damping[g["legs"]] = cfg.damping.legs
-        self.damping[g["torso"]] = cfg.damping.torso
-        if len(g["arms"]):
-            self.damping[g["arms"]] = cfg.damping.arms
+        self.damping = joint_damping(robot, cfg.damping)
         self.ankles = {f"{side}_foot": np.array([robot.joint_index(f"{side}_ankle_{a}") for a in ("yaw", "pitch", "roll")])
                        for side in ("left", "right")}
         self.hat = robot.skel.getBodyNode("hat")

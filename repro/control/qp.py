@@ -433,9 +433,13 @@ def trace_values(cmd, cfg) -> list[float]:
     to run, and a trace must be the same bytes for the same config.
     """
     pull, outside = commanded_force_checks(cmd.f_S, cfg.sim.contact.friction)
-    qp = getattr(cmd, "qp", None)
+    return [pull, outside, *qp_columns(getattr(cmd, "qp", None), cfg.controller.qp.log_timing)]
+
+
+def qp_columns(qp: QpResult | None, log_timing: bool) -> list[float]:
+    """The last four TRACE_COLUMNS (qp_fallback and the three times, us) of a tick's QP result; NaN for pinv (None)."""
     if qp is None:
-        return [pull, outside, np.nan, np.nan, np.nan, np.nan]
-    if not cfg.controller.qp.log_timing:
-        return [pull, outside, qp.level, np.nan, np.nan, np.nan]
-    return [pull, outside, qp.level, qp.wall_s * 1e6, qp.cpu_s * 1e6, qp.solver_s * 1e6]
+        return [np.nan, np.nan, np.nan, np.nan]
+    if not log_timing:
+        return [qp.level, np.nan, np.nan, np.nan]
+    return [qp.level, qp.wall_s * 1e6, qp.cpu_s * 1e6, qp.solver_s * 1e6]

@@ -31,7 +31,7 @@ import numpy as np
 from numpy.linalg import LinAlgError
 
 from repro.config import ControllerCfg
-from repro.control.controller import Command, swing_gains
+from repro.control.controller import Command, joint_damping, swing_gains
 from repro.control.qp import QpWorkspace, distribute
 from repro.model.robot import N_BASE, SIDES, Robot
 
@@ -396,10 +396,7 @@ class CompiledController:
         s = cfg.swing
         par[[P_SW_ATT_KP, P_SW_ATT_KD, P_COMPENSATE, P_YAW_SWING]] = (s.attitude_kp, s.attitude_kd, s.compensate,
                                                                        cfg.yaw.compensate_swing)
-        damping = np.zeros(n)
-        damping[g["legs"]], damping[g["torso"]] = cfg.damping.legs, cfg.damping.torso
-        if len(g["arms"]):
-            damping[g["arms"]] = cfg.damping.arms
+        damping = joint_damping(robot, cfg.damping)
         corners = np.ascontiguousarray([robot.feet[s].corners_local for s in SIDES], dtype=float)
         ankles = np.array([[robot.joint_index(f"{s}_ankle_{a}") for a in ("yaw", "pitch", "roll")] for s in SIDES],
                           dtype=np.int64)
@@ -461,9 +458,7 @@ class CompiledController:
     def compute(self, kin: tuple, refs) -> np.ndarray:
         """Joint torques (N m) of ``Controller.compute(refs)`` at the state ``kin``."""
         b = self.refs
-        b[R_COM:R_COM + 3], b[R_VEL:R_VEL + 3] = refs.com, refs.com_velocity
-        b[R_ACC:R_ACC + 3] = refs.com_acceleration
-        b[R_RPY:R_RPY + 3], b[R_RATE:R_RATE + 3], b[R_YAW] = refs.torso_rpy, refs.torso_rate, refs.yaw
+        pack_refs(refs, b)
         self.pack_floating(refs.floating, self.floating, self.flo)
         support = self._support[tuple(refs.support)]
         if self.cfg.distribution != "qp":
@@ -484,6 +479,13 @@ class CompiledController:
         """The last tick as a ``Command`` (copies)."""
         return snapshot(self.tau, self.f_P, self.zmp_des, self.zmp_raw, self.f_S, self.points, self.f_F,
                         self.zmp_balance, self.alpha, self.tau_z, self.floating, self.qp)
+
+
+def pack_refs(refs, out: np.ndarray) -> None:
+    """A tick's ``References`` (CoM, its velocity and acceleration, torso rpy and rate, yaw) into ``out`` (R_*)."""
+    out[R_COM:R_COM + 3], out[R_VEL:R_VEL + 3] = refs.com, refs.com_velocity
+    out[R_ACC:R_ACC + 3], out[R_RPY:R_RPY + 3] = refs.com_acceleration, refs.torso_rpy
+    out[R_RATE:R_RATE + 3], out[R_YAW] = refs.torso_rate, refs.yaw
 
 
 def distribute_qp(cfg: ControllerCfg, f_S: np.ndarray, points: np.ndarray, alpha: int, workspace: QpWorkspace):

@@ -26,11 +26,11 @@ import numba
 import numpy as np
 from numpy.linalg import LinAlgError
 
-from repro.control.qp import TRACE_COLUMNS as QP_COLUMNS
+from repro.control.qp import TRACE_COLUMNS as QP_COLUMNS, qp_columns
 from repro.errors import ConfigError
 from repro.fast import contact as fc
-from repro.fast.controller import (N_PAR, N_REFS, R_ACC, R_COM, R_RATE, R_RPY, R_VEL, R_YAW, CompiledController,
-                                   distribute_qp, snapshot, tick_forces, tick_torques)
+from repro.fast.controller import (N_PAR, N_REFS, CompiledController, distribute_qp, pack_refs, snapshot, tick_forces,
+                                   tick_torques)
 from repro.fast.kinematics import kinematics, tree_from_skeleton
 from repro.model.robot import SIDES
 from repro.sim import energy
@@ -73,7 +73,6 @@ INTS = ("parent", "dof", "jtype", "feet", "support", "floating", "torso", "ankle
 I_PARENT, I_DOF, I_JTYPE, I_FEET, I_SUPPORT, I_FLOATING, I_TORSO, I_ANKLES, I_HAT = range(len(INTS))
 ROW_FIXED = 43  # kinematic row entries besides q, dq, tau (``row_fill``)
 LAST_COMMAND_READERS = ("walking",)  # scenarios whose references read the last tick's Command (the others get None)
-NAN4 = [math.nan] * 4
 
 
 @numba.njit(cache=True)
@@ -396,9 +395,7 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
                 ctrl.pack_floating(refs.floating, floating, flo)
             except ValueError as exc:
                 raise ConfigError(f"{cfg.name}: sim.loop = compiled at t = {t:.3f} s: {exc}") from None
-            refs_buf[R_COM:R_COM + 3], refs_buf[R_VEL:R_VEL + 3] = refs.com, refs.com_velocity
-            refs_buf[R_ACC:R_ACC + 3], refs_buf[R_RPY:R_RPY + 3] = refs.com_acceleration, refs.torso_rpy
-            refs_buf[R_RATE:R_RATE + 3], refs_buf[R_YAW] = refs.torso_rate, refs.yaw
+            pack_refs(refs, refs_buf)
             if refs.support != support:
                 support = refs.support
                 ib.support[:1 + len(support)] = [len(support)] + [SIDES.index(x) for x in support]
@@ -426,7 +423,7 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
             e = float(skel.computeKineticEnergy()) + mass * g * float(fb.com[2])
             r = row.tolist()
             rows.append(np.array([t, *r[:6], *refs.com, refs.com_velocity[0], *r[6:16], *refs.torso_rpy, *r[16:38],
-                                  *scenario.swing_target(), *r[38:], *qp_values(qp, cfg.controller.qp.log_timing),
+                                  *scenario.swing_target(), *r[38:], *qp_columns(qp, cfg.controller.qp.log_timing),
                                   e - e0, *book[:4].tolist(), *scenario.extra_values()]))
             reason = fall_reason(fb.com, com0_z, ((name, fb.T[b, 2, 3]) for b, name in fall), dq)
             if reason is not None:
@@ -455,12 +452,3 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
         timing["qp_s"] = t_qp  # of controller_s: the QP step (``distribute``) in Python
     return LoopResult(status, reason, t, columns, rows, timing)
 
-
-def qp_values(qp, log_timing: bool) -> list[float]:
-    """The qp_fallback and timing columns of ``repro.control.qp.trace_values`` from the tick's ``QpResult``
-    (None: pinv); the pull and cone columns come from the commanded f_S in ``row_fill``."""
-    if qp is None:
-        return NAN4
-    if not log_timing:
-        return [qp.level, math.nan, math.nan, math.nan]
-    return [qp.level, qp.wall_s * 1e6, qp.cpu_s * 1e6, qp.solver_s * 1e6]
