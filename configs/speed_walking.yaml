@@ -1,7 +1,10 @@
 # Fig. 12: speed-controlled symmetric walking on model I (Sec. V-C): x_C velocity reference 1 m/s in eq. 23.
 # Paper values: f_xu = f_yu = 0, CoM height held, switching stride 0.15 m, torso reference 0,
 # swing by eq. 14, yaw by eq. 21, pushes 1500/1500/1000/1000/500 N for 0.1 s on the base link.
-# The SWC readings and departures marked "departure" are measured in docs/walking.md.
+# The SWC readings and departures marked "departure" are measured in docs/walking.md. The gait's numbers
+# (swing gains, CoM height, clearance, landing, lead, stride law, width bound) come from a local random search
+# (docs/walking.md, seventh round): it survives the push started at 3 of 5 instants 40 ms apart (4.00, 4.04,
+# 4.16 s) and each survivor walks 0.90-0.91 m/s over its last 2 s; configs/studies/push_phase_speed_walking.yaml.
 name: speed_walking
 description: "Fig. 12: speed-controlled symmetric walking to 1 m/s (eq. 23 on the CoM velocity), -1500 N push at 4 s, model I"
 model: model_i
@@ -46,10 +49,10 @@ controller:
     kd: 100.0             # N m s/rad
   swing:                  # eq. 14 on the 4 swing-sole corners, eq. 15 on
     kp: 1000.0            # N/m per corner (paper)
-    kd: 50.0              # N s/m per corner (departure: paper 10, the sole oscillates)
-    kp_z: 2000.0          # N/m per corner, departure: a stiffer vertical swing (eq. 14 has one gain on all axes)
-    kd_z: 70.0            # N s/m per corner, so that the sole lands within the step above 0.5 m/s
-                          # (without it this config falls at 4.0 s unpushed: docs/walking.md, fourth round)
+    kd: 32.83             # N s/m per corner (departure: paper 10, the sole oscillates)
+    kp_z: 2139.0          # N/m per corner, departure: a stiffer vertical swing (eq. 14 has one gain on all axes)
+    kd_z: 78.41           # N s/m per corner, so that the sole lands within the step above 0.5 m/s
+                          # (without them this config falls at 5.3 s unpushed: docs/walking.md, seventh round)
     points: corners
     compensate: true
     attitude_kp: 50.0     # N m/rad, departure: swing-sole level through its ankle
@@ -61,24 +64,27 @@ controller:
     compensate_swing: true
 scenario:
   type: walking
-  com_height: 0.74        # m (paper: 0.8 m on its model; ours stands at 0.787 m with straight legs)
+  com_height: 0.6909      # m (paper: 0.8 m on its model; ours stands at 0.787 m with straight legs; a crouched
+                          # gait, push_walking holds 0.74 m)
   stride: 0.15            # m, switching stride (paper)
-  clearance: 0.08         # m, clearance at d_xy = 0 (paper: not stated)
+  clearance: 0.09809      # m, clearance at d_xy = 0 (paper: not stated)
   mirror: sole            # reading: mirror the stance sole's centre (the printed ZMP jumps at exchanges)
   distance: target        # d_xy of the mirrored target
   stride_axes: heading    # departure: stride along the CoM heading (the lateral spacing would eat it)
-  landing: 0.8            # departure: clearance zero at 0.8 dbar so the lagging sole is down by dbar
+  landing: 0.8215         # departure: clearance zero at 0.82 dbar so the lagging sole is down by dbar
   touchdown_height: 0.01  # m, a sole within 1 cm of the ground counts as down
-  lead_time: 0.02         # s, departure: mirror through the CoM 20 ms ahead (swing lag)
+  lead_time: 0.001191     # s, departure: mirror through the CoM 1.2 ms ahead (swing lag)
   land_on_stride: true    # departure: the sole comes to rest on the stride circle
   lateral_velocity_gain: 1.0   # departure: lateral capture-point feedback on the swing target
   min_swing_time: 0.15    # s
-  stride_per_speed: 0.35  # s, footnote 5 ("the switching stride may vary acc. the walking speed"):
-                          # stride = max(0.15 m, 0.35 s x |v_C|); without it this config falls at 3.3 s unpushed
-  step_width: [0.0, 0.14] # m, departure: the swing target at most 0.14 m sideways of the stance sole
-                          # (without it this config falls at 4.6 s unpushed)
+  stride_per_speed: 0.2583  # s, footnote 5 ("the switching stride may vary acc. the walking speed"):
+                          # stride = max(0.15 m, 0.2583 s x |v_C|); without it this config walks unpushed but
+                          # falls after the push at all five instants 4.00-4.16 s
+  step_width: [0.0, 0.1269]  # m, departure: the swing target at most 0.127 m sideways of the stance sole
+                          # (without it this config falls at 10.4 s unpushed)
   first_stance: left
   speed: 1.0              # m/s, desired forward CoM velocity (paper)
-  speed_ramp: 3.0         # s, departure: the reference ramps from 0.5 to 1 m/s (a step fell within 1.1 s)
+  speed_ramp: 3.0         # s, departure: the reference ramps from 0.5 to 1 m/s (with a step the push is
+                          # survived at 2 of the 5 instants, not at 4.00 s)
   pushes:
     - {start: 4.0, duration: 0.1, force: [-1500.0, 0.0, 0.0]}   # -1500 N during 4.0-4.1 s (paper)

@@ -184,7 +184,7 @@ def test_compiled_walking_follows_the_python_loop_to_rounding(walking_pair):
     7.63 s after 26 touchdowns, the touchdowns and QP levels on the same rows; the CoM agrees to 8.5e-9 m and the
     torques to 1.9e-5 N m up to the second push (7 s; the first at 4 s included), then the differences grow
     through the fall (0.19 N m by 7.5 s, 2.3e-5 m of CoM at its end). configs/speed_walking.yaml: 12 s, 43
-    touchdowns in both, CoM 1e-9 m, torques 3e-6 N m.
+    touchdowns in both, CoM 1e-9 m, torques 3e-6 N m (session 7's gait: 48 touchdowns in both, CoM 1e-9 m).
     """
     (rp, tp), (rc, tc) = walking_pair
     assert rp.status == rc.status == "ok" and rc.meta["loop"] == "compiled"

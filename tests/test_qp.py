@@ -162,14 +162,21 @@ def test_cop_reachability_matches_the_convex_hull(seed):
 
 
 def test_solve_time_is_a_fraction_of_the_control_period():
-    """Median over 200 pulling cases: wall time of the whole QP step and daqp's own < 0.2 ms (20 % of 1 ms)."""
+    """Median over 200 pulling cases: wall time of the whole QP step and daqp's own < 0.2 ms (20 % of 1 ms).
+
+    Each case is solved three times and its cost is the fastest of the three, the estimator of `repro bench`
+    (docs/qp.md): a single wall-clock sample also measures this shared machine's load and the first call's cold
+    caches (one sample per case: medians of 148-153 us, and one failure in a full suite run; the fastest of
+    three: 88 us, daqp's own 42 us).
+    """
     r = np.random.default_rng(11)
     wall, solver = [], []
     for _ in range(200):
         f_P, zmp = _random_case(r, zmp_scale=1.5, horizontal=200.0)
-        res = project_contact_forces(distribute_contact_forces(f_P, zmp, FEET), FEET, CFG, shortcut=False)
-        wall.append(res.wall_s)
-        solver.append(res.solver_s)
+        f_ref = distribute_contact_forces(f_P, zmp, FEET)
+        runs = [project_contact_forces(f_ref, FEET, CFG, shortcut=False) for _ in range(3)]
+        wall.append(min(res.wall_s for res in runs))
+        solver.append(min(res.solver_s for res in runs))
     assert np.median(solver) < 2e-4 and np.median(wall) < 2e-4
 
 

@@ -33,8 +33,8 @@ def test_swing_gains_are_the_papers_scalars_unless_the_vertical_is_set():
     assert cfg.controller.swing.kp_z is None and cfg.controller.swing.kd_z is None  # Fig. 11's config: as printed
     assert swing_gains(cfg.controller.swing) == (1000.0, 50.0)
     kp, kd = swing_gains(load_config(CONFIGS / "speed_walking.yaml").controller.swing)  # Fig. 12's: the departure
-    np.testing.assert_array_equal(kp, [1000.0, 1000.0, 2000.0])
-    np.testing.assert_array_equal(kd, [50.0, 50.0, 70.0])
+    np.testing.assert_array_equal(kp, [1000.0, 1000.0, 2139.0])
+    np.testing.assert_array_equal(kd, [32.83, 32.83, 78.41])
     cfg = load_config(CONFIGS / "push_walking.yaml", ["controller.swing.kp_z=2000"])
     kp, kd = swing_gains(cfg.controller.swing)
     np.testing.assert_array_equal(kp, [1000.0, 1000.0, 2000.0])

@@ -1,0 +1,17 @@
+# Study (f): survival of the speed-controlled walking (Fig. 12) after the paper's -1500 N push, against
+# the moment the push starts within a step. The paper pushes during 4.0-4.1 s; the gait is neutrally
+# stable in its phase, so one start time says little (docs/walking.md, seventh round). Eight start
+# times 40 ms apart cover about 1.5 steps (0.22 s) of the pushed gait.
+# Run:  repro sweep configs/studies/push_phase_speed_walking.yaml --workers 2
+#       repro plot-sweep runs/studies/push_phase_speed_walking --out figures/studies/push_phase_speed_walking.png
+name: push_phase_speed_walking
+description: "Fig. 12 walking: survival after the -1500 N, 0.1 s push vs its start time"
+base: configs/speed_walking.yaml
+grid:
+  scenario.pushes.0.start: [4.00, 4.04, 4.08, 4.12, 4.16, 4.20, 4.24, 4.28]   # s (paper: 4.0 s)
+metric: survived                               # 1 when the run finished without a fall
+x: scenario.pushes.0.start
+labels:
+  scenario.pushes.0.start: "push start [s]"
+  survived: "survived (1) or fell (0)"
+figure: figures/studies/push_phase_speed_walking.png
