@@ -37,11 +37,3 @@ def test_yaw_forces_are_a_pure_couple_with_the_wanted_moment_on_the_robot():
 def test_heading_moment_opposes_the_error_and_wraps():
     assert heading_moment(0.1, 0.0, 0.0, 1000, 10) == pytest.approx(-100.0)
     assert heading_moment(np.pi - 0.01, -np.pi + 0.01, 0.0, 1000, 10) == pytest.approx(20.0)
-
-
-def test_swing_compensation_cancels_the_floating_moment_about_the_zmp():
-    r_F = np.array([[0.2, 0.1, 0.1]])
-    f_F = np.array([[0.0, 50.0, 0.0]])
-    zmp = np.array([0.0, 0.0])
-    tau2 = swing_compensation_moment(r_F, f_F, zmp)
-    assert tau2 == pytest.approx(-(0.2 * 50.0))

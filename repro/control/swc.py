@@ -26,6 +26,12 @@ import numpy as np
 def clearance(d_xy: float, stride: float, height: float) -> float:
     """zbar_Q (m): the linear ground clearance of eq. 22's third row, zero once d_xy >= ``stride``.
 
+    The swing sole's target height above the ground is zbar_Q: z_Q = z_ground + zbar_Q (world).
+
+    Differs from the paper: eq. 22's third row prints z_P - z_Q - zbar_Q = 0, which with heights
+    relative to the CoM (negative) puts the swing sole zbar_Q *below* the ZMP, into the ground
+    (shared/paper/NOTES.md). The clearance the text describes lifts the sole above the ground.
+
     ``stride`` here is where the clearance reaches zero: the switching stride as printed, or a
     fraction of it (``WalkingScenario.landing``) so that a lagging swing sole lands in time.
     """

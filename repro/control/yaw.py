@@ -16,14 +16,28 @@ def heading_moment(yaw: float, yaw_des: float, yaw_rate: float, kp: float, kd: f
 
 
 def swing_compensation_moment(r_F: np.ndarray, f_F: np.ndarray, zmp: np.ndarray) -> float:
-    """tau_z2 of eq. 20 (N m): -sum_j [(x_Fj - x_P), (y_Fj - y_P)] x [f_xFj, f_yFj].
+    """tau_z2 of eq. 20 (N m), read as a moment the ground puts on the robot: +sum_j (r_Fj - r_P) x f_Fj (z).
 
-    The yaw moment about the ZMP that the floating-point forces f_F (k x 3, N) put on the robot,
-    with its sign reversed, so that adding it cancels theirs.
+    ``r_F`` (k x 3, m) the floating points, ``f_F`` (k x 3, N) eq. 14's forces there (the forces the
+    robot applies at them, ``repro.control.swing``), ``zmp`` the desired ZMP r_P (x, y, m).
+
+    Sign convention, written once for eqs. 19-21: ``tau_z`` is the yaw moment the ground puts on the
+    robot (eq. 19's -K_PY (e_3 - e_3,des) restores the heading only in this reading), and
+    ``yaw_contact_forces`` realises it through the supports. The forces f_F drive the floating
+    points through J_F^T f_F; what they put into the floating bodies' angular momentum about the
+    ZMP is sum_j (r_Fj - r_P) x f_Fj, and unless the ground supplies that moment the rest of the
+    robot (the base) takes it as the reaction and yaws the other way. So the ground must supply
+    +sum_j (r_Fj - r_P) x f_Fj.
+
+    Differs from the paper: eq. 20 prints tau_z2 = -sum_j [(x_Fj - x_P), (y_Fj - y_P)] x [f_xFj, f_yFj],
+    a moment the robot puts on the ground (the opposite convention to eq. 19's, shared/paper/NOTES.md).
+    Read on the robot, the printed sign doubles the reaction instead of cancelling it: measured on
+    configs/reach.yaml with eq. 19 off (10 s), peak base yaw 1.47 rad with the printed sign, 0.21 rad
+    with eq. 20 off, 0.12 rad with this one (tests/test_terms.py pins it by that measurement).
     """
     d = np.asarray(r_F)[:, :2] - np.asarray(zmp)[:2]
     f = np.asarray(f_F)[:, :2]
-    return -float(np.sum(d[:, 0] * f[:, 1] - d[:, 1] * f[:, 0]))
+    return float(np.sum(d[:, 0] * f[:, 1] - d[:, 1] * f[:, 0]))
 
 
 def yaw_contact_forces(tau_z: float, points: np.ndarray) -> np.ndarray:

@@ -294,12 +294,12 @@ def tick_forces(r_C, v_C, T_feet, V_feet, R_pel, w_pel, support, floating, refs,
     if par[P_HEADING] != 0.0:
         yaw = math.atan2(R_pel[1, 0], R_pel[0, 0])  # rpy_from_matrix(R_pel)[2]
         tau_z += -par[P_YAW_KP] * ((yaw - refs[R_YAW] + math.pi) % (2 * math.pi) - math.pi) - par[P_YAW_KD] * w_pel[2]
-    if par[P_YAW_SWING] != 0.0 and kf > 0:  # eq. 20: minus the yaw moment of f_F about the ZMP
+    if par[P_YAW_SWING] != 0.0 and kf > 0:  # eq. 20, read on the robot: +sum (r_F - r_P) x f_F (repro.control.yaw)
         s = 0.0
         for j in range(kf):
             p = _point(T_feet[ff], flo[0, j])
             s += (p[0] - zmp_des[0]) * f_F[j, 1] - (p[1] - zmp_des[1]) * f_F[j, 0]
-        tau_z += -s
+        tau_z += s
     if tau_z != 0.0:
         mx, my = 0.0, 0.0
         for j in range(alpha):
