@@ -3,14 +3,21 @@
 ``METRICS`` maps a config's ``scenario.type`` to a ``ScenarioMetrics``: the paper's claim for
 that figure and a function ``compute(trace, meta) -> list[Metric]``. A scenario adds its own
 with ``@register("reach", claim=...)``. ``assess(trace, meta)`` gives an ``Assessment``: the
-claim, the numbers, and a verdict in the spirit of ReScience's [Re] label:
+claim, the numbers, and a verdict in the spirit of ReScience's [Re] label.
 
-- ``reproduced``: every criterion is met;
-- ``not reproduced``: the run did not complete, or no criterion is met;
-- ``partly reproduced``: anything in between.
+Each criterion is one of two kinds:
 
-The paper states no numbers for any figure; the criteria are the project's acceptance
-thresholds (written next to each function, with the issue they come from).
+- a **claim** (``sanity=False``): something the paper's figure says that would be false if the
+  figure were wrong (the CoM height follows its sinusoid, the robot survives the pushes, the speed
+  follows its reference, the ground realises the commanded forces). Only claims make the verdict:
+  ``reproduced`` when every claim holds, ``not reproduced`` when the run did not complete or no
+  claim holds, ``partly reproduced`` in between;
+- a **sanity check** of the simulation (``sanity=True``): Newton's law on the trace, the energy
+  book, the measured ZMP inside the support polygon (which corner springs, pushing only, cannot
+  violate). They test DART and the logging, not the controller, and are reported beside the verdict.
+
+The paper states no numbers for any figure. Each threshold is fixed from the paper and physics
+before the runs, with its reason written next to it.
 
 The generic measurements below (support polygon, Newton check, tracking) work on any trace of
 shared/CONTRACT.md, so every scenario's function is a few lines of them.
@@ -32,7 +39,7 @@ ZMP_INSIDE_TOL = 1e-3  # m: far above the 0.5 ms lag between the logged contact 
 #                        sole pose (um), far below the 50 mm half-width of a sole
 NEWTON_WINDOW = 0.1  # s
 
-VERDICTS = ("reproduced", "partly reproduced", "not reproduced", "not assessed")
+VERDICTS = ("reproduced", "partly reproduced", "not reproduced", "not assessed", "not a paper figure")
 
 
 @dataclass(frozen=True)
@@ -47,6 +54,7 @@ class Metric:
     note: str = ""  # e.g. when it happened
     essential: bool = False  # failing it alone makes the verdict "not reproduced" (the run completed)
     volatile: bool = False  # differs between runs of the same trace (wall time): kept out of REPORT.md
+    sanity: bool = False  # a check of the simulation, not a claim of the paper: not counted in the verdict
 
     def value_text(self) -> str:
         if isinstance(self.value, (int, np.integer)):
@@ -64,6 +72,7 @@ class Assessment:
     scenario: str
     claim: str  # empty when the scenario has no metrics function
     metrics: list[Metric] = field(default_factory=list)
+    paper_figure: bool = True  # False: a project experiment (no paper verdict: ``verdict`` is "not a paper figure")
 
     @property
     def assessed(self) -> bool:
@@ -71,11 +80,24 @@ class Assessment:
 
     @property
     def criteria(self) -> list[Metric]:
+        """Every metric with a criterion: the claims and the sanity checks."""
         return [m for m in self.metrics if m.passed is not None]
 
     @property
+    def claims(self) -> list[Metric]:
+        """The criteria that are the paper's claims (they make the verdict)."""
+        return [m for m in self.criteria if not m.sanity]
+
+    @property
+    def sanity_checks(self) -> list[Metric]:
+        return [m for m in self.criteria if m.sanity]
+
+    @property
     def verdict(self) -> str:
-        checks = self.criteria
+        """From the claims only (module docstring); the sanity checks are reported beside it."""
+        if not self.paper_figure:
+            return "not a paper figure"
+        checks = self.claims
         if any(m.essential and m.passed is False for m in checks):
             return "not reproduced"
         if not self.assessed or not checks:
@@ -88,28 +110,50 @@ class Assessment:
 @dataclass(frozen=True)
 class ScenarioMetrics:
     claim: str | Callable[[dict], str]  # or claim(meta), when one scenario type serves several figures
-    compute: Callable[[pd.DataFrame, dict], list[Metric]]
+    compute: Callable[..., list[Metric]]  # compute(trace, meta[, variants])
+    variants: Callable[[dict], dict[str, list[str]]] | None = None  # extra runs a claim needs: {name: --set list}
+    paper_figure: bool = True  # False: a project experiment, reported without a paper verdict
 
 
 METRICS: dict[str, ScenarioMetrics] = {}
 
 
-def register(scenario_type: str, claim: str):
-    """Decorator: ``compute`` becomes the metrics of configs whose ``scenario.type`` is this."""
+def register(scenario_type: str, claim: str, variants=None, paper_figure: bool = True):
+    """Decorator: ``compute`` becomes the metrics of configs whose ``scenario.type`` is this.
+
+    ``variants(config) -> {name: [--set overrides]}`` names the extra runs of the same config whose
+    traces ``compute`` receives as ``variants={name: (trace, meta)}``.
+    """
     def wrap(fn):
-        METRICS[scenario_type] = ScenarioMetrics(claim, fn)
+        METRICS[scenario_type] = ScenarioMetrics(claim, fn, variants, paper_figure)
         return fn
     return wrap
 
 
-def assess(trace: pd.DataFrame, meta: dict) -> Assessment:
-    """The paper's claim, the measured numbers and the verdict for one run."""
+def variant_runs(cfg: dict) -> dict[str, list[str]]:
+    """The extra runs (name suffix: --set overrides) that the claims of config ``cfg`` (resolved, as in meta) need."""
+    sm = METRICS.get(cfg["scenario"]["type"])
+    return sm.variants(cfg) if sm is not None and sm.variants is not None else {}
+
+
+def is_paper_figure(cfg: dict) -> bool:
+    """Whether config ``cfg`` (resolved) reproduces a paper figure and gets a paper verdict."""
+    sm = METRICS.get(cfg["scenario"]["type"])
+    return sm is not None and sm.paper_figure
+
+
+def assess(trace: pd.DataFrame, meta: dict, variants: dict | None = None) -> Assessment:
+    """The paper's claim, the measured numbers and the verdict for one run.
+
+    ``variants``: ``{name: (trace, meta)}`` of the runs ``variant_runs`` names, for the claims that need them.
+    """
     kind = meta["config"]["scenario"]["type"]
     if kind not in METRICS:  # only whether the run completed its own duration
         return Assessment(kind, "", run_metrics(trace, meta, meta["config"]["duration"]))
     sm = METRICS[kind]
     claim = sm.claim(meta) if callable(sm.claim) else sm.claim
-    return Assessment(kind, claim, sm.compute(trace, meta))
+    metrics = sm.compute(trace, meta, variants=variants) if sm.variants is not None else sm.compute(trace, meta)
+    return Assessment(kind, claim, metrics, sm.paper_figure)
 
 
 # --- generic measurements ------------------------------------------------------------------------
@@ -198,6 +242,81 @@ def rms(x) -> float:
     return float(np.sqrt(np.mean(x * x))) if len(x) else float("nan")
 
 
+# --- does the ground realise what the controller commands? --------------------------------------
+# Two claims every figure of the paper makes (Sec. III: the GAF and the ZMP are produced by the
+# contact forces the controller distributes), checked on the trace's commanded-force columns
+# (``zmp_*_cmd``, ``gaf_*_cmd``: repro.control.distribution.COMMAND_COLUMNS).
+ZMP_CMD_RMS = 0.02  # m: RMS distance of the measured ZMP from the ZMP of the commanded forces. 2 cm is
+#                     20 % of the sole's 0.10 m width and 13 % of its 0.15 m length: a controller whose
+#                     forces reach the ground moves the CoP where it asks, up to the corner springs'
+#                     own dynamics (measured in the squat: 0.3 cm); one whose forces do not, misses by
+#                     a fraction of the sole.
+GAF_CONSTANT = 1e-3  # N: a commanded change below this is a constant command (rounding in a synthetic trace)
+GAF_WINDOW = 0.02  # s: both sides averaged over 20 ms windows (4 log rows, 20 control ticks)
+GAF_REALISED = 0.5  # RMS |measured - commanded reaction| <= this x RMS |commanded - its mean|: the
+#                     ground follows at least half of what the command changes. A command that does
+#                     not reach the ground (a constant reaction) scores 1; the lowest layer on a point
+#                     mass (eq. 5, M r_C'' = f_P's reaction) scores 0.
+
+
+def zmp_command_error(trace: pd.DataFrame) -> tuple[float, int]:
+    """RMS over rows of |measured ZMP - ZMP of the commanded forces| (m), and the rows compared (both finite)."""
+    if "zmp_x_cmd" not in trace.columns:
+        return float("nan"), 0
+    d = np.hypot(trace.zmp_x - trace.zmp_x_cmd, trace.zmp_y - trace.zmp_y_cmd).to_numpy()
+    d = d[np.isfinite(d)]
+    return (rms(d) if len(d) else float("nan")), int(len(d))
+
+
+def gaf_realisation(trace: pd.DataFrame, mass: float, log_period: float, window: float = GAF_WINDOW) -> tuple[float, float, float]:
+    """How well the ground realises the commanded ground reaction: (e / s, e, s), e and s in N.
+
+    Over consecutive windows of ``window`` s, the measured reaction is the one the CoM's motion
+    shows, M (v_C(t + T) - v_C(t)) / T - M g - mean push (Newton, from ``com_v*`` and ``push_*``),
+    and the commanded one the mean of ``gaf_*_cmd`` over the rows that start the window's control
+    periods (each row's command acts until the next). e = RMS |measured - commanded| and s = RMS
+    |commanded - its mean over the windows|; e / s is 0 for a constant command (s <= GAF_CONSTANT) met to
+    GAF_CONSTANT, inf when missed.
+    NaN without the columns or with a NaN command.
+    """
+    if "gaf_x_cmd" not in trace.columns or len(trace) < 3:
+        return float("nan"), float("nan"), float("nan")
+    n = max(1, int(round(window / log_period)))
+    v = trace[["com_vx", "com_vy", "com_vz"]].to_numpy()
+    push = trace[["push_x", "push_y", "push_z"]].to_numpy()
+    cmd = trace[["gaf_x_cmd", "gaf_y_cmd", "gaf_z_cmd"]].to_numpy()
+    t = trace.t.to_numpy()
+    g = np.array([0.0, 0.0, -G])
+    meas, com = [], []
+    for i in range(0, len(trace) - n, n):
+        T = t[i + n] - t[i]
+        meas.append(mass * (v[i + n] - v[i]) / T - mass * g - push[i + 1:i + n + 1].mean(axis=0))
+        com.append(cmd[i:i + n].mean(axis=0))
+    meas, com = np.array(meas), np.array(com)
+    if not len(com) or not np.all(np.isfinite(com)) or not np.all(np.isfinite(meas)):
+        return float("nan"), float("nan"), float("nan")
+    e = rms(np.linalg.norm(meas - com, axis=1))
+    s = rms(np.linalg.norm(com - com.mean(axis=0), axis=1))
+    if s > GAF_CONSTANT:
+        return e / s, e, s
+    return (0.0 if e <= GAF_CONSTANT else float("inf")), e, s  # a constant command: realised only exactly
+
+
+def command_metrics(trace: pd.DataFrame, meta: dict, t0: float = 0.0) -> list[Metric]:
+    """The two claims that the ground realises the command (ZMP_CMD_RMS, GAF_REALISED), over t >= t0."""
+    w = trace[trace.t >= t0 - 1e-9]
+    z, n = zmp_command_error(w)
+    ratio, e, s = gaf_realisation(w, meta["total_mass"], meta["log_period"])
+    return [
+        Metric("measured ZMP vs ZMP of the commanded contact forces, RMS", z, "m", f"<= {ZMP_CMD_RMS:g} m",
+               _passed(z, z <= ZMP_CMD_RMS), f"{n} rows with both, from t = {t0:g} s"),
+        Metric("ground reaction: RMS error / RMS commanded change", ratio, "", f"<= {GAF_REALISED:g}",
+               _passed(ratio, ratio <= GAF_REALISED),
+               f"measured M (r_C'' - g) less the push against the commanded -sum f_S over {1e3 * GAF_WINDOW:g} ms windows "
+               f"from t = {t0:g} s: error {e:.3g} N RMS, commanded change {s:.3g} N RMS"),
+    ]
+
+
 def max_horizontal_com_error(trace: pd.DataFrame) -> tuple[float, float]:
     """max_t |(x_C, y_C) - (x_C,des, y_C,des)| (m) and when it happened (NaN references count as failures)."""
     e = np.hypot(trace.com_x - trace.com_x_des, trace.com_y - trace.com_y_des).to_numpy()
@@ -251,7 +370,8 @@ def energy_metrics(trace: pd.DataFrame) -> list[Metric]:
     ratio = res / flow if flow > 0 else float("nan")
     return [Metric("energy balance: max residual / energy flow", 100 * ratio, "%", f"<= {100 * ENERGY_RESIDUAL:g} %",
                    _passed(ratio, ratio <= ENERGY_RESIDUAL),
-                   f"residual E(t) - E(0) - W(t): {res:.3g} J at t = {t_res:.2f} s, of a {flow:.4g} J flow (what is not booked: DART's joint limits, integration error)")]
+                   f"residual E(t) - E(0) - W(t): {res:.3g} J at t = {t_res:.2f} s, of a {flow:.4g} J flow (what is not booked: DART's joint limits, integration error)",
+                   sanity=True)]
 
 
 def _zmp_note(trace: pd.DataFrame, worst_out: float) -> str:
@@ -269,14 +389,18 @@ def _passed(value: float, ok: bool) -> bool:
 
 
 # --- squat, Figs. 6-7 ----------------------------------------------------------------------------
-# Thresholds: the project's acceptance criteria for the squat (issue "balanced squat"), not the
-# paper's (it gives none).
-SQUAT_MIN_DURATION = 10.0  # s
-SQUAT_ZMP_INSIDE = 0.99  # fraction of rows
-SQUAT_CORR = 0.9  # correlation of com_z and torso pitch with their references
-SQUAT_Z_RMS = 0.35  # RMS error of com_z / the reference amplitude
-SQUAT_COM_XY = 0.03  # m, horizontal CoM error after the ramp
-SQUAT_NEWTON = 0.03  # relative Newton residual over 0.1 s windows
+# Thresholds, fixed before the runs (the paper shows plots and gives no numbers):
+SQUAT_MIN_DURATION = 10.0  # s: five periods of the 0.5 Hz height reference
+SQUAT_ZMP_INSIDE = 0.99  # fraction of rows (sanity: corner springs only push, so the CoP cannot leave the soles)
+SQUAT_CORR = 0.9  # correlation of com_z and torso pitch with their references: for a sinusoid, a phase
+#                   lag of at most 25.8 deg (cos 25.8 deg = 0.9) and no other shape
+SQUAT_Z_RMS = 0.35  # RMS error of com_z / the reference amplitude: 3x what an ideal point mass gets from
+#                     eq. 23 at the paper's gains (M = 75 kg, K_PC = 5000 N/m, K_DC = 500 N s/m, 0.5 Hz:
+#                     |1 - (D s + K) / (M s^2 + D s + K)| / sqrt(2) = 11.5 %); the rest is the legs' and
+#                     the HAT's inertia, which the controller does not model (no inertia matrix)
+SQUAT_COM_XY = 0.03  # m, horizontal CoM error after the ramp: the CoM is regulated to the feet's centre;
+#                      3 cm is a fifth of the 0.15 m sole, so the gCoM of Fig. 6 stays mid-support
+SQUAT_NEWTON = 0.03  # relative Newton residual over 0.1 s windows (sanity)
 
 SQUAT_CLAIM = (
     "Figs. 6-8 (Sec. V-B): with both feet on the ground, the CoM height follows a sinusoidal reference "
@@ -302,31 +426,32 @@ def squat_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
     newton, t_newton = newton_residual(trace, meta["total_mass"], meta["log_period"])
     out = run_metrics(trace, meta, SQUAT_MIN_DURATION)
     out[1:1] = [
-        Metric("measured ZMP inside the support polygon", 100 * inside, "%", f">= {100 * SQUAT_ZMP_INSIDE:g} %",
-               _passed(inside, inside >= SQUAT_ZMP_INSIDE), _zmp_note(trace, worst_out)),
         Metric("com_z vs com_z_des correlation", corr_z, "", f"> {SQUAT_CORR:g}", _passed(corr_z, corr_z > SQUAT_CORR)),
         Metric("com_z RMS error / reference amplitude", 100 * rms_z, "%", f"< {100 * SQUAT_Z_RMS:g} %",
                _passed(rms_z, rms_z < SQUAT_Z_RMS), f"amplitude {1e3 * sc['z_amplitude']:g} mm"),
         Metric("torso pitch vs reference correlation", corr_p, "", f"> {SQUAT_CORR:g}", _passed(corr_p, corr_p > SQUAT_CORR)),
         Metric("max horizontal CoM error after the ramp", exy, "m", f"<= {SQUAT_COM_XY:g} m",
                _passed(exy, exy <= SQUAT_COM_XY), f"at t = {t_exy:.2f} s"),
+        *command_metrics(trace, meta, sc["ramp"]),
+        Metric("measured ZMP inside the support polygon", 100 * inside, "%", f">= {100 * SQUAT_ZMP_INSIDE:g} %",
+               _passed(inside, inside >= SQUAT_ZMP_INSIDE), _zmp_note(trace, worst_out), sanity=True),
         Metric(f"Newton check, max over {NEWTON_WINDOW:g} s windows", 100 * newton, "%", f"<= {100 * SQUAT_NEWTON:g} %",
-               _passed(newton, newton <= SQUAT_NEWTON), f"window from t = {t_newton:.2f} s"),
+               _passed(newton, newton <= SQUAT_NEWTON), f"window from t = {t_newton:.2f} s", sanity=True),
     ]
     return out
 
 
 # --- leg reach, Figs. 9-10 -----------------------------------------------------------------------
-# Thresholds: those of the reach's acceptance tests (tests/test_reach.py), over the whole run here;
-# the paper gives none.
-REACH_REACHING = 20.0  # s of reaching after the lift (configs/reach.yaml: ">= 20 s of reaching")
+# Thresholds, fixed before the runs (the paper shows plots and gives no numbers):
+REACH_REACHING = 20.0  # s of reaching after the lift: four periods of the 0.2 Hz targets
 REACH_SETTLE = 0.5  # s after a phase starts before it is judged
-REACH_SINGLE_SUPPORT = 0.99  # fraction of reaching rows on the support sole only
-REACH_CORR = 0.9  # swing-sole vs target correlation, each axis
-REACH_SWING_ERR = 0.02  # m, max swing-sole error, any axis
-REACH_COM_OVER_SOLE = 0.05  # m, max horizontal CoM distance from the support sole's centre
-REACH_ZMP_INSIDE = 0.99
-REACH_NEWTON = 0.03
+REACH_SINGLE_SUPPORT = 0.99  # fraction of reaching rows on the support sole only: Fig. 9 balances on one foot
+REACH_CORR = 0.9  # swing-sole vs target correlation, each axis: a phase lag of at most 25.8 deg
+REACH_SWING_ERR = 0.02  # m, max swing-sole error, any axis: a fifth of the 0.10 m x amplitude of the targets
+REACH_COM_OVER_SOLE = 0.05  # m, max horizontal CoM distance from the support sole's centre: half the sole's
+#                             0.10 m width, so the gCoM stays over the sole the CoM is regulated to
+REACH_ZMP_INSIDE = 0.99  # sanity (corner springs only push)
+REACH_NEWTON = 0.03  # sanity
 
 REACH_CLAIM = (
     "Figs. 9-10 (Sec. V-B): balancing on one foot, the other sole follows 0.2 Hz sinusoidal targets in x, y, z "
@@ -363,10 +488,11 @@ def reach_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
                _passed(err[ax_worst], err[ax_worst] < REACH_SWING_ERR), f"axis {ax_worst}, from t = {t_reach + REACH_SETTLE:g} s"),
         Metric("max horizontal CoM distance from the support sole's centre", d_max, "m", f"< {REACH_COM_OVER_SOLE:g} m",
                _passed(d_max, d_max < REACH_COM_OVER_SOLE), f"from t = {sc['shift_time'] + REACH_SETTLE:g} s"),
+        *command_metrics(trace, meta, t_reach + REACH_SETTLE),
         Metric("measured ZMP inside the support polygon", 100 * inside, "%", f">= {100 * REACH_ZMP_INSIDE:g} %",
-               _passed(inside, inside >= REACH_ZMP_INSIDE), _zmp_note(trace, worst_out)),
+               _passed(inside, inside >= REACH_ZMP_INSIDE), _zmp_note(trace, worst_out), sanity=True),
         Metric(f"Newton check, max over {NEWTON_WINDOW:g} s windows", 100 * newton, "%", f"<= {100 * REACH_NEWTON:g} %",
-               _passed(newton, newton <= REACH_NEWTON), f"window from t = {t_newton:.2f} s"),
+               _passed(newton, newton <= REACH_NEWTON), f"window from t = {t_newton:.2f} s", sanity=True),
     ]
     return out
 
@@ -460,7 +586,7 @@ def _push_fall_note(meta: dict, wanted: list[dict]) -> str:
 
 
 def _with_note(m: Metric, note: str) -> Metric:
-    return Metric(m.name, m.value, m.unit, m.criterion, m.passed, note, m.essential, m.volatile)
+    return Metric(m.name, m.value, m.unit, m.criterion, m.passed, note, m.essential, m.volatile, m.sanity)
 
 
 def _zmp_and_newton(trace: pd.DataFrame, meta: dict, zmp_min: float, newton_max: float) -> list[Metric]:
@@ -470,21 +596,24 @@ def _zmp_and_newton(trace: pd.DataFrame, meta: dict, zmp_min: float, newton_max:
     newton, t_newton = newton_residual(trace, meta["total_mass"], meta["log_period"])
     return [
         Metric("measured ZMP inside the support polygon (rows in contact)", 100 * inside, "%", f">= {100 * zmp_min:g} %",
-               _passed(inside, inside >= zmp_min), _zmp_note(contact, worst_out)),
+               _passed(inside, inside >= zmp_min), _zmp_note(contact, worst_out), sanity=True),
         Metric(f"Newton check, max over {NEWTON_WINDOW:g} s windows", 100 * newton, "%", f"<= {100 * newton_max:g} %",
-               _passed(newton, newton <= newton_max), f"window from t = {t_newton:.2f} s"),
+               _passed(newton, newton <= newton_max), f"window from t = {t_newton:.2f} s", sanity=True),
     ]
 
 
 # --- symmetric walking, Figs. 11-12 --------------------------------------------------------------
-# Thresholds: the project's acceptance criteria for walking (issue "walking, Figs. 11-12"); the
-# paper gives none beyond the 0.5 m/s of Fig. 11 and the 1 m/s reference of Fig. 12.
-WALK_MIN_TOUCHDOWNS = 10  # support exchanges over the run
+# Thresholds, fixed before the runs; the paper gives none beyond the 0.5 m/s of Fig. 11 and the 1 m/s
+# reference of Fig. 12:
+WALK_MIN_TOUCHDOWNS = 10  # support exchanges over the run: "steady walking", not a few lucky steps
 WALK_SPEED_BEFORE_PUSH = (0.4, 0.6)  # m/s, Fig. 11: mean forward CoM speed before the first push ("0.5 m/s")
 WALK_SPEED_WINDOW = 2.0  # s, Fig. 12: the speed is judged over the last 2 s of the asked duration
-WALK_SPEED_TOL = 0.1  # m/s, Fig. 12: |mean speed - scenario.speed|
-WALK_ZMP_INSIDE = 0.99  # fraction of the rows with a sole in contact
-WALK_NEWTON = 0.03
+WALK_SPEED_TOL = 0.1  # m/s, Fig. 12: |mean speed - scenario.speed|, a tenth of the 1 m/s reference
+WALK_OTHER_SPEEDS = (0.7, 1.3)  # m/s, Fig. 12: eq. 23 on the velocity sets the speed, so the same config
+#                                 asked for these (0.3 m/s either side of the paper's, three tolerances
+#                                 away) must walk at them; a gait that keeps its own speed fails both
+WALK_ZMP_INSIDE = 0.99  # sanity: fraction of the rows with a sole in contact
+WALK_NEWTON = 0.03  # sanity
 
 PUSH_WALKING_CLAIM = (
     "Fig. 11 (Sec. V-C): symmetric walking control (eq. 22) with no horizontal balancing (f_xu = f_yu = 0) "
@@ -498,6 +627,20 @@ SPEED_WALKING_CLAIM = (
     "even after a -1500 N push during 4-4.1 s the speed converges to the desired 1 m/s. The paper shows the "
     "plot and gives no numbers."
 )
+
+
+def walking_variants(cfg: dict) -> dict[str, list[str]]:
+    """The extra runs Fig. 12's claims need: the same config asked for WALK_OTHER_SPEEDS (``--set`` lists by
+    name suffix); none for Fig. 11 (``scenario.speed`` null)."""
+    if cfg["scenario"].get("speed") is None:
+        return {}
+    return {f"speed{v:g}": [f"scenario.speed={v:g}"] for v in WALK_OTHER_SPEEDS}
+
+
+def _last_speed(trace: pd.DataFrame, meta: dict) -> float:
+    """Mean forward CoM speed over the last WALK_SPEED_WINDOW s of the asked duration (NaN if the run ended early)."""
+    t1 = meta["config"]["duration"]
+    return mean_forward_speed(trace, t1 - WALK_SPEED_WINDOW, t1, forward_direction(meta))
 
 
 def _walking_claim(meta: dict) -> str:
@@ -550,9 +693,12 @@ def max_stance_roll(trace: pd.DataFrame) -> tuple[float, float]:
     return float(abs(roll[i])), float(trace.t.iloc[i])
 
 
-@register("walking", claim=_walking_claim)
-def walking_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
-    """Push walking (Fig. 11, ``scenario.speed`` null) or speed walking (Fig. 12): gait, speed, pushes, ZMP, Newton."""
+@register("walking", claim=_walking_claim, variants=walking_variants)
+def walking_metrics(trace: pd.DataFrame, meta: dict, variants: dict | None = None) -> list[Metric]:
+    """Push walking (Fig. 11, ``scenario.speed`` null) or speed walking (Fig. 12): gait, speed, pushes, ZMP, Newton.
+
+    ``variants``: for Fig. 12, ``{name: (trace, meta)}`` of the runs ``walking_variants`` asks for
+    (a missing one fails its claim)."""
     cfg = meta["config"]
     sc = cfg["scenario"]
     pushes = sc.get("pushes", [])
@@ -584,8 +730,21 @@ def walking_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
                        _passed(v, lo <= v <= hi), f"over t = {t0:g}-{t1:g} s")
     n_push, all_seen, push_note = push_check(trace, meta, pushes)
     push = Metric("pushes in push_x, push_y, push_z as configured", n_push, "", f"{len(pushes)} of {len(pushes)}",
-                  None if speed_mode else all_seen,  # Fig. 12's push is informational
-                  f"start and duration to {1e3 * meta['log_period']:g} ms, force to {PUSH_FORCE_TOL:g} N; {push_note}")
+                  all_seen, f"start and duration to {1e3 * meta['log_period']:g} ms, force to {PUSH_FORCE_TOL:g} N; {push_note}")
+    others = []
+    for name, overrides in walking_variants(cfg).items():
+        asked = float(overrides[0].split("=", 1)[1])
+        trace_v, meta_v = (variants or {}).get(name, (None, None))
+        if trace_v is None:
+            others.append(Metric(f"asked for {asked:g} m/s: mean forward CoM speed over the last {WALK_SPEED_WINDOW:g} s",
+                                 float("nan"), "m/s", f"{asked:g} +- {WALK_SPEED_TOL:g} m/s", False, "not run"))
+            continue
+        v_o = _last_speed(trace_v, meta_v)
+        done = meta_v["status"] == "ok"
+        note = f"the same config with --set {overrides[0]}: status {meta_v['status']} at t = {meta_v['t_end']:g} s"
+        others.append(Metric(f"asked for {asked:g} m/s: mean forward CoM speed over the last {WALK_SPEED_WINDOW:g} s",
+                             v_o, "m/s", f"{asked:g} +- {WALK_SPEED_TOL:g} m/s",
+                             _passed(v_o, abs(v_o - asked) <= WALK_SPEED_TOL) and done, note))
     v_end = float(fwd @ trace[["com_vx", "com_vy"]].iloc[-1].to_numpy()) if len(trace) else float("nan")
     t1 = min(t1, t_end)
     n_steps, t_step, l_step = step_statistics(trace, t0, t1, fwd)
@@ -597,7 +756,8 @@ def walking_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
         Metric("mean step length", l_step, "m", note="CoM advance per step, same touchdowns"),
         Metric("max stance-sole roll", roll, "rad", note=f"at t = {t_roll:.3f} s; {roll_w:.3f} rad at most over t = {t0:g}-{t1:g} s"),
     ]
-    out[1:1] = [*gait, speed, push, *_zmp_and_newton(trace, meta, WALK_ZMP_INSIDE, WALK_NEWTON), *info]
+    out[1:1] = [*gait, speed, *others, push, *command_metrics(trace, meta),
+                *_zmp_and_newton(trace, meta, WALK_ZMP_INSIDE, WALK_NEWTON), *info]
     return out
 
 
@@ -608,14 +768,14 @@ STAND_PUSH_ZMP_INSIDE = 0.99
 STAND_PUSH_NEWTON = 0.03
 
 STAND_PUSH_CLAIM = (
-    "Not a paper figure: Fig. 11's push (a horizontal force on the base link for 0.1 s) on model I standing "
+    "Not a paper figure (a project experiment, no paper verdict): Fig. 11's push (a horizontal force on the base link for 0.1 s) on model I standing "
     "still, balanced by the GAF (eq. 23) with gravity compensation (eq. 13) and distributed by eqs. 10-11 "
     "(or the contact-force QP); the passivity-based balance of Sec. III-B should recover without stepping. "
     "The paper gives no numbers."
 )
 
 
-@register("stand_push", claim=STAND_PUSH_CLAIM)
+@register("stand_push", claim=STAND_PUSH_CLAIM, paper_figure=False)
 def stand_push_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
     """Standing push: completed, the push as configured, ZMP and Newton; CoM excursion for information."""
     cfg = meta["config"]
@@ -633,6 +793,7 @@ def stand_push_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
     out[1:1] = [
         Metric("pushes in push_x, push_y, push_z as configured", n_push, "", f"{len(wanted)} of {len(wanted)}",
                all_seen, f"start and duration to {1e3 * meta['log_period']:g} ms, force to {PUSH_FORCE_TOL:g} N; {push_note}"),
+        *command_metrics(trace, meta),
         *_zmp_and_newton(trace, meta, STAND_PUSH_ZMP_INSIDE, STAND_PUSH_NEWTON),
         Metric("max horizontal CoM error after the push began", exy, "m", note=f"at t = {t_exy:.2f} s"),
         Metric("horizontal CoM error at the end", e_end, "m", note=f"t = {float(trace.t.iloc[-1]) if len(trace) else 0:g} s"),

@@ -33,9 +33,12 @@ README_END = "<!-- results:end -->"
 
 INTRO = (
     "Every number is computed from a trace by `repro/metrics.py`, none is typed in. The paper states no numbers, so "
-    "each criterion is the project's acceptance threshold for that figure. Verdicts in the spirit of "
-    "ReScience's [Re] label: *reproduced* (every criterion met), *partly reproduced*, *not reproduced* "
-    "(the run did not complete, or no criterion met)."
+    "each threshold is fixed from the paper and physics before the runs (the reasons are beside each constant in "
+    "`repro/metrics.py`). Each figure's criteria are split into the paper's **claims** (what would be false if the "
+    "figure were wrong) and **sanity checks** of the simulation (Newton, the energy book, the measured ZMP inside "
+    "the support polygon, which corner springs cannot violate). The verdict counts claims only, in the spirit of "
+    "ReScience's [Re] label: *reproduced* (every claim holds), *partly reproduced*, *not reproduced* "
+    "(the run did not complete, or no claim holds)."
 )
 
 
@@ -71,16 +74,26 @@ class Entry:
 
 
 def collect(jobs, figures: dict[str, list[Path]], reference_dir: Path | None = None) -> list[Entry]:
-    """Read each job's trace once: its assessment, regression check and figure label."""
+    """Read each job's trace once: its assessment, regression check and figure label.
+
+    A variant job (``job.parent``, repro.metrics.variant_runs) gets no entry of its own: its trace
+    and meta go to its parent's assessment."""
+    variants: dict[str, dict] = {}
+    for job in jobs:
+        if getattr(job, "parent", None) is not None and (job.run_dir / "trace.csv").is_file() and (job.run_dir / "meta.json").is_file():
+            variants.setdefault(job.parent, {})[job.name.split("+", 1)[1]] = (read_trace(job.run_dir / "trace.csv"),
+                                                                                 read_meta(job.run_dir / "meta.json"))
     out = []
     for job in jobs:
+        if getattr(job, "parent", None) is not None:
+            continue
         e = Entry(job, list(figures.get(job.name, [])))
         trace_path, meta_path = job.run_dir / "trace.csv", job.run_dir / "meta.json"
         if job.status == "error" or not trace_path.is_file() or not meta_path.is_file():
             out.append(e)
             continue
         e.meta = read_meta(meta_path)
-        e.assessment = assess(read_trace(trace_path), e.meta)
+        e.assessment = assess(read_trace(trace_path), e.meta, variants.get(job.name))
         e.trace_sha256 = hashlib.sha256(trace_path.read_bytes()).hexdigest()
         e.regression, e.regression_summary = _regression(job, reference_dir)
         e.figure = _figure_of(e.meta["config"])
@@ -126,17 +139,35 @@ def in_figure_order(entries: list[Entry]) -> list[Entry]:
     return sorted(entries, key=key)
 
 
+def _rows(metrics) -> list[str]:
+    return [f"| {_cell(m.name)} | {_cell(m.value_text())} | {_cell(m.criterion)} | {_met(m.passed)} | {_cell(m.note)} |"
+            for m in metrics if not m.volatile]
+
+
 def metrics_table(a: Assessment) -> list[str]:
-    """The measured numbers, their criteria and whether each is met (volatile ones left out)."""
-    lines = ["| measured | value | criterion | met | note |", "|---|---|---|---|---|"]
-    lines += [f"| {_cell(m.name)} | {_cell(m.value_text())} | {_cell(m.criterion)} | {_met(m.passed)} | {_cell(m.note)} |"
-              for m in a.metrics if not m.volatile]
-    return lines + [""]
+    """The paper's claims (they make the verdict), then the simulation's sanity checks and the other
+    numbers, each in its own table (volatile ones left out)."""
+    head = ["| {} | value | criterion | met | note |", "|---|---|---|---|---|"]
+    claims = a.claims if a.paper_figure else [m for m in a.criteria if not m.sanity]
+    label = "claim" if a.paper_figure else "measured (a project experiment: no paper claim)"
+    lines = [head[0].format(label), head[1], *_rows(claims), ""]
+    if a.sanity_checks:
+        lines += ["Sanity checks of the simulation (they test DART and the logging, not the controller; not counted in the verdict):", "",
+                  head[0].format("sanity check"), head[1], *_rows(a.sanity_checks), ""]
+    info = [m for m in a.metrics if m.passed is None and not m.volatile]
+    if info:
+        lines += [head[0].format("other numbers"), head[1], *_rows(info), ""]
+    return lines
 
 
 def _criteria_met(a: Assessment) -> str:
-    checks = a.criteria
-    return f"{sum(bool(m.passed) for m in checks)} / {len(checks)}" if a.assessed else ""
+    checks = a.claims
+    return f"{sum(bool(m.passed) for m in checks)} / {len(checks)}" if a.assessed and a.paper_figure else ""
+
+
+def _sanity_met(a: Assessment) -> str:
+    checks = a.sanity_checks
+    return f"{sum(bool(m.passed) for m in checks)} / {len(checks)}" if checks else ""
 
 
 def _figure_lines(figures: list[Path], base: Path) -> list[str]:
@@ -167,10 +198,13 @@ def _body(e: Entry, base: Path, heading: str, regression: bool) -> list[str]:
         return lines + [f"No trace: {e.job.error or 'the run wrote no trace'}. Verdict: **not reproduced** (not run).", ""]
     a = e.assessment
     claim = a.claim or f"(not written: no metrics function for scenario type `{a.scenario}` in `repro.metrics.METRICS`)"
-    lines += [f"*{_cell(e.meta['config'].get('description', ''))}*", "", f"**Paper's claim.** {claim}", "",
+    lines += [f"*{_cell(e.meta['config'].get('description', ''))}*", "", (f"**Paper's claim.** {claim}" if a.paper_figure else f"**What is measured.** {claim}"), "",
               _run_line(e, base), ""]
     lines += metrics_table(a)
-    lines += [f"**Verdict: {a.verdict}.**", ""]
+    if a.paper_figure:
+        lines += [f"**Verdict: {a.verdict}** ({_criteria_met(a)} claims hold; sanity checks {_sanity_met(a) or 'none'}).", ""]
+    else:
+        lines += ["**No paper verdict:** a project experiment, reported with its numbers.", ""]
     if regression:
         lines += [f"**Regression.** {e.regression}", ""]
     return lines + _figure_lines(e.figures, base)
@@ -182,15 +216,30 @@ def section(job, figures: list[Path], report_dir: Path, reference_dir: Path | No
     return _body(e, Path(report_dir), f"## {job.name}", True), e.assessment, e.regression_summary
 
 
+def _is_paper(e: Entry) -> bool:
+    return e.assessment is None or e.assessment.paper_figure
+
+
 def _summary_table(entries: list[Entry], link) -> list[str]:
-    rows = ["| config | paper figure | verdict | criteria met | vs stored reference |", "|---|---|---|---|---|"]
+    """The paper figures' verdicts (claims only, sanity checks beside), then the project's experiments without one."""
+    rows = ["| config | paper figure | verdict | claims hold | sanity checks pass | vs stored reference |",
+            "|---|---|---|---|---|---|"]
     for e in entries:
+        if not _is_paper(e):
+            continue
         if e.assessment is None:
-            rows.append(f"| {link(e)} | | not reproduced (not run) | | {e.regression_summary} |")
+            rows.append(f"| {link(e)} | | not reproduced (not run) | | | {e.regression_summary} |")
         else:
             rows.append(f"| {link(e)} | {_cell(e.figure)} | {e.assessment.verdict} | {_criteria_met(e.assessment)} | "
-                        f"{e.regression_summary} |")
-    return rows + [""]
+                        f"{_sanity_met(e.assessment)} | {e.regression_summary} |")
+    rows.append("")
+    others = [e for e in entries if not _is_paper(e)]
+    if others:
+        rows += ["Project experiments (not paper figures: their numbers, no paper verdict):", "",
+                 "| config | status | vs stored reference |", "|---|---|---|"]
+        rows += [f"| {link(e)} | `{e.meta['status']}` at t = {e.meta['t_end']:g} s | {e.regression_summary} |" for e in others]
+        rows.append("")
+    return rows
 
 
 def render(jobs, figures: dict[str, list[Path]], report_dir: Path, reference_dir: Path | None = None,

@@ -134,6 +134,8 @@ class Job:
     wall_s: float | None = None
     error: str | None = None
     sources: dict | None = None  # files the run imported and their hashes
+    overrides: list[str] = field(default_factory=list)  # this job's own --set (a variant's), after the global ones
+    parent: str | None = None  # a variant: the config whose claims need it (repro.metrics.variant_runs)
 
 
 def _read_cache(run_dir: Path) -> dict:
@@ -146,10 +148,13 @@ def _read_cache(run_dir: Path) -> dict:
 
 def plan(configs: dict[str, Path], runs_dir: Path = RUNS_DIR, force: bool = False, overrides: list[str] | None = None) -> list[Job]:
     """One Job per config; ``cached`` when its run folder holds a trace made with the same key."""
+    from repro.metrics import variant_runs
+
     deps = dependency_versions()
     jobs = []
-    for name, path in configs.items():
-        cfg = load_config(path, overrides or [])
+
+    def add(name, path, own: list[str], parent: str | None):
+        cfg = load_config(path, list(overrides or []) + own)
         run_dir = Path(runs_dir) / name
         cache = _read_cache(run_dir)
         key = parts = None
@@ -157,10 +162,16 @@ def plan(configs: dict[str, Path], runs_dir: Path = RUNS_DIR, force: bool = Fals
             key, parts = cache_key(cfg, source_hashes(cache["sources"]), deps)
         cached = (not force and key is not None and cache.get("key") == key
                   and (run_dir / "trace.csv").is_file() and (run_dir / "meta.json").is_file())
-        job = Job(name, path, run_dir, cfg.duration, cfg, key, parts, cached)
+        job = Job(name, path, run_dir, cfg.duration, cfg, key, parts, cached, overrides=list(own), parent=parent)
         if cached:
             job.status = cache.get("status")
         jobs.append(job)
+        return cfg
+
+    for name, path in configs.items():
+        cfg = add(name, path, [], None)
+        for suffix, own in variant_runs(cfg.model_dump(mode="json")).items():  # the runs its claims need
+            add(f"{name}+{suffix}", path, own, name)
     return jobs
 
 
@@ -230,7 +241,8 @@ def execute(jobs: list[Job], workers: int | None = None, overrides: list[str] | 
     t0 = time.perf_counter()
     # a fresh process per run (spawn, one task each): its imports are exactly that run's
     with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn"), max_tasks_per_child=1) as pool:
-        futures = {pool.submit(_run_one, str(j.config_path), str(j.run_dir), list(overrides or [])): j for j in todo}
+        futures = {pool.submit(_run_one, str(j.config_path), str(j.run_dir), list(overrides or []) + j.overrides): j
+                   for j in todo}
         for n, fut in enumerate(as_completed(futures), 1):
             j = futures[fut]
             try:
@@ -262,6 +274,8 @@ def make_figures(jobs: list[Job], figures_dir: Path = FIGURES_DIR, log: Callable
         return figures, [msg]
     for j in jobs:
         if j.status == "error" or not (j.run_dir / "trace.csv").is_file():
+            continue
+        if j.parent is not None:  # a variant run: its numbers go into its parent's claims
             continue
         if j.name not in FIGURES:
             log(f"{j.name}: no plot function in repro.plots.FIGURES: figure skipped")

@@ -18,7 +18,7 @@ import numpy as np
 import repro
 from repro.config import Config
 from repro.control.custom import PAPER, make_controller
-from repro.control.distribution import centre_of_pressure
+from repro.control.distribution import COMMAND_COLUMNS, centre_of_pressure, command_values
 from repro.control import qp as qp_trace
 from repro.sim import energy
 from repro.control.rotations import quaternion_from_matrix, rpy_from_matrix
@@ -67,7 +67,7 @@ class Logger:
 
     def __init__(self, robot, scenario):
         self.robot, self.scenario = robot, scenario
-        self.columns = trace_columns(robot.joint_names, list(qp_trace.TRACE_COLUMNS) + energy.COLUMNS
+        self.columns = trace_columns(robot.joint_names, list(qp_trace.TRACE_COLUMNS) + COMMAND_COLUMNS + energy.COLUMNS
                                      + list(scenario.extra_columns))
         self.rows: list[np.ndarray] = []
         self.grf_sum = np.zeros(3)
@@ -104,7 +104,7 @@ class Logger:
         vals = [t, *com, *v, *refs.com, refs.com_velocity[0], *grf, *zmp, *cmd.zmp_des,
                 *hat_rpy, *refs.torso_rpy, *base, *quaternion_from_matrix(R_p), rpy_from_matrix(R_p)[2],
                 *feet, *self.scenario.swing_target(), *push, *q, *dq, *tau,
-                *qp_trace.trace_values(cmd, self.scenario.cfg), *energy_values, *self.scenario.extra_values()]
+                *qp_trace.trace_values(cmd, self.scenario.cfg), *command_values(cmd.f_S, cmd.support_points), *energy_values, *self.scenario.extra_values()]
         self.rows.append(np.asarray(vals, dtype=float))
 
 

@@ -185,11 +185,14 @@ def test_compiled_walking_follows_the_python_loop_to_rounding(walking_pair):
     torques to 1.9e-5 N m up to the second push (7 s; the first at 4 s included), then the differences grow
     through the fall (0.19 N m by 7.5 s, 2.3e-5 m of CoM at its end). configs/speed_walking.yaml: 12 s, 43
     touchdowns in both, CoM 1e-9 m, torques 3e-6 N m (session 7's gait: 48 touchdowns in both, CoM 1e-9 m).
+    With eq. 20's sign corrected (the swing reaction now cancelled), the CoM difference over the 2.5 s is
+    1.0e-9 m, 10 x the earlier gait's (the same 10-digit trace, a different chaotic gait): the CoM bound is
+    3 x that, the others unchanged.
     """
     (rp, tp), (rc, tc) = walking_pair
     assert rp.status == rc.status == "ok" and rc.meta["loop"] == "compiled"
     assert list(tc.columns) == list(tp.columns)
-    _assert_within(tp, tc, {"com_": 1e-9, "torso_": 1e-10, "tau_": 1.4e-6, "grf_": 1e-5,
+    _assert_within(tp, tc, {"com_": 3e-9, "torso_": 1e-10, "tau_": 1.4e-6, "grf_": 1e-5,
                             "zmp_": 1e-8,  # the balance layer's ZMP included
                             "lfoot_": 1e-8, "rfoot_": 1e-8, "swing_": 1e-6, "energy_change": 1e-7, "work_": 1e-6,
                             "d_xy": 1e-9, "yaw_moment": 1e-7,

@@ -7,8 +7,8 @@ import pandas as pd
 import pytest
 
 from repro.config import load_config
-from repro.metrics import (G, METRICS, Assessment, Metric, assess, correlation, newton_residual, rms, sole_corners,
-                           zmp_inside_fraction)
+from repro.metrics import (G, METRICS, Assessment, Metric, assess, correlation, gaf_realisation, newton_residual, rms,
+                           sole_corners, zmp_command_error, zmp_inside_fraction)
 from repro.run import run_config
 from repro.traces import BASE_COLUMNS, read_meta
 
@@ -119,8 +119,15 @@ def _a(*passed, essential_first=True, claim="c"):
     return Assessment("s", claim, ms + [Metric("info", 1.0, "s")])
 
 
+def _with_sanity(a: Assessment, passed: bool) -> Assessment:
+    return Assessment(a.scenario, a.claim, a.metrics + [Metric("newton", 0.0, "", "x", passed, sanity=True)])
+
+
 @pytest.mark.parametrize("a, verdict", [
     (_a(True, True, True), "reproduced"),
+    (_with_sanity(_a(True, True, True), False), "reproduced"),  # a failed sanity check is not a failed claim
+    (_with_sanity(_a(True, False, False), True), "not reproduced"),  # nor does a passed one count as a claim
+    (Assessment("s", "c", _a(True, True).metrics, paper_figure=False), "not a paper figure"),
     (_a(True, True, False), "partly reproduced"),
     (_a(True, False, False), "not reproduced"),  # ran, but no criterion met
     (_a(False, True, True), "not reproduced"),  # the run did not complete
@@ -152,7 +159,11 @@ def test_squat_metrics_on_a_short_run(short_squat):
     names = [m.name for m in a.metrics]
     assert a.scenario == "squat" and a.claim
     assert a.metrics[0].essential and a.metrics[0].passed is False and a.verdict == "not reproduced"
-    assert len(a.criteria) == 8
+    assert len(a.criteria) == 10
+    assert [m.name for m in a.sanity_checks] == ["measured ZMP inside the support polygon",
+                                                  "Newton check, max over 0.1 s windows",
+                                                  "energy balance: max residual / energy flow"]
+    assert len(a.claims) == 7  # status, height (2), pitch, horizontal CoM, commanded ZMP, commanded GAF
     energy = a.metrics[names.index("energy balance: max residual / energy flow")]
     assert energy.passed and energy.value < 0.1  # % of the energy flow
     zmp = a.metrics[names.index("measured ZMP inside the support polygon")]
@@ -193,3 +204,31 @@ def test_metrics_are_registered_under_scenario_types():
 
     assert "squat" in METRICS
     assert set(METRICS) <= set(SCENARIOS), f"unknown scenario types: {set(METRICS) - set(SCENARIOS)}"
+
+
+def test_zmp_command_error_is_the_rms_distance_over_rows_with_both():
+    d = _blank(4)
+    d["zmp_x_cmd"], d["zmp_y_cmd"] = [0.0, 0.03, 0.0, np.nan], [0.0, 0.0, 0.04, 0.0]
+    err, n = zmp_command_error(d)
+    assert n == 3 and err == pytest.approx(np.sqrt((0.03 ** 2 + 0.04 ** 2) / 3))
+
+
+def _commanded(d: pd.DataFrame, realised: float) -> pd.DataFrame:
+    """Commanded reactions that the CoM motion of ``_free_body`` follows to the fraction ``realised``."""
+    f = d[["grf_x", "grf_y", "grf_z"]].to_numpy()
+    cmd = realised * f + (1 - realised) * np.array([0.0, 0.0, MASS * G])
+    cmd = np.vstack([cmd[1:], cmd[-1:]])  # row k's command acts over (t_k, t_k+1], the grf of row k + 1
+    d[["gaf_x_cmd", "gaf_y_cmd", "gaf_z_cmd"]] = cmd
+    return d
+
+
+def test_gaf_realisation_is_zero_when_the_motion_follows_the_command_and_one_when_it_ignores_it():
+    """Measured from the CoM's velocity (not from grf_*): a command the point mass obeys scores 0,
+    a constant command (the weight) that the forces ignore scores about 1."""
+    ratio, e, s = gaf_realisation(_commanded(_free_body(), 1.0), MASS, DT_LOG)
+    assert ratio < 1e-9 and s > 100.0
+    d = _free_body()
+    d[["gaf_x_cmd", "gaf_y_cmd"]] = 0.0
+    d["gaf_z_cmd"] = MASS * G + np.random.default_rng(1).normal(0.0, 1.0, len(d))
+    ratio, e, s = gaf_realisation(d, MASS, DT_LOG)
+    assert ratio > 10.0  # the error is the whole random force, the command barely changes

@@ -74,6 +74,15 @@ def walk_trace(cfg: dict, velocity=None, pushes=None) -> pd.DataFrame:
         d[f"{side}foot_contact"] = on.astype(float)
     d["zmp_x"] = np.where(stance == 0, d.lfoot_x, d.rfoot_x)
     d["zmp_y"] = np.where(stance == 0, d.lfoot_y, d.rfoot_y)
+    return realised(d)
+
+
+def realised(d: pd.DataFrame) -> pd.DataFrame:
+    """The trace with commanded forces that the ground realises exactly: the commanded ZMP is the measured
+    one, and row k's commanded reaction is the mean ground force over the next period (t_k, t_k+1]."""
+    d["zmp_x_cmd"], d["zmp_y_cmd"] = d.zmp_x, d.zmp_y
+    grf = d[["grf_x", "grf_y", "grf_z"]].to_numpy()
+    d[["gaf_x_cmd", "gaf_y_cmd", "gaf_z_cmd"]] = np.vstack([grf[1:], grf[-1:]])
     return d
 
 
@@ -192,15 +201,58 @@ def _ramp_then(v_final: float):
     return v
 
 
+def _speed_variants(speeds=(0.7, 1.3)):
+    """Fig. 12's extra runs (repro.metrics.walking_variants), synthetic walks reaching each asked speed."""
+    out = {}
+    for v in speeds:
+        cfg = _config("speed_walking", [f"scenario.speed={v:g}"])
+        out[f"speed{v:g}"] = (walk_trace(cfg, _ramp_then(v)), _meta(cfg, cfg["duration"]))
+    return out
+
+
 @pytest.mark.parametrize("v_final, ok", [(1.0, True), (1.08, True), (0.85, False), (1.15, False)])
 def test_speed_walking_is_judged_over_the_last_2_s(v_final, ok):
     cfg = _config("speed_walking")
-    a = assess(walk_trace(cfg, _ramp_then(v_final)), _meta(cfg, cfg["duration"]))
+    a = assess(walk_trace(cfg, _ramp_then(v_final)), _meta(cfg, cfg["duration"]), _speed_variants())
     m = _by_name(a)
     assert m[SPEED_LAST].value == pytest.approx(v_final, abs=1e-12) and m[SPEED_LAST].passed is ok
-    assert m[PUSHES].passed is None and m[PUSHES].value == 1  # Fig. 12's push: for information
+    assert m[PUSHES].passed is True and m[PUSHES].value == 1  # Fig. 12's push is a claim: it must be applied
     assert m["mean step length"].value == pytest.approx(0.5 * v_final, abs=1e-9)
-    assert a.verdict == ("reproduced" if ok else "partly reproduced")
+    assert a.verdict == ("reproduced" if ok else "partly reproduced"), [(x.name, x.passed) for x in a.claims]
+
+
+@pytest.mark.parametrize("speeds, missing", [((0.7, 1.3), None), ((0.9, 1.3), "0.7"), ((0.7,), "1.3")])
+def test_fig12_asks_the_same_config_for_other_speeds(speeds, missing):
+    """A gait that walks 0.9 m/s when asked for 0.7, or a variant that was not run, fails that claim."""
+    cfg = _config("speed_walking")
+    runs = _speed_variants(speeds)
+    if speeds == (0.9, 1.3):  # the 0.7 m/s run walks at 0.9 m/s
+        runs["speed0.7"] = runs.pop("speed0.9")
+    a = assess(walk_trace(cfg, _ramp_then(1.0)), _meta(cfg, cfg["duration"]), runs)
+    other = {x.name: x for x in a.claims if x.name.startswith("asked for")}
+    assert len(other) == 2
+    failed = [n for n, x in other.items() if not x.passed]
+    assert failed == ([] if missing is None else [f"asked for {missing} m/s: mean forward CoM speed over the last 2 s"])
+    assert a.verdict == ("reproduced" if missing is None else "partly reproduced")
+
+
+def test_fig12_without_the_push_is_not_reproduced():
+    """The verdict counts Fig. 12's push: a run without it fails the push claim."""
+    cfg = _config("speed_walking")
+    a = assess(walk_trace(cfg, _ramp_then(1.0), pushes=[]), _meta(cfg, cfg["duration"]), _speed_variants())
+    assert _by_name(a)[PUSHES].passed is False and a.verdict == "partly reproduced"
+
+
+def test_a_ground_that_does_not_realise_the_command_fails_both_command_claims():
+    cfg = _config("push_walking")
+    d = walk_trace(cfg)
+    d["zmp_x_cmd"] = d.zmp_x + 0.05  # the CoP 5 cm behind the commanded one
+    d["gaf_z_cmd"] = d.gaf_z_cmd + 300.0 * np.sin(2 * np.pi * d.t)  # a commanded change the ground ignores
+    m = _by_name(assess(d, _meta(cfg, cfg["duration"])))
+    assert m["measured ZMP vs ZMP of the commanded contact forces, RMS"].value == pytest.approx(0.05)
+    assert m["measured ZMP vs ZMP of the commanded contact forces, RMS"].passed is False
+    g = m["ground reaction: RMS error / RMS commanded change"]
+    assert g.passed is False and g.value > 0.9
 
 
 def test_speed_walking_that_fell_reports_its_last_2_s_and_fails():
@@ -265,14 +317,15 @@ def stand_trace(cfg: dict, direction_deg: float | None = None) -> pd.DataFrame:
     d["grf_z"] = MASS * G
     d["lfoot_y"], d["rfoot_y"] = 0.09, -0.09
     d["lfoot_contact"] = d["rfoot_contact"] = 1.0
-    return d
+    return realised(d)
 
 
 def test_a_standing_push_as_configured_is_reproduced():
     cfg = _config("stand_push", ["scenario.push_direction=135"])
     a = assess(stand_trace(cfg), _meta(cfg, cfg["duration"]))
     m = _by_name(a)
-    assert a.verdict == "reproduced" and a.claim.startswith("Not a paper figure")
+    assert a.verdict == "not a paper figure" and a.claim.startswith("Not a paper figure")
+    assert all(x.passed for x in a.criteria), [(x.name, x.passed) for x in a.criteria]
     assert m[PUSHES].value == 1 and "200 N towards 135 deg at 1.000 s for 0.100 s" in m[PUSHES].note
     assert m["Newton check, max over 0.1 s windows"].value < 1e-9
 

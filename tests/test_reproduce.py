@@ -116,7 +116,10 @@ def test_report_numbers_are_the_metrics_of_the_trace(project):
         assert re.search(rf"\| {re.escape(m.name)} \| {re.escape(m.value_text())} \|", text), m.name
     # a 0.3 s run fails the 10 s criterion: the verdict says so, in the section and in the summary table
     assert a.verdict == "not reproduced"
-    assert "**Verdict: not reproduced.**" in text and "| [tiny](#tiny) | Figs. 6-7 | not reproduced |" in text
+    assert "**Verdict: not reproduced** (" in text and "| [tiny](#tiny) | Figs. 6-7 | not reproduced |" in text
+    held = sum(bool(m.passed) for m in a.claims)
+    assert f"({held} / {len(a.claims)} claims hold; sanity checks " in text
+    assert "Sanity checks of the simulation" in text
     assert "No stored reference yet (`repro regress tiny --update` makes one)" in text
 
 

@@ -27,6 +27,10 @@ columns:
     tolerance: 5.0
     unit: N
     reason: "ground reaction: 0.7 % of the weight m g = 736 N"
+  - pattern: "gaf_*_cmd"
+    tolerance: 5.0
+    unit: N
+    reason: "commanded ground reaction (-sum f_S): like grf_*, 0.7 % of the weight m g = 736 N"
   - pattern: "push_*"
     tolerance: 1.0
     unit: N

@@ -72,3 +72,23 @@ def centre_of_pressure(forces: np.ndarray, points: np.ndarray) -> np.ndarray:
     """(x, y) of the centre of pressure of vertical forces at points, eq. 8 (m)."""
     fz = np.asarray(forces)[:, 2]
     return (np.asarray(points)[:, :2] * fz[:, None]).sum(axis=0) / fz.sum()
+
+
+COMMAND_COLUMNS = ["zmp_x_cmd", "zmp_y_cmd", "gaf_x_cmd", "gaf_y_cmd", "gaf_z_cmd"]
+"""Trace columns of the contact forces a tick commands (shared/CONTRACT.md): the ZMP of the commanded
+forces (after eqs. 15 and 21, and the QP when it runs), m, and the ground reaction on the robot they
+ask for, -sum_j f_Sj (N, world frame); NaN for a controller that commands no contact force."""
+
+
+def command_values(f_S: np.ndarray, points: np.ndarray) -> list[float]:
+    """The COMMAND_COLUMNS of a tick's commanded forces on the ground ``f_S`` (alpha x 3, N) at ``points`` (m).
+
+    The ZMP is their centre of pressure (eq. 8), NaN when they press the ground with 1 N or less;
+    the reaction is -sum f_S. Empty ``f_S``: all NaN.
+    """
+    f = np.asarray(f_S, dtype=float).reshape(-1, 3)
+    if not len(f):
+        return [np.nan] * len(COMMAND_COLUMNS)
+    total = f.sum(axis=0)
+    zmp = centre_of_pressure(f, np.asarray(points)) if -total[2] > 1.0 else np.full(2, np.nan)
+    return [float(zmp[0]), float(zmp[1]), *(-total).tolist()]

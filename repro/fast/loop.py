@@ -26,6 +26,7 @@ import numba
 import numpy as np
 from numpy.linalg import LinAlgError
 
+from repro.control.distribution import COMMAND_COLUMNS, command_values
 from repro.control.qp import TRACE_COLUMNS as QP_COLUMNS, qp_columns
 from repro.errors import ConfigError
 from repro.fast import contact as fc
@@ -359,7 +360,7 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
     ib.torso[:], ib.ankles[:], ib.hat[:] = torso, ankles, skel.getBodyNode("hat").getIndexInSkeleton()
     dims = np.array([nb, nd, n, nf, ncf], dtype=np.int64)
     active = np.zeros(nc, dtype=np.bool_)
-    columns = trace_columns(robot.joint_names, list(QP_COLUMNS) + energy.COLUMNS + list(scenario.extra_columns))
+    columns = trace_columns(robot.joint_names, list(QP_COLUMNS) + COMMAND_COLUMNS + energy.COLUMNS + list(scenario.extra_columns))
     fall = [(skel.getBodyNode(name).getIndexInSkeleton(), name) for name in FALL_BODIES if skel.getBodyNode(name) is not None]
     refs_buf, flo, floating, row, book, gen = fb.refs, fb.flo, ib.floating, fb.row, fb.book, fb.gen
     support = ()
@@ -424,6 +425,7 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
             r = row.tolist()
             rows.append(np.array([t, *r[:6], *refs.com, refs.com_velocity[0], *r[6:16], *refs.torso_rpy, *r[16:38],
                                   *scenario.swing_target(), *r[38:], *qp_columns(qp, cfg.controller.qp.log_timing),
+                                  *command_values(fb.f_S[:int(fb.scalars[S_ALPHA])], fb.points[:int(fb.scalars[S_ALPHA])]),
                                   e - e0, *book[:4].tolist(), *scenario.extra_values()]))
             reason = fall_reason(fb.com, com0_z, ((name, fb.T[b, 2, 3]) for b, name in fall), dq)
             if reason is not None:
