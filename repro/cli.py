@@ -114,6 +114,33 @@ def plot(name: str = typer.Argument(..., help="config name, e.g. squat"),
 
 
 @app.command()
+def animate(name: str = typer.Argument(..., help="config name of the run, e.g. squat (for the defaults and a check of meta.json)"),
+            run_dir: Optional[Path] = typer.Option(None, "--run", help="a run folder (default: runs/NAME)"),
+            out: Optional[Path] = typer.Option(None, "--out", help="the GIF to write (default: figures/movies/NAME.gif)"),
+            fps: int = typer.Option(25, "--fps", help="frames per second of simulated time (must divide 100)")):
+    """Write a real-time GIF movie of a run from its trace: side, front and top views (docs/movies.md)."""
+    from repro.plots.movie import animate as make_movie, movie_summary, progress_lines
+
+    run_dir = run_dir or REPO_ROOT / "runs" / name
+    out = out or REPO_ROOT / "figures" / "movies" / f"{name}.gif"
+    with Progress(TextColumn(f"[bold]animate {name}"), BarColumn(), TextColumn("{task.completed}/{task.total} frames"),
+                  TimeRemainingColumn(), console=console, transient=True, disable=not console.is_terminal) as bar:
+        task = bar.add_task(name, total=None)
+        plain = progress_lines(say, f"animate {name}")
+
+        def progress(done: int, total: int) -> None:
+            bar.update(task, completed=done, total=total)
+            if not console.is_terminal:
+                plain(done, total)
+
+        try:
+            movie = make_movie(run_dir, out, fps=fps, progress=progress, name=name)
+        except ReproError as exc:
+            _fail(str(exc))
+    say(movie_summary(movie))
+
+
+@app.command()
 def sweep(config: Path = typer.Argument(..., help="a run config (configs/squat.yaml) or a study (configs/studies/NAME.yaml)"),
           grid: Optional[List[str]] = typer.Option(None, "--grid", help="a grid axis, key.path=v1,v2,... (repeatable)"),
           set_: Optional[List[str]] = typer.Option(None, "--set", help="a fixed override for every cell, e.g. --set duration=6"),

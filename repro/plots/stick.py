@@ -100,16 +100,22 @@ class StickFigure:
 
     def _draw_foot(self, ax, P, side, view, xy, lw) -> None:
         """A foot as the triangle ankle-heel-toe (side view) or ankle-inner-outer (front view)."""
-        c = P[f"{side}_sole_corners"]  # heel-right, heel-left, toe-left, toe-right
-        if view == "side":
-            ends = np.vstack([(c[0] + c[1]) / 2, (c[2] + c[3]) / 2])
-        else:
-            ends = np.vstack([(c[0] + c[3]) / 2, (c[1] + c[2]) / 2])
-        tri = np.vstack([P[f"{side}_foot"], ends])
+        tri, ends = foot_points(P, side, view)
         x, y = xy(tri)
         ax.fill(x, y, facecolor=SOLE_FILL, edgecolor=LIMB_COLOUR[side], lw=0.6 * lw, zorder=LIMB_ZORDER[side] - 0.5)
         x, y = xy(ends)
         ax.plot(x, y, color=LIMB_COLOUR[side], lw=2.0 * lw, solid_capstyle="butt", zorder=LIMB_ZORDER[side])
+
+
+def foot_points(P: dict[str, np.ndarray], side: str, view: str) -> tuple[np.ndarray, np.ndarray]:
+    """World points (m) of a drawn foot: the triangle ankle-heel-toe (side view) or ankle-inner-outer
+    (front view), 3 x 3, and the sole's two ends of that triangle, 2 x 3."""
+    c = P[f"{side}_sole_corners"]  # heel-right, heel-left, toe-left, toe-right
+    if view == "side":
+        ends = np.vstack([(c[0] + c[1]) / 2, (c[2] + c[3]) / 2])
+    else:
+        ends = np.vstack([(c[0] + c[3]) / 2, (c[1] + c[2]) / 2])
+    return np.vstack([P[f"{side}_foot"], ends]), ends
 
 
 def _circle(centre, radius, **kw):
