@@ -144,6 +144,9 @@ def _figure_lines(figures: list[Path], base: Path) -> list[str]:
     others = [p for p in figures if p not in shown]
     lines = []
     for p in shown:
+        if p.suffix.lower() == ".gif":  # a movie (repro.plots.movie), in real time
+            lines += [f"**Movie** ([{p.name}]({_rel(p, base)}), real time): side, front and top views with the CoM, "
+                      "both ZMPs, the support polygon, the contact force and the pushes.", ""]
         lines += [f"![{p.stem}]({_rel(p, base)})", ""]
     if others:
         lines += ["Other figure files: " + ", ".join(f"[{p.name}]({_rel(p, base)})" for p in others), ""]

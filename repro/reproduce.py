@@ -3,7 +3,8 @@
 Stages, each a function: ``discover_configs`` (the registry: every ``configs/*.yaml``), ``plan``
 (which runs are cached), ``execute`` (the others, in a process pool over the machine's cores,
 each a ``repro.run.run_config`` into ``runs/<name>/``), ``make_figures`` (through
-``repro.plots.FIGURES``), and ``repro.report.write_report``.
+``repro.plots.FIGURES``), ``make_movies`` (``figures/movies/<name>.gif`` per paper-figure config,
+``repro.plots.movie``), and ``repro.report.write_report``.
 
 Cache: a run folder is reused when its ``cache.json`` (beside ``meta.json``) holds the same key,
 the SHA-256 of four parts: the resolved config; the repro source files the run imported (their
@@ -278,6 +279,36 @@ def make_figures(jobs: list[Job], figures_dir: Path = FIGURES_DIR, log: Callable
     return figures, errors
 
 
+def make_movies(jobs: list[Job], movies_dir: Path, log: Callable[[str], None] = print) -> tuple[dict[str, Path], list[str]]:
+    """``movies_dir/<name>.gif`` (repro.plots.movie) for each paper-figure config (those in repro.plots.FIGURES) that has a trace."""
+    movies: dict[str, Path] = {}
+    errors: list[str] = []
+    try:
+        from repro.plots import FIGURES
+        from repro.plots.movie import MAX_BYTES, animate, movie_summary, progress_lines
+    except Exception as exc:
+        msg = f"repro.plots.movie failed to import ({type(exc).__name__}: {exc}): no movies made"
+        log(msg)
+        return movies, [msg]
+    for j in jobs:
+        if j.name not in FIGURES or j.status == "error" or not (j.run_dir / "trace.csv").is_file():
+            continue
+        try:
+            movie = animate(j.run_dir, Path(movies_dir) / f"{j.name}.gif", progress=progress_lines(log, f"movie {j.name}"))
+        except Exception as exc:
+            msg = f"{j.name}: movie failed: {type(exc).__name__}: {exc}"
+            log(msg)
+            errors.append(msg)
+            continue
+        movies[j.name] = movie.path
+        log(movie_summary(movie).replace(str(movie.path), _shown(movie.path)))
+        if movie.size_bytes > MAX_BYTES:
+            msg = f"{_shown(movie.path)}: {movie.size_bytes / 2 ** 20:.2f} MiB, over the {MAX_BYTES / 2 ** 20:g} MiB a movie may take"
+            log(msg)
+            errors.append(msg)
+    return movies, errors
+
+
 # --- the whole thing -------------------------------------------------------------------------------
 @dataclass
 class Summary:
@@ -320,6 +351,10 @@ def reproduce_all(config_dir: Path = CONFIG_DIR, runs_dir: Path = RUNS_DIR, figu
     if run:
         execute(jobs, workers, overrides, log)
     figures, errors = make_figures(jobs, figures_dir, log)
+    movies, movie_errors = make_movies(jobs, Path(figures_dir) / "movies", log)
+    for name, path in movies.items():
+        figures[name].append(path)  # the report shows it after the figures
+    errors += movie_errors
     errors = [f"{j.name}: {j.error}" for j in jobs if j.error] + errors
     report = write_report(jobs, figures, report_path, reference_dir)
     log(f"wrote {_shown(report)} ({len(jobs)} config(s), {time.perf_counter() - t0:.1f} s)")

@@ -180,3 +180,24 @@ def test_the_same_trace_gives_the_same_bytes(run_dir, tmp_path):
 def test_every_pixel_is_a_palette_colour(movie):
     colours = {tuple(c) for f in _frames(movie)[::10] for c in np.unique(np.asarray(f).reshape(-1, 3), axis=0)}
     assert colours <= set(PALETTE.values())
+
+
+# --- reproduce-all and the report --------------------------------------------------------------
+
+def test_reproduce_all_makes_a_movie_per_paper_figure_config_and_the_report_shows_it(run_dir, tmp_path, monkeypatch):
+    import repro.plots.movie as movie_module
+    from repro.report import _figure_lines
+    from repro.reproduce import Job, make_movies
+
+    jobs = [Job("squat", REPO / "configs" / "squat.yaml", run_dir, DURATION, None, None, None, status="ok"),
+            Job("tiny", REPO / "configs" / "squat.yaml", run_dir, DURATION, None, None, None, status="ok")]
+    logs: list[str] = []
+    movies, errors = make_movies(jobs, tmp_path / "movies", logs.append)
+    assert list(movies) == ["squat"] and not errors  # "tiny" has no paper figure: no movie
+    assert Image.open(tmp_path / "movies" / "squat.gif").n_frames == 51
+    assert any(m.startswith("movie squat: ") and m.endswith("frames") for m in logs)  # progress lines
+    lines = _figure_lines([movies["squat"]], tmp_path)
+    assert "![squat](movies/squat.gif)" in lines and any(ln.startswith("**Movie** ([squat.gif]") for ln in lines)
+    monkeypatch.setattr(movie_module, "MAX_BYTES", 1000)
+    _, errors = make_movies(jobs[:1], tmp_path / "movies", logs.append)
+    assert len(errors) == 1 and "over the" in errors[0] and "squat.gif" in errors[0]
