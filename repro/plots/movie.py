@@ -49,7 +49,7 @@ from repro.errors import ReproError
 from repro.model.kinematics import body_positions
 from repro.model.robot import SIDES
 from repro.plots.common import Run, read_run
-from repro.plots.stick import BASE_POSE_COLUMNS, HEAD_BODIES, HEAD_RADIUS, LIMB_COLOUR, StickFigure, foot_points, side_of
+from repro.plots.stick import BASE_POSE_COLUMNS, HEAD_BODIES, HEAD_RADIUS, StickFigure, foot_points, side_of
 from repro.plots.walking import Push, log_period, push_intervals
 from repro.traces import atomic_write
 
