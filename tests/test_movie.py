@@ -45,10 +45,12 @@ def movie(run_dir, tmp_path_factory) -> Path:
     return out
 
 
-def _frames(path: Path) -> list[Image.Image]:
+def _frames(path: Path, every: int = 1) -> list[Image.Image]:
+    """Every ``every``-th frame of a GIF, as RGB (the first and, with every=-1, only the last)."""
     im = Image.open(path)
+    ks = [im.n_frames - 1] if every == -1 else range(0, im.n_frames, every)
     out = []
-    for k in range(im.n_frames):
+    for k in ks:
         im.seek(k)
         out.append(im.convert("RGB"))
     return out
@@ -83,8 +85,8 @@ def test_the_movie_has_duration_times_fps_frames_each_one_frame_period_long(movi
 
 
 def test_another_frame_rate_gives_its_own_frame_count(run_dir, tmp_path):
-    m = animate(run_dir, tmp_path / "m10.gif", fps=10)
-    assert m.frames == Image.open(m.path).n_frames == frame_count(DURATION, 10) == 21
+    m = animate(_first_seconds(run_dir, tmp_path, 1.0), tmp_path / "m10.gif", fps=10)
+    assert m.frames == Image.open(m.path).n_frames == frame_count(1.0, 10) == 11
 
 
 # --- what is drawn where -----------------------------------------------------------------------
@@ -99,7 +101,7 @@ def _centroid(img: Image.Image, colour, box) -> np.ndarray:
 
 def test_the_first_frames_com_marker_is_where_the_trace_puts_it(movie, run_dir):
     trace = pd.read_csv(run_dir / "trace.csv")
-    first = _frames(movie)[0]
+    first = _frames(movie, every=10 ** 6)[0]
     row_of = lambda z: HEIGHT_PX - (z - Z_RANGE[0]) * SCALE_PX  # px from the top; the views' bottom is the image's
     ground = row_of(0.0)
     # Independent of the drawing code: the side view spans columns 0-210 and the front view 212-332 at
@@ -114,7 +116,7 @@ def test_the_first_frames_com_marker_is_where_the_trace_puts_it(movie, run_dir):
 
 def test_the_top_view_shows_the_gcom_at_the_trace_com(movie, run_dir):
     trace = pd.read_csv(run_dir / "trace.csv")
-    last = _frames(movie)[-1]
+    last = _frames(movie, every=-1)[0]
     found = _centroid(last, PALETTE["com"], (336, 124, 476, 264))  # the top view: 140 px square, 6 px above the bottom
     centre = 0.5 * (trace[["com_x", "com_y"]].min() + trace[["com_x", "com_y"]].max())
     dx, dy = (trace[["com_x", "com_y"]].iloc[-1] - centre) * 300.0  # TOP_SCALE_PX
@@ -141,6 +143,16 @@ def test_a_short_push_stays_on_screen_for_the_hold_and_is_marked_as_ended():
 
 
 # --- bad input -----------------------------------------------------------------------------------
+
+def _first_seconds(run_dir: Path, tmp_path: Path, seconds: float) -> Path:
+    """A copy of the run cut to its first ``seconds`` (a short movie for the slower paths)."""
+    d = tmp_path / "short" / run_dir.name
+    d.mkdir(parents=True)
+    shutil.copy(run_dir / "meta.json", d / "meta.json")
+    trace = pd.read_csv(run_dir / "trace.csv")
+    trace[trace["t"] <= seconds + 1e-9].to_csv(d / "trace.csv", index=False)
+    return d
+
 
 def _without(run_dir: Path, tmp_path: Path, column: str) -> Path:
     d = tmp_path / f"no_{column}"
@@ -178,8 +190,9 @@ def test_the_same_trace_gives_the_same_bytes(run_dir, tmp_path):
 
 
 def test_every_pixel_is_a_palette_colour(movie):
-    colours = {tuple(c) for f in _frames(movie)[::10] for c in np.unique(np.asarray(f).reshape(-1, 3), axis=0)}
-    assert colours <= set(PALETTE.values())
+    packed = lambda rgb: (np.asarray(rgb, dtype=np.int64) * [65536, 256, 1]).sum(axis=-1)
+    colours = set(np.unique(np.concatenate([packed(f).ravel() for f in _frames(movie, every=10)])).tolist())
+    assert colours <= set(packed(list(PALETTE.values())).tolist())
 
 
 # --- reproduce-all and the report --------------------------------------------------------------
@@ -189,12 +202,13 @@ def test_reproduce_all_makes_a_movie_per_paper_figure_config_and_the_report_show
     from repro.report import _figure_lines
     from repro.reproduce import Job, make_movies
 
-    jobs = [Job("squat", REPO / "configs" / "squat.yaml", run_dir, DURATION, None, None, None, status="ok"),
-            Job("tiny", REPO / "configs" / "squat.yaml", run_dir, DURATION, None, None, None, status="ok")]
+    short = _first_seconds(run_dir, tmp_path, 0.4)
+    jobs = [Job("squat", REPO / "configs" / "squat.yaml", short, 0.4, None, None, None, status="ok"),
+            Job("tiny", REPO / "configs" / "squat.yaml", short, 0.4, None, None, None, status="ok")]
     logs: list[str] = []
     movies, errors = make_movies(jobs, tmp_path / "movies", logs.append)
     assert list(movies) == ["squat"] and not errors  # "tiny" has no paper figure: no movie
-    assert Image.open(tmp_path / "movies" / "squat.gif").n_frames == 51
+    assert Image.open(tmp_path / "movies" / "squat.gif").n_frames == frame_count(0.4, 25) == 11
     assert any(m.startswith("movie squat: ") and m.endswith("frames") for m in logs)  # progress lines
     lines = _figure_lines([movies["squat"]], tmp_path)
     assert "![squat](movies/squat.gif)" in lines and any(ln.startswith("**Movie** ([squat.gif]") for ln in lines)
