@@ -7,6 +7,7 @@ Defaults are the paper's values (Sec. V-A) wherever the paper gives one.
 from __future__ import annotations
 
 import copy
+import typing
 from pathlib import Path
 from typing import Annotated, Literal, Union
 
@@ -19,8 +20,18 @@ Pos = Annotated[float, Field(gt=0)]
 NonNeg = Annotated[float, Field(ge=0)]
 
 
+def _numeric(annotation) -> bool:
+    """True when a field's annotation takes numbers (float, int, their lists, optionally None), not bool."""
+    if annotation in (float, int):
+        return True
+    return any(_numeric(a) for a in typing.get_args(annotation) if a is not type(None))
+
+
 class Section(BaseModel):
-    model_config = ConfigDict(extra="forbid", validate_assignment=True)
+    """A config section: unknown keys rejected; every number finite (no NaN, inf; ``boolean_numbers``
+    rejects booleans given for numbers)."""
+
+    model_config = ConfigDict(extra="forbid", validate_assignment=True, allow_inf_nan=False)
 
 
 def F(default, unit: str, **kw):
@@ -39,7 +50,7 @@ class ContactCfg(Section):
 
 
 class SimCfg(Section):
-    physics_step: float = F(0.0005, "s", gt=0, le=0.01)
+    physics_step: float = F(0.0005, "s", ge=1e-5, le=0.01)
     control_period: float = F(0.001, "s", gt=0, le=0.05)
     log_period: float = F(0.005, "s", gt=0)
     contact: ContactCfg = ContactCfg()
@@ -214,11 +225,14 @@ class WalkingScenario(Section):
 ScenarioCfg = Annotated[Union[SquatScenario, ReachScenario, StandPushScenario, WalkingScenario], Field(discriminator="type")]
 
 
+MAX_DURATION = 3600.0  # s: an hour of simulated time (the longest shipped config runs 22 s)
+
+
 class Config(Section):
     name: str = F(..., "config name, also the reference trace's name")
     description: str = F("", "one line on what paper figure it reproduces")
     model: str = F("model_i", "model name or URDF path")
-    duration: float = F(..., "s", gt=0)
+    duration: float = F(..., "s", gt=0, le=MAX_DURATION)
     sim: SimCfg = SimCfg()
     initial: InitialCfg = InitialCfg()
     controller: ControllerCfg = ControllerCfg()
@@ -226,6 +240,47 @@ class Config(Section):
 
 
 SCENARIOS = {m.model_fields["type"].default: m for m in (SquatScenario, ReachScenario, StandPushScenario, WalkingScenario)}
+
+
+def _models_in(annotation) -> list[type[BaseModel]]:
+    """The config sections an annotation holds (a section, a list of them, optionally None)."""
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return [annotation]
+    return [m for a in typing.get_args(annotation) for m in _models_in(a)]
+
+
+def boolean_numbers(raw, model: type[BaseModel] = None, path: str = "") -> tuple[str, object] | None:
+    """The first (dotted path, value) where the raw mapping gives a boolean for a number field, or None.
+
+    YAML reads ``true`` as a boolean, which pydantic would take as 1.0; a number field never
+    means a switch, so it is bad input (``_numeric``). Walks the sections the schema knows.
+    """
+    model = model or Config
+    if not isinstance(raw, dict):
+        return None
+    if model is Config and isinstance(raw.get("scenario"), dict) and raw["scenario"].get("type") in SCENARIOS:
+        hit = boolean_numbers(raw["scenario"], SCENARIOS[raw["scenario"]["type"]], "scenario.")
+        if hit is not None:
+            return hit
+    for key, value in raw.items():
+        info = model.model_fields.get(key) if isinstance(key, str) else None
+        if info is None or (model is Config and key == "scenario"):
+            continue
+        where = f"{path}{key}"
+        if _numeric(info.annotation):
+            if isinstance(value, bool):
+                return where, value
+            if isinstance(value, list):
+                for i, v in enumerate(value):
+                    if isinstance(v, bool):
+                        return f"{where}.{i}", v
+        for sub in _models_in(info.annotation):
+            items = value if isinstance(value, list) else [value]
+            for i, item in enumerate(items):
+                hit = boolean_numbers(item, sub, f"{where}.{i}." if isinstance(value, list) else f"{where}.")
+                if hit is not None:
+                    return hit
+    return None
 
 
 def _unit_of(loc: tuple) -> str:
@@ -325,6 +380,9 @@ def config_from_dict(raw: dict, source: str = "<config>", overrides: list[str] |
     raw = copy.deepcopy(raw)
     for key, value in parse_overrides(overrides or [], source):
         set_path(raw, key, value, source)
+    hit = boolean_numbers(raw)
+    if hit is not None:
+        raise ConfigError(f"{source}: {hit[0]} = {hit[1]!r}: must be a number, not a boolean")
     try:
         cfg = Config.model_validate(raw)
     except ValidationError as err:

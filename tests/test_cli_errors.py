@@ -27,6 +27,20 @@ CASES = [
     ("missing file", lambda d: (d / "nope.yaml", []), "config file not found"),
     ("bad --set path", lambda d: (SQUAT, ["controller.com.nope=3"]), "controller.com.nope"),
     ("bad --set value", lambda d: (SQUAT, ["sim.physics_step=-1"]), "sim.physics_step"),
+    # every number finite and a number (issue 22): NaN, inf, booleans, overflowing text
+    ("--set inf", lambda d: (SQUAT, ["duration=inf"]), "duration"),
+    ("--set .inf", lambda d: (SQUAT, ["controller.com.kp_z=.inf"]), "controller.com.kp_z"),
+    ("--set -.inf", lambda d: (SQUAT, ["controller.gaf.fz_min=-.inf"]), "controller.gaf.fz_min"),
+    ("--set nan", lambda d: (SQUAT, ["controller.com.kp_z=.nan"]), "controller.com.kp_z"),
+    ("--set 1e400", lambda d: (SQUAT, ["controller.com.kd_z=1e400"]), "controller.com.kd_z"),
+    ("--set true for a number", lambda d: (SQUAT, ["controller.com.kp_z=true"]), "controller.com.kp_z"),
+    ("--set true for an int", lambda d: (SQUAT, ["controller.qp.cone_faces=true"]), "controller.qp.cone_faces"),
+    ("--set true in a list", lambda d: (SQUAT, ["initial.com_velocity=[0, true, 0]"]), "initial.com_velocity.1"),
+    ("file .nan", lambda d: (_broken(d, "kp_z: 5000.0", "kp_z: .nan"), []), "controller.com.kp_z"),
+    ("file .inf", lambda d: (_broken(d, "duration: 10.0", "duration: .inf"), []), "duration"),
+    ("file boolean", lambda d: (_broken(d, "z_amplitude: 0.05", "z_amplitude: yes"), []), "scenario.z_amplitude"),
+    ("duration beyond an hour", lambda d: (SQUAT, ["duration=1e9"]), "duration"),
+    ("physics step too small to end", lambda d: (SQUAT, ["sim.physics_step=1.0e-9"]), "sim.physics_step"),
 ]
 
 
@@ -48,3 +62,14 @@ def test_list_names_every_shipped_config():
     assert res.exit_code == 0
     names = {ln.split()[0] for ln in res.output.splitlines() if ln.strip()}
     assert names == {p.stem for p in SQUAT.parent.glob("*.yaml")}
+
+
+@pytest.mark.parametrize("grid", ["controller.com.kp_z=100,.inf", "controller.com.kp_z=100,.nan",
+                                  "controller.com.kp_z=true,100", "duration=1,inf"])
+def test_a_non_finite_or_boolean_grid_value_is_refused_before_any_cell_runs(tmp_path, grid):
+    out = tmp_path / "sweep"
+    res = runner.invoke(app, ["sweep", str(SQUAT), "--grid", grid, "--out", str(out)])
+    assert res.exit_code == 2, res.output
+    lines = [ln for ln in res.output.strip().splitlines() if ln.strip()]
+    assert len(lines) == 1 and str(SQUAT) in lines[0] and grid.split("=")[0] in lines[0], res.output
+    assert not out.exists()
