@@ -44,17 +44,20 @@ def _progress_run(cfg, out: Path, controller: str | None = None):
 
 @app.command()
 def run(config: Path = typer.Argument(..., help="a YAML config, e.g. configs/squat.yaml"),
-        out: Path = typer.Option(..., "--out", help="output folder for trace.csv and meta.json"),
+        out_text: str = typer.Option(..., "--out", metavar="DIR", help="output folder for trace.csv and meta.json"),
         set_: Optional[List[str]] = typer.Option(None, "--set", help="override, e.g. --set duration=2"),
         controller: Optional[str] = typer.Option(None, "--controller", metavar="MODULE:NAME",
-                                                 help="another controller's factory, e.g. repro.control.custom:JointPD (default: the paper's)")):
+                                                 help="another controller's factory, e.g. repro.control.custom:JointPD (default: the paper's)"),
+        force: bool = typer.Option(False, "--force", help="replace an earlier run in OUT (once the new files are complete)")):
     """Run one simulation; writes OUT/trace.csv and OUT/meta.json."""
     from repro.config import load_config
     from repro.control.custom import make_controller
     from repro.model.robot import load_robot
+    from repro.traces import check_out_dir
 
     try:
         cfg = load_config(config, set_ or [])
+        out = check_out_dir(out_text, force)  # before the run: a run is never lost to a bad --out
         robot = load_robot(cfg.model)  # a broken model is bad input: fail before writing anything
         if controller is not None:
             make_controller(robot, cfg, controller)  # likewise a controller that cannot be made
@@ -65,6 +68,8 @@ def run(config: Path = typer.Argument(..., help="a YAML config, e.g. configs/squ
         res = _progress_run(cfg, out, controller)
     except ReproError as exc:
         _fail(str(exc))
+    except OSError as exc:  # the folder went away or filled up during the run
+        _fail(f"--out {out}: could not write the run: {exc.strerror or exc}", 1)
     wall = res.meta["wall_time_s"]
     say(f"wrote {out / 'trace.csv'} and {out / 'meta.json'}: status {res.status}, t_end {res.t_end:.3f} s, "
                   f"wall {wall:.1f} s" + (f" ({res.fall_reason})" if res.fall_reason else ""))
@@ -128,6 +133,7 @@ def sweep(config: Path = typer.Argument(..., help="a run config (configs/squat.y
     from repro.control.custom import load_factory
     from repro.studies import plan_sweep
     from repro.sweep import run_sweep
+    from repro.traces import check_out_dir
 
     try:
         plan = plan_sweep(config, grid or [], set_ or [], seeds)
@@ -146,6 +152,10 @@ def sweep(config: Path = typer.Argument(..., help="a run config (configs/squat.y
         if plan.study is None:
             _fail(f"{config}: --out DIR is required (only a study file has a default)")
         out = REPO_ROOT / "runs" / "studies" / plan.study.name
+    try:
+        check_out_dir(out, run_files=())  # a sweep resumes in its folder: only a file or an unwritable place is bad
+    except ConfigError as exc:
+        _fail(str(exc))
     where = f"on {scheduler}" if scheduler else f"on {workers or 'one per core'} local workers"
     say(f"read {config}; {len(plan.cells)} cells over {', '.join(plan.keys)} into {out}, {where}")
     counts: dict = {}

@@ -27,7 +27,7 @@ from repro.model.robot import load_robot
 from repro.scenarios import SCENARIOS
 from repro.sim.dart_contact import REST_PENETRATION
 from repro.sim.world import Simulation
-from repro.traces import trace_columns, write_meta, write_trace
+from repro.traces import trace_columns, write_run
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
 FALL_BODIES = ("pelvis", "hat", "left_thigh", "right_thigh", "left_shank", "right_shank")
@@ -242,6 +242,5 @@ def run_config(cfg: Config, out: Path, progress=None, controller: str | None = N
         "versions": _versions(), "git_commit": _git_commit(),
         "wall_time_s": round(wall, 3), "timing_s": {k: round(v, 3) for k, v in res.timing.items()},
     }
-    write_trace(out / "trace.csv", res.columns, np.array(res.rows))
-    write_meta(out / "meta.json", meta)
+    write_run(out, res.columns, np.array(res.rows), meta)
     return RunResult(res.status, res.t, res.reason, out, meta)

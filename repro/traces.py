@@ -15,6 +15,8 @@ from typing import Callable
 import numpy as np
 import pandas as pd
 
+from repro.errors import ConfigError
+
 FLOAT_FORMAT = "%.10g"
 
 BASE_COLUMNS = (
@@ -62,6 +64,60 @@ def atomic_write(path: Path, write: Callable[[str], None]) -> None:
         raise
 
 
+def atomic_write_all(items: list[tuple[Path, Callable[[str], None]]]) -> None:
+    """``atomic_write`` for files that belong together (a run's trace and meta): every temporary file
+    is written first, and only then are they renamed into place, so an earlier run's files are
+    replaced only when all the new ones are complete. A failure leaves the old files and no temporary one."""
+    temps: list[tuple[str, Path]] = []
+    try:
+        umask = os.umask(0)
+        os.umask(umask)
+        for path, write in items:
+            path = Path(path)
+            path.parent.mkdir(parents=True, exist_ok=True)
+            fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+            os.close(fd)
+            temps.append((tmp, path))
+            write(tmp)
+            os.chmod(tmp, 0o666 & ~umask)
+        for tmp, path in temps:
+            os.replace(tmp, path)
+    except BaseException:
+        for tmp, _ in temps:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+        raise
+
+
+RUN_FILES = ("trace.csv", "meta.json")
+
+
+def check_out_dir(out: str | Path, force: bool = False, run_files: tuple[str, ...] = RUN_FILES) -> Path:
+    """The ``--out`` folder, checked before a run: not empty, not a file, makeable and writable, and not
+    holding an earlier run's ``run_files`` unless ``force``. Raises ConfigError (exit 2), writes nothing."""
+    text = str(out)
+    if not text.strip():
+        raise ConfigError("--out '': the output folder is empty; name a folder for the run's files")
+    path = Path(text)
+    if path.exists() and not path.is_dir():
+        raise ConfigError(f"--out {path}: is a file, not a folder")
+    probe = path
+    while not probe.exists() and probe != probe.parent:
+        probe = probe.parent
+    if not probe.is_dir():
+        raise ConfigError(f"--out {path}: cannot make a folder there: {probe} is a file")
+    try:  # os.access says yes to root everywhere: try a file there (removed at once)
+        with tempfile.TemporaryFile(dir=probe):
+            pass
+    except OSError as exc:
+        raise ConfigError(f"--out {path}: cannot write in {probe}: {exc.strerror or exc}") from None
+    earlier = [f for f in run_files if (path / f).exists()]
+    if earlier and not force:
+        raise ConfigError(f"--out {path}: holds an earlier run ({', '.join(earlier)}); give --force to replace it, "
+                          "or another folder")
+    return path
+
+
 def csv_text(columns: list[str], rows: np.ndarray) -> str:
     """The CSV that pandas' ``to_csv(index=False, float_format=FLOAT_FORMAT)`` writes, 4 x faster.
 
@@ -82,8 +138,20 @@ def write_trace(path: Path, columns: list[str], rows: np.ndarray) -> None:
     atomic_write(path, lambda tmp: Path(tmp).write_text(text))
 
 
+def meta_text(meta: dict) -> str:
+    return json.dumps(meta, indent=2, sort_keys=True, default=_json_default) + "\n"
+
+
 def write_meta(path: Path, meta: dict) -> None:
-    atomic_write(path, lambda tmp: Path(tmp).write_text(json.dumps(meta, indent=2, sort_keys=True, default=_json_default) + "\n"))
+    text = meta_text(meta)
+    atomic_write(path, lambda tmp: Path(tmp).write_text(text))
+
+
+def write_run(out: Path, columns: list[str], rows: np.ndarray, meta: dict) -> None:
+    """``out/trace.csv`` and ``out/meta.json`` together (``atomic_write_all``): both new, or both as they were."""
+    trace, meta_json = csv_text(columns, rows), meta_text(meta)
+    atomic_write_all([(Path(out) / "trace.csv", lambda tmp: Path(tmp).write_text(trace)),
+                      (Path(out) / "meta.json", lambda tmp: Path(tmp).write_text(meta_json))])
 
 
 def _json_default(o):
