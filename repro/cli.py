@@ -1,6 +1,7 @@
 """The ``repro`` command line: a thin typer layer over library functions.
 
-Exit codes (shared/CONTRACT.md): 0 ok, 1 fell / diverged / a check failed, 2 bad input.
+Exit codes (shared/CONTRACT.md): 0 ok, 1 fell / diverged / controller error / a check failed, 2 bad input,
+130 interrupted (SIGINT, SIGTERM).
 """
 from __future__ import annotations
 
@@ -25,6 +26,12 @@ def _fail(msg: str, code: int = 2) -> None:
     """One line on stderr, then exit (2: bad input)."""
     typer.echo(f"error: {msg}", err=True)
     raise typer.Exit(code)
+
+
+def _interrupted(msg: str) -> None:
+    """One line on stderr, then exit 130 (shared/CONTRACT.md: interrupted)."""
+    typer.echo(msg, err=True)
+    raise typer.Exit(130)
 
 
 def say(msg: str) -> None:
@@ -53,8 +60,10 @@ def run(config: Path = typer.Argument(..., help="a YAML config, e.g. configs/squ
     from repro.config import load_config
     from repro.control.custom import make_controller
     from repro.model.robot import load_robot
+    from repro.interrupt import EXIT_INTERRUPTED, raise_on_sigterm
     from repro.traces import check_out_dir
 
+    raise_on_sigterm()  # outside the run's loop SIGTERM, as Ctrl-C, ends the command with one line
     try:
         cfg = load_config(config, set_ or [])
         out = check_out_dir(out_text, force)  # before the run: a run is never lost to a bad --out
@@ -63,6 +72,8 @@ def run(config: Path = typer.Argument(..., help="a YAML config, e.g. configs/squ
             make_controller(robot, cfg, controller)  # likewise a controller that cannot be made
     except (ConfigError, ModelError) as exc:
         _fail(str(exc))
+    except KeyboardInterrupt:
+        _interrupted(f"interrupted: {config}: before the run began; nothing written")
     say(f"read {config}; running {cfg.name} for {cfg.duration:g} s" + (f" with {controller}" if controller else ""))
     try:
         res = _progress_run(cfg, out, controller)
@@ -70,10 +81,12 @@ def run(config: Path = typer.Argument(..., help="a YAML config, e.g. configs/squ
         _fail(str(exc))
     except OSError as exc:  # the folder went away or filled up during the run
         _fail(f"--out {out}: could not write the run: {exc.strerror or exc}", 1)
+    except KeyboardInterrupt:  # a signal outside the loop's control ticks (building the world, writing)
+        _interrupted(f"interrupted: {config}: outside the control loop; {out} left as it was")
     wall = res.meta["wall_time_s"]
     say(f"wrote {out / 'trace.csv'} and {out / 'meta.json'}: status {res.status}, t_end {res.t_end:.3f} s, "
                   f"wall {wall:.1f} s" + (f" ({res.fall_reason})" if res.fall_reason else ""))
-    raise typer.Exit(0 if res.status == "ok" else 1)
+    raise typer.Exit({"ok": 0, "interrupted": EXIT_INTERRUPTED}.get(res.status, 1))
 
 
 @app.command("list")

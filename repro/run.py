@@ -22,6 +22,7 @@ from repro.control.distribution import centre_of_pressure
 from repro.control import qp as qp_trace
 from repro.sim import energy
 from repro.control.rotations import quaternion_from_matrix, rpy_from_matrix
+from repro.interrupt import STOP, stop_on_signals
 from repro.model.pose import stand
 from repro.model.robot import load_robot
 from repro.scenarios import SCENARIOS
@@ -37,7 +38,7 @@ FALL_HEIGHT_RATIO = 0.6  # CONTRACT.md: CoM below 60 % of its initial height
 
 @dataclass
 class RunResult:
-    status: str  # ok | fell | diverged
+    status: str  # ok | fell | diverged | error | interrupted
     t_end: float
     fall_reason: str | None
     out: Path
@@ -132,6 +133,27 @@ def _fallen(robot, com0_z: float) -> str | None:
     return fall_reason(robot.com(), com0_z, heights, robot.velocities())
 
 
+def non_finite(t: float, **arrays) -> str | None:
+    """``diverged: ...`` naming the first of ``arrays`` (joint torques, contact forces, state) with a NaN or inf, or None."""
+    for what, a in arrays.items():
+        if not np.all(np.isfinite(a)):
+            return f"diverged: non-finite {what.replace('_', ' ')} at t = {t:.4f} s"
+    return None
+
+
+def stopped(t: float) -> tuple[str, str] | None:
+    """(status, reason) when a signal asked the run to stop (``repro.interrupt``), else None: read once per control tick."""
+    if STOP.requested:
+        return "interrupted", f"interrupted by {STOP.name()} at t = {t:.4f} s"
+    return None
+
+
+def controller_failed(t: float, exc: BaseException) -> tuple[str, str, str]:
+    """(status, reason, error) of a controller that raised: ``error`` is the exception as one line."""
+    error = f"{type(exc).__name__}: {exc}".splitlines()[0] if str(exc) else type(exc).__name__
+    return "error", f"error: the controller raised {error} at t = {t:.4f} s", error
+
+
 @dataclass
 class LoopResult:
     """What a simulation loop hands back to ``run_config``."""
@@ -142,6 +164,7 @@ class LoopResult:
     columns: list[str]
     rows: list[np.ndarray]
     timing: dict  # s: controller, contact, physics
+    error: str | None = None  # status error: the controller's exception, one line
 
 
 def python_loop(cfg: Config, robot, sim: Simulation, controller, scenario, progress=None) -> LoopResult:
@@ -153,11 +176,15 @@ def python_loop(cfg: Config, robot, sim: Simulation, controller, scenario, progr
     com0_z = float(robot.com()[2])
     timing = {"controller_s": 0.0, "contact_s": 0.0, "physics_s": 0.0}
     status, reason, t = "ok", None, 0.0
+    error = None
     refs = cmd = None
     contact = sim.contact.evaluate()
     for k in range(n_steps + 1):
         t = k * dt
         if k % ctrl_every == 0:
+            if STOP.requested:
+                status, reason = stopped(t)
+                break
             t0 = time.perf_counter()
             sensed = {"left": bool(contact.active[:4].any()), "right": bool(contact.active[4:8].any())}
             refs = scenario.references(t, sensed, cmd)
@@ -166,11 +193,19 @@ def python_loop(cfg: Config, robot, sim: Simulation, controller, scenario, progr
             except np.linalg.LinAlgError as exc:  # e.g. a support polygon degenerated to a line
                 status, reason = "diverged", f"diverged: controller failed ({exc})"
                 break
+            except Exception as exc:  # the controller's own failure: said, with the trace so far
+                status, reason, error = controller_failed(t, exc)
+                break
+            reason = non_finite(t, joint_torques=cmd.tau)
+            if reason is not None:
+                status = "diverged"
+                break
             sim.tau = cmd.tau
             timing["controller_s"] += time.perf_counter() - t0
         if k % log_every == 0:
             logger.row(t, refs, cmd, contact, sim.tau, book.values())
-            reason = _fallen(robot, com0_z) or sim.fall_reason()
+            reason = (non_finite(t, contact_forces=contact.forces, state=robot.positions(), velocities=robot.velocities())
+                      or _fallen(robot, com0_z) or sim.fall_reason())
             if reason is not None:
                 status = "diverged" if reason.startswith("diverged") else "fell"
                 break
@@ -190,7 +225,7 @@ def python_loop(cfg: Config, robot, sim: Simulation, controller, scenario, progr
         timing["contact_s"] += t1 - t0
         timing["physics_s"] += t2 - t1b
         logger.accumulate(contact, sim.push)
-    return LoopResult(status, reason, t, logger.columns, logger.rows, timing)
+    return LoopResult(status, reason, t, logger.columns, logger.rows, timing, error)
 
 
 def step_counts(cfg: Config) -> tuple[int, int, int, int]:
@@ -223,11 +258,14 @@ def run_config(cfg: Config, out: Path, progress=None, controller: str | None = N
     controller = None if compiled else make_controller(robot, cfg, spec)
     scenario = SCENARIOS[cfg.scenario.type](cfg, robot)
     scenario.start()
-    if compiled:
-        from repro.fast.loop import compiled_loop
-        res = compiled_loop(cfg, robot, sim, scenario, progress)
-    else:
-        res = python_loop(cfg, robot, sim, controller, scenario, progress)
+    with stop_on_signals():  # SIGINT, SIGTERM: the loop stops at its next control tick, the trace so far is written
+        if compiled:
+            from repro.fast.loop import compiled_loop
+            res = compiled_loop(cfg, robot, sim, scenario, progress)
+        else:
+            res = python_loop(cfg, robot, sim, controller, scenario, progress)
+    if res.status == "error":
+        res.reason = f"error: controller {spec} raised {res.error} at t = {res.t:.4f} s"
     wall = time.perf_counter() - wall0
     if progress is not None:
         progress(res.t, cfg.duration)
@@ -242,5 +280,7 @@ def run_config(cfg: Config, out: Path, progress=None, controller: str | None = N
         "versions": _versions(), "git_commit": _git_commit(),
         "wall_time_s": round(wall, 3), "timing_s": {k: round(v, 3) for k, v in res.timing.items()},
     }
+    if res.error is not None:
+        meta["error"] = res.error
     write_run(out, res.columns, np.array(res.rows), meta)
     return RunResult(res.status, res.t, res.reason, out, meta)

@@ -320,7 +320,7 @@ def step_torques(fb, ib, fo, io, dims, q, dq, active, log, push):
 
 def compiled_loop(cfg, robot, sim, scenario, progress=None):
     """``repro.run.python_loop`` with the compiled kinematics, contact, energy book and controller (``step``)."""
-    from repro.run import FALL_BODIES, LoopResult, fall_reason, step_counts
+    from repro.run import STOP, FALL_BODIES, LoopResult, controller_failed, fall_reason, non_finite, step_counts, stopped
     from repro.traces import trace_columns
 
     skel, world = robot.skel, sim.world
@@ -378,6 +378,7 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
     com0_z = float(fb.com[2])
     timing = {"controller_s": 0.0, "contact_s": 0.0, "physics_s": 0.0}
     status, reason, t = "ok", None, 0.0
+    error = None
     rows = []
     refs = last = qp = None
     clock = time.perf_counter
@@ -387,6 +388,9 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
     for k in range(n_steps + 1):
         t = k * dt
         control, log = k % ctrl_every == 0, k % log_every == 0
+        if control and STOP.requested:
+            status, reason = stopped(t)
+            break
         t0 = clock()
         if control:
             act = active.tolist()
@@ -415,6 +419,9 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
         except LinAlgError as exc:  # e.g. a support polygon degenerated to a line
             status, reason = "diverged", f"diverged: controller failed ({exc})"
             break
+        except Exception as exc:  # the controller's own failure: said, with the trace so far
+            status, reason, error = controller_failed(t, exc)
+            break
         t2 = clock()
         if control and reads_last:  # the Command the next tick's references read
             last = snapshot(fb.tau, fb.f_P, fb.zmp_des, fb.zmp_raw, fb.f_S, fb.points, fb.f_F, fb.zmp_bal,
@@ -425,7 +432,8 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
             rows.append(np.array([t, *r[:6], *refs.com, refs.com_velocity[0], *r[6:16], *refs.torso_rpy, *r[16:38],
                                   *scenario.swing_target(), *r[38:], *qp_columns(qp, cfg.controller.qp.log_timing),
                                   e - e0, *book[:4].tolist(), *scenario.extra_values()]))
-            reason = fall_reason(fb.com, com0_z, ((name, fb.T[b, 2, 3]) for b, name in fall), dq)
+            reason = (non_finite(t, joint_torques=fb.tau, contact_forces=fb.F, state=q, velocities=dq)
+                      or fall_reason(fb.com, com0_z, ((name, fb.T[b, 2, 3]) for b, name in fall), dq))
             if reason is not None:
                 status = "diverged" if reason.startswith("diverged") else "fell"
                 break
@@ -450,5 +458,5 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
     timing.update(controller_s=ctrl_s, contact_s=sum(t_step) - extra * (n_step[1] + n_step[2]), physics_s=t_dart)
     if with_qp:
         timing["qp_s"] = t_qp  # of controller_s: the QP step (``distribute``) in Python
-    return LoopResult(status, reason, t, columns, rows, timing)
+    return LoopResult(status, reason, t, columns, rows, timing, error)
 
