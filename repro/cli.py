@@ -146,8 +146,10 @@ def sweep(config: Path = typer.Argument(..., help="a run config (configs/squat.y
     from repro.control.custom import load_factory
     from repro.studies import plan_sweep
     from repro.sweep import run_sweep
+    from repro.interrupt import raise_on_sigterm
     from repro.traces import check_out_dir
 
+    raise_on_sigterm()
     try:
         plan = plan_sweep(config, grid or [], set_ or [], seeds)
         if controller is not None:
@@ -187,9 +189,9 @@ def sweep(config: Path = typer.Argument(..., help="a run config (configs/squat.y
         try:
             res = run_sweep(plan.cells, out, plan.spec, workers=workers, scheduler=scheduler, force=force, on_cell=on_cell,
                             controller=controller)
-        except KeyboardInterrupt:
-            say(f"interrupted: finished cells are kept in {out / 'cells'}; run the same command again to resume")
-            raise typer.Exit(1)
+        except KeyboardInterrupt:  # SIGINT, or SIGTERM (raise_on_sigterm): the running cells are cancelled
+            _interrupted(f"interrupted: finished cells are kept in {out / 'cells'} and {out / 'results.csv'} lists "
+                         "the rest as pending; run the same command again to resume")
         except OSError as exc:  # the scheduler could not be reached
             _fail(f"--scheduler {scheduler}: {exc}" if scheduler else str(exc))
     summary = ", ".join(f"{v} {k}" for k, v in res.counts().items())

@@ -21,8 +21,11 @@ import json
 import logging
 import os
 import re
+import signal
+import threading
 import time
 import traceback
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable
@@ -260,9 +263,26 @@ def open_client(scheduler: str | None, workers: int | None, n_tasks: int):
     if scheduler:
         return Client(scheduler), None
     n = max(1, min(workers or os.cpu_count() or 1, n_tasks))
-    cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",
-                           silence_logs=logging.ERROR)
+    with _workers_ignore_sigint():
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",
+                               silence_logs=logging.CRITICAL)  # a cell's failure is its row's error; an interrupted
+        # sweep's closing workers would log tracebacks at ERROR
     return Client(cluster), cluster
+
+
+@contextmanager
+def _workers_ignore_sigint():
+    """Worker processes started within the block ignore SIGINT (they inherit it): a Ctrl-C on the
+    process group then reaches only the sweep, which cancels the cells and says so in one line,
+    instead of every worker printing its traceback."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
 
 
 def run_sweep(cells: list[Cell], out: Path, spec: dict | None = None, *, workers: int | None = None,
