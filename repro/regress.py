@@ -92,13 +92,13 @@ def read_reference(name: str, reference_dir: Path | None = None) -> pd.DataFrame
     if not path.is_file():
         raise ReferenceMissing(f"{path}: no reference trace for {name!r}; make one deliberately with "
                                f"`repro regress {name} --update`")
-    return pd.read_csv(path)
+    return read_trace(path)  # strict: an unreadable, corrupt, cut or column-less reference is BadTrace (exit 2)
 
 
 def reference_info(name: str, reference_dir: Path | None = None) -> dict:
     """How a reference was made (its ``.json`` beside it), or {} when there is none."""
     p = reference_path(name, reference_dir).with_suffix("").with_suffix(".json")
-    return json.loads(p.read_text()) if p.is_file() else {}
+    return read_meta(p) if p.is_file() else {}
 
 
 def _write_reference(name: str, trace: pd.DataFrame, meta: dict, reference_dir: Path | None) -> Path:
@@ -200,7 +200,8 @@ def compare(actual: pd.DataFrame, reference: pd.DataFrame, tolerances: list[Tole
 
     Rows are matched on t (to 1 us). Per column, the deviation is max |actual - expected|; NaN
     matches NaN only. Structural problems: reference rows missing from ``actual`` (e.g. a run
-    that fell earlier), reference columns missing from ``actual``.
+    that fell earlier), a reference that ends before the compared span (``actual``'s rows up to
+    ``until``), and columns in one of them only.
     """
     ref = reference if until is None else reference[reference.t <= until + 10 ** -TIME_DECIMALS]
     cmp = Comparison(name, reference_name, float(ref.t.iloc[0]) if len(ref) else 0.0, float(ref.t.iloc[-1]) if len(ref) else 0.0)
@@ -215,6 +216,11 @@ def compare(actual: pd.DataFrame, reference: pd.DataFrame, tolerances: list[Tole
         first = float(ref.t[~present].iloc[0])
         cmp.problems.append(f"t: actual trace has no row at t = {first:.3f} s (it ends at {float(actual.t.iloc[-1]):.3f} s); "
                             f"the reference goes on to {cmp.t_to:.3f} s")
+    span_end = float(actual.t.iloc[-1]) if until is None or not len(actual) else min(until, float(actual.t.iloc[-1]))
+    ref_end = float(reference.t.iloc[-1])
+    if span_end > ref_end + REFERENCE_PERIOD + 10 ** -TIME_DECIMALS:  # a reference cut short is no evidence
+        cmp.problems.append(f"t: the reference ends at t = {ref_end:.3f} s, before the compared span "
+                            f"(to {span_end:.3f} s)")
     ref = ref[present.to_numpy()]
     act = act.loc[_key(ref.t).to_numpy()]
     missing = [c for c in ref.columns if c not in act.columns]
@@ -222,7 +228,7 @@ def compare(actual: pd.DataFrame, reference: pd.DataFrame, tolerances: list[Tole
         cmp.problems.append(f"columns missing from the actual trace: {', '.join(missing[:8])}" + (" ..." if len(missing) > 8 else ""))
     extra = [c for c in actual.columns if c not in ref.columns]
     if extra:
-        cmp.notes.append(f"columns not in the reference (not compared): {', '.join(extra[:8])}" + (" ..." if len(extra) > 8 else ""))
+        cmp.problems.append(f"columns not in the reference: {', '.join(extra[:8])}" + (" ..." if len(extra) > 8 else ""))
     t = ref.t.to_numpy()
     for col in ref.columns:
         if col in missing:

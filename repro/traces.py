@@ -6,16 +6,19 @@ half-written file where a good one was.
 """
 from __future__ import annotations
 
+import gzip
+import io
 import json
 import os
 import tempfile
+import zlib
 from pathlib import Path
 from typing import Callable
 
 import numpy as np
 import pandas as pd
 
-from repro.errors import ConfigError
+from repro.errors import ConfigError, ReproError
 
 FLOAT_FORMAT = "%.10g"
 
@@ -164,17 +167,68 @@ def _json_default(o):
     raise TypeError(f"not JSON serialisable: {type(o).__name__}")
 
 
+class BadTrace(ReproError, ValueError):
+    """A trace, reference or meta file that cannot be read whole: unreadable, corrupt, cut short or
+    malformed (bad input, exit code 2). The message names the file and its first bad line."""
+
+
+def _text(path: Path) -> str:
+    """The file's text (gunzipped for ``.gz``); BadTrace when it cannot be read or decoded."""
+    try:
+        data = path.read_bytes()
+        if path.suffix == ".gz":
+            data = gzip.decompress(data)
+        return data.decode("utf-8")
+    except (OSError, EOFError, zlib.error, UnicodeDecodeError) as exc:
+        what = "cut short" if isinstance(exc, EOFError) else (getattr(exc, "strerror", None) or str(exc) or type(exc).__name__)
+        raise BadTrace(f"{path}: cannot be read ({what})") from None
+
+
 def read_trace(path: Path) -> pd.DataFrame:
-    """Read a trace.csv (or .csv.gz) and check it has the contract's base columns."""
+    """Read a trace.csv (or .csv.gz) strictly: the contract's base columns, every row whole and numeric.
+
+    A file that does not end in a line end was cut mid-row; a row with another number of fields
+    than the header, or a field that is not a number (empty is NaN), is malformed. Each raises
+    BadTrace naming the file and the first bad line (line 1 is the header).
+    """
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"{path}: trace not found")
-    df = pd.read_csv(path)
-    missing = [c for c in BASE_COLUMNS if c not in df.columns]
+    text = _text(path)
+    if not text.strip():
+        raise BadTrace(f"{path}: empty, not a repro trace (no header)")
+    lines = text.split("\n")
+    header = lines[0].split(",")
+    missing = [c for c in BASE_COLUMNS if c not in header]
     if missing:
-        raise ValueError(f"{path}: not a repro trace, missing columns {missing[:5]}")
+        raise BadTrace(f"{path}: not a repro trace, missing columns {missing[:5]}")
+    if not text.endswith("\n"):
+        raise BadTrace(f"{path}: line {len(lines)}: cut short (the file ends mid-row, without a line end)")
+    n = len(header) - 1
+    for i, line in enumerate(lines[1:-1], start=2):
+        if line.count(",") != n:
+            raise BadTrace(f"{path}: line {i}: {line.count(',') + 1} fields, the header has {n + 1}")
+    try:
+        df = pd.read_csv(io.StringIO(text), dtype=float)
+    except ValueError:  # a field that is not a number: find the first
+        df = pd.read_csv(io.StringIO(text), dtype=str, keep_default_na=False)
+        for col in df.columns:
+            num = pd.to_numeric(df[col].str.strip().replace("", "nan"), errors="coerce")
+            bad = num.isna() & ~df[col].str.strip().str.lower().isin(("", "nan"))
+            if bad.any():
+                i = int(np.flatnonzero(bad.to_numpy())[0])
+                raise BadTrace(f"{path}: line {i + 2}: {col} = {df[col].iloc[i]!r}: not a number") from None
+        raise BadTrace(f"{path}: not a numeric table") from None
     return df
 
 
 def read_meta(path: Path) -> dict:
-    return json.loads(Path(path).read_text())
+    """A run's meta.json; BadTrace naming the file when it is unreadable or not a JSON object."""
+    path = Path(path)
+    try:
+        meta = json.loads(_text(path))
+    except json.JSONDecodeError as exc:
+        raise BadTrace(f"{path}: line {exc.lineno}: not valid JSON ({exc.msg})") from None
+    if not isinstance(meta, dict):
+        raise BadTrace(f"{path}: not a JSON object")
+    return meta
