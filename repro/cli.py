@@ -5,7 +5,9 @@ Exit codes (shared/CONTRACT.md): 0 ok, 1 fell / diverged / controller error / a 
 """
 from __future__ import annotations
 
+import math
 import sys
+import time
 from pathlib import Path
 from typing import List, Optional
 
@@ -39,12 +41,33 @@ def say(msg: str) -> None:
     console.print(msg, markup=False, highlight=False, soft_wrap=True)
 
 
+class PlainProgress:
+    """Progress for a log or a pipe: a plain line on stderr about every ``fraction`` of the run or ``period`` s of wall time."""
+
+    def __init__(self, name: str, emit=None, clock=time.monotonic, fraction: float = 0.1, period: float = 10.0):
+        self.name, self.emit, self.clock = name, emit or say, clock
+        self.fraction, self.period = fraction, period
+        self.start = self.last = clock()
+        self.next = fraction
+
+    def __call__(self, t: float, total: float) -> None:
+        now = self.clock()
+        done = t / total if total > 0 else 1.0
+        if done + 1e-9 < self.next and now - self.last < self.period:
+            return
+        self.emit(f"{self.name}: {t:.2f} / {total:.2f} s simulated ({done:.0%}), wall {now - self.start:.1f} s")
+        self.last = now
+        self.next = (math.floor(done / self.fraction + 1e-9) + 1) * self.fraction
+
+
 def _progress_run(cfg, out: Path, controller: str | None = None):
-    """run_config with a progress bar (shown on a terminal; runs longer than a second)."""
+    """run_config with a progress bar on a terminal, plain lines (PlainProgress) elsewhere."""
     from repro.run import run_config
 
+    if not console.is_terminal:
+        return run_config(cfg, out, progress=PlainProgress(cfg.name), controller=controller)
     with Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.fields[t]:.2f} / {task.total:.2f} s sim"),
-                  TimeRemainingColumn(), console=console, transient=True, disable=not console.is_terminal) as bar:
+                  TimeRemainingColumn(), console=console, transient=True) as bar:
         task = bar.add_task(cfg.name, total=cfg.duration, t=0.0)
         return run_config(cfg, out, progress=lambda t, T: bar.update(task, completed=t, t=t), controller=controller)
 

@@ -102,8 +102,9 @@ def test_a_signal_stops_the_run_at_a_control_tick_writes_the_trace_so_far_and_ex
     proc.send_signal(sig)
     err = proc.stderr.read()
     assert proc.wait(timeout=60) == 130, err
-    assert "Traceback" not in err and len(err.strip().splitlines()) == 1, err
-    assert "status interrupted" in err
+    assert "Traceback" not in err, err
+    lines = err.strip().splitlines()
+    assert "status interrupted" in lines[-1] and all(ln.startswith("stand_push: ") for ln in lines[:-1]), err  # progress
     meta = json.loads((out / "meta.json").read_text())
     assert meta["status"] == "interrupted" and signal.Signals(sig).name in meta["fall_reason"]
     assert 0.0 <= meta["t_end"] < 60.0
