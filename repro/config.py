@@ -258,7 +258,8 @@ def boolean_numbers(raw, model: type[BaseModel] = None, path: str = "") -> tuple
     model = model or Config
     if not isinstance(raw, dict):
         return None
-    if model is Config and isinstance(raw.get("scenario"), dict) and raw["scenario"].get("type") in SCENARIOS:
+    kind = raw["scenario"].get("type") if model is Config and isinstance(raw.get("scenario"), dict) else None
+    if isinstance(kind, str) and kind in SCENARIOS:
         hit = boolean_numbers(raw["scenario"], SCENARIOS[raw["scenario"]["type"]], "scenario.")
         if hit is not None:
             return hit

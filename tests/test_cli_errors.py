@@ -40,6 +40,7 @@ CASES = [
     ("file .inf", lambda d: (_broken(d, "duration: 10.0", "duration: .inf"), []), "duration"),
     ("file boolean", lambda d: (_broken(d, "z_amplitude: 0.05", "z_amplitude: yes"), []), "scenario.z_amplitude"),
     ("duration beyond an hour", lambda d: (SQUAT, ["duration=1e9"]), "duration"),
+    ("scenario type a list", lambda d: (SQUAT, ["scenario.type=[]"]), "scenario.type"),
     ("physics step too small to end", lambda d: (SQUAT, ["sim.physics_step=1.0e-9"]), "sim.physics_step"),
 ]
 
