@@ -1,10 +1,13 @@
 """The ``repro`` command line: a thin typer layer over library functions.
 
-Exit codes (shared/CONTRACT.md): 0 ok, 1 fell / diverged / a check failed, 2 bad input.
+Exit codes (shared/CONTRACT.md): 0 ok, 1 fell / diverged / controller error / a check failed, 2 bad input,
+130 interrupted (SIGINT, SIGTERM).
 """
 from __future__ import annotations
 
+import math
 import sys
+import time
 from pathlib import Path
 from typing import List, Optional
 
@@ -27,48 +30,86 @@ def _fail(msg: str, code: int = 2) -> None:
     raise typer.Exit(code)
 
 
+def _interrupted(msg: str) -> None:
+    """One line on stderr, then exit 130 (shared/CONTRACT.md: interrupted)."""
+    typer.echo(msg, err=True)
+    raise typer.Exit(130)
+
+
 def say(msg: str) -> None:
     """A progress line on stderr, never wrapped."""
     console.print(msg, markup=False, highlight=False, soft_wrap=True)
 
 
+class PlainProgress:
+    """Progress for a log or a pipe: a plain line on stderr about every ``fraction`` of the run or ``period`` s of wall time."""
+
+    def __init__(self, name: str, emit=None, clock=time.monotonic, fraction: float = 0.1, period: float = 10.0):
+        self.name, self.emit, self.clock = name, emit or say, clock
+        self.fraction, self.period = fraction, period
+        self.start = self.last = clock()
+        self.next = fraction
+
+    def __call__(self, t: float, total: float) -> None:
+        now = self.clock()
+        done = t / total if total > 0 else 1.0
+        if done + 1e-9 < self.next and now - self.last < self.period:
+            return
+        self.emit(f"{self.name}: {t:.2f} / {total:.2f} s simulated ({done:.0%}), wall {now - self.start:.1f} s")
+        self.last = now
+        self.next = (math.floor(done / self.fraction + 1e-9) + 1) * self.fraction
+
+
 def _progress_run(cfg, out: Path, controller: str | None = None):
-    """run_config with a progress bar (shown on a terminal; runs longer than a second)."""
+    """run_config with a progress bar on a terminal, plain lines (PlainProgress) elsewhere."""
     from repro.run import run_config
 
+    if not console.is_terminal:
+        return run_config(cfg, out, progress=PlainProgress(cfg.name), controller=controller)
     with Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.fields[t]:.2f} / {task.total:.2f} s sim"),
-                  TimeRemainingColumn(), console=console, transient=True, disable=not console.is_terminal) as bar:
+                  TimeRemainingColumn(), console=console, transient=True) as bar:
         task = bar.add_task(cfg.name, total=cfg.duration, t=0.0)
         return run_config(cfg, out, progress=lambda t, T: bar.update(task, completed=t, t=t), controller=controller)
 
 
 @app.command()
 def run(config: Path = typer.Argument(..., help="a YAML config, e.g. configs/squat.yaml"),
-        out: Path = typer.Option(..., "--out", help="output folder for trace.csv and meta.json"),
+        out_text: str = typer.Option(..., "--out", metavar="DIR", help="output folder for trace.csv and meta.json"),
         set_: Optional[List[str]] = typer.Option(None, "--set", help="override, e.g. --set duration=2"),
         controller: Optional[str] = typer.Option(None, "--controller", metavar="MODULE:NAME",
-                                                 help="another controller's factory, e.g. repro.control.custom:JointPD (default: the paper's)")):
+                                                 help="another controller's factory, e.g. repro.control.custom:JointPD (default: the paper's)"),
+        force: bool = typer.Option(False, "--force", help="replace an earlier run in OUT (once the new files are complete)")):
     """Run one simulation; writes OUT/trace.csv and OUT/meta.json."""
     from repro.config import load_config
     from repro.control.custom import make_controller
     from repro.model.robot import load_robot
+    from repro.interrupt import EXIT_INTERRUPTED, raise_on_sigterm
+    from repro.traces import check_out_dir
 
+    raise_on_sigterm()  # outside the run's loop SIGTERM, as Ctrl-C, ends the command with one line
     try:
         cfg = load_config(config, set_ or [])
+        out = check_out_dir(out_text, force)  # before the run: a run is never lost to a bad --out
         robot = load_robot(cfg.model)  # a broken model is bad input: fail before writing anything
         if controller is not None:
             make_controller(robot, cfg, controller)  # likewise a controller that cannot be made
     except (ConfigError, ModelError) as exc:
         _fail(str(exc))
+    except KeyboardInterrupt:
+        _interrupted(f"interrupted: {config}: before the run began; nothing written")
     say(f"read {config}; running {cfg.name} for {cfg.duration:g} s" + (f" with {controller}" if controller else ""))
     try:
         res = _progress_run(cfg, out, controller)
     except ReproError as exc:
         _fail(str(exc))
+    except OSError as exc:  # the folder went away or filled up during the run
+        _fail(f"--out {out}: could not write the run: {exc.strerror or exc}", 1)
+    except KeyboardInterrupt:  # a signal outside the loop's control ticks (building the world, writing)
+        _interrupted(f"interrupted: {config}: outside the control loop; {out} left as it was")
     wall = res.meta["wall_time_s"]
     say(f"wrote {out / 'trace.csv'} and {out / 'meta.json'}: status {res.status}, t_end {res.t_end:.3f} s, "
                   f"wall {wall:.1f} s" + (f" ({res.fall_reason})" if res.fall_reason else ""))
-    raise typer.Exit(0 if res.status == "ok" else 1)
+    raise typer.Exit({"ok": 0, "interrupted": EXIT_INTERRUPTED}.get(res.status, 1))
 
 
 @app.command("list")
@@ -155,7 +196,10 @@ def sweep(config: Path = typer.Argument(..., help="a run config (configs/squat.y
     from repro.control.custom import load_factory
     from repro.studies import plan_sweep
     from repro.sweep import run_sweep
+    from repro.interrupt import raise_on_sigterm
+    from repro.traces import check_out_dir
 
+    raise_on_sigterm()
     try:
         plan = plan_sweep(config, grid or [], set_ or [], seeds)
         if controller is not None:
@@ -173,6 +217,10 @@ def sweep(config: Path = typer.Argument(..., help="a run config (configs/squat.y
         if plan.study is None:
             _fail(f"{config}: --out DIR is required (only a study file has a default)")
         out = REPO_ROOT / "runs" / "studies" / plan.study.name
+    try:
+        check_out_dir(out, run_files=())  # a sweep resumes in its folder: only a file or an unwritable place is bad
+    except ConfigError as exc:
+        _fail(str(exc))
     where = f"on {scheduler}" if scheduler else f"on {workers or 'one per core'} local workers"
     say(f"read {config}; {len(plan.cells)} cells over {', '.join(plan.keys)} into {out}, {where}")
     counts: dict = {}
@@ -191,9 +239,9 @@ def sweep(config: Path = typer.Argument(..., help="a run config (configs/squat.y
         try:
             res = run_sweep(plan.cells, out, plan.spec, workers=workers, scheduler=scheduler, force=force, on_cell=on_cell,
                             controller=controller)
-        except KeyboardInterrupt:
-            say(f"interrupted: finished cells are kept in {out / 'cells'}; run the same command again to resume")
-            raise typer.Exit(1)
+        except KeyboardInterrupt:  # SIGINT, or SIGTERM (raise_on_sigterm): the running cells are cancelled
+            _interrupted(f"interrupted: finished cells are kept in {out / 'cells'} and {out / 'results.csv'} lists "
+                         "the rest as pending; run the same command again to resume")
         except OSError as exc:  # the scheduler could not be reached
             _fail(f"--scheduler {scheduler}: {exc}" if scheduler else str(exc))
     summary = ", ".join(f"{v} {k}" for k, v in res.counts().items())
