@@ -114,38 +114,49 @@ def run(config: Path = typer.Argument(..., help="a YAML config, e.g. configs/squ
 
 @app.command("list")
 def list_configs():
-    """Name every shipped config with the paper figure it reproduces."""
+    """Name every shipped config: the paper figures, then the project's experiments, each with its commands."""
     from repro.config import load_config
+    from repro.metrics import is_paper_figure
+    from repro.plots import FIGURES
 
+    groups: dict[bool, list[tuple[str, str]]] = {True: [], False: []}
     for path in sorted(CONFIG_DIR.glob("*.yaml")):
         try:
             cfg = load_config(path)
         except ConfigError as exc:
             _fail(str(exc))
-        typer.echo(f"{path.stem:18s} {cfg.description}")
+        groups[is_paper_figure(cfg.model_dump(mode="json"))].append((path.stem, cfg.description))
+    for paper, title in ((True, "paper figures"), (False, "project experiments (no paper figure)")):
+        if not groups[paper]:
+            continue
+        typer.echo(f"{title}:")
+        for name, description in groups[paper]:
+            typer.echo(f"  {name:18s} {description}")
+            run = f"repro run configs/{name}.yaml --out DIR"
+            if name in FIGURES:
+                typer.echo(f"  {'':18s} {run}; repro plot {name} --run DIR; repro check DIR")
+            else:
+                typer.echo(f"  {'':18s} {run}; repro check DIR (no plot: not a paper figure)")
+    typer.echo("configs/studies/*.yaml: parameter studies, `repro sweep configs/studies/NAME.yaml` (docs/sweeps.md)")
 
 
 @app.command()
 def plot(name: str = typer.Argument(..., help="config name, e.g. squat"),
-         run_dir: Optional[Path] = typer.Option(None, "--run", help="a run folder (default: a fresh run into runs/NAME)"),
-         out_dir: Path = typer.Option(REPO_ROOT / "figures", "--out", help="where the figures go")):
-    """Regenerate a paper figure from a run's trace (runs the config first when --run is not given)."""
-    from repro.config import load_config
+         run_dir: Optional[Path] = typer.Option(None, "--run", help="the run folder to plot (repro run configs/NAME.yaml --out DIR makes one)"),
+         out_dir: Optional[Path] = typer.Option(None, "--out", help="where the figures go (default: RUN/figures)")):
+    """Draw a paper figure from a run's trace, into RUN/figures (the shipped figures/ are `make reproduce-all`'s)."""
     from repro.plots import FIGURES
 
     if name not in FIGURES:
+        if (CONFIG_DIR / f"{name}.yaml").is_file():
+            _fail(f"plot {name!r}: configs/{name}.yaml is a project experiment with no paper figure to draw; "
+                  f"`repro check DIR` gives its numbers (figures: {', '.join(sorted(FIGURES))})")
         _fail(f"plot {name!r}: unknown figure (known: {', '.join(sorted(FIGURES))})")
     if run_dir is None:
-        path = CONFIG_DIR / f"{name}.yaml"
-        try:
-            cfg = load_config(path)
-        except ConfigError as exc:
-            _fail(str(exc))
-        run_dir = REPO_ROOT / "runs" / name
-        say(f"running {path} into {run_dir}")
-        _progress_run(cfg, run_dir)
+        _fail(f"plot {name}: --run DIR is required: the run to plot (make one with `repro run configs/{name}.yaml --out DIR`)")
     if not (run_dir / "trace.csv").is_file():
         _fail(f"{run_dir / 'trace.csv'}: trace not found")
+    out_dir = out_dir if out_dir is not None else run_dir / "figures"
     try:
         written_paths = FIGURES[name](run_dir, out_dir)
     except (ReproError, FileNotFoundError, ValueError) as exc:  # a trace that does not fit the figure
@@ -155,15 +166,38 @@ def plot(name: str = typer.Argument(..., help="config name, e.g. squat"),
 
 
 @app.command()
+def check(run_dir: Path = typer.Argument(..., metavar="RUN", help="a run folder (trace.csv, meta.json) of a shipped config, any overrides"),
+          json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="also write the table as JSON")):
+    """The paper figure's claims for a run, the sanity checks apart, and the verdict; exit 0 when every claim holds, 1 otherwise."""
+    from repro.check import check_run, render, write_json
+
+    try:
+        res = check_run(run_dir)
+    except (ReproError, ValueError) as exc:
+        _fail(str(exc))
+    if json_out is not None:
+        try:
+            write_json(res, json_out)
+        except OSError as exc:
+            _fail(f"--json {json_out}: could not write: {exc.strerror or exc}")
+    cfg_name = (res.meta or {}).get("config", {}).get("name", res.assessment.scenario)
+    typer.echo(render(res, f"configs/{cfg_name}.yaml"))
+    if json_out is not None:
+        say(f"wrote {json_out}")
+    raise typer.Exit(0 if res.passed else 1)
+
+
+@app.command()
 def animate(name: str = typer.Argument(..., help="config name of the run, e.g. squat (for the defaults and a check of meta.json)"),
-            run_dir: Optional[Path] = typer.Option(None, "--run", help="a run folder (default: runs/NAME)"),
-            out: Optional[Path] = typer.Option(None, "--out", help="the GIF to write (default: figures/movies/NAME.gif)"),
+            run_dir: Optional[Path] = typer.Option(None, "--run", help="the run folder to animate"),
+            out: Optional[Path] = typer.Option(None, "--out", help="the GIF to write (default: RUN/NAME.gif)"),
             fps: int = typer.Option(25, "--fps", help="frames per second of simulated time (must divide 100)")):
     """Write a real-time GIF movie of a run from its trace: side, front and top views (docs/movies.md)."""
     from repro.plots.movie import animate as make_movie, movie_summary, progress_lines
 
-    run_dir = run_dir or REPO_ROOT / "runs" / name
-    out = out or REPO_ROOT / "figures" / "movies" / f"{name}.gif"
+    if run_dir is None:
+        _fail(f"animate {name}: --run DIR is required: the run to animate (make one with `repro run configs/{name}.yaml --out DIR`)")
+    out = out or run_dir / f"{name}.gif"  # the shipped figures/movies/ are `make reproduce-all`'s
     with Progress(TextColumn(f"[bold]animate {name}"), BarColumn(), TextColumn("{task.completed}/{task.total} frames"),
                   TimeRemainingColumn(), console=console, transient=True, disable=not console.is_terminal) as bar:
         task = bar.add_task(name, total=None)
@@ -222,7 +256,7 @@ def sweep(config: Path = typer.Argument(..., help="a run config (configs/squat.y
     except ConfigError as exc:
         _fail(str(exc))
     where = f"on {scheduler}" if scheduler else f"on {workers or 'one per core'} local workers"
-    say(f"read {config}; {len(plan.cells)} cells over {', '.join(plan.keys)} into {out}, {where}")
+    say(f"read {config}; {len(plan.cells)} cell{'' if len(plan.cells) == 1 else 's'} over {', '.join(plan.keys)} into {out}, {where}")
     counts: dict = {}
     with Progress(TextColumn("[bold]sweep"), BarColumn(), TextColumn("{task.completed}/{task.total} cells"),
                   TextColumn("{task.fields[counts]}"), TimeRemainingColumn(), console=console, transient=True,
@@ -364,7 +398,8 @@ def _write_readme(summary, report_path: Path, reference_dir: Optional[Path]) -> 
 def regress(name: str = typer.Argument("all", help="config name (configs/NAME.yaml), or all"),
             update: bool = typer.Option(False, "--update", help="rerun NAME and store it as its reference: the only way one is written"),
             duration: Optional[float] = typer.Option(None, "--duration", min=0.0, help="run only S seconds and compare the reference's first S seconds"),
-            reference_dir: Optional[Path] = REFERENCE_DIR_OPT):
+            reference_dir: Optional[Path] = REFERENCE_DIR_OPT,
+            runs: Optional[Path] = typer.Option(None, "--runs", metavar="DIR", help="keep the reruns in DIR/NAME (default: a temporary folder, removed)")):
     """Rerun configs and compare them with data/reference/NAME.csv.gz; exit 1 on a mismatch, 2 without a reference."""
     from repro.errors import TraceMismatch
     from repro.regress import REFERENCE_PERIOD, ReferenceMissing, regress as run_regress, update_reference
@@ -381,7 +416,7 @@ def regress(name: str = typer.Argument("all", help="config name (configs/NAME.ya
             _fail("--update takes one config name and no --duration: a reference is one full run, made deliberately")
         say(f"{name}: running {known[name].relative_to(REPO_ROOT)} for its full duration to make its reference")
         try:
-            path, old, meta = update_reference(name, reference_dir)
+            path, old, meta = update_reference(name, reference_dir, runs_dir=runs)
         except ReproError as exc:
             _fail(str(exc))
         if old is not None:
@@ -397,7 +432,7 @@ def regress(name: str = typer.Argument("all", help="config name (configs/NAME.ya
         span = f"the first {duration:g} s" if duration is not None else "its full duration"
         say(f"{n}: rerunning configs/{n}.yaml for {span} and comparing with its reference")
         try:
-            cmp = run_regress(n, reference_dir, duration=duration)
+            cmp = run_regress(n, reference_dir, duration=duration, runs_dir=runs)
             typer.echo("\n".join(cmp.lines()))
         except TraceMismatch as exc:
             typer.echo(str(exc))

@@ -316,7 +316,10 @@ def _format_error(source: str, err: ValidationError) -> str:
     if e["type"] == "missing":
         return f"{source}: {path}: required field is missing"
     if e["type"].startswith("union_tag"):
-        return f"{source}: {path}.type: {e['msg']} (known: {', '.join(SCENARIOS)})"
+        tag = (e.get("ctx") or {}).get("tag", e.get("input"))
+        return f"{source}: {path}.type = {tag!r}: not a scenario type (known: {', '.join(SCENARIOS)})"
+    if e["type"] == "model_type":  # a section given as a value
+        return f"{source}: {path} = {e.get('input')!r}: must be a section of keys, not a value"
     return f"{source}: {path} = {e.get('input')!r}: {e['msg'].lower()}{unit}"
 
 
@@ -388,9 +391,28 @@ def config_from_dict(raw: dict, source: str = "<config>", overrides: list[str] |
         cfg = Config.model_validate(raw)
     except ValidationError as err:
         raise ConfigError(_format_error(source, err)) from None
+    _check_periods(cfg, source)
     if cfg.sim.loop == "compiled":
         from repro.fast import unsupported_reason
         reason = unsupported_reason(cfg)
         if reason is not None:
             raise ConfigError(f"{source}: sim.loop = compiled does not support {reason}; use sim.loop: python")
     return cfg
+
+
+def _check_periods(cfg: "Config", source: str) -> None:
+    """A control or log period must be a whole number of physics steps (never rounded in silence).
+
+    The loops advance in physics steps and act every round(period / step) of them, so a period
+    between two multiples would run at another period than the config says.
+    """
+    dt = cfg.sim.physics_step
+    for key in ("control_period", "log_period"):
+        period = getattr(cfg.sim, key)
+        n = round(period / dt)
+        if n < 1 or abs(n * dt - period) > 1e-9 * max(period, dt):
+            lo = max(1, int(period // dt))
+            near = f"the shortest is {dt:g} s" if period < dt else f"the nearest are {lo * dt:g} s and {(lo + 1) * dt:g} s"
+            raise ConfigError(f"{source}: sim.{key} = {period:g}: must be a whole multiple of sim.physics_step = "
+                              f"{dt:g} s ({near})")
+

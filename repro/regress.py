@@ -27,7 +27,6 @@ from repro.traces import FLOAT_FORMAT, atomic_write, read_meta, read_trace
 REPO_ROOT = Path(__file__).resolve().parent.parent
 REFERENCE_DIR = REPO_ROOT / "data" / "reference"
 CONFIG_DIR = REPO_ROOT / "configs"
-REGRESS_RUNS = REPO_ROOT / "runs" / "regress"
 REFERENCE_PERIOD = 0.01  # s: references keep one row per 10 ms (100 Hz)
 TIME_DECIMALS = 6  # rows are matched on t rounded to 1 us
 MAX_LINES = 10  # mismatching columns listed in a message
@@ -111,7 +110,7 @@ def _write_reference(name: str, trace: pd.DataFrame, meta: dict, reference_dir: 
     info = {
         "made_by": f"repro regress {name} --update",
         "period_s": REFERENCE_PERIOD, "rows": len(ref),
-        **{k: meta.get(k) for k in ("status", "t_end", "fall_reason", "config_sha256", "model", "git_commit", "versions")},
+        **{k: meta.get(k) for k in ("status", "t_end", "fall_reason", "config", "config_sha256", "model", "git_commit", "versions")},
     }
     atomic_write(path.with_suffix("").with_suffix(".json"), lambda tmp: Path(tmp).write_text(json.dumps(info, indent=2, sort_keys=True) + "\n"))
     return path
@@ -277,10 +276,44 @@ def compare_run(name: str, run_dir: Path, reference_dir: Path | None = None, unt
     cmp = compare(trace, reference, tols, name, str(shown), until)
     info = reference_info(name, reference_dir)
     if info.get("config_sha256") and info["config_sha256"] != meta.get("config_sha256") and until is None:
-        cmp.notes.append("the resolved config differs from the one the reference was made with")
+        changed = config_changes(info.get("config"), meta.get("config"))
+        if changed is None:
+            cmp.notes.append("the resolved config differs from the one the reference was made with")
+        elif changed:
+            cmp.notes.append("the config differs from the one the reference was made with: " + "; ".join(changed[:6])
+                             + (" ..." if len(changed) > 6 else ""))
     if info.get("git_commit") and not cmp.ok:
         cmp.notes.append(f"reference made at commit {info['git_commit'][:10]} with `{info.get('made_by', '?')}`")
     return cmp
+
+
+def config_changes(reference: dict | None, actual: dict | None, where: str = "") -> list[str] | None:
+    """The keys whose values differ between the reference's resolved config and the run's ("key: old -> new").
+
+    A key the reference's config does not have is a field added to the schema since, at its default: not
+    a change. None when the reference does not record its config (made before it did).
+    """
+    if reference is None or actual is None:
+        return None
+    out = []
+    for key, old in reference.items():
+        path = f"{where}{key}"
+        new = actual.get(key, "(removed)") if isinstance(actual, dict) else "(removed)"
+        if isinstance(old, dict) and isinstance(new, dict):
+            out += config_changes(old, new, path + ".")
+        elif old != new and key != "name":
+            out.append(f"{path}: {old!r} -> {new!r}")
+    return out
+
+
+def _runs_folder(runs_dir: Path | None):
+    """``runs_dir``, or a temporary folder removed afterwards: a rerun never writes into the repository by default."""
+    import contextlib
+    import tempfile
+
+    if runs_dir is not None:
+        return contextlib.nullcontext(Path(runs_dir))
+    return tempfile.TemporaryDirectory(prefix="repro-regress-")
 
 
 def regress(name: str, reference_dir: Path | None = None, config_dir: Path | None = None, runs_dir: Path | None = None,
@@ -292,8 +325,9 @@ def regress(name: str, reference_dir: Path | None = None, config_dir: Path | Non
     """
     read_reference(name, reference_dir)  # fail fast, before a long run
     load_tolerances(Path(reference_dir or REFERENCE_DIR) / "tolerances.yaml")
-    out, _ = _rerun(name, Path(config_dir or CONFIG_DIR), Path(runs_dir or REGRESS_RUNS), duration, progress)
-    return check(compare_run(name, out, reference_dir, until=duration))
+    with _runs_folder(runs_dir) as runs:
+        out, _ = _rerun(name, Path(config_dir or CONFIG_DIR), Path(runs), duration, progress)
+        return check(compare_run(name, out, reference_dir, until=duration))
 
 
 def update_reference(name: str, reference_dir: Path | None = None, config_dir: Path | None = None,
@@ -305,11 +339,12 @@ def update_reference(name: str, reference_dir: Path | None = None, config_dir: P
     when there was none) and the run's meta.
     """
     tols = load_tolerances(Path(reference_dir or REFERENCE_DIR) / "tolerances.yaml")
-    out, _ = _rerun(name, Path(config_dir or CONFIG_DIR), Path(runs_dir or REGRESS_RUNS), None, progress)
-    trace, meta = read_trace(out / "trace.csv"), read_meta(out / "meta.json")
-    for col in trace.columns:
-        tolerance_for(col, tols)  # every stored column must have a stated tolerance
-    old = None
-    if reference_path(name, reference_dir).is_file():
-        old = compare_run(name, out, reference_dir, tolerances=tols)
+    with _runs_folder(runs_dir) as runs:
+        out, _ = _rerun(name, Path(config_dir or CONFIG_DIR), Path(runs), None, progress)
+        trace, meta = read_trace(out / "trace.csv"), read_meta(out / "meta.json")
+        for col in trace.columns:
+            tolerance_for(col, tols)  # every stored column must have a stated tolerance
+        old = None
+        if reference_path(name, reference_dir).is_file():
+            old = compare_run(name, out, reference_dir, tolerances=tols)
     return _write_reference(name, trace, meta, reference_dir), old, meta
