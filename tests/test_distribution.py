@@ -1,4 +1,10 @@
-"""Eqs. 9-11 and 16-18: the distributed forces realise the GAF, the ZMP and the yaw moment."""
+"""Eqs. 9-11 and 16-18: the distributed forces realise the GAF, the ZMP and the yaw moment.
+
+Checked against quantities written out here (the centre of pressure of eq. 8, the yaw moment of
+eq. 16 as cross products) and against numpy's least-squares solver (an SVD, another algorithm
+for the minimum-norm solution), not against the module's own matrices. That the simulator
+realises the forces is tests/test_terms.py's ``test_eq10_11_*`` and ``test_eq21_*``.
+"""
 import numpy as np
 import pytest
 
@@ -17,7 +23,21 @@ def test_forces_sum_to_the_gaf_and_their_cop_is_the_zmp(seed):
     zmp = np.array([r.uniform(-0.05, 0.10), r.uniform(-0.14, 0.14)])
     f = distribute_contact_forces(f_P, zmp, FEET)
     np.testing.assert_allclose(f.sum(axis=0), f_P, atol=1e-9)
+    cop = (FEET[:, :2] * f[:, 2:3]).sum(axis=0) / f[:, 2].sum()  # eq. 8 written out
+    np.testing.assert_allclose(cop, zmp, atol=1e-12)
     np.testing.assert_allclose(centre_of_pressure(f, FEET), zmp, atol=1e-12)
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_vertical_forces_are_the_least_norm_ones_with_that_cop(seed):
+    """Eq. 10 is the minimum-norm solution: numpy's SVD least squares on the rows sum f_z = F, sum x f_z = x_P F,
+    sum y f_z = y_P F (written out) gives the same forces."""
+    r = np.random.default_rng(seed)
+    F = -r.uniform(300, 900)
+    zmp = np.array([r.uniform(-0.05, 0.10), r.uniform(-0.14, 0.14)])
+    rows = np.vstack([np.ones(len(FEET)), FEET[:, 0], FEET[:, 1]])
+    fz = np.linalg.lstsq(rows, np.array([F, zmp[0] * F, zmp[1] * F]), rcond=None)[0]
+    np.testing.assert_allclose(distribute_contact_forces(np.array([0.0, 0.0, F]), zmp, FEET)[:, 2], fz, atol=1e-9)
 
 
 def test_min_norm_right_inverse_is_a_right_inverse_and_minimal():
@@ -46,8 +66,9 @@ def test_yaw_moment_of_b_sharp_tau_is_tau():
     assert yaw == pytest.approx(tau)
 
 
-def test_b_times_its_minimum_norm_inverse_is_one():
-    """Eq. 18: B B^# = 1 with B^# = B^T (B B^T)^-1."""
-    B = moment_matrix(FEET)
-    B_sharp = B.T / float((B @ B.T)[0, 0])
-    assert float((B @ B_sharp)[0, 0]) == pytest.approx(1.0)
+def test_yaw_forces_are_the_least_norm_ones_with_that_moment():
+    """Eq. 18: B^# tau is the smallest set of horizontal forces with yaw moment tau; numpy's SVD least squares
+    on the row of eq. 16 written out (x_j f_yj - y_j f_xj) gives the same forces."""
+    row = np.column_stack([-FEET[:, 1], FEET[:, 0]]).reshape(1, -1)  # [f_x1, f_y1, ...] -> sum_j x_j f_yj - y_j f_xj
+    f = np.linalg.lstsq(row, np.array([3.7]), rcond=None)[0].reshape(-1, 2)
+    np.testing.assert_allclose(distribute_yaw_moment(3.7, FEET), f, atol=1e-12)

@@ -1,8 +1,13 @@
-"""Signs and equations of the GAF layer (eqs. 5, 13, 23 and the ZMP truncation)."""
+"""Signs and equations of the GAF layer (eqs. 5, 13, 23 and the ZMP truncation).
+
+The sign of eq. 13 is pinned physically in tests/test_terms.py: standing, the CoM height holds
+to 1e-4 m with M g in the GAF and sags 0.17 m without it, and the ground's measured force is the
+commanded -f_P (``test_eq13_*``, ``test_eq10_11_ground_gives_the_commanded_gaf``).
+"""
 import numpy as np
 import pytest
 
-from repro.control.gaf import GRAVITY, com_pd_force, desired_gaf, truncate_gaf_to_support
+from repro.control.gaf import com_pd_force, desired_gaf, truncate_gaf_to_support
 from repro.control.support import convex_hull, inside_polygon
 
 M = 75.0  # kg
@@ -11,13 +16,6 @@ M = 75.0  # kg
 def test_gaf_at_rest_is_the_weight_pressing_down():
     f_P = desired_gaf(np.zeros(3), M, fz_min=0.0)
     np.testing.assert_allclose(f_P, [0, 0, -M * 9.81])
-
-
-def test_newton_with_the_gaf_gives_the_commanded_acceleration():
-    """Eq. 5 M r'' = M g - f_P with f_P = M g - f_u gives M r'' = f_u (the sign of eq. 13 fixed)."""
-    f_u = np.array([12.0, -7.0, 40.0])
-    f_P = desired_gaf(f_u, M, fz_min=0.0)
-    np.testing.assert_allclose(M * GRAVITY - f_P, f_u)
 
 
 def test_lower_bound_keeps_a_pushing_vertical_reaction():

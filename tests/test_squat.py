@@ -31,7 +31,9 @@ def test_com_height_follows_its_reference(squat_run):
     _, d, _ = squat_run
     e = d[d.t >= 0.5]
     assert np.corrcoef(e.com_z, e.com_z_des)[0, 1] > 0.9
-    assert (e.com_z - e.com_z_des).abs().max() < 0.05  # m, the amplitude
+    # m: measured 18.6 mm (RMS 11.0 mm) of the 50 mm amplitude on this 2 s run, bound with 18 % margin;
+    # a height loop off or of the wrong sign misses by the amplitude or more (tests/test_terms.py)
+    assert (e.com_z - e.com_z_des).abs().max() < 0.022
 
 
 def test_standing_weight_is_carried_by_the_ground(squat_run):

@@ -66,14 +66,21 @@ def test_walking_until_the_first_push(walk):
     assert set(np.unique(d.stance)) == {0.0, 1.0}
     late = d[d.t > 2.0]
     stance_roll = np.where(late.stance == 0, late.lfoot_roll, late.rfoot_roll)
-    assert np.abs(stance_roll).max() < 0.3  # rad
+    assert np.abs(stance_roll).max() < 0.08  # rad; measured 0.060 rad after 2 s (33 % margin)
 
 
 def test_once_settled_the_swing_sole_lands_on_the_stride(walk):
     _, d = walk
     ex = d.index[(d.touchdowns.diff() > 0) & (d.t > 2.2)]  # after the start-up steps (measured: ~2 s)
     d_before = d.d_xy.shift(1)[ex]
-    # m: dbar - 1 cm .. dbar + 7 cm. With the passive ankle damping of the shipped config every other
-    # landing is 3-6 cm late (measured 0.149 and 0.18-0.21 m alternately; docs/walking.md); a sole that
-    # never lands (d_xy growing past 0.3 m) or an exchange before the stride still fails
-    assert len(d_before) >= 4 and d_before.between(0.14, 0.22).all()
+    # m: with the passive ankle damping of the shipped config every other landing is 4-6 cm late
+    # (measured 0.146-0.159 and 0.195-0.208 m alternately; docs/walking.md): the bounds are the
+    # measured extremes with 5-7 mm margin; an exchange before the stride or a sole that never lands fails
+    assert len(d_before) >= 4 and d_before.between(0.14, 0.215).all()
+    # where the sole lands: at the touchdown on its eq. 22 target (measured up to 1.9 cm away over
+    # 1-3.8 s) and ahead of the stance sole by about the stride (measured 0.114-0.150 m)
+    for i in ex:
+        now, before = d.loc[i], d.loc[i - 1]
+        new, old = ("lfoot", "rfoot") if now.stance == 0 else ("rfoot", "lfoot")
+        assert np.hypot(before[f"{new}_x"] - before.swing_x_des, before[f"{new}_y"] - before.swing_y_des) < 0.025
+        assert 0.10 < now[f"{new}_x"] - now[f"{old}_x"] < 0.165

@@ -1,10 +1,15 @@
-"""Floating points (eqs. 14-15) and yaw moments (eqs. 19-21)."""
+"""Floating points (eqs. 14-15) and yaw moments (eqs. 19-21): signs on hand-computed values.
+
+What the terms do to the robot (the swing sole tracks, the ground carries the swing reaction, the
+heading error decays, eq. 20 leaves less base yaw, the couple of eq. 21 is the commanded yaw moment
+measured on the simulator's corner forces) is tests/test_terms.py's.
+"""
 import numpy as np
 import pytest
 
-from repro.control.distribution import distribute_contact_forces, moment_matrix
+from repro.control.distribution import distribute_contact_forces
 from repro.control.swing import compensate_gaf, floating_point_forces
-from repro.control.yaw import heading_moment, swing_compensation_moment, yaw_contact_forces
+from repro.control.yaw import heading_moment, yaw_contact_forces
 
 SOLE = np.array([[-0.05, 0.04, 0.0], [-0.05, 0.14, 0.0], [0.10, 0.14, 0.0], [0.10, 0.04, 0.0]])
 
@@ -25,13 +30,12 @@ def test_support_forces_stay_at_the_compensated_gaf():
 
 def test_yaw_forces_are_a_pure_couple_with_the_wanted_moment_on_the_robot():
     tau = 12.0  # N m wanted on the robot
-    f = yaw_contact_forces(tau, SOLE)
+    f = yaw_contact_forces(tau, SOLE)  # forces the robot applies to the ground
     np.testing.assert_allclose(f.sum(axis=0), 0.0, atol=1e-12)
-    applied = float((moment_matrix(SOLE) @ f[:, :2].reshape(-1))[0])  # by the robot on the ground
-    assert -applied == pytest.approx(tau)  # the ground's moment on the robot
-    # a pure couple: the same about any point
-    shifted = SOLE - np.array([0.3, -0.2, 0.0])
-    assert -float((moment_matrix(shifted) @ f[:, :2].reshape(-1))[0]) == pytest.approx(tau)
+    for origin in (np.zeros(3), np.array([0.3, -0.2, 0.0])):  # a pure couple: the same about any point
+        r = SOLE - origin
+        on_robot = -np.sum(r[:, 0] * f[:, 1] - r[:, 1] * f[:, 0])  # the ground's moment, -f at r, written out
+        assert on_robot == pytest.approx(tau)
 
 
 def test_heading_moment_opposes_the_error_and_wraps():

@@ -6,7 +6,7 @@ g = [0, 0, -9.81] m/s^2; at rest f_P = M g points down.
 
 Differs from the paper: eq. 13 prints f_P = f_u - M g, which points up at rest and contradicts
 eq. 5. We use f_P = M g - f_u, the reading under which M r_C'' = f_u (the desired ground reaction
-on the robot is f_u - M g); ``tests/test_gaf.py`` pins the sign by Newton's law.
+on the robot is f_u - M g); ``tests/test_terms.py`` pins the sign physically (test_eq13_*).
 """
 from __future__ import annotations
 
