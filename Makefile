@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 export MPLBACKEND := Agg
 
-.PHONY: help setup test test-slow reproduce-all verify bench clean
+.PHONY: help setup test test-slow mutations reproduce-all verify bench clean
 
 help:            ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/:.*## /\t/' | expand -t 18
@@ -27,6 +27,9 @@ test: $(STAMP) verify  ## run the symbolic checks, then the test suite (fast; sl
 
 test-slow: $(STAMP)  ## run only the slow, long-horizon tests
 	$(BIN)/python -m pytest -q -m slow
+
+mutations: $(STAMP)  ## negate each control term's sign in turn (both loops) and show a physical test catches it
+	$(BIN)/python -m repro.mutations
 
 bench: $(STAMP)  ## time bare DART steps, the closed loop, each config's real-time factor and the QP step per tick; writes runs/bench.json
 	$(BIN)/repro bench --json runs/bench.json

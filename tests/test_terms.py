@@ -47,38 +47,40 @@ SQUAT_S, REACH_S = 2.5, 3.0  # s: the squat's references are faded in by 1 s; th
 @loops
 def test_eq13_gravity_compensation_holds_the_standing_height(loop):
     """Standing, the CoM height stays at its reference with M g in the GAF; without it K_PC alone sags by M g / K_PC."""
-    err = {}
-    for g in (True, False):
+    def err(g):
         d = stand(loop, duration=1.0, gravity_compensation=g).trace
         e = d[d.t >= 0.5]
-        err[g] = float((e.com_z - e.com_z_des).abs().max())
-    assert err[True] < 1e-4  # m; measured 1.5e-6 m on both loops (the initial pose is at rest)
-    assert err[False] > 0.1  # m; measured 0.167 m (736 N / 5000 N/m = 0.147 m, plus the bound fz_min)
+        return float((e.com_z - e.com_z_des).abs().max())
+
+    assert err(True) < 1e-4  # m; measured 1.5e-6 m on both loops (the initial pose is at rest)
+    assert err(False) > 0.1  # m; measured 0.167 m (736 N / 5000 N/m = 0.147 m, plus the bound fz_min)
 
 
 @loops
 def test_eq23_position_feedback_tracks_the_squat_height(loop):
     """K_PC (eq. 23's P term) on the squat's height: the RMS height error after the fade-in, with K_PC against K_PC = 0."""
-    err = {}
-    for kp in (5000, 0):
-        d = simulate("squat", loop, f"controller.com.kp_z={kp}", duration=SQUAT_S).trace
+    def err(*ov):
+        d = simulate("squat", loop, *ov, duration=SQUAT_S).trace
         e = d[d.t >= 1.0]
-        err[kp] = rms(e.com_z - e.com_z_des)
-    assert err[5000] < 0.0125  # m; measured 10.9 mm on both loops (15 % margin)
-    assert err[0] > 1.4 * err[5000]  # measured 18.7 mm without (1.7x)
+        return rms(e.com_z - e.com_z_des)
+
+    on = err()  # the shipped K_PC = 5000 N/m
+    assert on < 0.0125  # m; measured 10.9 mm on both loops (15 % margin)
+    assert err("controller.com.kp_z=0") > 1.4 * on  # measured 18.7 mm without (1.7x)
 
 
 @loops
 def test_eq23_velocity_feedback_tracks_the_squat_speed(loop):
     """K_DC (eq. 23's D term) on the squat's reference velocity: the RMS CoM speed error, with K_DC against K_DC = 0."""
-    err = {}
-    for kd in (500, 0):
-        d = simulate("squat", loop, f"controller.com.kd_z={kd}", duration=SQUAT_S).trace
+    def err(*ov):
+        d = simulate("squat", loop, *ov, duration=SQUAT_S).trace
         v_des = np.gradient(d.com_z_des.to_numpy(), d.t.to_numpy())  # the trace has no com_vz_des column
         m = (d.t >= 1.0).to_numpy()
-        err[kd] = rms(d.com_vz.to_numpy()[m] - v_des[m])
-    assert err[500] < 0.040  # m/s; measured 35.4 mm/s on both loops (13 % margin)
-    assert err[0] > 1.5 * err[500]  # measured 69.4 mm/s without (2.0x)
+        return rms(d.com_vz.to_numpy()[m] - v_des[m])
+
+    on = err()  # the shipped K_DC = 500 N s/m
+    assert on < 0.040  # m/s; measured 35.4 mm/s on both loops (13 % margin)
+    assert err("controller.com.kd_z=0") > 1.5 * on  # measured 69.4 mm/s without (2.0x)
 
 
 # --- eqs. 10-11: the distributed forces realise the GAF and the ZMP ------------------------------
@@ -112,15 +114,15 @@ def test_eq10_11_ground_gives_the_commanded_gaf(loop):
 @loops
 def test_eq12_joint_damping_stops_the_legs_internal_motion(loop):
     """A 2 rad/s twist of the legs that moves neither soles, pelvis nor CoM is seen by no other term: D q' stops it."""
-    rate = {}
-    for legs, torso in ((2.0, 8.0), (0.0, 0.0)):
+    def rate(legs, torso):
         d = stand(loop, f"controller.damping.legs={legs}", f"controller.damping.torso={torso}", duration=0.5,
                   perturb="twist").trace
         dq = d[[c for c in d.columns if c.startswith("dq_")]].abs().max(axis=1)
         assert dq.iloc[0] == pytest.approx(TWIST_RATE)
-        rate[legs] = float(dq.iloc[-1])
-    assert rate[2.0] < 0.1  # rad/s at 0.5 s; measured 0.043 rad/s on both loops (2.3x margin)
-    assert rate[0.0] > 1.0  # rad/s; measured 2.5 rad/s without the damping
+        return float(dq.iloc[-1])
+
+    assert rate(2.0, 8.0) < 0.1  # rad/s at 0.5 s; measured 0.043 rad/s on both loops (2.3x margin)
+    assert rate(0.0, 0.0) > 1.0  # rad/s; measured 2.5 rad/s without the damping
 
 
 # --- eqs. 14-15: the floating points ----------------------------------------------------------
@@ -128,14 +130,13 @@ def test_eq12_joint_damping_stops_the_legs_internal_motion(loop):
 @loops
 def test_eq14_swing_sole_tracks_its_target(loop):
     """The reach's swing sole against its 0.2 Hz target, with eq. 14's gains against none."""
-    err = {}
-    for on in (True, False):
-        ov = () if on else ("controller.swing.kp=0", "controller.swing.kd=0")
+    def err(*ov):
         d = simulate("reach", loop, *ov, duration=REACH_S).trace
         e = d[d.t >= 2.2]
-        err[on] = float(np.sqrt(sum((e[f"rfoot_{a}"] - e[f"swing_{a}_des"]) ** 2 for a in "xyz")).max())
-    assert err[True] < 0.0015  # m; measured 1.15 mm on both loops (30 % margin)
-    assert err[False] > 0.05  # m; measured 0.18 m: the sole hangs
+        return float(np.sqrt(sum((e[f"rfoot_{a}"] - e[f"swing_{a}_des"]) ** 2 for a in "xyz")).max())
+
+    assert err() < 0.0015  # m; measured 1.15 mm on both loops (30 % margin)
+    assert err("controller.swing.kp=0", "controller.swing.kd=0") > 0.05  # m; measured 0.18 m: the sole hangs
 
 
 @loops
@@ -146,9 +147,7 @@ def test_eq15_ground_carries_the_swing_reaction(loop):
     f_u = -K_PC (r_C - r_C,des) - K_DC r_C' (eq. 23 on one foot, the reference at rest) from the trace's CoM and
     the config's gains; the swing sole's acceleration is differentiated from its logged position.
     """
-    slope = {}
-    for on in (True, False):
-        ov = () if on else ("controller.swing.compensate=false",)
+    def slope(*ov):
         d = simulate("reach", loop, *ov, duration=REACH_S).trace
         t = d.t.to_numpy()
         m = t >= 2.0
@@ -158,9 +157,10 @@ def test_eq15_ground_carries_the_swing_reaction(loop):
             excess.append((d[f"grf_{a}"] - f_u).to_numpy()[m])
             acc.append(np.gradient(np.gradient(d[f"rfoot_{a}"].to_numpy(), t), t)[m])
         excess, acc = np.concatenate(excess), np.concatenate(acc)
-        slope[on] = float(acc @ excess / (acc @ acc))  # kg, least squares through the origin
-    assert slope[True] > 2.0  # kg; measured 3.3 kg on both loops (eq. 15's sign negated: -5.1 kg on 2-4 s)
-    assert abs(slope[False]) < 1.0  # kg; measured -0.08 kg
+        return float(acc @ excess / (acc @ acc))  # kg, least squares through the origin
+
+    assert slope() > 2.0  # kg; measured 3.3 kg on both loops (eq. 15's sign negated: -5.1 kg on 2-4 s)
+    assert abs(slope("controller.swing.compensate=false")) < 1.0  # kg; measured -0.08 kg
 
 
 # --- eqs. 19-21: yaw ---------------------------------------------------------------------------
@@ -168,13 +168,13 @@ def test_eq15_ground_carries_the_swing_reaction(loop):
 @loops
 def test_eq19_heading_error_decays(loop):
     """Standing turned by 0.1 rad from the heading reference (0): eq. 19 turns the pelvis back."""
-    yaw = {}
-    for on in (True, False):
+    def yaw(on):
         d = stand(loop, f"controller.yaw.heading={str(on).lower()}", duration=0.5, perturb="yaw_offset").trace
         assert d.base_yaw.iloc[0] == pytest.approx(YAW_OFFSET)
-        yaw[on] = abs(float(d.base_yaw.iloc[-1]))
-    assert yaw[True] < 0.005  # rad at 0.5 s; measured 0.002 rad on both loops (2.5x margin)
-    assert yaw[False] > 0.09  # rad; measured 0.102 rad: nothing else turns it
+        return abs(float(d.base_yaw.iloc[-1]))
+
+    assert yaw(True) < 0.005  # rad at 0.5 s; measured 0.002 rad on both loops (2.5x margin)
+    assert yaw(False) > 0.09  # rad; measured 0.102 rad: nothing else turns it
 
 
 @loops
@@ -250,25 +250,24 @@ def test_eq22_swing_sole_clears_the_ground():
 @loops
 def test_eq24_torso_follows_its_pitch_reference(loop):
     """The squat's 0.2 rad torso pitch sinusoid: the RMS torso pitch error with eq. 24 against its gains at 0."""
-    err = {}
-    for on in (True, False):
-        ov = () if on else ("controller.attitude.kp=0", "controller.attitude.kd=0")
+    def err(*ov):
         d = simulate("squat", loop, *ov, duration=SQUAT_S).trace
         e = d[d.t >= 0.5]
-        err[on] = rms(e.torso_pitch - e.torso_pitch_des)
-    assert err[True] < 0.005  # rad; measured 0.0034 rad on both loops (1.5x margin)
-    assert err[False] > 0.05  # rad; measured 0.13 rad: the HAT lags and sags
+        return rms(e.torso_pitch - e.torso_pitch_des)
+
+    assert err() < 0.005  # rad; measured 0.0034 rad on both loops (1.5x margin)
+    assert err("controller.attitude.kp=0", "controller.attitude.kd=0") > 0.05  # rad; measured 0.13 rad: the HAT lags and sags
 
 
 @loops
 def test_pelvis_hold_keeps_the_pelvis_level(loop):
     """The squat: the largest pelvis roll or pitch with the pelvis hold against without (controller.pelvis.enabled)."""
-    tilt = {}
-    for on in (True, False):
-        d = simulate("squat", loop, f"controller.pelvis.enabled={str(on).lower()}", duration=SQUAT_S).trace
-        tilt[on] = float(np.abs(np.concatenate(pelvis_roll_pitch(d))).max())
-    assert tilt[True] < 0.01  # rad; measured 0.0046 rad (pitch) on both loops (2x margin)
-    assert tilt[False] > 0.1  # rad; measured 0.48 rad: the pelvis pitches with the torso
+    def tilt(*ov):
+        d = simulate("squat", loop, *ov, duration=SQUAT_S).trace
+        return float(np.abs(np.concatenate(pelvis_roll_pitch(d))).max())
+
+    assert tilt() < 0.01  # rad; measured 0.0046 rad (pitch) on both loops (2x margin)
+    assert tilt("controller.pelvis.enabled=false") > 0.1  # rad; measured 0.48 rad: the pelvis pitches with the torso
 
 
 # --- the contact-force QP (controller.distribution: qp) ----------------------------------------
