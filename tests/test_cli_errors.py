@@ -58,11 +58,18 @@ def test_bad_input_exits_2_with_one_line_and_writes_nothing(tmp_path, name, make
     assert not out.exists()
 
 
-def test_list_names_every_shipped_config():
+def test_list_names_every_shipped_config_in_its_group_with_its_commands():
     res = runner.invoke(app, ["list"])
     assert res.exit_code == 0
-    names = {ln.split()[0] for ln in res.output.splitlines() if ln.strip()}
+    lines = res.output.splitlines()
+    names = {ln.split()[0] for ln in lines if ln.startswith("  ") and not ln.strip().startswith("repro")}
     assert names == {p.stem for p in SQUAT.parent.glob("*.yaml")}
+    paper, experiments = lines.index("paper figures:"), lines.index("project experiments (no paper figure):")
+    assert paper < [i for i, ln in enumerate(lines) if ln.split()[:1] == ["squat"]][0] < experiments
+    stand = [i for i, ln in enumerate(lines) if ln.split()[:1] == ["stand_push"]][0]
+    assert stand > experiments and "no plot: not a paper figure" in lines[stand + 1]
+    for name in ("squat", "reach", "push_walking", "speed_walking", "squat_full_body"):  # each says how to plot it
+        assert f"repro plot {name} --run DIR" in res.output
 
 
 @pytest.mark.parametrize("grid", ["controller.com.kp_z=100,.inf", "controller.com.kp_z=100,.nan",
