@@ -3,8 +3,9 @@
 # swing by eq. 14, yaw by eq. 21, pushes 1500/1500/1000/1000/500 N for 0.1 s on the base link.
 # The SWC readings and departures marked "departure" are measured in docs/walking.md. The gait's numbers
 # (swing gains, CoM height, clearance, landing, lead, stride law, width bound) come from a local random search
-# (docs/walking.md, seventh round): it survives the push started at 3 of 5 instants 40 ms apart (4.00, 4.04,
+# (docs/walking.md, appendix, session 7): it survives the push started at 3 of 5 instants 40 ms apart (4.00, 4.04,
 # 4.16 s) and each survivor walks 0.90-0.91 m/s over its last 2 s; configs/studies/push_phase_speed_walking.yaml.
+# That search ran with eq. 20's printed sign; with the sign corrected it walks 0.81 m/s (REPORT.md).
 name: speed_walking
 description: "Fig. 12: speed-controlled symmetric walking to 1 m/s (eq. 23 on the CoM velocity), -1500 N push at 4 s, model I"
 model: model_i
@@ -52,7 +53,7 @@ controller:
     kd: 32.83             # N s/m per corner (departure: paper 10, the sole oscillates)
     kp_z: 2139.0          # N/m per corner, departure: a stiffer vertical swing (eq. 14 has one gain on all axes)
     kd_z: 78.41           # N s/m per corner, so that the sole lands within the step above 0.5 m/s
-                          # (without them this config falls at 5.3 s unpushed: docs/walking.md, seventh round)
+                          # (without them this config falls at 5.3 s unpushed: docs/walking.md, appendix, session 7)
     points: corners
     compensate: true
     attitude_kp: 50.0     # N m/rad, departure: swing-sole level through its ankle

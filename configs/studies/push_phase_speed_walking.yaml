@@ -1,6 +1,6 @@
 # Study (f): survival of the speed-controlled walking (Fig. 12) after the paper's -1500 N push, against
 # the moment the push starts within a step. The paper pushes during 4.0-4.1 s; the gait is neutrally
-# stable in its phase, so one start time says little (docs/walking.md, seventh round). Eight start
+# stable in its phase, so one start time says little (docs/walking.md, appendix, session 7). Eight start
 # times 40 ms apart span 0.28 s, more than one step of the gait (about 0.22 s at 0.9 m/s).
 # Run:  repro sweep configs/studies/push_phase_speed_walking.yaml --workers 2
 #       repro plot-sweep runs/studies/push_phase_speed_walking --out figures/studies/push_phase_speed_walking.png

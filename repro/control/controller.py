@@ -76,7 +76,7 @@ def swing_gains(swing) -> tuple:
     Differs from the paper (when ``kp_z`` or ``kd_z`` is set): eq. 14's gains are equal on the three
     axes. A stiffer vertical pair brings the swing sole down in time at walking speeds above
     0.5 m/s without the larger horizontal forces whose eq. 15 compensation the ZMP truncation
-    cuts (docs/walking.md, fourth round).
+    cuts (docs/walking.md, the appendix's speed-walking trials).
     """
     if swing.kp_z is None and swing.kd_z is None:
         return swing.kp, swing.kd
