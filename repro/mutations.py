@@ -131,7 +131,8 @@ def make_slot(base: Path, k: int) -> Path:
 
 def pytest_run(slot: Path, expr: str) -> tuple[int, str]:
     """Run the tests of TESTS selected by ``expr`` in ``slot``; (return code, output)."""
-    env = dict(os.environ, PYTHONPATH=str(slot), NUMBA_CACHE_DIR=str(slot / ".numba"), MPLBACKEND="Agg")
+    env = dict(os.environ, PYTHONPATH=str(slot), NUMBA_CACHE_DIR=str(slot / ".numba"), REPRO_NUMBA_CACHE_KEYED="0",
+               MPLBACKEND="Agg")
     cmd = [sys.executable, "-m", "pytest", "-x", "-q", "-rf", "-p", "no:cacheprovider", TESTS, "-k", expr]
     res = subprocess.run(cmd, cwd=slot, env=env, capture_output=True, text=True)
     return res.returncode, res.stdout + res.stderr
