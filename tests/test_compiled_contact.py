@@ -1,5 +1,9 @@
 """The compiled corner springs, wrench mapping and energy book against the Python reference (repro.sim).
 
+A regression guard, not evidence: it holds one copy of the code to another. The evidence that the laws
+are right is physical (tests/test_terms.py, whose sign mutations `make mutations` catches in both loops)
+and symbolic (`repro verify`).
+
 The kinematic inputs here come from DART itself (transforms, spatial velocities, Jacobians), so
 these tests hold ``repro.fast.contact`` alone to ``repro.sim.contact`` and ``repro.sim.energy``.
 """

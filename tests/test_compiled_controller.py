@@ -1,5 +1,9 @@
 """The compiled controller (repro/fast/controller.py) equals ``Controller.compute``, the reference.
 
+A regression guard, not evidence: it holds one copy of the code to another. The evidence that the laws
+are right is physical (tests/test_terms.py, whose sign mutations `make mutations` catches in both loops)
+and symbolic (`repro verify`).
+
 Both run at the same 23 states of model I standing as configs/squat.yaml starts (q and q'
 perturbed, seeded) under squat references and hand-made ones: raw ZMP outside the polygon (the
 truncation acts), the fz_min bound, one foot (left and right), NaN axes, the feet in reversed

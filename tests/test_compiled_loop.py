@@ -1,4 +1,9 @@
-"""The compiled loop (sim.loop: compiled) against the reference Python loop, on whole runs."""
+"""The compiled loop (sim.loop: compiled) against the reference Python loop, on whole runs.
+
+A regression guard, not evidence: it holds one copy of the code to another. The evidence that the laws
+are right is physical (tests/test_terms.py, whose sign mutations `make mutations` catches in both loops)
+and symbolic (`repro verify`).
+"""
 import subprocess
 import sys
 

@@ -1,5 +1,9 @@
 """The vectorised hot paths equal their straightforward per-point versions (docs/performance.md).
 
+A regression guard, not evidence: it holds one copy of the code to another. The evidence that the laws
+are right is physical (tests/test_terms.py, whose sign mutations `make mutations` catches in both loops)
+and symbolic (`repro verify`).
+
 ``Robot.points_world / points_velocity / points_jacobian`` and ``CornerSprings.evaluate / apply``
 were rewritten for speed (one transform per body, numpy on all points at once). Each is compared
 here with the plain per-point formula it replaced, at 10 seeded random configurations, to
