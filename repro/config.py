@@ -225,6 +225,22 @@ class WalkingScenario(Section):
 ScenarioCfg = Annotated[Union[SquatScenario, ReachScenario, StandPushScenario, WalkingScenario], Field(discriminator="type")]
 
 
+class PerturbCfg(Section):
+    """Robustness perturbations (issue 24, repro.sim.perturb): each off at its default. Departure: not in the paper."""
+
+    mass_scale: float = F(1.0, "1, every link mass of the controller's model times this (its total-mass estimate / the robot's)", gt=0.2, lt=5)
+    com_offset: list[float] = F([0.0, 0.0, 0.0], "m, world-frame offset of the controller's CoM estimate (x, y, z)", min_length=3, max_length=3)
+    link_mass_std: float = F(0.0, "1, std of each link's mass factor 1 + N(0, std^2) (clipped at 3 std) in the controller's model, drawn from seed", ge=0, lt=0.3)
+    payload: float = F(0.0, "kg, unmodelled mass added to the simulated HAT at its CoM (the controller does not know it)", ge=0, le=100)
+    noise_q: float = F(0.0, "rad, std of the Gaussian noise on the joint angles the controller reads", ge=0)
+    noise_dq: float = F(0.0, "rad/s, std of the noise on the joint velocities the controller reads", ge=0)
+    noise_orientation: float = F(0.0, "rad, std per axis of a body-frame rotation on the base orientation the controller reads", ge=0, le=0.5)
+    noise_angular_velocity: float = F(0.0, "rad/s, std per axis of the noise on the base angular velocity the controller reads", ge=0)
+    delay: float = F(0.0, "s, the torques applied are those computed delay / sim.control_period ticks earlier (a whole number)", ge=0, le=0.05)
+    torque_noise: float = F(0.0, "N m, std of Gaussian noise added to each applied joint torque on every control tick (actuator noise)", ge=0)
+    torque_limit_scale: float | None = F(None, "1, the applied torques are clamped to this x the URDF effort of each joint (null: no clamp)", gt=0)
+
+
 MAX_DURATION = 3600.0  # s: an hour of simulated time (the longest shipped config runs 22 s)
 
 
@@ -237,6 +253,8 @@ class Config(Section):
     initial: InitialCfg = InitialCfg()
     controller: ControllerCfg = ControllerCfg()
     scenario: ScenarioCfg
+    perturb: PerturbCfg = PerturbCfg()
+    seed: int = F(0, "seed of every random draw of the perturbations (numpy Generators, repro.sim.perturb)", ge=0)
 
 
 SCENARIOS = {m.model_fields["type"].default: m for m in (SquatScenario, ReachScenario, StandPushScenario, WalkingScenario)}
@@ -392,12 +410,22 @@ def config_from_dict(raw: dict, source: str = "<config>", overrides: list[str] |
     except ValidationError as err:
         raise ConfigError(_format_error(source, err)) from None
     _check_periods(cfg, source)
+    _check_delay(cfg, source)
     if cfg.sim.loop == "compiled":
         from repro.fast import unsupported_reason
         reason = unsupported_reason(cfg)
         if reason is not None:
             raise ConfigError(f"{source}: sim.loop = compiled does not support {reason}; use sim.loop: python")
     return cfg
+
+
+def _check_delay(cfg: "Config", source: str) -> int:
+    """``perturb.delay`` in control ticks; a ConfigError when it is not a whole number of control periods."""
+    d, T = cfg.perturb.delay, cfg.sim.control_period
+    k = round(d / T)
+    if abs(k * T - d) > 1e-9:
+        raise ConfigError(f"{source}: perturb.delay = {d:g}: must be a whole multiple of sim.control_period = {T:g} s")
+    return k
 
 
 def _check_periods(cfg: "Config", source: str) -> None:

@@ -27,6 +27,7 @@ from repro.model.pose import stand
 from repro.model.robot import load_robot
 from repro.scenarios import SCENARIOS
 from repro.sim.dart_contact import REST_PENETRATION
+from repro.sim.perturb import Perturbation
 from repro.sim.world import Simulation
 from repro.traces import trace_columns, write_run
 
@@ -167,8 +168,13 @@ class LoopResult:
     error: str | None = None  # status error: the controller's exception, one line
 
 
-def python_loop(cfg: Config, robot, sim: Simulation, controller, scenario, progress=None) -> LoopResult:
-    """The reference loop: the controller of ``repro.control``, the contact of ``repro.sim``, DART stepping."""
+def python_loop(cfg: Config, robot, sim: Simulation, controller, scenario, progress=None,
+                perturbation: Perturbation | None = None) -> LoopResult:
+    """The reference loop: the controller of ``repro.control``, the contact of ``repro.sim``, DART stepping.
+
+    ``perturbation`` (repro.sim.perturb): the controller's sensing before each tick, the applied torques after it.
+    """
+    perturbation = perturbation or Perturbation(cfg, robot)
     logger = Logger(robot, scenario)
     book = energy.EnergyBook(robot, cfg.sim.physics_step, sim.contact)
     dt = cfg.sim.physics_step
@@ -188,6 +194,7 @@ def python_loop(cfg: Config, robot, sim: Simulation, controller, scenario, progr
             t0 = time.perf_counter()
             sensed = {"left": bool(contact.active[:4].any()), "right": bool(contact.active[4:8].any())}
             refs = scenario.references(t, sensed, cmd)
+            perturbation.sense()
             try:
                 cmd = controller.compute(refs)
             except np.linalg.LinAlgError as exc:  # e.g. a support polygon degenerated to a line
@@ -200,7 +207,7 @@ def python_loop(cfg: Config, robot, sim: Simulation, controller, scenario, progr
             if reason is not None:
                 status = "diverged"
                 break
-            sim.tau = cmd.tau
+            sim.tau = perturbation.torques(cmd.tau)
             timing["controller_s"] += time.perf_counter() - t0
         if k % log_every == 0:
             logger.row(t, refs, cmd, contact, sim.tau, book.values())
@@ -249,21 +256,22 @@ def run_config(cfg: Config, out: Path, progress=None, controller: str | None = N
     wall0 = time.perf_counter()
     robot = load_robot(cfg.model)
     sim = Simulation(robot, cfg.sim)
+    perturbation = Perturbation(cfg, robot)  # the payload on the simulated robot, before its pose
     c = cfg.sim.contact
     sink = REST_PENETRATION if c.model == "dart" else robot.mass * 9.81 / (8 * c.stiffness)  # m, static sole sink
     stand(robot, cfg.initial.knee, sink=sink, com_velocity=cfg.initial.com_velocity,
           feet_y=cfg.initial.feet_y, feet_x=tuple(cfg.initial.feet_x))
     spec = controller or PAPER
     compiled = cfg.sim.loop == "compiled" and controller is None
-    controller = None if compiled else make_controller(robot, cfg, spec)
+    controller = None if compiled else make_controller(perturbation.view or robot, cfg, spec)
     scenario = SCENARIOS[cfg.scenario.type](cfg, robot)
     scenario.start()
     with stop_on_signals():  # SIGINT, SIGTERM: the loop stops at its next control tick, the trace so far is written
         if compiled:
             from repro.fast.loop import compiled_loop
-            res = compiled_loop(cfg, robot, sim, scenario, progress)
+            res = compiled_loop(cfg, robot, sim, scenario, progress, perturbation)
         else:
-            res = python_loop(cfg, robot, sim, controller, scenario, progress)
+            res = python_loop(cfg, robot, sim, controller, scenario, progress, perturbation)
     if res.status == "error":
         res.reason = f"error: controller {spec} raised {res.error} at t = {res.t:.4f} s"
     wall = time.perf_counter() - wall0
@@ -278,7 +286,7 @@ def run_config(cfg: Config, out: Path, progress=None, controller: str | None = N
         "loop": "compiled" if compiled else "python", "control_period": ctrl_every * dt, "physics_step": dt, "log_period": log_every * dt,
         "logging": "one row per log_period; grf_* and push_* are means over the physics steps since the previous row",
         "versions": _versions(), "git_commit": _git_commit(),
-        "wall_time_s": round(wall, 3), "timing_s": {k: round(v, 3) for k, v in res.timing.items()},
+        **perturbation.meta(), "wall_time_s": round(wall, 3), "timing_s": {k: round(v, 3) for k, v in res.timing.items()},
     }
     if res.error is not None:
         meta["error"] = res.error

@@ -47,14 +47,14 @@ def test_cells_are_the_cartesian_product_with_values_read_back_from_the_config()
     ({"controller.com.kp_zz": [1, 2]}, 1, "controller.com.kp_zz: unknown key"),
     ({"controller.com.kp_z": [5000, -1]}, 1, "controller.com.kp_z = -1"),
     ({"duration": [1, 1.0]}, 1, "resolve to the same config"),
-    ({"duration": [1]}, 2, "has no seed field"),
-], ids=["unknown key", "bad value", "duplicate cells", "seeds without a seed field"])
+    ({"seed": [-1]}, 1, "seed = -1"),
+], ids=["unknown key", "bad value", "duplicate cells", "negative seed"])
 def test_bad_grid_is_a_config_error(grid, seeds, message):
     with pytest.raises(ConfigError, match=message.replace("[", r"\[")):
         expand_grid(SQUAT, grid, seeds=seeds)
 
 
-@pytest.mark.parametrize("args", [["--grid", "controller.com.kp_zz=1,2"], ["--grid", "duration=1", "--seeds", "3"]],
+@pytest.mark.parametrize("args", [["--grid", "controller.com.kp_zz=1,2"], ["--grid", "seed=-1,0"]],
                          ids=["unknown key", "seeds"])
 def test_cli_rejects_bad_sweeps_with_exit_2_before_writing(tmp_path, args):
     out = tmp_path / "out"

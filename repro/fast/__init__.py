@@ -12,4 +12,5 @@ def unsupported_reason(cfg) -> str | None:
     """The first field of ``cfg`` that ``sim.loop: compiled`` does not run, as 'field = value (why)', or None."""
     if cfg.sim.contact.model != "corner_springs":
         return f"sim.contact.model = {cfg.sim.contact.model} (the compiled loop has the corner springs only)"
-    return None
+    from repro.sim.perturb import compiled_unsupported
+    return compiled_unsupported(cfg)

@@ -319,8 +319,13 @@ def step_torques(fb, ib, fo, io, dims, q, dq, active, log, push):
     _finish(fb, ib, fo, io, dims, q, dq, active, log, push)
 
 
-def compiled_loop(cfg, robot, sim, scenario, progress=None):
-    """``repro.run.python_loop`` with the compiled kinematics, contact, energy book and controller (``step``)."""
+def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
+    """``repro.run.python_loop`` with the compiled kinematics, contact, energy book and controller (``step``).
+
+    ``perturbation`` (repro.sim.perturb): a delay or a torque clamp runs the control tick through
+    ``repro.fast.perturbed.shaped_torques``; every tick's applied torque goes to its peaks.
+    """
+    from repro.fast.perturbed import shaped_torques
     from repro.run import STOP, FALL_BODIES, LoopResult, controller_failed, fall_reason, non_finite, step_counts, stopped
     from repro.traces import trace_columns
 
@@ -367,6 +372,7 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
     mass, g = robot.mass, energy.G
     no_push = np.zeros(3)
     with_qp, reads_last = cfg.controller.distribution == "qp", cfg.scenario.type in LAST_COMMAND_READERS
+    shaped = perturbation is not None and perturbation.shapes_torques
 
     blocks = fb.data, ib.data, fb.offsets, ib.offsets, dims
     q, dq = np.asarray(skel.getPositions()), np.asarray(skel.getVelocities())
@@ -414,9 +420,16 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None):
                 t_solve = clock()
                 qp = distribute_qp(cfg.controller, fb.f_S, fb.points, alpha, ctrl.qp_workspace)
                 t_solve = clock() - t_solve
-                step_torques(*blocks, q, dq, active, log, push)
+                if shaped:
+                    shaped_torques(blocks, fb.tau, perturbation, q, dq, active, log, push, True)
+                else:
+                    step_torques(*blocks, q, dq, active, log, push)
+            elif control and shaped:
+                shaped_torques(blocks, fb.tau, perturbation, q, dq, active, log, push, False)
             else:
                 step(*blocks, q, dq, active, control, log, push)
+            if control and not shaped and perturbation is not None:
+                perturbation.record(fb.tau)
         except LinAlgError as exc:  # e.g. a support polygon degenerated to a line
             status, reason = "diverged", f"diverged: controller failed ({exc})"
             break
