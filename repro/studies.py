@@ -196,13 +196,13 @@ def expand_grid(config_path: str | Path, grid: dict[str, list[Any]], fixed: list
     for combo in itertools.product(*(axes[k] for k in keys)):
         overrides = []
         for key, value in zip(keys, combo):
-            overrides.append(_override(seed_field if key == SEED_KEY else key, value))
+            overrides.append(_override((seed_field or key) if key == SEED_KEY else key, value))
         try:
             cfg = load_config(config_path, fixed + overrides)
         except ConfigError as exc:
             raise ConfigError(f"{exc} (grid cell {dict(zip(keys, combo))})") from None
         dumped = cfg.model_dump(mode="json")
-        params = {k: _lookup(dumped, seed_field if k == SEED_KEY else k) for k in keys}
+        params = {k: _lookup(dumped, (seed_field or k) if k == SEED_KEY else k) for k in keys}
         sha = config_hash(cfg)
         if sha in cells:
             raise ConfigError(f"{source}: grid cells {cells[sha].params} and {params} resolve to the same config")
