@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 export MPLBACKEND := Agg
 
-.PHONY: help setup test test-slow mutations reproduce-all verify bench clean
+.PHONY: help setup test test-slow mutations reproduce-all verify bench clean robustness
 
 help:            ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/:.*## /\t/' | expand -t 18
@@ -36,6 +36,10 @@ bench: $(STAMP)  ## time bare DART steps, the closed loop, each config's real-ti
 
 reproduce-all: $(STAMP)  ## run every figure config, regenerate figures/, REPORT.md and README.md's results
 	$(BIN)/repro reproduce-all $(if $(FORCE),--force,) --readme
+
+ROBUSTNESS := $(wildcard configs/studies/robustness*.yaml)
+robustness: $(STAMP)  ## rerun the robustness studies (issue 24, ~25 min on 2 cores) and copy their results to data/studies/
+	for s in $(ROBUSTNESS); do n=$$(basename $$s .yaml); $(BIN)/repro sweep $$s --workers 2 && cp runs/studies/$$n/results.csv data/studies/$$n.csv || exit 1; done
 
 clean:           ## remove fresh run output (never data/reference)
 	rm -rf runs
