@@ -18,11 +18,12 @@ SHIPPED = ("figures", "runs", "data")
 
 
 def _tree(root: Path) -> dict:
-    """{path: (size, mtime_ns)} of every file under the repository's shipped folders."""
+    """{path: (size, mtime_ns)} of every file under the repository's shipped folders (runs/studies/ left out:
+    a sweep a developer runs at the same time writes there)."""
     out = {}
     for top in SHIPPED:
         for p in (root / top).rglob("*"):
-            if p.is_file():
+            if p.is_file() and not p.is_relative_to(root / "runs" / "studies"):
                 st = p.stat()
                 out[str(p.relative_to(root))] = (st.st_size, st.st_mtime_ns)
     return out
