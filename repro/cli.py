@@ -384,6 +384,43 @@ def bench(json_out: Optional[Path] = typer.Option(None, "--json", help="also wri
         say(f"wrote {json_out}")
 
 
+@app.command()
+def passivity(run: Path = typer.Argument(..., help="a run folder with trace.csv and meta.json, e.g. runs/stand_push"),
+              json_out: Optional[Path] = typer.Option(None, "--json", help="write the certificate as JSON to this file"),
+              figure: Optional[Path] = typer.Option(None, "--figure", help="write S, the supplied energy and D as a PNG")):
+    """Passivity certificate of a run (repro.passivity): storage S, supply, D(t) >= -tol; exit 1 when not passive."""
+    from repro.passivity import certify_run, write_json
+
+    if not (run / "trace.csv").is_file() or not (run / "meta.json").is_file():
+        _fail(f"{run}: not a run folder (needs trace.csv and meta.json)")
+    say(f"read {run / 'trace.csv'} and {run / 'meta.json'}")
+    cert = certify_run(run)
+    s = cert.summary
+    typer.echo(f"passive: {str(s['passive']).lower()}")
+    typer.echo(f"min D: {s['min_D_J']:.4g} J at t = {s['t_min_D_s']:.3f} s (D measured from t0 = {s['t0_s']:.3f} s)")
+    typer.echo(f"margin: {s['margin_J']:.4g} J (min of D + tol; tol {s['tolerance_J']:.3g} J there)")
+    typer.echo(f"supplied: {s['supply_total_J']:.4g} J (push {s['push_work_J']:.4g} J); D at the end {s['D_end_J']:.4g} J")
+    if s["cause"]:
+        typer.echo(f"cause: {s['cause']}")
+    if json_out is not None:
+        write_json(cert, json_out)
+        say(f"wrote {json_out}")
+    if figure is not None:
+        from repro.plots.passivity import passivity_figure
+
+        passivity_figure(cert, figure, s["run"].get("name") or run.name)
+        say(f"wrote {figure}")
+    raise typer.Exit(0 if s["passive"] else 1)
+
+
+@app.command("return-map")
+def return_map(runs: Path = typer.Option(REPO_ROOT / "runs" / "return_map", "--runs", help="folder of the pushed walking runs (reused when present)")):
+    """The walking gaits' step-to-step map in forward speed after small pushes (repro.return_map): data/studies/, figures/."""
+    from repro.return_map import study
+
+    study(root=runs, log=say)
+
+
 def main() -> None:  # pragma: no cover
     app()
 

@@ -341,7 +341,15 @@ def run_metrics(trace: pd.DataFrame, meta: dict, min_duration: float) -> list[Me
             Metric("control ticks", ticks, ""),
             Metric("wall time", wall, "s", note=f"{meta['t_end'] / wall:.2f} x real time" if wall > 0 else "", volatile=True),
             *energy_metrics(trace),
+            *_passivity_metrics(trace, meta),
             ]
+
+
+def _passivity_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
+    """The passivity certificate (repro.passivity), a claim of Sec. II-III, for every scenario."""
+    from repro.passivity import passivity_metrics
+
+    return passivity_metrics(trace, meta)
 
 
 ENERGY_RESIDUAL = 0.01  # max |E(t) - E(0) - W(t)| over the run, relative to the energy flow
