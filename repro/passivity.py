@@ -55,7 +55,9 @@ Tolerance (J), fixed from the numerics of the run alone (never from the verdict)
 r = E - E(0) - W, the energy book's residual (what DART's integrator and constraints add or remove
 that no force accounts for: D would show it as storage gained or lost); e_push and e_ref, the
 quadrature errors of the push work and of the reference supply, each estimated as the running
-max of |the integral - the same integral on every second row|; e_round, the trace's 10
+max of |the integral - the same integral on every second row| (the push's also with DART's
+semi-implicit Euler share, sum |F| |dv| h / 2 with h the physics step: the pelvis moves by
+v_n+1 h while the energy changes by F h (v_n + v_n+1) / 2); e_round, the trace's 10
 significant digits (4 x 5e-10 of |energy_change| + m g z_C + the supplies). The book's own push
 work (``work_push``) is not used: ``push_book_check_J`` compares it with the trace's. Under DART's contact solver the
 contact work is not booked, so the first term is unknown: ``tol_note`` says so and tol has only
@@ -351,6 +353,7 @@ class Certificate:
     supply: np.ndarray  # integral of the supply since t = 0, J
     dissipation: np.ndarray  # D(t), J
     summary: dict
+    tolerance: np.ndarray | None = None  # tol(t), J (NaN before t_0)
 
     @property
     def passive(self) -> bool:
@@ -515,6 +518,14 @@ def tolerance(trace: pd.DataFrame, terms: Terms, W_push_fd: np.ndarray, ref_tota
         m = min(len(w2), len(W_push_fd[::2]))
         wp[::2][:m] = np.abs(w2[:m] - W_push_fd[::2][:m])
         wp[1::2] = wp[::2][: len(wp[1::2])]
+    # DART's semi-implicit Euler moves the pelvis by v_n+1 dt while the energy changes by
+    # F dt (v_n + v_n+1) / 2: per step F . a dt^2 / 2, summed |F| |dv| h / 2 (h the physics step)
+    if n > 2:
+        f = trace[["push_x", "push_y", "push_z"]].to_numpy()
+        v = _grad(trace[["base_x", "base_y", "base_z"]].to_numpy(), trace.t.to_numpy())
+        dv = np.zeros(n)
+        dv[1:] = np.linalg.norm(np.diff(v, axis=0), axis=1)
+        wp = wp + np.cumsum(np.nan_to_num(np.linalg.norm(f, axis=1) * dv)) * 0.5 * terms.cfg["sim"]["physics_step"]
     parts["push work quadrature"] = np.maximum.accumulate(np.nan_to_num(wp))
     # quadrature: the reference supply recomputed on every second row, compared at those rows
     q = np.zeros(n)
@@ -679,7 +690,7 @@ def certify(trace: pd.DataFrame, meta: dict, window: float = WINDOW, t0: float |
         "run": {"status": meta.get("status"), "t_end_s": meta.get("t_end"), "scenario": cfg["scenario"]["type"],
                 "name": cfg.get("name")},
     }
-    return Certificate(t, S, supply, D, summary)
+    return Certificate(t, S, supply, D, summary, tol)
 
 
 def certify_run(run: Path) -> Certificate:

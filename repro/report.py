@@ -255,7 +255,14 @@ def render(jobs, figures: dict[str, list[Path]], report_dir: Path, reference_dir
     head += _summary_table(entries, lambda e: f"[{e.job.name}](#{e.job.name})")
     body = [line for e in entries for line in _body(e, Path(report_dir), f"## {e.job.name}", True)]
     body += studies_section(Path(report_dir))
+    body += _return_map_section(Path(report_dir))
     return "\n".join(head + body).rstrip() + "\n"
+
+
+def _return_map_section(report_dir: Path) -> list[str]:
+    from repro.return_map import report_section
+
+    return report_section(report_dir)
 
 
 def studies_section(report_dir: Path, study_dir: Path | None = None, runs_dir: Path | None = None) -> list[str]:

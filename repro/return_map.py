@@ -146,3 +146,41 @@ def study(root: Path = REPO / "runs" / "return_map", data: Path = REPO / "data" 
 
 if __name__ == "__main__":
     study()
+
+
+def report_section(report_dir: Path, data: Path = REPO / "data" / "studies", figures: Path = REPO / "figures") -> list[str]:
+    """REPORT.md's paragraph on the return map (from the committed CSV) and the passivity figures present."""
+    import os
+
+    def rel(p: Path) -> str:
+        return os.path.relpath(p, report_dir)
+
+    lines = ["## Passivity and the gait's return map", "",
+             "Each config's section above has the passivity certificate (`repro passivity runs/NAME --json F --figure F.png`, "
+             "docs/passivity.md): the storage S = T + the controller's virtual springs (gravity compensated, eq. 13), the "
+             "supply (the push at the pelvis, the moving references) and D(t) = supply - (S(t) - S(t_0)) >= -tol(t).", ""]
+    figs = sorted((figures / "passivity").glob("*.png")) if (figures / "passivity").is_dir() else []
+    lines += [f"![passivity {p.stem}]({rel(p)})" for p in figs] + ([""] if figs else [])
+    slopes = data / "return_map_slopes.csv"
+    lines += ["Return map (Sec. V-C: Fig. 11's gaits Lyapunov but not asymptotically stable, slope 1; Fig. 12's speed "
+              "control, slope below 1): forward CoM speed at each support exchange after one 0.1 s push of "
+              f"{', '.join(f'{f:+g}' for f in FORCES)} N, as the deviation from the unpushed run at the same exchange; "
+              "slope of delta_k+1 = lambda delta_k with a bootstrap 95 % interval over the pushed runs and their pairs. "
+              "Run: `repro return-map` (about 10 compiled walking runs, minutes; not in `make reproduce-all`).", ""]
+    if slopes.is_file():
+        df = pd.read_csv(slopes)
+        lines += ["| gait | slope | 95 % interval | pairs | pushed runs |", "|---|---|---|---|---|"]
+        lines += [f"| {r.gait} | {r.slope:.3f} | {r.lo:.3f}-{r.hi:.3f} | {int(r.n_pairs)} | {int(r.n_runs)} |" for r in df.itertuples()]
+        lines.append("")
+        tab = data / "return_map.csv"
+        if tab.is_file():
+            t = pd.read_csv(tab)
+            fell = t[t.status != "ok"][["gait", "push_N"]].drop_duplicates()
+            if len(fell):
+                lines += ["Left out of the fit (fell): " + "; ".join(f"{r.gait} {r.push_N:+g} N" for r in fell.itertuples()) + ".", ""]
+    else:
+        lines += ["No committed results.", ""]
+    fig = figures / "return_map.png"
+    if fig.is_file():
+        lines += [f"![return map]({rel(fig)})", ""]
+    return lines
