@@ -159,11 +159,11 @@ def test_squat_metrics_on_a_short_run(short_squat):
     names = [m.name for m in a.metrics]
     assert a.scenario == "squat" and a.claim
     assert a.metrics[0].essential and a.metrics[0].passed is False and a.verdict == "not reproduced"
-    assert len(a.criteria) == 10
+    assert len(a.criteria) == 11
     assert [m.name for m in a.sanity_checks] == ["measured ZMP inside the support polygon",
                                                   "Newton check, max over 0.1 s windows",
                                                   "energy balance: max residual / energy flow"]
-    assert len(a.claims) == 7  # status, height (2), pitch, horizontal CoM, commanded ZMP, commanded GAF
+    assert len(a.claims) == 8  # status, height (2), pitch, horizontal CoM, commanded ZMP, commanded GAF, passivity
     energy = a.metrics[names.index("energy balance: max residual / energy flow")]
     assert energy.passed and energy.value < 0.1  # % of the energy flow
     zmp = a.metrics[names.index("measured ZMP inside the support polygon")]
