@@ -257,7 +257,14 @@ def render(jobs, figures: dict[str, list[Path]], report_dir: Path, reference_dir
     body += studies_section(Path(report_dir))
     from repro.robustness import robustness_section
     body += robustness_section(Path(report_dir))
+    body += _return_map_section(Path(report_dir))
     return "\n".join(head + body).rstrip() + "\n"
+
+
+def _return_map_section(report_dir: Path) -> list[str]:
+    from repro.return_map import report_section
+
+    return report_section(report_dir)
 
 
 def studies_section(report_dir: Path, study_dir: Path | None = None, runs_dir: Path | None = None) -> list[str]:
