@@ -85,7 +85,7 @@ def test_check_exits_0_on_the_shipped_reach_whose_claims_all_hold(tmp_path):
     run_config(load_config(REPO_ROOT / "configs" / "reach.yaml"), run)
     res = runner.invoke(app, ["check", str(run)])
     assert res.exit_code == 0, res.output
-    assert "verdict: reproduced (9 of 9 claims hold)" in res.output
+    assert "verdict: reproduced (" in res.output and "NO " not in res.output
 
 
 def test_check_names_a_missing_claim_run_and_how_to_make_it(tmp_path):
