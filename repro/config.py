@@ -175,6 +175,16 @@ class ReachScenario(Section):
     offset: list[float] = F([0.0, 0.04, 0.10], "m, sinusoid centre from the initial swing sole (y outward)", min_length=3, max_length=3)
 
 
+class ReachHandsScenario(ReachScenario):
+    """Reach with the swing sole and both hands as floating points on one foot, Fig. 4(b) (model II)."""
+
+    type: Literal["reach_hands"] = "reach_hands"
+    hand_frequency: float = F(0.2, "Hz, of the hand targets (as the swing sole's, paper: 0.2 Hz)", gt=0, le=2)
+    hand_amplitude: list[float] = F([0.10, 0.05, 0.05], "m, x y z amplitudes of each hand's target (y outward)", min_length=3, max_length=3)
+    hand_phase: list[float] = F([0.0, 1.5708, 0.0], "rad, x y z phases of the hand targets", min_length=3, max_length=3)
+    hand_offset: list[float] = F([0.15, 0.0, 0.15], "m, hand sinusoid centre from each hand's initial position (y outward)", min_length=3, max_length=3)
+
+
 class StandPushScenario(Section):
     """Standing still (both feet, or one after a shift and lift) and one push on the pelvis."""
 
@@ -222,7 +232,7 @@ class WalkingScenario(Section):
     pushes: list[PushCfg] = F([], "external pushes on the base link")
 
 
-ScenarioCfg = Annotated[Union[SquatScenario, ReachScenario, StandPushScenario, WalkingScenario], Field(discriminator="type")]
+ScenarioCfg = Annotated[Union[SquatScenario, ReachScenario, StandPushScenario, WalkingScenario, ReachHandsScenario], Field(discriminator="type")]
 
 
 MAX_DURATION = 3600.0  # s: an hour of simulated time (the longest shipped config runs 22 s)
@@ -239,7 +249,7 @@ class Config(Section):
     scenario: ScenarioCfg
 
 
-SCENARIOS = {m.model_fields["type"].default: m for m in (SquatScenario, ReachScenario, StandPushScenario, WalkingScenario)}
+SCENARIOS = {m.model_fields["type"].default: m for m in (SquatScenario, ReachScenario, StandPushScenario, WalkingScenario, ReachHandsScenario)}
 
 
 def _models_in(annotation) -> list[type[BaseModel]]:

@@ -463,6 +463,11 @@ REACH_CLAIM = (
 @register("reach", claim=REACH_CLAIM)
 def reach_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
     """The reach's acceptance numbers: single support, swing tracking, CoM over the sole."""
+    return _leg_reach_metrics(trace, meta, REACH_REACHING)
+
+
+def _leg_reach_metrics(trace: pd.DataFrame, meta: dict, reaching_time: float) -> list[Metric]:
+    """The leg reach's numbers (``reach_metrics``), the run judged complete after ``reaching_time`` s of reaching."""
     cfg = meta["config"]
     sc = cfg["scenario"]
     stance, swing = sc["support"][0], ("r" if sc["support"] == "left" else "l")
@@ -478,7 +483,7 @@ def reach_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
     d_max = float(d_sole.max()) if len(d_sole) else np.nan
     inside, worst_out = zmp_inside_fraction(trace, cfg["model"])
     newton, t_newton = newton_residual(trace, meta["total_mass"], meta["log_period"])
-    out = run_metrics(trace, meta, t_reach + REACH_REACHING)
+    out = run_metrics(trace, meta, t_reach + reaching_time)
     out[1:1] = [
         Metric("reaching rows on the support sole only", 100 * single, "%", f">= {100 * REACH_SINGLE_SUPPORT:g} %",
                _passed(single, single >= REACH_SINGLE_SUPPORT), f"from t = {t_reach:g} s"),
@@ -494,6 +499,48 @@ def reach_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
         Metric(f"Newton check, max over {NEWTON_WINDOW:g} s windows", 100 * newton, "%", f"<= {100 * REACH_NEWTON:g} %",
                _passed(newton, newton <= REACH_NEWTON), f"window from t = {t_newton:.2f} s", sanity=True),
     ]
+    return out
+
+
+# --- hands and sole as floating points on one foot, Fig. 4(b) -------------------------------------
+# Thresholds: the issue's (25), fixed before the runs; the leg reach's for the rest (above).
+REACH_HANDS_REACHING = 10.0  # s of reaching after the lift: two periods of the 0.2 Hz targets
+REACH_HANDS_FROM = 3.0  # s (run time): the hands are judged from here, 1 s into their sinusoids
+REACH_HANDS_CORR = 0.9  # hand vs target correlation per moving axis: a phase lag of at most 25.8 deg
+REACH_HANDS_ERR = 0.02  # m, max hand error, any axis
+
+REACH_HANDS_CLAIM = (
+    "Fig. 4(b) and Sec. III-D: one sole in contact (alpha = 4 contact points), the other sole and both hands "
+    "floating (beta = 12 floating points, eqs. 14-15, 'for controlling the swinging legs or hands for reaching "
+    "tasks'), balance held on the one foot, eq. 20's yaw compensation over all floating points. The paper shows "
+    "no such run; the targets (0.2 Hz sinusoids in x, y, z for the sole and each hand) follow Figs. 9-10."
+)
+
+
+@register("reach_hands", claim=REACH_HANDS_CLAIM)
+def reach_hands_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
+    """The leg reach's numbers plus each hand's tracking: correlation per moving axis, max error from t = 3 s."""
+    out = _leg_reach_metrics(trace, meta, REACH_HANDS_REACHING)
+    sc = meta["config"]["scenario"]
+    judged = trace[trace.t >= REACH_HANDS_FROM - 1e-9]
+    hands = []
+    for pre, side in (("lhand", "left"), ("rhand", "right")):
+        errs = {}
+        for i, ax in enumerate("xyz"):
+            y, des = judged[f"{pre}_{ax}"], judged[f"{pre}_{ax}_des"]
+            errs[ax] = float((y - des).abs().max()) if len(judged) else float("nan")
+            if sc["hand_amplitude"][i] == 0:
+                continue  # not a moving axis
+            c = correlation(y, des)
+            hands.append(Metric(f"{side} hand {ax} vs target correlation", c, "", f"> {REACH_HANDS_CORR:g}",
+                                _passed(c, c > REACH_HANDS_CORR), f"from t = {REACH_HANDS_FROM:g} s"))
+        worst = max(errs, key=lambda a: -np.inf if not np.isfinite(errs[a]) else errs[a])
+        hands.append(Metric(f"max {side} hand error", errs[worst], "m", f"< {REACH_HANDS_ERR:g} m",
+                            _passed(errs[worst], errs[worst] < REACH_HANDS_ERR), f"axis {worst}, from t = {REACH_HANDS_FROM:g} s"))
+    yaw = float(trace.base_yaw.abs().max()) if len(trace) else float("nan")
+    hands.append(Metric("max |base yaw| (eqs. 19-20)", yaw, "rad"))
+    at = next(i for i, m in enumerate(out) if m.name.startswith("max horizontal CoM distance")) + 1
+    out[at:at] = hands
     return out
 
 

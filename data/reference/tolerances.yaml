@@ -79,6 +79,10 @@ columns:
     tolerance: 0.001
     unit: m
     reason: "sole centre position: 1 mm"
+  - pattern: "?hand_*"
+    tolerance: 0.001
+    unit: m
+    reason: "hand centre position and its floating-point target (reach_hands): 1 mm"
   - pattern: "swing_f*"
     tolerance: 1.0
     unit: N

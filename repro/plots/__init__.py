@@ -2,6 +2,7 @@
 ``fig(run_dir, out_dir) -> list[Path]`` that writes that config's figures."""
 from repro.plots.fig8 import figures_squat_full_body
 from repro.plots.reach import figures_reach
+from repro.plots.reach_hands import figures_reach_hands
 from repro.plots.squat import figures_squat
 from repro.plots.walking import figures_push_walking, figures_speed_walking
 
@@ -11,4 +12,5 @@ FIGURES: dict = {
     "squat_full_body": figures_squat_full_body,  # Fig. 8
     "push_walking": figures_push_walking,  # Fig. 11
     "speed_walking": figures_speed_walking,  # Fig. 12
+    "reach_hands": figures_reach_hands,  # Fig. 4(b): sole and hands floating (issue 25)
 }
