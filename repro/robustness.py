@@ -75,8 +75,11 @@ def breaking_point(spec: dict, table: pd.DataFrame) -> str:
         for _, r in g.iterrows():
             if r.rate < HOLDS:
                 where = f"{', '.join(f'{k} = {v:g}' for k, v in zip(others, np.atleast_1d(level)))}: " if others else ""
-                parts.append(f"{where}holds up to {x} = {held:g} " if held is not None else f"{where}fails already at ")
-                parts[-1] += f"(next level {r[x]:g}: {r.survived}/{r.seeds} survived, {100 * r.rate:.0f} % [{100 * r.lo:.0f}, {100 * r.hi:.0f}])"
+                rate = f"{r.survived}/{r.seeds} survived, {100 * r.rate:.0f} % [{100 * r.lo:.0f}, {100 * r.hi:.0f}]"
+                if held is not None:
+                    parts.append(f"{where}holds up to {x} = {held:g} (next level {r[x]:g}: {rate})")
+                else:
+                    parts.append(f"{where}fails already at the mildest level tried, {x} = {r[x]:g} ({rate})")
                 break
             held = r[x]
         else:
