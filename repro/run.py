@@ -23,6 +23,8 @@ from repro.control import qp as qp_trace
 from repro.sim import energy
 from repro.control.rotations import quaternion_from_matrix, rpy_from_matrix
 from repro.interrupt import STOP, stop_on_signals
+from repro.loops import (FALL_BODIES, FALL_CLEARANCE, FALL_HEIGHT_RATIO, LoopResult, controller_failed,  # noqa: F401
+                         fall_reason, non_finite, step_counts, stopped)
 from repro.model.pose import stand
 from repro.model.robot import load_robot
 from repro.scenarios import SCENARIOS
@@ -32,9 +34,6 @@ from repro.sim.world import Simulation
 from repro.traces import trace_columns, write_run
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
-FALL_BODIES = ("pelvis", "hat", "left_thigh", "right_thigh", "left_shank", "right_shank")
-FALL_CLEARANCE = 0.02  # m: a body origin (hip, knee, pelvis, HAT) this close to the ground has fallen
-FALL_HEIGHT_RATIO = 0.6  # CONTRACT.md: CoM below 60 % of its initial height
 
 
 @dataclass
@@ -110,62 +109,10 @@ class Logger:
         self.rows.append(np.asarray(vals, dtype=float))
 
 
-def fall_reason(com, com0_z: float, heights, velocities) -> str | None:
-    """Why a run has fallen or diverged (CONTRACT.md), or None.
-
-    ``com`` (m) the CoM now, ``com0_z`` its initial height; ``heights`` (name, m) pairs of the
-    FALL_BODIES' origin heights, read lazily; ``velocities`` the generalized velocities.
-    """
-    if not np.all(np.isfinite(com)):
-        return "diverged: non-finite state"
-    if com[2] < FALL_HEIGHT_RATIO * com0_z:
-        return f"CoM height {com[2]:.3f} m below {FALL_HEIGHT_RATIO:.0%} of its initial {com0_z:.3f} m"
-    for name, z in heights:
-        if z < FALL_CLEARANCE:
-            return f"{name} touched the ground"
-    if np.abs(velocities).max() > 1e3:
-        return "diverged: velocity above 1e3"
-    return None
-
-
 def _fallen(robot, com0_z: float) -> str | None:
     bodies = ((name, robot.skel.getBodyNode(name)) for name in FALL_BODIES)
     heights = ((name, b.getWorldTransform().translation()[2]) for name, b in bodies if b is not None)
     return fall_reason(robot.com(), com0_z, heights, robot.velocities())
-
-
-def non_finite(t: float, **arrays) -> str | None:
-    """``diverged: ...`` naming the first of ``arrays`` (joint torques, contact forces, state) with a NaN or inf, or None."""
-    for what, a in arrays.items():
-        if not np.all(np.isfinite(a)):
-            return f"diverged: non-finite {what.replace('_', ' ')} at t = {t:.4f} s"
-    return None
-
-
-def stopped(t: float) -> tuple[str, str] | None:
-    """(status, reason) when a signal asked the run to stop (``repro.interrupt``), else None: read once per control tick."""
-    if STOP.requested:
-        return "interrupted", f"interrupted by {STOP.name()} at t = {t:.4f} s"
-    return None
-
-
-def controller_failed(t: float, exc: BaseException) -> tuple[str, str, str]:
-    """(status, reason, error) of a controller that raised: ``error`` is the exception as one line."""
-    error = f"{type(exc).__name__}: {exc}".splitlines()[0] if str(exc) else type(exc).__name__
-    return "error", f"error: the controller raised {error} at t = {t:.4f} s", error
-
-
-@dataclass
-class LoopResult:
-    """What a simulation loop hands back to ``run_config``."""
-
-    status: str
-    reason: str | None
-    t: float
-    columns: list[str]
-    rows: list[np.ndarray]
-    timing: dict  # s: controller, contact, physics
-    error: str | None = None  # status error: the controller's exception, one line
 
 
 def python_loop(cfg: Config, robot, sim: Simulation, controller, scenario, progress=None,
@@ -233,14 +180,6 @@ def python_loop(cfg: Config, robot, sim: Simulation, controller, scenario, progr
         timing["physics_s"] += t2 - t1b
         logger.accumulate(contact, sim.push)
     return LoopResult(status, reason, t, logger.columns, logger.rows, timing, error)
-
-
-def step_counts(cfg: Config) -> tuple[int, int, int, int]:
-    """(physics steps, steps per control tick, steps per log row, steps per progress call) of a run."""
-    dt = cfg.sim.physics_step
-    n_steps = int(round(cfg.duration / dt))
-    return (n_steps, max(1, int(round(cfg.sim.control_period / dt))), max(1, int(round(cfg.sim.log_period / dt))),
-            max(1, n_steps // 100))
 
 
 def run_config(cfg: Config, out: Path, progress=None, controller: str | None = None) -> RunResult:

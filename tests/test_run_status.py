@@ -110,3 +110,12 @@ def test_a_signal_stops_the_run_at_a_control_tick_writes_the_trace_so_far_and_ex
     assert 0.0 <= meta["t_end"] < 60.0
     trace = read_trace(out / "trace.csv")
     assert trace.t.iloc[-1] <= meta["t_end"] + 1e-9
+
+
+def test_the_compiled_loop_does_not_import_the_runner():
+    """One direction only: repro.run starts the compiled loop; the loop's shared pieces live in repro.loops."""
+    import subprocess
+    import sys
+
+    code = "import sys, repro.fast.loop; sys.exit(int('repro.run' in sys.modules))"
+    assert subprocess.run([sys.executable, "-c", code]).returncode == 0

@@ -29,6 +29,8 @@ from numpy.linalg import LinAlgError
 from repro.control.distribution import COMMAND_COLUMNS, command_values
 from repro.control.qp import TRACE_COLUMNS as QP_COLUMNS, qp_columns
 from repro.errors import ConfigError
+from repro.interrupt import STOP
+from repro.loops import FALL_BODIES, LoopResult, controller_failed, fall_reason, non_finite, step_counts, stopped
 from repro.fast import contact as fc
 from repro.fast.controller import (N_PAR, N_REFS, CompiledController, distribute_qp, pack_refs, snapshot, tick_forces,
                                    tick_torques)
@@ -326,7 +328,6 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
     ``repro.fast.perturbed.shaped_torques``; every tick's applied torque goes to its peaks.
     """
     from repro.fast.perturbed import shaped_torques
-    from repro.run import STOP, FALL_BODIES, LoopResult, controller_failed, fall_reason, non_finite, step_counts, stopped
     from repro.traces import trace_columns
 
     skel, world = robot.skel, sim.world
