@@ -32,8 +32,8 @@ class CheckResult:
 
     @property
     def claims(self) -> list[Metric]:
-        a = self.assessment
-        return a.claims if a.paper_figure else [m for m in a.criteria if not m.sanity]
+        """The criteria that are not sanity checks (a project experiment's too, though they make no paper verdict)."""
+        return self.assessment.claims
 
     @property
     def passed(self) -> bool:

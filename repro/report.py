@@ -148,7 +148,7 @@ def metrics_table(a: Assessment) -> list[str]:
     """The paper's claims (they make the verdict), then the simulation's sanity checks and the other
     numbers, each in its own table (volatile ones left out)."""
     head = ["| {} | value | criterion | met | note |", "|---|---|---|---|---|"]
-    claims = a.claims if a.paper_figure else [m for m in a.criteria if not m.sanity]
+    claims = a.claims
     label = "claim" if a.paper_figure else "measured (a project experiment: no paper claim)"
     lines = [head[0].format(label), head[1], *_rows(claims), ""]
     if a.sanity_checks:

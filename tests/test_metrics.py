@@ -152,6 +152,20 @@ def test_simulated_squat_obeys_newton(short_squat):
     assert r < 1e-3
 
 
+def test_commanded_force_columns_are_the_reaction_on_the_robot_in_the_world_frame(short_squat):
+    """gaf_*_cmd is the ground reaction the controller asks for (on the robot, +m g up when standing) and
+    zmp_*_cmd the centre of pressure of its forces: on a squat that realises them, both sit where the
+    simulator's measured ones do. A sign flip (the force on the ground) or a frame error (relative to the
+    CoM) puts them 2 m g or the CoM's 0.7 m height away. Measured over the squat's first 1.5 s: mean vertical
+    difference 1.1 % of m g, horizontal at most 0.9 %, ZMP at most 8.1 mm (the ramp's start)."""
+    d, meta = short_squat
+    weight = meta["total_mass"] * G
+    assert abs((d.gaf_z_cmd - d.grf_z).mean()) < 0.02 * weight and d.gaf_z_cmd.mean() > 0.9 * weight
+    assert (d.gaf_x_cmd - d.grf_x).abs().max() < 0.02 * weight
+    rows = d.zmp_x.notna() & d.zmp_x_cmd.notna()
+    assert (d.zmp_x_cmd - d.zmp_x)[rows].abs().max() < 0.01 and (d.zmp_y_cmd - d.zmp_y)[rows].abs().max() < 0.01
+
+
 def test_squat_metrics_on_a_short_run(short_squat):
     """Every criterion is evaluated; a 1.5 s run fails the 10 s status criterion, so it is not reproduced."""
     d, meta = short_squat
