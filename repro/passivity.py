@@ -77,8 +77,8 @@ import numpy as np
 import pandas as pd
 
 from repro.control.rotations import matrix_from_rpy
+from repro.metrics import G  # m/s^2, the simulator's gravity
 
-G = 9.81  # m/s^2, the simulator's gravity
 WINDOW = 1.0  # s, length of the per-window figures
 ROUNDING = 5e-10  # relative rounding of a value written with 10 significant digits (repro.traces.FLOAT_FORMAT)
 
