@@ -689,7 +689,12 @@ def walking_variants(cfg: dict) -> dict[str, list[str]]:
     name suffix); none for Fig. 11 (``scenario.speed`` null)."""
     if cfg["scenario"].get("speed") is None:
         return {}
-    return {f"speed{v:g}": [f"scenario.speed={v:g}"] for v in WALK_OTHER_SPEEDS}
+    return {_speed_variant(v): [f"scenario.speed={v:g}"] for v in WALK_OTHER_SPEEDS}
+
+
+def _speed_variant(v: float) -> str:
+    """The name of Fig. 12's variant run asked for ``v`` m/s (``RUN+speed0.7``)."""
+    return f"speed{v:g}"
 
 
 def _last_speed(trace: pd.DataFrame, meta: dict) -> float:
@@ -787,16 +792,15 @@ def walking_metrics(trace: pd.DataFrame, meta: dict, variants: dict | None = Non
     push = Metric("pushes in push_x, push_y, push_z as configured", n_push, "", f"{len(pushes)} of {len(pushes)}",
                   all_seen, f"start and duration to {1e3 * meta['log_period']:g} ms, force to {PUSH_FORCE_TOL:g} N; {push_note}")
     others = []
-    for name, overrides in walking_variants(cfg).items():
-        asked = float(overrides[0].split("=", 1)[1])
-        trace_v, meta_v = (variants or {}).get(name, (None, None))
+    for asked in (WALK_OTHER_SPEEDS if speed_mode else ()):
+        trace_v, meta_v = (variants or {}).get(_speed_variant(asked), (None, None))
         if trace_v is None:
             others.append(Metric(f"asked for {asked:g} m/s: mean forward CoM speed over the last {WALK_SPEED_WINDOW:g} s",
                                  float("nan"), "m/s", f"{asked:g} +- {WALK_SPEED_TOL:g} m/s", False, "not run"))
             continue
         v_o = _last_speed(trace_v, meta_v)
         done = meta_v["status"] == "ok"
-        note = f"the same config with --set {overrides[0]}: status {meta_v['status']} at t = {meta_v['t_end']:g} s"
+        note = f"the same config with --set scenario.speed={asked:g}: status {meta_v['status']} at t = {meta_v['t_end']:g} s"
         others.append(Metric(f"asked for {asked:g} m/s: mean forward CoM speed over the last {WALK_SPEED_WINDOW:g} s",
                              v_o, "m/s", f"{asked:g} +- {WALK_SPEED_TOL:g} m/s",
                              _passed(v_o, abs(v_o - asked) <= WALK_SPEED_TOL) and done, note))
