@@ -254,10 +254,9 @@ def render(jobs, figures: dict[str, list[Path]], report_dir: Path, reference_dir
             + f" Wall times, cache keys and the commit of each run are in `runs/{META_FILE}`.", ""]
     head += _summary_table(entries, lambda e: f"[{e.job.name}](#{e.job.name})")
     body = [line for e in entries for line in _body(e, Path(report_dir), f"## {e.job.name}", True)]
-    body += studies_section(Path(report_dir))
     from repro.robustness import robustness_section
-    body += robustness_section(Path(report_dir))
-    body += _return_map_section(Path(report_dir))
+    robustness = robustness_section(Path(report_dir))  # first: it draws the figures studies_section links to
+    body += studies_section(Path(report_dir)) + robustness + _return_map_section(Path(report_dir))
     return "\n".join(head + body).rstrip() + "\n"
 
 
