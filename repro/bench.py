@@ -3,9 +3,12 @@
 Four figures, each the median of ``repeats`` measurements made in this one process:
 
 ``bare_step_us``
-    one ``world.step()`` of model I standing (the config's initial pose), its corner-spring
+    one ``world.step()`` of the bench config's robot standing (its initial pose), its corner-spring
     forces and joint torques already applied: DART alone. The state is restored before each
-    step (untimed) so that every step is the same standing step.
+    step (untimed) so that every step is the same standing step. ``configs.NAME.bare_step_us``
+    is the same for each config's own world (its model, its contact model: DART's constraint
+    contact for squat_full_body, whose step solves the contacts), beside that config's
+    ``closed_loop_step_us`` and their ratio ``ratio_closed_to_bare``.
 ``closed_loop_step_us``
     controller + contact + step per physics step, as ``repro run`` does them: from the
     ``timing_s`` of a real run of the bench config (controller time spread over the physics
@@ -52,18 +55,22 @@ KEYS = ("bare_step_us", "closed_loop_step_us", "controller_tick_us", "realtime_f
 def bare_step_us(config: Path = BENCH_CONFIG, steps: int = 1000, repeats: int = 5) -> list[float]:
     """Per repeat, the mean time (us) of ``steps`` calls of ``world.step()`` alone.
 
-    Model and contact parameters from ``config``; the robot stands in its initial pose with the
-    corner-spring forces of that pose applied (evaluated before each step, untimed, as in a run)
-    and zero joint torques.
+    Model and contact model from ``config``; the robot stands in its initial pose (``repro.run``'s
+    ``stand``, its sink and sole offsets) with the contact forces of that pose applied (evaluated
+    before each step, untimed, as in a run; DART's contact solves them inside the step) and zero
+    joint torques.
     """
     from repro.model.pose import stand
     from repro.model.robot import load_robot
+    from repro.sim.dart_contact import REST_PENETRATION
     from repro.sim.world import Simulation
 
     cfg = load_config(config)
     robot = load_robot(cfg.model)
     sim = Simulation(robot, cfg.sim)
-    stand(robot, cfg.initial.knee, sink=robot.mass * 9.81 / (8 * cfg.sim.contact.stiffness))
+    c = cfg.sim.contact
+    sink = REST_PENETRATION if c.model == "dart" else robot.mass * 9.81 / (8 * c.stiffness)  # as repro.run
+    stand(robot, cfg.initial.knee, sink=sink, feet_y=cfg.initial.feet_y, feet_x=tuple(cfg.initial.feet_x))
     skel, world = robot.skel, sim.world
     q0, dq0 = np.asarray(skel.getPositions()).copy(), np.asarray(skel.getVelocities()).copy()
     zero = np.zeros(skel.getNumDofs())
@@ -262,7 +269,10 @@ def run_bench(steps: int = 1000, repeats: int = 3, duration: float = 2.0, only: 
     per_config = {}
     for path in paths:
         runs = loop if path.resolve() == Path(config).resolve() else [timed_run(path, duration) for _ in range(repeats)]
-        per_config[path.stem] = _median_of(runs) | {"warm_up_s": warm[path.stem]}
+        own = bare if path.resolve() == Path(config).resolve() else bare_step_us(path, steps, repeats)
+        r = _median_of(runs)
+        per_config[path.stem] = r | {"warm_up_s": warm[path.stem], "bare_step_us": statistics.median(own),
+                                     "ratio_closed_to_bare": r["closed_loop_step_us"] / statistics.median(own)}
     b = statistics.median(bare)
     qp = qp_step_us(qp_runs, duration=qp_duration) if qp_runs > 0 else None
     return {
@@ -305,7 +315,8 @@ def format_table(result: dict) -> str:
     ]
     for name, r in result["configs"].items():
         lines.append(f"  {name:22s} {r['realtime_factor']:9.2f}   ({r['realtime_factor_cpu']:.2f} per CPU s) {r['status']}, {r['loop']} loop, control {r['controller_tick_us']:.0f} us/tick, "
-                     f"contact {r['contact_step_us']:.0f} + physics {r['physics_step_us']:.0f} + other {r['other_step_us']:.0f} us/step")
+                     f"contact {r['contact_step_us']:.0f} + physics {r['physics_step_us']:.0f} + other {r['other_step_us']:.0f} us/step; "
+                     f"closed loop {r['closed_loop_step_us']:.0f} us = {r['ratio_closed_to_bare']:.1f} x its bare step {r['bare_step_us']:.0f} us")
     qp = result.get("qp_step_us")
     if qp:
         lines.append(f"QP step per control tick, wall (us), controller.distribution=qp; the minimum over "

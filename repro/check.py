@@ -19,7 +19,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from repro.errors import ConfigError
-from repro.metrics import Assessment, Metric, assess, variant_runs
+from repro.assess import assess, variant_runs
+from repro.metrics import Assessment, Metric
 from repro.traces import read_meta, read_trace
 
 

@@ -116,8 +116,10 @@ def run(config: Path = typer.Argument(..., help="a YAML config, e.g. configs/squ
 def list_configs():
     """Name every shipped config: the paper figures, then the project's experiments, each with its commands."""
     from repro.config import load_config
-    from repro.metrics import is_paper_figure
-    from repro.plots import FIGURES
+    from repro.assess import is_paper_figure
+    from repro.scenarios import figures as registered_figures
+
+    FIGURES = registered_figures()
 
     groups: dict[bool, list[tuple[str, str]]] = {True: [], False: []}
     for path in sorted(CONFIG_DIR.glob("*.yaml")):
@@ -145,8 +147,9 @@ def plot(name: str = typer.Argument(..., help="config name, e.g. squat"),
          run_dir: Optional[Path] = typer.Option(None, "--run", help="the run folder to plot (repro run configs/NAME.yaml --out DIR makes one)"),
          out_dir: Optional[Path] = typer.Option(None, "--out", help="where the figures go (default: RUN/figures)")):
     """Draw a paper figure from a run's trace, into RUN/figures (the shipped figures/ are `make reproduce-all`'s)."""
-    from repro.plots import FIGURES
+    from repro.scenarios import figures as registered_figures
 
+    FIGURES = registered_figures()
     if name not in FIGURES:
         if (CONFIG_DIR / f"{name}.yaml").is_file():
             _fail(f"plot {name!r}: configs/{name}.yaml is a project experiment with no paper figure to draw; "

@@ -1,9 +1,9 @@
 """The acceptance numbers of each scenario, computed from a trace and its meta (never typed in).
 
-``METRICS`` maps a config's ``scenario.type`` to a ``ScenarioMetrics``: the paper's claim for
-that figure and a function ``compute(trace, meta) -> list[Metric]``. A scenario adds its own
-with ``@register("reach", claim=...)``. ``assess(trace, meta)`` gives an ``Assessment``: the
-claim, the numbers, and a verdict in the spirit of ReScience's [Re] label.
+A scenario's ``ScenarioMetrics`` is the paper's claim for that figure and a function
+``compute(trace, meta) -> list[Metric]``, made with ``@claims(claim=...)`` and named by the
+scenario's registry entry (``repro.scenarios``). ``repro.assess.assess(trace, meta)`` gives an
+``Assessment``: the claim, the numbers, and a verdict in the spirit of ReScience's [Re] label.
 
 Each criterion is one of two kinds:
 
@@ -33,38 +33,13 @@ import pandas as pd
 
 from repro.control.rotations import matrix_from_rpy
 from repro.control.support import convex_hull, inside_polygon
+from repro.measure import G, Metric, _sole_offsets, sole_corners  # noqa: F401 (part of this module's API)
 
-G = 9.81  # m/s^2, the simulator's gravity (repro/sim/world.py)
 ZMP_INSIDE_TOL = 1e-3  # m: far above the 0.5 ms lag between the logged contact forces and the logged
 #                        sole pose (um), far below the 50 mm half-width of a sole
 NEWTON_WINDOW = 0.1  # s
 
 VERDICTS = ("reproduced", "partly reproduced", "not reproduced", "not assessed", "not a paper figure")
-
-
-@dataclass(frozen=True)
-class Metric:
-    """One measured number and, when it is an acceptance criterion, whether it is met."""
-
-    name: str  # what is measured, e.g. "ZMP inside the support polygon"
-    value: float
-    unit: str  # "%", "m", "s", "1", ...
-    criterion: str = ""  # e.g. ">= 99 %"; empty for an informational number
-    passed: bool | None = None  # None: informational
-    note: str = ""  # e.g. when it happened
-    essential: bool = False  # failing it alone makes the verdict "not reproduced" (the run completed)
-    volatile: bool = False  # differs between runs of the same trace (wall time): kept out of REPORT.md
-    sanity: bool = False  # a check of the simulation, not a claim of the paper: not counted in the verdict
-
-    def value_text(self) -> str:
-        if isinstance(self.value, (int, np.integer)):
-            return f"{int(self.value)}"
-        v = float(self.value)
-        if not np.isfinite(v):
-            return "nan"
-        if self.unit in ("", "1"):  # correlations and ratios
-            return f"{v:.4f}"
-        return f"{v:.4g} {self.unit}"
 
 
 @dataclass(frozen=True)
@@ -115,67 +90,20 @@ class ScenarioMetrics:
     paper_figure: bool = True  # False: a project experiment, reported without a paper verdict
 
 
-METRICS: dict[str, ScenarioMetrics] = {}
-
-
-def register(scenario_type: str, claim: str, variants=None, paper_figure: bool = True):
-    """Decorator: ``compute`` becomes the metrics of configs whose ``scenario.type`` is this.
+def claims(claim, variants=None, paper_figure: bool = True):
+    """Decorator: ``compute(trace, meta[, variants])`` gets ``compute.scenario_metrics``, the ``ScenarioMetrics`` a
+    scenario's registry entry (``repro.scenarios``) names.
 
     ``variants(config) -> {name: [--set overrides]}`` names the extra runs of the same config whose
     traces ``compute`` receives as ``variants={name: (trace, meta)}``.
     """
     def wrap(fn):
-        METRICS[scenario_type] = ScenarioMetrics(claim, fn, variants, paper_figure)
+        fn.scenario_metrics = ScenarioMetrics(claim, fn, variants, paper_figure)
         return fn
     return wrap
 
 
-def variant_runs(cfg: dict) -> dict[str, list[str]]:
-    """The extra runs (name suffix: --set overrides) that the claims of config ``cfg`` (resolved, as in meta) need."""
-    sm = METRICS.get(cfg["scenario"]["type"])
-    return sm.variants(cfg) if sm is not None and sm.variants is not None else {}
-
-
-def is_paper_figure(cfg: dict) -> bool:
-    """Whether config ``cfg`` (resolved) reproduces a paper figure and gets a paper verdict."""
-    sm = METRICS.get(cfg["scenario"]["type"])
-    return sm is not None and sm.paper_figure
-
-
-def assess(trace: pd.DataFrame, meta: dict, variants: dict | None = None) -> Assessment:
-    """The paper's claim, the measured numbers and the verdict for one run.
-
-    ``variants``: ``{name: (trace, meta)}`` of the runs ``variant_runs`` names, for the claims that need them.
-    """
-    kind = meta["config"]["scenario"]["type"]
-    if kind not in METRICS:  # only whether the run completed its own duration
-        return Assessment(kind, "", run_metrics(trace, meta, meta["config"]["duration"]))
-    sm = METRICS[kind]
-    claim = sm.claim(meta) if callable(sm.claim) else sm.claim
-    metrics = sm.compute(trace, meta, variants=variants) if sm.variants is not None else sm.compute(trace, meta)
-    return Assessment(kind, claim, metrics, sm.paper_figure)
-
-
 # --- generic measurements ------------------------------------------------------------------------
-@lru_cache(maxsize=None)
-def _sole_offsets(model: str) -> np.ndarray:
-    """Sole corners relative to the sole centre, in the foot frame (4 x 3, m), read from the model."""
-    from repro.model.robot import load_robot
-
-    foot = load_robot(model).feet["left"]
-    return foot.corners_local - foot.centre_local
-
-
-def sole_corners(trace: pd.DataFrame, side: str, model: str = "model_i") -> np.ndarray:
-    """World corners (n x 4 x 3, m) of one sole from its logged centre and roll-pitch-yaw."""
-    p = f"{side[0]}foot_"
-    offsets = _sole_offsets(model)
-    centre = trace[[p + "x", p + "y", p + "z"]].to_numpy()
-    rpy = trace[[p + "roll", p + "pitch", p + "yaw"]].to_numpy()
-    R = np.array([matrix_from_rpy(a) for a in rpy])  # n x 3 x 3
-    return centre[:, None, :] + np.einsum("nij,kj->nki", R, offsets)
-
-
 def zmp_inside_fraction(trace: pd.DataFrame, model: str = "model_i", tol: float = ZMP_INSIDE_TOL) -> tuple[float, float]:
     """Fraction of rows whose measured ZMP lies in the support polygon, and the worst outside distance (m).
 
@@ -435,7 +363,7 @@ SQUAT_CLAIM = (
 )
 
 
-@register("squat", claim=SQUAT_CLAIM)
+@claims(claim=SQUAT_CLAIM)
 def squat_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
     """The squat's acceptance numbers; tracking is measured after the references' fade-in ramp."""
     cfg = meta["config"]
@@ -483,7 +411,7 @@ REACH_CLAIM = (
 )
 
 
-@register("reach", claim=REACH_CLAIM)
+@claims(claim=REACH_CLAIM)
 def reach_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
     """The reach's acceptance numbers: single support, swing tracking, CoM over the sole."""
     return _leg_reach_metrics(trace, meta, REACH_REACHING)
@@ -540,7 +468,7 @@ REACH_HANDS_CLAIM = (
 )
 
 
-@register("reach_hands", claim=REACH_HANDS_CLAIM)
+@claims(claim=REACH_HANDS_CLAIM)
 def reach_hands_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
     """The leg reach's numbers plus each hand's tracking: correlation per moving axis, max error from t = 3 s."""
     out = _leg_reach_metrics(trace, meta, REACH_HANDS_REACHING)
@@ -610,7 +538,7 @@ def ballistic_error(trace: pd.DataFrame, phases: list[tuple[int, int, float]]) -
     return worst, t_worst
 
 
-@register("hopping", claim=HOPPING_CLAIM)
+@claims(claim=HOPPING_CLAIM)
 def hopping_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
     """Run length, flight phases of >= 30 ms from the contact flags, the ground force in them and the ballistic CoM."""
     out = run_metrics(trace, meta, HOP_MIN_DURATION)
@@ -840,7 +768,7 @@ def max_stance_roll(trace: pd.DataFrame) -> tuple[float, float]:
     return float(abs(roll[i])), float(trace.t.iloc[i])
 
 
-@register("walking", claim=_walking_claim, variants=walking_variants)
+@claims(claim=_walking_claim, variants=walking_variants)
 def walking_metrics(trace: pd.DataFrame, meta: dict, variants: dict | None = None) -> list[Metric]:
     """Push walking (Fig. 11, ``scenario.speed`` null) or speed walking (Fig. 12): gait, speed, pushes, ZMP, Newton.
 
@@ -921,7 +849,7 @@ STAND_PUSH_CLAIM = (
 )
 
 
-@register("stand_push", claim=STAND_PUSH_CLAIM, paper_figure=False)
+@claims(claim=STAND_PUSH_CLAIM, paper_figure=False)
 def stand_push_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
     """Standing push: completed, the push as configured, ZMP and Newton; CoM excursion for information."""
     cfg = meta["config"]
@@ -964,7 +892,7 @@ RUNNING_CLAIM = (
 )
 
 
-@register("running", claim=RUNNING_CLAIM)
+@claims(claim=RUNNING_CLAIM)
 def running_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
     """No fall over the asked duration, the forward speed over its last 3 s, the flights of >= 30 ms."""
     duration = meta["config"]["duration"]

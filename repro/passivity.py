@@ -77,7 +77,7 @@ import numpy as np
 import pandas as pd
 
 from repro.control.rotations import matrix_from_rpy
-from repro.metrics import G  # m/s^2, the simulator's gravity
+from repro.measure import G  # m/s^2, the simulator's gravity
 
 WINDOW = 1.0  # s, length of the per-window figures
 ROUNDING = 5e-10  # relative rounding of a value written with 10 significant digits (repro.traces.FLOAT_FORMAT)
@@ -162,7 +162,7 @@ class Terms:
 
     def swing_state(self):
         """(left, right) corners or centre points, n x k x 3 (m), and each sole's rotation."""
-        from repro.metrics import _sole_offsets  # noqa: the model's sole box
+        from repro.measure import _sole_offsets  # noqa: the model's sole box
 
         offsets = self.point_offsets()
         out = {}
@@ -174,7 +174,7 @@ class Terms:
         return out
 
     def point_offsets(self) -> np.ndarray:
-        from repro.metrics import _sole_offsets
+        from repro.measure import _sole_offsets
 
         if self.cfg["controller"]["swing"]["points"] == "corners":
             return _sole_offsets(self.model)
@@ -327,16 +327,16 @@ def initial_kinetic_energy(meta: dict) -> tuple[float, str]:
     """T(0) (J) of the run's initial state, rebuilt as ``repro.run.run_config`` builds it."""
     cfg = meta["config"]
     try:
-        from repro.config import Config
         from repro.model.pose import stand
         from repro.model.robot import load_robot
+        from repro.schema import InitialCfg, SimCfg
         from repro.sim.dart_contact import REST_PENETRATION
 
-        c = Config.model_validate(cfg)
-        robot = load_robot(c.model)
-        sink = REST_PENETRATION if c.sim.contact.model == "dart" else robot.mass * G / (8 * c.sim.contact.stiffness)
-        stand(robot, c.initial.knee, sink=sink, com_velocity=c.initial.com_velocity, feet_y=c.initial.feet_y,
-              feet_x=tuple(c.initial.feet_x))
+        sim, initial = SimCfg.model_validate(cfg["sim"]), InitialCfg.model_validate(cfg["initial"])
+        robot = load_robot(cfg["model"])
+        sink = REST_PENETRATION if sim.contact.model == "dart" else robot.mass * G / (8 * sim.contact.stiffness)
+        stand(robot, initial.knee, sink=sink, com_velocity=initial.com_velocity, feet_y=initial.feet_y,
+              feet_x=tuple(initial.feet_x))
         return float(robot.skel.computeKineticEnergy()), "the initial state rebuilt from the config"
     except Exception as exc:  # a trace from elsewhere: the CoM's share, a lower bound
         v = np.asarray(cfg.get("initial", {}).get("com_velocity", [0.0, 0.0, 0.0]), dtype=float)
@@ -474,7 +474,7 @@ def exchange_jumps(terms: Terms) -> np.ndarray:
 
 def _spring_potential(trace: pd.DataFrame, cfg: dict, model: str) -> np.ndarray:
     """1/2 k sum_corners max(0, GROUND_Z - z)^2 (J): the corner springs' normal potential."""
-    from repro.metrics import sole_corners
+    from repro.measure import sole_corners
     from repro.sim.ground import GROUND_Z
 
     c = cfg["sim"]["contact"]
@@ -718,7 +718,7 @@ def passivity_metrics(trace: pd.DataFrame, meta: dict) -> list:
     """The certificate as a ``repro.metrics.Metric``: margin = min_t (D(t) + tol(t)) >= 0 J (a claim of Sec. II-III).
 
     Empty for a trace without the columns it needs (a synthetic trace) or with fewer than 3 rows."""
-    from repro.metrics import Metric
+    from repro.measure import Metric
 
     if any(c not in trace.columns for c in NEEDED) or len(trace) < 3:
         return []

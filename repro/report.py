@@ -22,7 +22,8 @@ from datetime import datetime, timezone
 from pathlib import Path
 
 from repro.errors import ConfigError
-from repro.metrics import Assessment, assess
+from repro.assess import assess
+from repro.metrics import Assessment
 from repro.regress import ReferenceMissing, compare_run
 from repro.traces import atomic_write, read_meta, read_trace, write_meta
 
@@ -194,7 +195,7 @@ def _figure_lines(figures: list[Path], base: Path) -> list[str]:
     if others:
         lines += ["Other figure files: " + ", ".join(f"[{p.name}]({_rel(p, base)})" for p in others), ""]
     if not figures:
-        lines += ["(no figure: this config has no plot function in `repro.plots.FIGURES`)", ""]
+        lines += ["(no figure: this config has no figure in its scenario's registry entry, `repro.scenarios`)", ""]
     return lines
 
 
@@ -212,7 +213,7 @@ def _body(e: Entry, base: Path, heading: str, regression: bool) -> list[str]:
     if e.assessment is None:
         return lines + [f"No trace: {e.job.error or 'the run wrote no trace'}. Verdict: **not reproduced** (not run).", ""]
     a = e.assessment
-    claim = a.claim or f"(not written: no metrics function for scenario type `{a.scenario}` in `repro.metrics.METRICS`)"
+    claim = a.claim or f"(not written: no metrics function for scenario type `{a.scenario}` in its registry entry, `repro.scenarios`)"
     lines += [f"*{_cell(e.meta['config'].get('description', ''))}*", "", (f"**Paper's claim.** {claim}" if a.paper_figure else f"**What is measured.** {claim}"), "",
               _run_line(e, base), ""]
     lines += metrics_table(a)

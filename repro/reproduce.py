@@ -3,7 +3,7 @@
 Stages, each a function: ``discover_configs`` (the registry: every ``configs/*.yaml``), ``plan``
 (which runs are cached), ``execute`` (the others, in a process pool over the machine's cores,
 each a ``repro.run.run_config`` into ``runs/<name>/``), ``make_figures`` (through
-``repro.plots.FIGURES``), ``make_movies`` (``figures/movies/<name>.gif`` per paper-figure config,
+``repro.scenarios.figures()``), ``make_movies`` (``figures/movies/<name>.gif`` per paper-figure config,
 ``repro.plots.movie``), and ``repro.report.write_report``.
 
 Cache: a run folder is reused when its ``cache.json`` (beside ``meta.json``) holds the same key,
@@ -149,7 +149,7 @@ def _read_cache(run_dir: Path) -> dict:
 
 def plan(configs: dict[str, Path], runs_dir: Path = RUNS_DIR, force: bool = False, overrides: list[str] | None = None) -> list[Job]:
     """One Job per config; ``cached`` when its run folder holds a trace made with the same key."""
-    from repro.metrics import variant_runs
+    from repro.assess import variant_runs
 
     deps = dependency_versions()
     jobs = []
@@ -264,13 +264,15 @@ def _shown(p: Path) -> str:
 
 # --- figures ---------------------------------------------------------------------------------------
 def make_figures(jobs: list[Job], figures_dir: Path = FIGURES_DIR, log: Callable[[str], None] = print) -> tuple[dict[str, list[Path]], list[str]]:
-    """Each run's figures through repro.plots.FIGURES; returns (figures by name, errors)."""
+    """Each run's figures through repro.scenarios.figures(); returns (figures by name, errors)."""
     figures: dict[str, list[Path]] = {j.name: [] for j in jobs}
     errors: list[str] = []
     try:
-        from repro.plots import FIGURES
+        from repro.scenarios import figures as registered_figures
+
+        FIGURES = registered_figures()
     except Exception as exc:
-        msg = f"repro.plots failed to import ({type(exc).__name__}: {exc}): no figures made"
+        msg = f"the figures failed to import ({type(exc).__name__}: {exc}): no figures made"
         log(msg)
         return figures, [msg]
     for j in jobs:
@@ -279,7 +281,7 @@ def make_figures(jobs: list[Job], figures_dir: Path = FIGURES_DIR, log: Callable
         if j.parent is not None:  # a variant run: its numbers go into its parent's claims
             continue
         if j.name not in FIGURES:
-            log(f"{j.name}: no plot function in repro.plots.FIGURES: figure skipped")
+            log(f"{j.name}: no figure in its scenario's registry entry: figure skipped")
             continue
         try:
             figures[j.name] = [Path(p) for p in FIGURES[j.name](j.run_dir, Path(figures_dir))]
@@ -294,11 +296,13 @@ def make_figures(jobs: list[Job], figures_dir: Path = FIGURES_DIR, log: Callable
 
 
 def make_movies(jobs: list[Job], movies_dir: Path, log: Callable[[str], None] = print) -> tuple[dict[str, Path], list[str]]:
-    """``movies_dir/<name>.gif`` (repro.plots.movie) for each paper-figure config (those in repro.plots.FIGURES) that has a trace."""
+    """``movies_dir/<name>.gif`` (repro.plots.movie) for each paper-figure config (those in repro.scenarios.figures()) that has a trace."""
     movies: dict[str, Path] = {}
     errors: list[str] = []
     try:
-        from repro.plots import FIGURES
+        from repro.scenarios import figures as registered_figures
+
+        FIGURES = registered_figures()
         from repro.plots.movie import MAX_BYTES, animate, movie_summary, progress_lines
     except Exception as exc:
         msg = f"repro.plots.movie failed to import ({type(exc).__name__}: {exc}): no movies made"

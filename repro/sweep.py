@@ -81,10 +81,10 @@ def generic_metrics(trace: pd.DataFrame, meta: dict) -> dict[str, float]:
 
 
 def _scenario_metrics_module():
-    """repro.metrics when it exists (one metrics function per scenario), else None."""
-    if importlib.util.find_spec("repro.metrics") is None:
+    """repro.assess when it exists (the claims of each scenario), else None."""
+    if importlib.util.find_spec("repro.assess") is None:
         return None
-    return importlib.import_module("repro.metrics")
+    return importlib.import_module("repro.assess")
 
 
 UNIT_SUFFIX = {"%": "pct", "": "", "1": ""}

@@ -60,3 +60,15 @@ def test_qp_step_timing_takes_the_per_tick_minimum_of_identical_runs():
     for measured, run_max in zip(c["measured_solved"], c["measured_all_max"]):
         assert low["median"] <= measured["median"] and low["max"] <= measured["max"] <= run_max
     assert r["within_budget"] == (r["max_us"] <= 200.0)
+
+
+def test_each_config_is_timed_against_the_bare_step_of_its_own_world():
+    """squat_full_body steps DART's constraint contact (model II): its bare step is the contact solve, many times the
+    corner-spring world's step (about 330 us against 17 us, docs/performance.md); a bench that timed every config
+    against model I's corner-spring step would give the two the same bare step."""
+    res = run_bench(steps=50, repeats=1, duration=0.02, only=["squat", "squat_full_body"], qp_runs=0, tail_samples=1000)
+    squat, full = res["configs"]["squat"], res["configs"]["squat_full_body"]
+    assert squat["bare_step_us"] == res["bare_step_us"]  # the bench config's own world
+    assert full["bare_step_us"] > 3 * squat["bare_step_us"]
+    for r in (squat, full):
+        assert r["ratio_closed_to_bare"] == pytest.approx(r["closed_loop_step_us"] / r["bare_step_us"])

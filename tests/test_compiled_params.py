@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 from pydantic import BaseModel
 
-from repro.config import ControllerCfg
+from repro.schema import ControllerCfg
 from repro.fast.controller import CompiledController
 from repro.model.robot import load_robot
 

@@ -3,7 +3,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from repro.config import SimCfg
+from repro.schema import SimCfg
 from repro.metrics import ENERGY_RESIDUAL, energy_metrics
 from repro.model.robot import load_robot
 from repro.sim.energy import EnergyBook

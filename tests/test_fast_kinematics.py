@@ -17,7 +17,7 @@ import dartpy as dart
 import numpy as np
 import pytest
 
-from repro.config import ContactCfg
+from repro.schema import ContactCfg
 from repro.model.pose import stand
 from repro.model.robot import N_BASE, cross_rows, load_robot, skew
 from repro.sim.contact import ContactState, CornerSprings

@@ -117,7 +117,7 @@ def test_a_period_that_is_not_a_whole_number_of_steps_is_refused(key, value, say
 
 @pytest.mark.parametrize("override, says, never", [
     ("controller.com=5", "controller.com = 5: must be a section of keys, not a value", "instance of"),
-    ("scenario.type=dance", "scenario.type = 'dance': not a scenario type (known: squat, reach, stand_push, walking, reach_hands, hopping, running)",
+    ("scenario.type=dance", "scenario.type = 'dance': not a scenario type (known: hopping, reach, reach_hands, running, squat, stand_push, walking)",
      "Input tag"),
 ])
 def test_messages_read_as_sentences_about_the_input(override, says, never, tmp_path):

@@ -7,7 +7,8 @@ import pandas as pd
 import pytest
 
 from repro.config import load_config
-from repro.metrics import (G, METRICS, Assessment, Metric, assess, correlation, gaf_realisation, newton_residual, rms,
+from repro.assess import assess
+from repro.metrics import (G, Assessment, Metric, correlation, gaf_realisation, newton_residual, rms,
                            sole_corners, zmp_command_error, zmp_inside_fraction)
 from repro.run import run_config
 from repro.traces import BASE_COLUMNS, read_meta
@@ -210,14 +211,6 @@ def test_reach_metrics_on_a_synthetic_reach():
     assert m["max horizontal CoM distance from the support sole's centre"].value == pytest.approx(0.01)
     assert m["measured ZMP inside the support polygon"].value == pytest.approx(100.0)
     assert m["run completed (status ok)"].passed is False  # 4 s is not 20 s of reaching
-
-
-def test_metrics_are_registered_under_scenario_types():
-    """A metrics function registered under a misspelt type would never be used."""
-    from repro.scenarios import SCENARIOS
-
-    assert "squat" in METRICS
-    assert set(METRICS) <= set(SCENARIOS), f"unknown scenario types: {set(METRICS) - set(SCENARIOS)}"
 
 
 def test_zmp_command_error_is_the_rms_distance_over_rows_with_both():

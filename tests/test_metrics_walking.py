@@ -12,7 +12,8 @@ import pandas as pd
 import pytest
 
 from repro.config import load_config
-from repro.metrics import (G, METRICS, assess, detect_pushes, max_stance_roll, mean_forward_speed, step_statistics)
+from repro.assess import assess
+from repro.metrics import (G, detect_pushes, max_stance_roll, mean_forward_speed, step_statistics)
 from repro.traces import BASE_COLUMNS
 
 CONFIGS = Path(__file__).resolve().parent.parent / "configs"
@@ -97,7 +98,6 @@ SPEED_LAST = "mean forward CoM speed over the last 2 s"
 
 def test_walking_has_metrics_and_a_claim_per_figure():
     push_cfg, speed_cfg = _config("push_walking"), _config("speed_walking")
-    assert "walking" in METRICS and "stand_push" in METRICS
     a = assess(walk_trace(push_cfg), _meta(push_cfg, push_cfg["duration"]))
     assert a.claim.startswith("Fig. 11") and "1500 N" in a.claim
     b = assess(walk_trace(speed_cfg, lambda t: np.column_stack([np.ones_like(t), 0 * t])), _meta(speed_cfg, speed_cfg["duration"]))

@@ -15,7 +15,9 @@ from repro.control.rotations import matrix_from_rpy, quaternion_from_matrix
 from repro.errors import ReproError
 from repro.model.kinematics import body_positions, rotation_vector_from_quaternion, set_configuration, skeleton_segments
 from repro.model.robot import load_robot
-from repro.plots import FIGURES
+from repro.scenarios import figures
+
+FIGURES = figures()
 from repro.plots.common import read_run
 from repro.plots.squat import fig6_squat_frames, fig7_squat
 from repro.plots.stick import BASE_POSE_COLUMNS

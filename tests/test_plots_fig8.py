@@ -6,7 +6,9 @@ import pytest
 
 from repro.config import load_config
 from repro.errors import ReproError
-from repro.plots import FIGURES
+from repro.scenarios import figures
+
+FIGURES = figures()
 from repro.plots.contact_models import fig_squat_contact_models
 from repro.plots.fig8 import fig8_squat_full_body
 from repro.run import run_config

@@ -14,7 +14,9 @@ import pytest
 
 from repro.config import load_config
 from repro.errors import ReproError
-from repro.plots import FIGURES
+from repro.scenarios import figures
+
+FIGURES = figures()
 from repro.plots.common import Run
 from repro.plots.reach import fig9_reach_frames, fig10_reach, frame_times, reach_period, reach_sides
 from repro.run import run_config

@@ -14,7 +14,9 @@ import pytest
 from repro.errors import ReproError
 from repro.model.kinematics import body_positions
 from repro.model.robot import load_robot
-from repro.plots import FIGURES
+from repro.scenarios import figures
+
+FIGURES = figures()
 from repro.plots.walking import (CONTACT_MIN_HOLD, Push, fig11_push_walking, fig11_push_walking_frames,
                                  fig12_speed_walking, figures_push_walking, figures_speed_walking,
                                  push_intervals, step_velocities, touchdowns)

@@ -7,7 +7,7 @@ import pytest
 
 from repro.config import load_config
 from repro.control.controller import Controller
-from repro.metrics import assess
+from repro.assess import assess
 from repro.model.pose import stand
 from repro.model.robot import load_robot
 from repro.run import run_config

@@ -8,7 +8,7 @@ import pytest
 
 from repro.config import load_config
 from repro.errors import ConfigError
-from repro.metrics import assess
+from repro.assess import assess
 from repro.report import (META_FILE, README_BEGIN, README_END, in_figure_order, collect, render, render_readme_block,
                           write_readme, write_report)
 from repro.reproduce import Job

@@ -11,7 +11,7 @@ from typer.testing import CliRunner
 
 from repro.cli import app
 from repro.config import load_config
-from repro.metrics import assess
+from repro.assess import assess
 from repro.reproduce import (CACHE_FILE, cache_key, discover_configs, imported_sources, plan, reproduce_all, simulation_sources,
                              source_hashes, why_not_cached)
 from repro.traces import read_meta, read_trace
@@ -67,7 +67,7 @@ def test_first_call_runs_and_writes_trace_cache_and_report(project):
     for f in ("trace.csv", "meta.json", CACHE_FILE):
         assert (base / "runs" / "tiny" / f).is_file()
     assert (base / "REPORT.md").is_file()
-    assert any("tiny: no plot function in repro.plots.FIGURES: figure skipped" in m for m in logs)
+    assert any("tiny: no figure in its scenario's registry entry: figure skipped" in m for m in logs)
     cache = json.loads((base / "runs" / "tiny" / CACHE_FILE).read_text())
     assert cache["key"] == job.key and "run.py" in cache["sources"]
 

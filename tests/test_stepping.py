@@ -10,7 +10,8 @@ measured on the correct program with the margins stated beside them.
 import numpy as np
 import pytest
 
-from repro.config import ContactCfg, SteppingCfg, WalkingScenario
+from repro.scenarios.walking import WalkingScenario
+from repro.schema import ContactCfg, SteppingCfg
 from repro.control.stepping import Stepper, lift_height, predict, quintic, quintic_eval
 
 HALF = np.array([0.075, 0.05])  # m, half the sole (model I: 0.15 m x 0.10 m)

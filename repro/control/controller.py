@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from repro.config import ControllerCfg
+from repro.schema import ControllerCfg
 from repro.control.attitude import attitude_moment, pelvis_attitude_torques, torso_attitude_torques
 from repro.control.distribution import distribute_contact_forces
 from repro.control.gaf import com_pd_force, desired_gaf, truncate_gaf_to_support

@@ -50,7 +50,7 @@ from functools import lru_cache
 import daqp
 import numpy as np
 
-from repro.config import ControllerCfg, QpCfg
+from repro.schema import ControllerCfg, QpCfg
 
 INF = 1.0e30  # daqp's "no bound"
 HARD, SOFT = 5, 0  # daqp sense codes: equality / inequality

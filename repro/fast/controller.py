@@ -30,7 +30,7 @@ import numba
 import numpy as np
 from numpy.linalg import LinAlgError
 
-from repro.config import ControllerCfg
+from repro.schema import ControllerCfg
 from repro.control.controller import Command, joint_damping, swing_gains
 from repro.control.qp import QpWorkspace, distribute
 from repro.model.robot import N_BASE, SIDES, Robot

@@ -328,13 +328,42 @@ def step_torques(fb, ib, fo, io, dims, q, dq, active, log, push):
     _finish(fb, ib, fo, io, dims, q, dq, active, log, push)
 
 
+# --- a control tick whose applied torque is not the computed one (perturb.delay, perturb.torque_limit_scale,
+# sim.torque_limits; repro.sim.perturb): the tick's compiled work split around the torques. ``step`` computes the
+# torques and turns them into generalized forces in one call; here the tick is ``step_forces`` (kinematics, f_S),
+# ``torques_only`` (eqs. 12, 24, the pelvis hold), the perturbation in Python on the torque buffer, then
+# ``finish_only`` (the row, the corner springs, the energy book, the generalized forces with the applied torques).
+# The steps between ticks hold the applied torques (``step`` with ``control`` False reads the same buffer).
+@numba.njit(cache=True)
+def torques_only(fb, ib, fo, io, dims):
+    """``_torques``: tau from the block's f_S, into the block's tau."""
+    _torques(fb, ib, fo, io, dims)
+
+
+@numba.njit(cache=True)
+def finish_only(fb, ib, fo, io, dims, q, dq, active, log, push):
+    """``_finish``: the rest of the physics step, with the block's (applied) tau."""
+    _finish(fb, ib, fo, io, dims, q, dq, active, log, push)
+
+
+def shaped_torques(blocks, tau, perturbation, q, dq, active, log, push, forces_done: bool) -> None:
+    """A control tick whose applied torque is ``perturbation.torques`` of the computed one (``tau`` the block's buffer).
+
+    ``forces_done``: f_S is already in the block (the QP path ran ``step_forces`` and the QP).
+    """
+    if not forces_done:
+        step_forces(*blocks, q, dq)
+    torques_only(*blocks)
+    tau[:] = perturbation.torques(tau.copy())
+    finish_only(*blocks, q, dq, active, log, push)
+
+
 def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
     """``repro.run.python_loop`` with the compiled kinematics, contact, energy book and controller (``step``).
 
     ``perturbation`` (repro.sim.perturb): a delay or a torque clamp runs the control tick through
-    ``repro.fast.perturbed.shaped_torques``; every tick's applied torque goes to its peaks.
+    ``shaped_torques``; every tick's applied torque goes to its peaks.
     """
-    from repro.fast.perturbed import shaped_torques
     from repro.traces import trace_columns
 
     skel, world = robot.skel, sim.world

@@ -104,5 +104,5 @@ def fig8_squat_full_body(run_dir: Path, out_dir: Path) -> list[Path]:
 
 
 def figures_squat_full_body(run_dir: Path, out_dir: Path) -> list[Path]:
-    """Fig. 8 (FIGURES["squat_full_body"])."""
+    """Fig. 8 (the figure of config squat_full_body)."""
     return fig8_squat_full_body(run_dir, out_dir)

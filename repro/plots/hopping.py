@@ -64,5 +64,5 @@ def hopping_fig(run_dir: Path, out_dir: Path) -> list[Path]:
 
 
 def figures_hopping(run_dir: Path, out_dir: Path) -> list[Path]:
-    """FIGURES["hopping"]."""
+    """the figure of config hopping."""
     return hopping_fig(run_dir, out_dir)

@@ -145,5 +145,5 @@ def fig9_reach_frames(run_dir: Path, out_dir: Path) -> list[Path]:
 
 
 def figures_reach(run_dir: Path, out_dir: Path) -> list[Path]:
-    """Both reach figures (FIGURES["reach"])."""
+    """Both reach figures (the figure of config reach)."""
     return fig9_reach_frames(run_dir, out_dir) + fig10_reach(run_dir, out_dir)

@@ -55,5 +55,5 @@ def fig4b_reach_hands(run_dir: Path, out_dir: Path) -> list[Path]:
 
 
 def figures_reach_hands(run_dir: Path, out_dir: Path) -> list[Path]:
-    """FIGURES["reach_hands"]."""
+    """the figure of config reach_hands."""
     return fig4b_reach_hands(run_dir, out_dir)

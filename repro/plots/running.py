@@ -50,5 +50,5 @@ def running_fig(run_dir: Path, out_dir: Path) -> list[Path]:
 
 
 def figures_running(run_dir: Path, out_dir: Path) -> list[Path]:
-    """FIGURES["running"]."""
+    """the figure of config running."""
     return running_fig(run_dir, out_dir)

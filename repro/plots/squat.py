@@ -98,7 +98,7 @@ def fig6_squat_frames(run_dir: Path, out_dir: Path) -> list[Path]:
 
 
 def figures_squat(run_dir: Path, out_dir: Path) -> list[Path]:
-    """Both squat figures (FIGURES["squat"])."""
+    """Both squat figures (the figure of config squat)."""
     return fig6_squat_frames(run_dir, out_dir) + fig7_squat(run_dir, out_dir)
 
 

@@ -337,21 +337,21 @@ def fig12_speed_walking(run_dir: Path, out_dir: Path, suffix: str = "") -> list[
 
 
 def figures_push_walking(run_dir: Path, out_dir: Path) -> list[Path]:
-    """Both Fig. 11 figures (FIGURES["push_walking"])."""
+    """Both Fig. 11 figures (the figure of config push_walking)."""
     return fig11_push_walking_frames(run_dir, out_dir) + fig11_push_walking(run_dir, out_dir)
 
 
 def figures_speed_walking(run_dir: Path, out_dir: Path) -> list[Path]:
-    """Fig. 12 (FIGURES["speed_walking"])."""
+    """Fig. 12 (the figure of config speed_walking)."""
     return fig12_speed_walking(run_dir, out_dir)
 
 
 def figures_push_walking_printed(run_dir: Path, out_dir: Path) -> list[Path]:
-    """Fig. 11 as printed (FIGURES["push_walking_printed"]): the same two figures, named ``*_printed``."""
+    """Fig. 11 as printed (the figure of config push_walking_printed): the same two figures, named ``*_printed``."""
     return (fig11_push_walking_frames(run_dir, out_dir, suffix="_printed")
             + fig11_push_walking(run_dir, out_dir, suffix="_printed"))
 
 
 def figures_speed_walking_printed(run_dir: Path, out_dir: Path) -> list[Path]:
-    """Fig. 12 as printed (FIGURES["speed_walking_printed"]), named ``fig12_speed_walking_printed.png``."""
+    """Fig. 12 as printed (the figure of config speed_walking_printed), named ``fig12_speed_walking_printed.png``."""
     return fig12_speed_walking(run_dir, out_dir, suffix="_printed")

@@ -1,9 +1,13 @@
 """What a scenario is: references for the controller over time, and external pushes."""
 from __future__ import annotations
 
+from dataclasses import dataclass, field
+from typing import Callable
+
 import numpy as np
 
 from repro.control.controller import References
+from repro.metrics import ScenarioMetrics
 from repro.model.robot import Robot
 
 
@@ -25,7 +29,7 @@ def smoothstep_accel(t: float, T: float) -> float:
 
 
 class Scenario:
-    """Base class: one per paper figure, registered in ``repro.scenarios.SCENARIOS``."""
+    """Base class: one per paper figure, named by its module's ``ENTRY`` (``repro.scenarios.REGISTRY``)."""
 
     figure = ""
     extra_columns: tuple[str, ...] = ()  # scenario-specific trace columns (CONTRACT: extras welcome)
@@ -53,3 +57,23 @@ class Scenario:
     def extra_values(self) -> list[float]:
         """Values of ``extra_columns`` now."""
         return []
+
+
+@dataclass(frozen=True)
+class ScenarioEntry:
+    """A scenario's one registry entry (``ENTRY`` in its module; ``repro.scenarios`` collects them).
+
+    ``schema``: its config section, whose ``type`` field (a Literal) is the ``scenario.type`` that
+    names it; ``cls``: the ``Scenario``; ``metrics``: the paper's claims and their numbers
+    (``repro.metrics.claims``), or None; ``figures``: {config name: ``fig(run_dir, out_dir) -> list[Path]``},
+    the figures of the configs of this type that reproduce a paper figure.
+    """
+
+    schema: type
+    cls: type[Scenario]
+    metrics: ScenarioMetrics | None = None
+    figures: dict[str, Callable] = field(default_factory=dict)
+
+    @property
+    def type(self) -> str:
+        return self.schema.model_fields["type"].default

@@ -25,12 +25,17 @@ the spring's rest) are ours.
 """
 from __future__ import annotations
 
+from typing import Literal
+
 import numpy as np
 
 from repro.control.controller import References
 from repro.control.posture import posture_torques
+from repro.metrics import hopping_metrics
 from repro.model.robot import SIDES
-from repro.scenarios.base import Scenario
+from repro.plots.hopping import figures_hopping
+from repro.scenarios.base import Scenario, ScenarioEntry
+from repro.schema import F, Section
 
 G = 9.81  # m/s^2
 
@@ -39,6 +44,24 @@ def hop_energy_target(mass: float, k: float, flight_time: float) -> float:
     """E* (J): the stance energy m v^2 / 2 + K (m g / K)^2 / 2 at take-off of a hop whose flight lasts
     ``flight_time`` s (take-off speed v = g T / 2), on a height spring of stiffness ``k`` N/m."""
     return 0.5 * mass * (G * flight_time / 2) ** 2 + (mass * G) ** 2 / (2 * k)
+
+
+class HoppingScenario(Section):
+    """Continuous hopping in place on both feet (Sec. V-C's text claim), model I (repro.scenarios.hopping):
+    eq. 23's height spring with an energy rule on its reference velocity in stance, a joint hold (eq. 12's tau_a) in flight."""
+
+    type: Literal["hopping"] = "hopping"
+    rest_drop: float = F(0.03, "m, the height spring's rest z0 below the initial CoM height (the first fall into the spring starts the hop)", gt=0, lt=0.15)
+    flight_time: float = F(0.1, "s, target flight time; sets the target hop energy E* = m (g T/2)^2 / 2 + (m g)^2 / (2 K_PC)", gt=0, le=0.5)
+    energy_rule: bool = F(True, "stance: eq. 23's reference velocity set by the energy rule (off: z'_ref = 0, the plain damped spring)")
+    energy_band: float = F(0.2, "1, the energy rule saturates at |E - E*| = this x E*", gt=0, le=2)
+    takeoff_force: float = F(0.0, "N, flight starts when eq. 23's vertical push is at most this on the upward stroke", ge=0)
+    flight_torso: Literal["attitude", "joints"] = F("joints", "flight: the torso joints held at their take-off angles with eq. 24 off (joints), or eq. 24 on as in stance (attitude)")
+    flight_kp: float = F(300.0, "N m/rad, flight: the held hip, knee (and torso) joints' stiffness (eq. 12's tau_a)", ge=0)
+    flight_kd: float = F(10.0, "N m s/rad, flight: the held joints' rate damping", ge=0)
+    flight_ankle_kp: float = F(20.0, "N m/rad, flight: the ankle joints' stiffness (they move only the soles)", ge=0)
+    flight_ankle_kd: float = F(0.3, "N m s/rad, flight: the ankle joints' rate damping (kd dt / I < 2 for a sole's ~3e-3 kg m^2)", ge=0)
+    start_time: float = F(0.5, "s, standing still before the spring's rest drops to z0", ge=0)
 
 
 class Hopping(Scenario):
@@ -92,3 +115,6 @@ class Hopping(Scenario):
 
     def extra_values(self) -> list[float]:
         return [1.0 if self.flight else 0.0, float(self.hops), self.E, self.E_star]
+
+
+ENTRY = ScenarioEntry(HoppingScenario, Hopping, hopping_metrics.scenario_metrics, {"hopping": figures_hopping})

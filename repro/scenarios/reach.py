@@ -10,11 +10,31 @@ offset; the base heading by eq. 19, the swing foot's yaw moment by eq. 20 (confi
 """
 from __future__ import annotations
 
+from typing import Literal
+
 import numpy as np
 
 from repro.control.controller import References
 from repro.control.swing import FloatingTarget
-from repro.scenarios.base import Scenario, smoothstep
+from repro.metrics import reach_metrics
+from repro.plots.reach import figures_reach
+from repro.scenarios.base import Scenario, ScenarioEntry, smoothstep
+from repro.schema import F, Section
+
+
+class ReachScenario(Section):
+    """Continuous reaching with one leg, balancing on the other, Figs. 9-10."""
+
+    type: Literal["reach"] = "reach"
+    support: Literal["left", "right"] = F("left", "the supporting foot")
+    shift_time: float = F(1.5, "s, CoM moved over the support sole in double support", gt=0)
+    path: Literal["quintic", "linear"] = F("quintic", "swing path: quintic from the sole's state to rest at landing, or SWC's constant-speed target with a triangular clearance")
+    landing_phase: float = F(0.85, "1, with path: linear, the fraction of the step at which the target reaches the landing point", gt=0.3, le=1)
+    lift_time: float = F(0.5, "s, the swing sole rises to the start of the sinusoid", gt=0)
+    frequency: float = F(0.2, "Hz, of the swing-foot targets (paper: 0.2 Hz)", gt=0, le=2)
+    amplitude: list[float] = F([0.10, 0.05, 0.04], "m, x y z amplitudes of the swing-sole target", min_length=3, max_length=3)
+    phase: list[float] = F([0.0, 1.5708, 0.0], "rad, x y z phases", min_length=3, max_length=3)
+    offset: list[float] = F([0.0, 0.04, 0.10], "m, sinusoid centre from the initial swing sole (y outward)", min_length=3, max_length=3)
 
 
 class Reach(Scenario):
@@ -73,3 +93,6 @@ class Reach(Scenario):
 
     def swing_target(self) -> np.ndarray:
         return self._target
+
+
+ENTRY = ScenarioEntry(ReachScenario, Reach, reach_metrics.scenario_metrics, {"reach": figures_reach})

@@ -20,16 +20,31 @@ and offsets are ours (the paper gives none).
 """
 from __future__ import annotations
 
+from typing import Literal
+
 import numpy as np
 
 from repro.control.controller import References
 from repro.control.swing import FloatingTarget
-from repro.scenarios.base import smoothstep
-from repro.scenarios.reach import Reach
+from repro.metrics import reach_hands_metrics
+from repro.plots.reach_hands import figures_reach_hands
+from repro.scenarios.base import ScenarioEntry, smoothstep
+from repro.scenarios.reach import Reach, ReachScenario
+from repro.schema import F
 
 HAND_CENTRE = np.array([0.0, 0.0, -0.075])  # m, hand frame: the centre of the hand's box (model_ii.urdf)
 HAND_POINTS = HAND_CENTRE + np.array([[-0.04, 0.0, 0.075], [0.04, 0.0, 0.075], [0.04, 0.0, -0.075], [-0.04, 0.0, -0.075]])
 SIDES = (("left", "lhand"), ("right", "rhand"))
+
+
+class ReachHandsScenario(ReachScenario):
+    """Reach with the swing sole and both hands as floating points on one foot, Fig. 4(b) (model II)."""
+
+    type: Literal["reach_hands"] = "reach_hands"
+    hand_frequency: float = F(0.2, "Hz, of the hand targets (as the swing sole's, paper: 0.2 Hz)", gt=0, le=2)
+    hand_amplitude: list[float] = F([0.10, 0.05, 0.05], "m, x y z amplitudes of each hand's target (y outward)", min_length=3, max_length=3)
+    hand_phase: list[float] = F([0.0, 1.5708, 0.0], "rad, x y z phases of the hand targets", min_length=3, max_length=3)
+    hand_offset: list[float] = F([0.15, 0.0, 0.15], "m, hand sinusoid centre from each hand's initial position (y outward)", min_length=3, max_length=3)
 
 
 class ReachHands(Reach):
@@ -88,3 +103,7 @@ class ReachHands(Reach):
             c = self.robot.points_world(h["body"], HAND_CENTRE[None])[0]
             vals += [*c, *h["target"]]
         return vals
+
+
+ENTRY = ScenarioEntry(ReachHandsScenario, ReachHands, reach_hands_metrics.scenario_metrics,
+                      {"reach_hands": figures_reach_hands})

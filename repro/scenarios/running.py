@@ -18,12 +18,32 @@ Differs from the paper: everything above is a reading; docs/hopping.md measures 
 """
 from __future__ import annotations
 
+from typing import Literal
+
 import numpy as np
 
 from repro.control.controller import References
 from repro.control.posture import posture_torques
+from repro.metrics import running_metrics
+from repro.plots.running import figures_running
+from repro.scenarios.base import ScenarioEntry
 from repro.scenarios.hopping import G, hop_energy_target
-from repro.scenarios.walking import Walking
+from repro.scenarios.walking import Walking, WalkingScenario
+from repro.schema import F
+
+
+class RunningScenario(WalkingScenario):
+    """Running (Sec. V-C's "2 m/s walking (running)"), model I (repro.scenarios.running): symmetric walking control
+    (eq. 22, the walking fields) with hopping's stance energy rule and flight on the stance leg, at a speed of eq. 23."""
+
+    type: Literal["running"] = "running"
+    flight_time: float = F(0.08, "s, target flight time; sets the stance energy E* as hopping's (repro.scenarios.hopping)", gt=0, le=0.5)
+    energy_band: float = F(0.2, "1, the energy rule saturates at |E - E*| = this x E*", gt=0, le=2)
+    takeoff_force: float = F(0.0, "N, flight starts when eq. 23's vertical push is at most this on the upward stroke", ge=0)
+    flight_kp: float = F(300.0, "N m/rad, flight: the stance leg's hip and knee joints held at their take-off angles (eq. 12's tau_a)", ge=0)
+    flight_kd: float = F(10.0, "N m s/rad", ge=0)
+    flight_ankle_kp: float = F(20.0, "N m/rad, flight: the stance leg's ankle joints", ge=0)
+    flight_ankle_kd: float = F(0.3, "N m s/rad", ge=0)
 
 
 class Running(Walking):
@@ -69,3 +89,6 @@ class Running(Walking):
 
     def extra_values(self) -> list[float]:
         return super().extra_values() + [1.0 if self.flight else 0.0, float(self.hops), self.E, self.E_star]
+
+
+ENTRY = ScenarioEntry(RunningScenario, Running, running_metrics.scenario_metrics, {"running": figures_running})

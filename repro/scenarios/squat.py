@@ -7,10 +7,27 @@ uses it only with the departure ``controller.com.feedforward``).
 """
 from __future__ import annotations
 
+from typing import Literal
+
 import numpy as np
 
 from repro.control.controller import References
-from repro.scenarios.base import Scenario, smoothstep, smoothstep_accel
+from repro.metrics import squat_metrics
+from repro.plots.fig8 import figures_squat_full_body
+from repro.plots.squat import figures_squat
+from repro.scenarios.base import Scenario, ScenarioEntry, smoothstep, smoothstep_accel
+from repro.schema import F, Section
+
+
+class SquatScenario(Section):
+    """Balanced squat with torso swinging, Figs. 6-7."""
+
+    type: Literal["squat"] = "squat"
+    z_amplitude: float = F(0.05, "m, amplitude of the CoM height reference", gt=0, lt=0.2)
+    z_frequency: float = F(0.5, "Hz", gt=0, le=5)
+    pitch_amplitude: float = F(0.2, "rad, amplitude of the torso pitch reference", ge=0, lt=0.8)
+    pitch_frequency: float = F(0.25, "Hz", gt=0, le=5)
+    ramp: float = F(1.0, "s, the references fade in over this time", ge=0)
 
 
 class Squat(Scenario):
@@ -29,3 +46,7 @@ class Squat(Scenario):
         com = np.array([0.0, 0.0, self.com0[2] + z])  # origin: the centre of the feet
         return References(com=com, com_velocity=np.array([0.0, 0.0, dz]), com_acceleration=np.array([0.0, 0.0, ddz]),
                           torso_rpy=np.array([0.0, pitch, 0.0]), torso_rate=np.array([0.0, dpitch, 0.0]))
+
+
+ENTRY = ScenarioEntry(SquatScenario, Squat, squat_metrics.scenario_metrics,
+                      {"squat": figures_squat, "squat_full_body": figures_squat_full_body})  # Figs. 6-7; Fig. 8 (model II)

@@ -14,11 +14,31 @@ pelvis during [push_start, push_start + push_duration).
 """
 from __future__ import annotations
 
+from typing import Literal
+
 import numpy as np
 
 from repro.control.controller import References
 from repro.control.swing import FloatingTarget
-from repro.scenarios.base import Scenario, smoothstep
+from repro.metrics import stand_push_metrics
+from repro.scenarios.base import Scenario, ScenarioEntry, smoothstep
+from repro.schema import F, Section
+
+
+class StandPushScenario(Section):
+    """Standing still (both feet, or one after a shift and lift) and one push on the pelvis."""
+
+    type: Literal["stand_push"] = "stand_push"
+    support: Literal["both", "left", "right"] = F("both", "feet that stand")
+    push_force: float = F(100.0, "N, magnitude of the horizontal push on the pelvis", ge=0)
+    push_direction: float = F(0.0, "deg, direction the push points in the ground plane (0: +x forward, 90: +y left)")
+    push_start: float = F(1.0, "s, time the push begins", ge=0)
+    push_duration: float = F(0.1, "s, how long the push lasts", ge=0)
+    shift_time: float = F(1.5, "s, one foot: CoM moved over the support sole", gt=0)
+    path: Literal["quintic", "linear"] = F("quintic", "swing path: quintic from the sole's state to rest at landing, or SWC's constant-speed target with a triangular clearance")
+    landing_phase: float = F(0.85, "1, with path: linear, the fraction of the step at which the target reaches the landing point", gt=0.3, le=1)
+    lift_time: float = F(0.5, "s, one foot: the other sole rises", gt=0)
+    lift_height: float = F(0.05, "m, one foot: the other sole's height above its start", ge=0)
 
 
 class StandPush(Scenario):
@@ -65,3 +85,6 @@ class StandPush(Scenario):
 
     def swing_target(self) -> np.ndarray:
         return self._target
+
+
+ENTRY = ScenarioEntry(StandPushScenario, StandPush, stand_push_metrics.scenario_metrics, {})

@@ -23,6 +23,8 @@ double support; docs/walking.md, "The stepping layer"). With it the SWC fields a
 """
 from __future__ import annotations
 
+from typing import Literal
+
 import numpy as np
 
 from repro.control.controller import References
@@ -30,7 +32,37 @@ from repro.control.support import convex_hull, project_to_polygon
 from repro.control.stepping import Stepper
 from repro.control.swc import SupportExchange, heading_of, limit_step_width, mirror_target
 from repro.control.swing import FloatingTarget
-from repro.scenarios.base import Scenario
+from repro.metrics import walking_metrics
+from repro.plots.walking import (figures_push_walking, figures_push_walking_printed, figures_speed_walking,
+                                 figures_speed_walking_printed)
+from repro.scenarios.base import Scenario, ScenarioEntry
+from repro.schema import F, PushCfg, Section, SteppingCfg
+
+
+class WalkingScenario(Section):
+    """Symmetric walking control, Sec. IV and V-C: push walking (Fig. 11), speed walking (Fig. 12)."""
+
+    type: Literal["walking"] = "walking"
+    com_height: float = F(0.74, "m, constant CoM height reference (paper: 0.8 m on its model)", gt=0.3, lt=1.2)
+    stride: float = F(0.15, "m, switching stride dbar_xy of eq. 22 (paper: 0.15 m)", gt=0.02, lt=0.6)
+    clearance: float = F(0.05, "m, swing-sole clearance at d_xy = 0 (paper: not stated)", gt=0, le=1.0)
+    mirror: Literal["zmp", "sole"] = F("zmp", "what the swing sole mirrors through the CoM (eq. 22: the ZMP)")
+    distance: Literal["foot", "target"] = F("foot", "d_xy measured on the actual swing sole (eq. 22) or on its target")
+    landing: float = F(1.0, "1, the clearance reaches zero at landing x stride (1: as printed)", gt=0.3, le=1.0)
+    stride_axes: Literal["xy", "heading"] = F("xy", "d_xy over both axes (eq. 22) or along the CoM heading only")
+    touchdown_height: float = F(0.0, "m, the swing sole counts as down when its lowest corner is below this (0: contact only)", ge=0, le=0.05)
+    lateral_velocity_gain: float = F(0.0, "1, swing target moved by k v_y / omega laterally (0: as printed)", ge=0, le=3)
+    stride_per_speed: float = F(0.0, "s, footnote 5: stride = max(stride, this x |v_C|) (0: fixed stride)", ge=0, le=1)
+    lead_time: float = F(0.0, "s, mirror through the CoM predicted this far ahead (0: as printed)", ge=0, le=0.2)
+    lead_fade: float = F(0.0, "1, the lead fades in over this fraction of the stride past the stance sole (0: no fade)", ge=0, le=1)
+    land_on_stride: bool = F(False, "past the stride the swing target stays at distance dbar from r_P (lands at rest; departure)")
+    step_width: list[float] | None = F(None, "m, [min, max] lateral distance of the swing target from the stance sole (null: as printed)", min_length=2, max_length=2)
+    first_stance: Literal["left", "right"] = F("left", "the supporting foot at t = 0")
+    min_swing_time: float = F(0.1, "s, least time between two exchanges (a reading: what counts as touchdown)", ge=0)
+    speed: float | None = F(None, "m/s, desired forward CoM velocity through eq. 23 (null: f_xu = 0)")
+    speed_ramp: float = F(0.0, "s, the speed reference ramps from the initial speed over this time (0: a step)", ge=0)
+    pushes: list[PushCfg] = F([], "external pushes on the base link")
+    stepping: SteppingCfg | None = F(None, "the stepping layer (repro.control.stepping; null: SWC's exchange rule, as printed)")
 
 
 class Walking(Scenario):
@@ -172,3 +204,9 @@ class Walking(Scenario):
         last = getattr(self, "_last", None)
         diag = [np.nan] * 6 if last is None else [*last.f_F.sum(axis=0), *last.zmp_balance, last.tau_z]
         return [0.0 if self.exchange.stance == "left" else 1.0, float(self.exchange.touchdowns), self.d_xy, *diag]
+
+
+ENTRY = ScenarioEntry(WalkingScenario, Walking, walking_metrics.scenario_metrics,
+                      {"push_walking": figures_push_walking, "speed_walking": figures_speed_walking,  # Figs. 11, 12
+                       "push_walking_printed": figures_push_walking_printed,  # as printed (no departures)
+                       "speed_walking_printed": figures_speed_walking_printed})

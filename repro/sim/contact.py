@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import dartpy as dart
 import numpy as np
 
-from repro.config import ContactCfg
+from repro.schema import ContactCfg
 from repro.model.robot import cross_rows
 from repro.sim.ground import GROUND_Z
 

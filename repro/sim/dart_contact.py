@@ -37,7 +37,7 @@ from __future__ import annotations
 import dartpy as dart
 import numpy as np
 
-from repro.config import ContactCfg
+from repro.schema import ContactCfg
 from repro.model.robot import SIDES, Robot
 from repro.sim.contact import ContactState
 from repro.sim.ground import GROUND_Z

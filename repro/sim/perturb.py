@@ -17,7 +17,7 @@ One function per perturbation; the loops call three hooks and nothing else:
 ``add_payload`` changes the simulated robot only (before the initial pose is set). Every random
 draw comes from ``numpy.random.Generator``s seeded by ``cfg.seed`` (``SeedSequence(seed).spawn``):
 one for the link masses, one for the sensor noise, one for the actuator noise, so the same seed gives the same trace.
-The compiled loop runs ``delay``, ``torque_noise`` and ``torque_limit_scale`` (``repro.fast.perturbed``); the
+The compiled loop runs ``delay``, ``torque_noise`` and ``torque_limit_scale`` (``repro.fast.loop.shaped_torques``); the
 perturbations that need the view are refused there (``compiled_unsupported``).
 Departure: none of this is in the paper (whose model, sensing and actuation are perfect).
 """
@@ -26,7 +26,7 @@ from __future__ import annotations
 from collections import deque
 import numpy as np
 
-from repro.config import _check_delay as delay_ticks
+from repro.schema import delay_ticks
 from repro.model.robot import N_BASE, Robot, load_robot
 
 VIEW_FIELDS = ("mass_scale", "com_offset", "link_mass_std", "payload", "noise_q", "noise_dq", "noise_orientation",
@@ -155,7 +155,7 @@ class Perturbation:
     def __init__(self, cfg, robot: Robot):
         self.cfg, self.p, self.robot = cfg, cfg.perturb, robot
         mass_rng, self.noise_rng, self.torque_rng = (np.random.default_rng(s) for s in np.random.SeedSequence(cfg.seed).spawn(3))
-        self.ticks = delay_ticks(cfg, cfg.name)
+        self.ticks = delay_ticks(self.p.delay, cfg.sim.control_period)  # whole ticks (load_config checks)
         self.delay = TorqueDelay(self.ticks) if self.ticks else None
         self.limit = torque_limits(robot, self.p.torque_limit_scale, cfg.sim.torque_limits)
         self.peak = np.zeros(robot.n_joints)

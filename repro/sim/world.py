@@ -4,7 +4,7 @@ from __future__ import annotations
 import dartpy as dart
 import numpy as np
 
-from repro.config import SimCfg
+from repro.schema import SimCfg
 from repro.errors import ConfigError
 from repro.model.robot import N_BASE, Robot
 from repro.sim.contact import CornerSprings
