@@ -28,6 +28,7 @@ from repro.loops import (FALL_BODIES, FALL_CLEARANCE, FALL_HEIGHT_RATIO, LoopRes
 from repro.model.pose import stand
 from repro.model.robot import load_robot
 from repro.scenarios import SCENARIOS
+from repro.sim.contact import rest_penetration
 from repro.sim.dart_contact import REST_PENETRATION
 from repro.sim.perturb import Perturbation
 from repro.sim.world import Simulation
@@ -197,7 +198,7 @@ def run_config(cfg: Config, out: Path, progress=None, controller: str | None = N
     sim = Simulation(robot, cfg.sim)
     perturbation = Perturbation(cfg, robot)  # the payload on the simulated robot, before its pose
     c = cfg.sim.contact
-    sink = REST_PENETRATION if c.model == "dart" else robot.mass * 9.81 / (8 * c.stiffness)  # m, static sole sink
+    sink = REST_PENETRATION if c.model == "dart" else rest_penetration(robot.mass, c)  # m, static sole sink
     stand(robot, cfg.initial.knee, sink=sink, com_velocity=cfg.initial.com_velocity,
           feet_y=cfg.initial.feet_y, feet_x=tuple(cfg.initial.feet_x))
     spec = controller or PAPER

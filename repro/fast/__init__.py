@@ -7,24 +7,40 @@ Python between the tick's two compiled parts); floating points on two bodies or 
 than a foot stop the run with a ConfigError when a scenario asks for them.
 
 numba's on-disk cache (``cache=True``) is keyed on each function's own source file, so a function of
-``loop.py`` that inlined a kernel of ``controller.py`` would keep the old kernel after an edit of
-``controller.py`` alone. The cache therefore lives in a folder named after the SHA-256 of every source
-file of this package: any edit here compiles afresh (``NUMBA_CACHE_DIR``, when set, holds those folders).
+``loop.py`` that inlined a kernel of ``controller.py`` (or of ``repro/sim/contact.py``) would keep the old
+kernel after an edit of that file alone. The cache therefore lives in a folder named after the SHA-256 of
+every source file of the package that imports numba (``repro/**/*.py``: this package's, and the kernels of
+``repro.sim.contact`` and ``repro.sim.energy``, which import this package first so that their entries land
+there too): any edit of one compiles afresh (``NUMBA_CACHE_DIR``, when set, holds those folders).
 """
 import hashlib as _hashlib
 import os as _os
+import re as _re
 from pathlib import Path as _Path
+
+
+_IMPORTS_NUMBA = _re.compile(rb"^\s*(import|from)\s+numba\b", _re.MULTILINE)
+
+
+def _numba_sources(package: _Path) -> list[_Path]:
+    """Every ``*.py`` under ``package`` that imports numba (a line ``import numba...`` or ``from numba...``), by path."""
+    return sorted(f for f in package.rglob("*.py") if _IMPORTS_NUMBA.search(f.read_bytes()))
+
+
+def _source_key(package: _Path) -> str:
+    """SHA-256 (hex, 16 digits) of the names and bytes of ``_numba_sources(package)``."""
+    digest = _hashlib.sha256()
+    for f in _numba_sources(package):
+        digest.update(f.relative_to(package).as_posix().encode() + b"\0" + f.read_bytes())
+    return digest.hexdigest()[:16]
 
 
 def _cache_dir() -> str:
     here = _Path(__file__).resolve().parent
-    digest = _hashlib.sha256()
-    for f in sorted(here.glob("*.py")):
-        digest.update(f.name.encode() + b"\0" + f.read_bytes())
     base = _os.environ.get("NUMBA_CACHE_DIR") or str(here / "__pycache__")
     if _os.environ.get("REPRO_NUMBA_CACHE_KEYED", "1") == "0":  # repro.mutations: it drops the stale entries itself
         return base
-    return _os.path.join(base, f"numba-{digest.hexdigest()[:16]}")
+    return _os.path.join(base, f"numba-{_source_key(here.parent)}")
 
 
 def _use_source_keyed_cache() -> None:

@@ -2,8 +2,9 @@
 
 Per physics step the Python side reads q and dq from DART, makes one compiled call (``step``:
 the kinematics of ``repro.fast.kinematics``, on a control tick the controller of
-``repro.fast.controller``, on a log tick the row's kinematic entries, then the corner springs,
-the energy book and the generalized forces of ``repro.fast.contact``), and hands the forces to
+``repro.fast.controller``, on a log tick the row's kinematic entries, then the corner springs and
+the generalized forces of ``repro.sim.contact``, the energy book of ``repro.sim.energy``: the kernels the
+Python loop calls too), and hands the forces to
 DART (``setForces``, ``world.step()``). Per control tick the scenario's references come from
 Python, as in the reference loop (walking's read the last tick's Command, a ``snapshot`` of
 copies). With ``controller.distribution: qp`` a control step is two compiled calls with the QP
@@ -32,12 +33,11 @@ from repro.control.qp import TRACE_COLUMNS as QP_COLUMNS, qp_columns
 from repro.errors import ConfigError
 from repro.interrupt import STOP
 from repro.loops import FALL_BODIES, LoopResult, controller_failed, fall_reason, non_finite, step_counts, stopped
-from repro.fast import contact as fc
 from repro.fast.controller import (N_PAR, layout, N_REFS, CompiledController, distribute_qp, pack_joint_torque, pack_refs,
                                    snapshot, tick_forces, tick_torques)
 from repro.fast.kinematics import kinematics, tree_from_skeleton
 from repro.model.robot import SIDES
-from repro.sim import energy
+from repro.sim import contact as cs, energy
 from repro.sim.ground import GROUND_Z
 
 
@@ -221,7 +221,7 @@ def _sense(fb, ib, fo, io, dims, q, dq, control):
                _v3(fb, fo, F_T_PJ, nb, 4, 4), _v3(fb, fo, F_T_CJ_INV, nb, 4, 4), _v2(fb, fo, F_AXIS, nb, 3),
                _v1(fb, fo, F_MASS, nb), _v2(fb, fo, F_COM_LOCAL, nb, 3), q, dq, T, J, V, com, com_vel, J_com)
     feet = _v1(ib, io, I_FEET, nf)
-    fc.corners(T, V, feet, _v3(fb, fo, F_CORNERS, nf, ncf, 3), _v2(fb, fo, F_P, nc, 3), _v2(fb, fo, F_VC, nc, 3))
+    cs.corners(T, V, feet, _v3(fb, fo, F_CORNERS, nf, ncf, 3), _v2(fb, fo, F_P, nc, 3), _v2(fb, fo, F_VC, nc, 3))
     if control:
         controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, ib[io[I_HAT]], _v1(fb, fo, F_R_C, 3),
                           _v1(fb, fo, F_V_C, 3), _v2(fb, fo, F_JC, 3, n), _v3(fb, fo, F_T_FEET, nf, 4, 4),
@@ -281,11 +281,11 @@ def _finish(fb, ib, fo, io, dims, q, dq, active, log, push):
         row_fill(_v1(fb, fo, F_ROW, ROW_FIXED + 3 * n), T, V, _v1(fb, fo, F_COM, 3), _v1(fb, fo, F_COM_VEL, 3), q,
                  dq, tau, F, P_last, active, acc, _v1(fb, fo, F_ZMP_DES, 2), _v2(fb, fo, F_F_S, 2 * ncf, 3),
                  int(sc[S_ALPHA]), sc[S_MU], feet, _v2(fb, fo, F_CENTRES, nf, 3), ib[io[I_HAT]], ncf)
-    fc.corner_forces(P, Vc, _v1(fb, fo, F_CONTACT, 6), _v2(fb, fo, F_ANCHOR, nc, 2), F, active)
-    fc.book_step(_v1(fb, fo, F_BOOK, fc.BOOK_SIZE), sc[S_DT], dq[nd - n:], Vc, V[0, 3:], _v1(fb, fo, F_DAMPING, n),
+    cs.corner_forces(P, Vc, _v1(fb, fo, F_CONTACT, 6), _v2(fb, fo, F_ANCHOR, nc, 2), F, active)
+    energy.book_step(_v1(fb, fo, F_BOOK, energy.BOOK_SIZE), sc[S_DT], dq[nd - n:], Vc, V[0, 3:], _v1(fb, fo, F_DAMPING, n),
                  sc[S_DAMPED] != 0.0, tau, F, push, _v1(fb, fo, F_TAU0, n), _v1(fb, fo, F_DQ0, n),
                  _v2(fb, fo, F_F0, nc, 3), _v1(fb, fo, F_PUSH0, 3))
-    fc.generalized_forces(T, J, feet, ncf, P, F, push, 0, tau, _v1(fb, fo, F_GEN, nd))
+    cs.generalized_forces(T, J, feet, ncf, P, F, push, 0, tau, _v1(fb, fo, F_GEN, nd))
     for r in range(nc):
         for a in range(3):
             P_last[r, a] = P[r, a]
@@ -348,7 +348,7 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
     shapes = {"T_pj": (nb, 4, 4), "T_cj_inv": (nb, 4, 4), "axis": (nb, 3), "mass": nb, "com_local": (nb, 3),
               "T": (nb, 4, 4), "J": (nb, 6, nd), "V": (nb, 6), "com": 3, "com_vel": 3, "J_com": (3, nd),
               "corners": (nf, ncf, 3), "centres": (nf, 3), "P": (nc, 3), "Vc": (nc, 3), "P_last": (nc, 3),
-              "contact": 6, "anchor": (nc, 2), "F": (nc, 3), "book": fc.BOOK_SIZE, "damping": n, "tau0": n,
+              "contact": 6, "anchor": (nc, 2), "F": (nc, 3), "book": energy.BOOK_SIZE, "damping": n, "tau0": n,
               "dq0": n, "F0": (nc, 3), "push0": 3, "r_C": 3, "v_C": 3, "Jc": (3, n), "T_feet": (nf, 4, 4),
               "J_feet": (nf, 6, n), "V_feet": (nf, 6), "R_pel": (3, 3), "w_pel": 3, "R_hat": (3, 3), "w_hat": 3,
               "J_hat": (6, n), "dq_j": n, "refs": N_REFS, "flo": (3, ncf, 3), "par": N_PAR, "damping_c": n, "tau": n,

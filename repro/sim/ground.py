@@ -1,7 +1,7 @@
 """The ground: a flat plane whose top face is at world height ``GROUND_Z``.
 
 Defined once here and read by every part that needs the ground's height: both contact backends
-(the corner springs of ``repro.sim.contact`` and ``repro.fast.contact``, DART's box in
+(the corner springs of ``repro.sim.contact``, in both loops, DART's box in
 ``repro.sim.dart_contact``), the controller's ZMP height (footnote 2, ``repro.control.gaf`` and
 ``repro.fast.controller``), the initial pose (``repro.model.pose.stand``) and the springs'
 potential in ``repro.passivity``.
