@@ -49,6 +49,48 @@ def test_step_width_band():
     assert out[1] == pytest.approx(0.05 - 0.11)
 
 
+def _mirror_target_arrays(r_C, v_C, r_P, stride, height, r_Q=None, v_Q=None, heading=None):
+    """eq. 22 on numpy arrays, as repro.control.swc had it before its float form (the bits to keep)."""
+    if r_Q is None:
+        rel, vrel = 2.0 * (r_C[:2] - r_P[:2]), 2.0 * v_C[:2]
+    else:
+        rel, vrel = r_Q[:2] - r_P[:2], v_Q[:2]
+    if heading is not None:
+        rel, vrel = heading * float(rel @ heading), heading * float(vrel @ heading)
+    d = float(np.linalg.norm(rel))
+    target = np.array([2 * r_C[0] - r_P[0], 2 * r_C[1] - r_P[1], clearance(d, stride, height)])
+    dd = float(rel @ vrel) / d if d > 1e-9 else 0.0
+    dz = -height / stride * dd if d < stride else 0.0
+    return target, np.array([2 * v_C[0], 2 * v_C[1], dz]), d
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_float_forms_give_the_array_formulation_bit_for_bit(seed):
+    """mirror_target, heading_of and limit_step_width on Python floats equal the numpy-array formulas they
+    replace exactly (same operations in the same order), on 400 random states per seed: the walking traces
+    stay the same bytes (docs/performance.md)."""
+    r = np.random.default_rng(seed)
+    for _ in range(400):
+        r_C, v_C, r_Q, v_Q = (r.normal(0, 0.5, 3) for _ in range(4))
+        r_P = r.normal(0, 0.5, 2)
+        v = r.normal(0, 0.5, 3)
+        n = float(np.linalg.norm(v[:2]))
+        h_ref = v[:2] / n if n > 0.05 else np.array([1.0, 0.0])
+        h = heading_of(v)
+        assert h == tuple(h_ref.tolist())
+        stride, height = r.uniform(0.1, 0.3), r.uniform(0.02, 0.1)
+        for args in ((), (r_Q, v_Q)):
+            for heading in (None, h):
+                got = mirror_target(r_C, v_C, r_P, stride, height, *args, heading=heading)
+                want = _mirror_target_arrays(r_C, v_C, r_P, stride, height, *args,
+                                             heading=None if heading is None else h_ref)
+                assert got[0] == tuple(want[0].tolist()) and got[1] == tuple(want[1].tolist()) and got[2] == want[2]
+        side, lo, hi = r.choice([-1.0, 1.0]), r.uniform(0.0, 0.1), r.uniform(0.1, 0.2)
+        out = np.array(r_Q, dtype=float)
+        out[1] = r_C[1] + side * float(np.clip(side * (out[1] - r_C[1]), lo, hi))
+        assert limit_step_width(r_Q, r_C, side, lo, hi) == tuple(out.tolist())
+
+
 @pytest.fixture(scope="module")
 def walk(tmp_path_factory):
     out = tmp_path_factory.mktemp("walk")

@@ -18,9 +18,8 @@ Differs from the paper (readings of what it leaves open, each a config switch):
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
-
-import numpy as np
 
 
 def clearance(d_xy: float, stride: float, height: float) -> float:
@@ -47,31 +46,38 @@ def mirror_target(r_C, v_C, r_P, stride: float, height: float, r_Q=None, v_Q=Non
     without it, on the target (then d_xy = 2 |r_C - r_P|). With ``heading`` (a horizontal unit
     vector) only the component of r_Q - r_P along it counts (the stride in the heading plane of
     Fig. 5). The clearance follows d_xy.
+
+    Inputs are any sequences of at least 2 (r_P, heading) or 3 entries; the target and its
+    velocity are returned as 3-tuples of floats. Python floats, not numpy 3-vectors: a control
+    tick's cost (docs/performance.md); the operations are numpy's elementwise ones and 2-term dot
+    products, in the same order, so the values are the same bits as the array formulation's.
     """
-    r_C, v_C, r_P = np.asarray(r_C), np.asarray(v_C), np.asarray(r_P)
+    cx, cy, vx, vy = float(r_C[0]), float(r_C[1]), float(v_C[0]), float(v_C[1])
+    px, py = float(r_P[0]), float(r_P[1])
     if r_Q is None:
-        rel, vrel = 2.0 * (r_C[:2] - r_P[:2]), 2.0 * v_C[:2]
+        rx, ry, wx, wy = 2.0 * (cx - px), 2.0 * (cy - py), 2.0 * vx, 2.0 * vy
     else:
-        rel, vrel = np.asarray(r_Q)[:2] - r_P[:2], np.asarray(v_Q)[:2]
+        rx, ry, wx, wy = float(r_Q[0]) - px, float(r_Q[1]) - py, float(v_Q[0]), float(v_Q[1])
     if heading is not None:
-        h = np.asarray(heading)[:2]
-        rel, vrel = h * float(rel @ h), h * float(vrel @ h)
-    d = float(np.linalg.norm(rel))
-    target = np.array([2 * r_C[0] - r_P[0], 2 * r_C[1] - r_P[1], clearance(d, stride, height)])
-    dd = float(rel @ vrel) / d if d > 1e-9 else 0.0
+        hx, hy = float(heading[0]), float(heading[1])
+        s, u = rx * hx + ry * hy, wx * hx + wy * hy
+        rx, ry, wx, wy = hx * s, hy * s, hx * u, hy * u
+    d = math.sqrt(rx * rx + ry * ry)
+    target = (2 * cx - px, 2 * cy - py, clearance(d, stride, height))
+    dd = (rx * wx + ry * wy) / d if d > 1e-9 else 0.0
     dz = -height / stride * dd if d < stride else 0.0
-    return target, np.array([2 * v_C[0], 2 * v_C[1], dz]), d
+    return target, (2 * vx, 2 * vy, dz), d
 
 
-def heading_of(v_C, fallback=(1.0, 0.0), min_speed: float = 0.05) -> np.ndarray:
-    """Unit horizontal direction of the CoM velocity (the walking heading), or ``fallback``."""
-    v = np.asarray(v_C)[:2]
-    n = float(np.linalg.norm(v))
-    return v / n if n > min_speed else np.asarray(fallback, dtype=float)
+def heading_of(v_C, fallback=(1.0, 0.0), min_speed: float = 0.05) -> tuple[float, float]:
+    """Unit horizontal direction (x, y) of the CoM velocity (the walking heading), or ``fallback``."""
+    vx, vy = float(v_C[0]), float(v_C[1])
+    n = math.sqrt(vx * vx + vy * vy)
+    return (vx / n, vy / n) if n > min_speed else (float(fallback[0]), float(fallback[1]))
 
 
-def limit_step_width(target: np.ndarray, stance_centre: np.ndarray, swing_side: float, w_min: float, w_max: float):
-    """The swing target with its lateral offset from the stance sole kept in [w_min, w_max] (m).
+def limit_step_width(target, stance_centre, swing_side: float, w_min: float, w_max: float) -> tuple[float, float, float]:
+    """The swing target (3-tuple) with its lateral offset from the stance sole kept in [w_min, w_max] (m).
 
     Differs from the paper: eq. 22 places the swing sole by symmetry alone, which leaves the
     step width neutral: lagging steps land a little wide, the spread accumulates and, since d_xy
@@ -79,10 +85,9 @@ def limit_step_width(target: np.ndarray, stance_centre: np.ndarray, swing_side: 
     (measured: feet 0.1 m apart drifted to 0.155 m in 2 s). ``swing_side`` is +1 when the swing
     sole is to the left (+y) of the stance sole, -1 to the right.
     """
-    out = np.array(target, dtype=float)
-    off = swing_side * (out[1] - stance_centre[1])
-    out[1] = stance_centre[1] + swing_side * float(np.clip(off, w_min, w_max))
-    return out
+    y_st = float(stance_centre[1])
+    off = swing_side * (float(target[1]) - y_st)
+    return float(target[0]), y_st + swing_side * min(max(off, w_min), w_max), float(target[2])
 
 
 @dataclass

@@ -23,6 +23,8 @@ double support; docs/walking.md, "The stepping layer"). With it the SWC fields a
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from repro.control.controller import References
@@ -31,6 +33,8 @@ from repro.control.stepping import Stepper
 from repro.control.swc import SupportExchange, heading_of, limit_step_width, mirror_target
 from repro.control.swing import FloatingTarget
 from repro.scenarios.base import Scenario
+
+NAN3 = (np.nan, np.nan, np.nan)  # no swing target
 
 
 class Walking(Scenario):
@@ -43,22 +47,37 @@ class Walking(Scenario):
         super().start()
         p = self.params
         self.exchange = SupportExchange(p.first_stance, p.stride, p.min_swing_time)
-        self._target = np.full(3, np.nan)
+        self._target = NAN3
         self.d_xy = np.nan
         self.last_zmp = None
         sw = self.cfg.controller.swing
         n_pts = 4 if sw.points == "corners" else 1
         self.stepper = None if p.stepping is None else Stepper(p.stepping, p, self.cfg.sim.contact, sw.kp, n_pts)
+        self._v0 = float(self.cfg.initial.com_velocity[0])
+        # per side, fixed for the run: the swing sole's floating points (eq. 14) and their offsets from its centre
+        self._points = {}
+        for side, foot in self.robot.feet.items():
+            local = foot.corners_local if sw.points == "corners" else foot.centre_local[None]
+            self._points[side] = (local, local - foot.centre_local)
+        self._centres: dict = {}  # sole centres (world, m) of this tick, per side
 
-    def _stance_zmp(self, r_C: np.ndarray, last_zmp) -> np.ndarray:
-        """r_P for the mirror: the truncated ZMP of the last tick, or the stance sole's centre."""
-        foot = self.robot.feet[self.exchange.stance]
+    def _centre(self, side: str) -> list[float]:
+        """The sole centre of ``side`` (world, m) at this tick's state (one transform per sole and tick)."""
+        c = self._centres.get(side)
+        if c is None:
+            foot = self.robot.feet[side]
+            c = self._centres[side] = self.robot.points_world(foot.body, foot.centre_local[None])[0].tolist()
+        return c
+
+    def _stance_zmp(self, r_C, last_zmp):
+        """r_P (x, y) for the mirror: the truncated ZMP of the last tick, or the stance sole's centre."""
         if self.params.mirror == "sole":
-            return self.robot.points_world(foot.body, foot.centre_local[None])[0][:2]
+            return self._centre(self.exchange.stance)[:2]
+        foot = self.robot.feet[self.exchange.stance]
         hull = convex_hull(self.robot.points_world(foot.body, foot.corners_local))
         if last_zmp is not None:
-            return project_to_polygon(last_zmp, hull)  # after an exchange: onto the new sole
-        return project_to_polygon(r_C[:2], hull)
+            return project_to_polygon(last_zmp, hull).tolist()  # after an exchange: onto the new sole
+        return project_to_polygon(np.array(r_C[:2]), hull).tolist()
 
     def _target_of(self, swing: str, r_C, v_C, r_P):
         p = self.params
@@ -68,15 +87,15 @@ class Walking(Scenario):
             return mirror_target(r_C, v_C, r_P, reach, p.clearance, heading=h)
         foot = self.robot.feet[swing]
         c = foot.centre_local[None]
-        return mirror_target(r_C, v_C, r_P, reach, p.clearance,
-                             self.robot.points_world(foot.body, c)[0], self.robot.points_velocity(foot.body, c)[0], h)
+        return mirror_target(r_C, v_C, r_P, reach, p.clearance, self._centre(swing),
+                             self.robot.points_velocity(foot.body, c)[0], h)
 
     def _speed_reference(self, t: float) -> float:
         """m/s, eq. 23's forward velocity reference (NaN: f_xu = 0), ramped over speed_ramp s from the initial speed."""
         p = self.params
         if p.speed is None:
             return np.nan
-        v0 = float(self.cfg.initial.com_velocity[0])
+        v0 = self._v0
         return p.speed if p.speed_ramp <= 0 else v0 + (p.speed - v0) * min(1.0, t / p.speed_ramp)
 
     def _stepping_references(self, t: float, sensed, last) -> References:
@@ -91,8 +110,7 @@ class Walking(Scenario):
         floating = []
         if swing is not None:
             sw = r.feet[swing]
-            local = sw.corners_local if self.cfg.controller.swing.points == "corners" else sw.centre_local[None]
-            offsets = local - sw.centre_local
+            local, offsets = self._points[swing]
             floating = [FloatingTarget(f"{swing}_foot", local, target + offsets, np.tile(vel, (len(local), 1)), flat=True)]
             c = r.points_world(sw.body, sw.centre_local[None])[0]
             st = r.feet[pl.stance]
@@ -104,13 +122,22 @@ class Walking(Scenario):
         return References(com=com, com_velocity=np.array([v_ref, np.nan, 0.0]), support=support, floating=floating)
 
     def references(self, t: float, sensed=None, last=None) -> References:
+        """This tick's references: eq. 22's swing target, the exchange, eq. 23's speed (module docstring).
+
+        On Python floats (a control tick's budget, docs/performance.md): every value is computed by
+        the operations of the numpy formulation, in the same order (elementwise arithmetic and 2-term
+        dot products, the same bits); the sole points keep their matrix products (OpenBLAS rounds
+        those differently from a sum written out).
+        """
         p = self.params
         if self.stepper is not None:
             return self._stepping_references(t, sensed, last)
         r, ex = self.robot, self.exchange
-        r_C, v_C = r.com(), r.com_velocity()
+        self._centres = {}
+        r_C, v_C = r.com().tolist(), r.com_velocity().tolist()
+        vx, vy = v_C[0], v_C[1]
         # footnote 5: the switching stride may vary with the walking speed (0: fixed, as in Fig. 11)
-        self.stride = max(p.stride, p.stride_per_speed * float(np.linalg.norm(v_C[:2])))
+        self.stride = max(p.stride, p.stride_per_speed * math.sqrt(vx * vx + vy * vy))
         ex.stride = self.stride
         last_zmp = None if last is None else last.zmp_balance
         self._last = last
@@ -119,10 +146,11 @@ class Walking(Scenario):
             # departure: mirror through the CoM predicted lead_time ahead, to offset the swing sole's
             # lag at landing; faded in over lead_fade x stride of the CoM's way past the stance
             # sole, so that the swing target does not jump at lift-off
-            h = heading_of(v_C)
+            hx, hy = heading_of(v_C)
             fade = p.lead_fade * self.stride
-            w = 1.0 if fade <= 0 else float(np.clip(float((r_C[:2] - r_P[:2]) @ h) / fade, 0.0, 1.0))
-            r_C = r_C + w * p.lead_time * np.array([v_C[0], v_C[1], 0.0])
+            w = 1.0 if fade <= 0 else min(max(((r_C[0] - r_P[0]) * hx + (r_C[1] - r_P[1]) * hy) / fade, 0.0), 1.0)
+            s = w * p.lead_time
+            r_C = [r_C[0] + s * vx, r_C[1] + s * vy, r_C[2] + s * 0.0]
         target, vel, d = self._target_of(ex.swing, r_C, v_C, r_P)
         sw_foot = r.feet[ex.swing]
         low = float(r.points_world(sw_foot.body, sw_foot.corners_local)[:, 2].min())
@@ -130,29 +158,30 @@ class Walking(Scenario):
         if ex.update(t, d, down):
             r_P = self._stance_zmp(r_C, None)
             target, vel, d = self._target_of(ex.swing, r_C, v_C, r_P)
+        tx, ty, tz = target
         if p.lateral_velocity_gain:
             # departure: lateral capture-point feedback, the swing target moves by k v_y / omega
-            omega = np.sqrt(9.81 / p.com_height)
-            target[1] += p.lateral_velocity_gain * v_C[1] / omega
+            omega = math.sqrt(9.81 / p.com_height)
+            ty += p.lateral_velocity_gain * vy / omega
         if p.land_on_stride:
             # departure: the target stays within dbar of r_P (horizontal distance), so past the
             # stride the sole comes to rest and lands without impact; this also bounds the lateral
             # placement (with stride_axes: heading, d_xy itself ignores the lateral distance)
-            rel = target[:2] - r_P[:2]
-            n = float(np.linalg.norm(rel))
+            rx, ry = tx - r_P[0], ty - r_P[1]
+            n = math.sqrt(rx * rx + ry * ry)
             if n > self.stride:
-                target[:2] = r_P[:2] + rel * (self.stride / n)
-                vel[:2] = 0.0
+                k = self.stride / n
+                tx, ty = r_P[0] + rx * k, r_P[1] + ry * k
+                vel = (0.0, 0.0, vel[2])
+        target = (tx, ty, tz)
         if p.step_width is not None:
-            st = r.feet[ex.stance]
-            c_st = r.points_world(st.body, st.centre_local[None])[0]
-            target = limit_step_width(target, c_st, 1.0 if ex.swing == "left" else -1.0, *p.step_width)
+            target = limit_step_width(target, self._centre(ex.stance), 1.0 if ex.swing == "left" else -1.0,
+                                      *p.step_width)
         self.d_xy = d
         self._target = target
-        sw = r.feet[ex.swing]
-        local = sw.corners_local if self.cfg.controller.swing.points == "corners" else sw.centre_local[None]
-        offsets = local - sw.centre_local
-        ft = FloatingTarget(f"{ex.swing}_foot", local, target + offsets, np.tile(vel, (len(local), 1)), flat=True)
+        local, offsets = self._points[ex.swing]
+        ft = FloatingTarget(f"{ex.swing}_foot", local, np.array(target) + offsets, np.array([vel] * len(local)),
+                            flat=True)
         com = np.array([np.nan, np.nan, p.com_height])
         v_ref = self._speed_reference(t)  # ramps from the initial speed over speed_ramp s (0: a step, as printed)
         vdes = np.array([v_ref, np.nan, 0.0])
