@@ -332,3 +332,17 @@ def test_squat_with_qp_is_the_squat_with_pinv_while_pinv_pushes(tmp_path):
     assert (ta.pull_corners == 0).all()
     cols = [c for c in ta.columns if c != "qp_fallback"]
     assert ta[cols].equals(tb[cols]) and (tb.qp_fallback == 0).all()
+
+
+def test_cpu_clock_is_read_only_when_the_timing_is_logged(monkeypatch):
+    """Without controller.qp.log_timing the QP step does not read the thread's CPU clock (a system call,
+    5 us on the project machine) and reports cpu_s as NaN; with it, cpu_s is that clock's difference."""
+    reads = []
+    monkeypatch.setattr(qp_module.time, "thread_time", lambda: reads.append(1) or 0.25 * len(reads))
+    f_P, zmp = _random_case(np.random.default_rng(3), zmp_scale=1.5, horizontal=200.0)
+    f_ref = distribute_contact_forces(f_P, zmp, FEET)
+    quiet = project_contact_forces(f_ref, FEET, CFG, shortcut=False)
+    assert not reads and np.isnan(quiet.cpu_s)
+    logged = project_contact_forces(f_ref, FEET, CFG.model_copy(update={"log_timing": True}), shortcut=False)
+    assert len(reads) == 2 and logged.cpu_s == 0.25
+    np.testing.assert_array_equal(logged.f_S, quiet.f_S)

@@ -70,7 +70,13 @@ class QpResult:
     iterations: int  # daqp iterations summed over the attempts
     solver_s: float  # wall time of daqp's model update + solve, summed over the attempts, s
     wall_s: float  # wall-clock time of the whole distribution (matrices, solves), s
-    cpu_s: float  # CPU time of this thread for the same (excludes preemption by other processes), s
+    cpu_s: float  # CPU time of this thread for the same (excludes preemption by other processes), s; NaN unless
+    # controller.qp.log_timing (reading the thread's CPU clock is a system call: 5 us a tick on the project machine)
+
+
+def _no_clock() -> float:
+    """The CPU clock of a QP step whose timing is not logged: NaN, without the system call."""
+    return math.nan
 
 
 @lru_cache(maxsize=8)
@@ -341,7 +347,8 @@ def project_contact_forces(f_ref: np.ndarray, points: np.ndarray, cfg: QpCfg, sh
     handed to daqp is computed by the same operations as in the plain formulation (the traces are
     the same bytes).
     """
-    t0, c0 = time.perf_counter(), time.thread_time()
+    cpu_clock = time.thread_time if cfg.log_timing else _no_clock  # a system call (5 us here): only when logged
+    t0, c0 = time.perf_counter(), cpu_clock()
     f_ref = np.asarray(f_ref, dtype=float)
     points = np.asarray(points, dtype=float)
     alpha = len(points)
@@ -351,7 +358,7 @@ def project_contact_forces(f_ref: np.ndarray, points: np.ndarray, cfg: QpCfg, sh
     x_ref = f_ref.reshape(-1)
     if shortcut and max(x_ref[2::3].tolist()) <= -cfg.fz_min and (tb.G @ x_ref).max() <= 0.0:
         # f_ref meets every constraint: it is the optimum (zero cost), no solve needed
-        return QpResult(f_ref.copy(), 0, 1, 0, 0.0, time.perf_counter() - t0, time.thread_time() - c0)
+        return QpResult(f_ref.copy(), 0, 1, 0, 0.0, time.perf_counter() - t0, cpu_clock() - c0)
     # the points about their centroid (well-scaled moment rows), on Python floats: the same sums,
     # in the same order, as points[:, :2] - points[:, :2].sum(axis=0) / alpha
     pts = points.tolist()
@@ -386,9 +393,9 @@ def project_contact_forces(f_ref: np.ndarray, points: np.ndarray, cfg: QpCfg, sh
         solver_s += dt
         if exitflag == 1:
             return QpResult(np.asarray(x).reshape(alpha, 3), level, exitflag, iterations, solver_s,
-                            time.perf_counter() - t0, time.thread_time() - c0)
+                            time.perf_counter() - t0, cpu_clock() - c0)
     f = clip_to_constraints(f_ref, cfg)
-    return QpResult(f, len(_LEVEL_ROWS), 0, iterations, solver_s, time.perf_counter() - t0, time.thread_time() - c0)
+    return QpResult(f, len(_LEVEL_ROWS), 0, iterations, solver_s, time.perf_counter() - t0, cpu_clock() - c0)
 
 
 def distribute(cfg: ControllerCfg, f_S: np.ndarray, points: np.ndarray,
