@@ -346,3 +346,28 @@ def test_cpu_clock_is_read_only_when_the_timing_is_logged(monkeypatch):
     logged = project_contact_forces(f_ref, FEET, CFG.model_copy(update={"log_timing": True}), shortcut=False)
     assert len(reads) == 2 and logged.cpu_s == 0.25
     np.testing.assert_array_equal(logged.f_S, quiet.f_S)
+
+
+def test_level_terms_in_the_buffers_are_the_plain_formulas_bit_for_bit():
+    """Each level's cost terms, computed into its buffers, equal H = I + E_s' W E_s and c = -f_ref - E_s' W e_s
+    written as plain expressions, bit for bit, tick after tick (the buffers reused), for 4 and 8 points; the
+    levels whose hard rows are the GAF rows only keep their constraint rows equal to E's."""
+    r = np.random.default_rng(23)
+    ws = QpWorkspace()
+    for alpha in (4, 8):
+        tb = ws.tables(alpha, CFG)
+        for _ in range(20):
+            E = qp_module.wrench_rows(r.normal(0, 0.1, size=(alpha, 2)))
+            x_ref = r.normal(0, 100, size=3 * alpha)
+            e = E @ x_ref
+            for lv in tb.levels:
+                H, c = qp_module._level_terms(tb.eye, lv, E, x_ref, e)
+                if lv.soft is None:
+                    assert np.array_equal(H, np.eye(3 * alpha)) and np.array_equal(c, -x_ref)
+                else:
+                    Es = E[lv.soft]
+                    assert np.array_equal(H, np.eye(3 * alpha) + (Es.T * lv.w) @ Es)
+                    assert np.array_equal(c, -x_ref - Es.T @ (lv.w * e[lv.soft]))
+                if lv.n_eq:
+                    assert np.array_equal(lv.A[-lv.n_eq:], E[lv.hard])
+                    assert np.array_equal(lv.upper[-lv.n_eq:], e[lv.hard])

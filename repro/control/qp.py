@@ -164,9 +164,9 @@ def _cop_reachable(p, q) -> bool:
 class _Level:
     """One fallback level of one point count: its constant data and the buffers a tick fills."""
 
-    __slots__ = ("hard", "soft", "w", "n_eq", "A", "upper", "lower", "sense")
+    __slots__ = ("hard", "soft", "w", "n_eq", "A", "upper", "lower", "sense", "A_fixed", "EsW", "H", "we", "Ew", "c")
 
-    def __init__(self, alpha: int, cfg: QpCfg, level: int):
+    def __init__(self, alpha: int, cfg: QpCfg, level: int, E0: np.ndarray):
         hard, soft = _LEVEL_ROWS[level]
         A, upper, lower, sense = _template(alpha, cfg.cone_faces, cfg.mu, cfg.fz_min, level)
         self.n_eq = len(hard)
@@ -175,6 +175,15 @@ class _Level:
         self.w = np.where(soft < 3, cfg.w_force, cfg.w_moment) if len(soft) else None
         # the tick writes its hard rows and their targets into these in place and hands them to daqp
         self.A, self.upper, self.lower, self.sense = A.copy(), upper.copy(), lower.copy(), sense
+        # the GAF rows (0-2) of E do not depend on the points: a level whose hard rows are all GAF rows has a
+        # constant constraint matrix, written here once (no tick rewrites it or hands it to daqp's update again)
+        self.A_fixed = all(r < 3 for r in hard.tolist())
+        if self.A_fixed and self.n_eq:
+            self.A[-self.n_eq:] = E0[self.hard]
+        n, k = 3 * alpha, len(soft)
+        # buffers of the soft rows' cost terms (``_level_terms``), filled in place each tick
+        self.EsW, self.H, self.we, self.Ew, self.c = (np.zeros((n, k)), np.zeros((n, n)), np.zeros(k), np.zeros(n),
+                                                      np.zeros(n))
 
 
 def _as_slice(rows: np.ndarray):
@@ -198,7 +207,7 @@ class _Tables:
         n = 3 * alpha
         j = np.arange(alpha)
         self.E_slots = np.concatenate([3 * n + 3 * j + 2, 5 * n + 3 * j + 1, 4 * n + 3 * j + 2, 5 * n + 3 * j])
-        self.levels = [_Level(alpha, cfg, level) for level in range(len(_LEVEL_ROWS))]
+        self.levels = [_Level(alpha, cfg, level, E0) for level in range(len(_LEVEL_ROWS))]
         self.n_min = alpha * cfg.fz_min  # N, least total normal force
 
 
@@ -286,8 +295,12 @@ class QpWorkspace:
         for entry in self._models.values():
             entry[1] = False  # so every model's first real solve still starts cold, as before
 
-    def solve(self, key, H, c, A, upper, lower, sense, update_H: bool):
-        """daqp on one level's data: (x, exitflag, iterations, daqp update + solve wall time [s])."""
+    def solve(self, key, H, c, A, upper, lower, sense, update_H: bool, update_A: bool = True):
+        """daqp on one level's data: (x, exitflag, iterations, daqp update + solve wall time [s]).
+
+        A warm model's update leaves out H unless ``update_H`` and A unless ``update_A`` (daqp then keeps the
+        values it has, which are the same: the level's cost without soft rows is I, its matrix without point
+        rows constant)."""
         t0 = time.perf_counter()
         entry = self._models.get(key)
         if entry is None:
@@ -295,7 +308,7 @@ class QpWorkspace:
             model.setup(H.copy(), c, A.copy(), upper.copy(), lower.copy(), sense.copy())
             entry = self._models[key] = [model, True]
         elif entry[1]:
-            entry[0].update(H=H if update_H else None, f=c, A=A, bupper=upper, blower=lower)
+            entry[0].update(H=H if update_H else None, f=c, A=A if update_A else None, bupper=upper, blower=lower)
         else:
             entry[0].update(H=H.copy(), f=c, A=A, bupper=upper, blower=lower, sense=sense.copy())
         x, _, exitflag, info = entry[0].solve()
@@ -307,15 +320,21 @@ def _level_terms(eye: np.ndarray, lv: _Level, E: np.ndarray, x_ref: np.ndarray, 
     """One level's cost (H, c) of min 1/2 f'Hf + c'f, its hard rows and targets written into ``lv``'s buffers.
 
     H = I + E_s' W E_s, c = -f_ref - E_s' W e_s over the level's soft rows s (none: H = I, c = -f_ref).
+    The soft terms are computed into the level's buffers (``out=``): the same ufuncs and matrix products on the
+    same operands as the expressions above, so the same bits (I + M and M + I are one IEEE sum), without the
+    five temporary arrays a tick would otherwise allocate.
     """
     if lv.soft is None:
         H, c = eye, -x_ref
     else:
         Es = E[lv.soft]
-        H = eye + (Es.T * lv.w) @ Es
-        c = -x_ref - Es.T @ (lv.w * e[lv.soft])
+        H = np.matmul(np.multiply(Es.T, lv.w, out=lv.EsW), Es, out=lv.H)
+        H += eye
+        c = np.negative(x_ref, out=lv.c)
+        c -= np.matmul(Es.T, np.multiply(lv.w, e[lv.soft], out=lv.we), out=lv.Ew)
     if lv.n_eq:
-        lv.A[-lv.n_eq:] = E[lv.hard]
+        if not lv.A_fixed:
+            lv.A[-lv.n_eq:] = E[lv.hard]
         lv.upper[-lv.n_eq:] = lv.lower[-lv.n_eq:] = e[lv.hard]
     return H, c
 
@@ -388,7 +407,7 @@ def project_contact_forces(f_ref: np.ndarray, points: np.ndarray, cfg: QpCfg, sh
         lv = tb.levels[level]
         H, c = _level_terms(tb.eye, lv, E, x_ref, e)
         x, exitflag, its, dt = workspace.solve((alpha, level), H, c, lv.A, lv.upper, lv.lower, lv.sense,
-                                               update_H=lv.soft is not None)
+                                               update_H=lv.soft is not None, update_A=not lv.A_fixed)
         iterations += its
         solver_s += dt
         if exitflag == 1:
