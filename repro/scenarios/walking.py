@@ -153,7 +153,9 @@ class Walking(Scenario):
             r_C = [r_C[0] + s * vx, r_C[1] + s * vy, r_C[2] + s * 0.0]
         target, vel, d = self._target_of(ex.swing, r_C, v_C, r_P)
         sw_foot = r.feet[ex.swing]
-        low = float(r.points_world(sw_foot.body, sw_foot.corners_local)[:, 2].min())
+        # the lowest corner; min of the list, not numpy's reduction (3 us): the same value (a NaN state makes every
+        # corner NaN, which both return)
+        low = min(r.points_world(sw_foot.body, sw_foot.corners_local)[:, 2].tolist())
         down = bool(sensed and sensed[ex.swing]) or low < p.touchdown_height
         if ex.update(t, d, down):
             r_P = self._stance_zmp(r_C, None)
