@@ -275,6 +275,7 @@ def run_bench(steps: int = 1000, repeats: int = 3, duration: float = 2.0, only: 
         "ratio_closed_to_bare": bench["closed_loop_step_us"] / b,
         "contact_step_us": bench["contact_step_us"],
         "physics_step_us": bench["physics_step_us"],
+        "bench_loop": bench["loop"],  # the loop the bench config ran in (it may not be among ``only``)
         "bench_config": str(Path(config).resolve().relative_to(REPO_ROOT)) if Path(config).resolve().is_relative_to(REPO_ROOT) else str(config),
         "settings": {"steps": steps, "repeats": repeats, "duration_s": duration,
                      "physics_step_s": bench["physics_step"], "control_period_s": bench["control_period"]},
@@ -289,7 +290,7 @@ def run_bench(steps: int = 1000, repeats: int = 3, duration: float = 2.0, only: 
 def format_table(result: dict) -> str:
     """The result as a plain-text table (the stdout of ``repro bench``)."""
     s = result["settings"]
-    compiled = result["configs"].get(Path(result["bench_config"]).stem, {}).get("loop") == "compiled"
+    compiled = result.get("bench_loop", result["configs"].get(Path(result["bench_config"]).stem, {}).get("loop")) == "compiled"
     lines = [
         f"repro bench: {result['bench_config']} ({'compiled' if compiled else 'Python'} loop), physics step {s['physics_step_s'] * 1e3:g} ms, control period "
         f"{s['control_period_s'] * 1e3:g} ms; median of {s['repeats']}",

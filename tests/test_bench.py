@@ -60,3 +60,14 @@ def test_qp_step_timing_takes_the_per_tick_minimum_of_identical_runs():
     for measured, run_max in zip(c["measured_solved"], c["measured_all_max"]):
         assert low["median"] <= measured["median"] and low["max"] <= measured["max"] <= run_max
     assert r["within_budget"] == (r["max_us"] <= 200.0)
+
+
+def test_bench_header_names_the_bench_configs_loop_when_it_is_not_among_only(tmp_path):
+    """The closed-loop figures come from configs/squat.yaml (compiled); with ``--only reach`` the header still
+    says which loop they were measured in."""
+    out = tmp_path / "bench.json"
+    res = CliRunner().invoke(app, ["bench", "--json", str(out), "--steps", "50", "--repeats", "1", "--duration",
+                                   "0.02", "--only", "reach", "--qp-runs", "0"])
+    assert res.exit_code == 0, res.output
+    assert json.loads(out.read_text())["bench_loop"] == "compiled"
+    assert "configs/squat.yaml (compiled loop)" in res.output.splitlines()[0]
