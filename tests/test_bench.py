@@ -66,9 +66,20 @@ def test_each_config_is_timed_against_the_bare_step_of_its_own_world():
     """squat_full_body steps DART's constraint contact (model II): its bare step is the contact solve, many times the
     corner-spring world's step (about 330 us against 17 us, docs/performance.md); a bench that timed every config
     against model I's corner-spring step would give the two the same bare step."""
-    res = run_bench(steps=50, repeats=1, duration=0.02, only=["squat", "squat_full_body"], qp_runs=0, tail_samples=1000)
+    res = run_bench(steps=300, repeats=3, duration=0.02, only=["squat", "squat_full_body"], qp_runs=0, tail_samples=1000)
     squat, full = res["configs"]["squat"], res["configs"]["squat_full_body"]
     assert squat["bare_step_us"] == res["bare_step_us"]  # the bench config's own world
     assert full["bare_step_us"] > 3 * squat["bare_step_us"]
     for r in (squat, full):
         assert r["ratio_closed_to_bare"] == pytest.approx(r["closed_loop_step_us"] / r["bare_step_us"])
+
+
+def test_bench_header_names_the_bench_configs_loop_when_it_is_not_among_only(tmp_path):
+    """The closed-loop figures come from configs/squat.yaml (compiled); with ``--only reach`` the header still
+    says which loop they were measured in."""
+    out = tmp_path / "bench.json"
+    res = CliRunner().invoke(app, ["bench", "--json", str(out), "--steps", "50", "--repeats", "1", "--duration",
+                                   "0.02", "--only", "reach", "--qp-runs", "0"])
+    assert res.exit_code == 0, res.output
+    assert json.loads(out.read_text())["bench_loop"] == "compiled"
+    assert "configs/squat.yaml (compiled loop)" in res.output.splitlines()[0]
