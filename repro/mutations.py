@@ -79,7 +79,7 @@ MUTANTS: list[Mutant] = [
            ("s = -tau_z / bb", "s = tau_z / bb")),
     # eq. 22 lives in Python only (repro/scenarios/walking.py and repro/control/swc.py serve both loops)
     Mutant("eq. 22 (mirror, horizontal)", "python", "repro/control/swc.py",
-           "[2 * r_C[0] - r_P[0], 2 * r_C[1] - r_P[1],", "[r_P[0], r_P[1],", "eq22_swing_sole_lands"),
+           "target = (2 * cx - px, 2 * cy - py,", "target = (px, py,", "eq22_swing_sole_lands"),
     Mutant("eq. 22 (clearance, height)", "python", "repro/control/swc.py",
            "return height * max(0.0, 1.0 - d_xy / stride)", "return -height * max(0.0, 1.0 - d_xy / stride)",
            "eq22_swing_sole_clears"),
