@@ -18,20 +18,20 @@ import numpy as np
 import repro
 from repro.config import Config
 from repro.control.custom import PAPER, make_controller
-from repro.control.distribution import COMMAND_COLUMNS, centre_of_pressure, command_values
+from repro.control.distribution import COMMAND_COLUMNS, command_values
 from repro.control import qp as qp_trace
 from repro.sim import energy
-from repro.control.rotations import quaternion_from_matrix, rpy_from_matrix
 from repro.interrupt import STOP, stop_on_signals
 from repro.loops import (FALL_BODIES, FALL_CLEARANCE, FALL_HEIGHT_RATIO, LoopResult, controller_failed,  # noqa: F401
                          fall_reason, non_finite, step_counts, stopped)
 from repro.model.pose import stand
-from repro.model.robot import load_robot
+from repro.model.robot import SIDES, load_robot
 from repro.scenarios import SCENARIOS
 from repro.sim.contact import rest_penetration
 from repro.sim.dart_contact import REST_PENETRATION
 from repro.sim.perturb import Perturbation
 from repro.sim.world import Simulation
+from repro import trace_row
 from repro.traces import trace_columns, write_run
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
@@ -65,49 +65,44 @@ def _versions() -> dict:
 
 
 class Logger:
-    """Collects one row per log period; ground force and push are averaged over the period."""
+    """Collects one row per log period (``repro.trace_row``, as the compiled loop); ground force and push are
+    averaged over the period."""
 
     def __init__(self, robot, scenario):
         self.robot, self.scenario = robot, scenario
+        cfg = scenario.cfg
         self.columns = trace_columns(robot.joint_names, list(qp_trace.TRACE_COLUMNS) + COMMAND_COLUMNS + energy.COLUMNS
                                      + list(scenario.extra_columns))
         self.rows: list[np.ndarray] = []
-        self.grf_sum = np.zeros(3)
-        self.push_sum = np.zeros(3)
-        self.n = 0
-        self.feet = [robot.feet["left"], robot.feet["right"]]
-        self.bodies = [robot.skel.getBodyNode(n) for n in ("pelvis", "hat")]
+        self.acc = np.zeros(trace_row.ACC_SIZE)  # sums since the last row: ground force, push (N), steps
+        feet = [robot.feet[s] for s in SIDES]
+        # the bodies row_fill reads, in its T: the pelvis (index 0), the HAT (1), the soles (2, 3)
+        self.bodies = [robot.skel.getBodyNode(n) for n in ("pelvis", "hat")] + [f.body for f in feet]
+        self.T = np.zeros((len(self.bodies), 4, 4))
+        self.feet = np.arange(2, 2 + len(feet), dtype=np.int64)
+        self.centres = np.array([f.centre_local for f in feet])
+        self.n_corners = len(feet[0].corners_local)
+        self.mu, self.log_timing = cfg.sim.contact.friction, cfg.controller.qp.log_timing
+        self.kinematic = np.zeros(trace_row.ROW_FIXED + 3 * robot.n_joints)
 
     def accumulate(self, contact, push) -> None:
-        self.grf_sum += contact.forces.sum(axis=0)
-        self.push_sum += push
-        self.n += 1
+        self.acc[:3] += contact.forces.sum(axis=0)
+        self.acc[3:6] += push
+        self.acc[6] += 1.0
 
     def row(self, t, refs, cmd, contact, tau, energy_values) -> None:
         r = self.robot
-        n = max(self.n, 1)
-        grf, push = self.grf_sum / n, self.push_sum / n
-        self.grf_sum[:] = 0.0
-        self.push_sum[:] = 0.0
-        self.n = 0
-        com, v = r.com(), r.com_velocity()
-        fz = contact.forces[contact.active, 2].sum() if contact.active.any() else 0.0
-        zmp = centre_of_pressure(contact.forces[contact.active], contact.points[contact.active]) if fz > 1.0 else np.full(2, np.nan)
-        pel, hat = self.bodies
-        R_p = r.rotation(pel)
-        hat_rpy = rpy_from_matrix(r.rotation(hat))
-        base = np.asarray(pel.getWorldTransform().translation())
-        feet = []
-        for k, f in enumerate(self.feet):
-            c = r.points_world(f.body, f.centre_local[None])[0]
-            feet += [*c, *rpy_from_matrix(r.rotation(f.body)), float(contact.active[4 * k:4 * k + 4].any())]
-        q = r.positions()[6:]
-        dq = r.velocities()[6:]
-        vals = [t, *com, *v, *refs.com, refs.com_velocity[0], *grf, *zmp, *cmd.zmp_des,
-                *hat_rpy, *refs.torso_rpy, *base, *quaternion_from_matrix(R_p), rpy_from_matrix(R_p)[2],
-                *feet, *self.scenario.swing_target(), *push, *q, *dq, *tau,
-                *qp_trace.trace_values(cmd, self.scenario.cfg), *command_values(cmd.f_S, cmd.support_points), *energy_values, *self.scenario.extra_values()]
-        self.rows.append(np.asarray(vals, dtype=float))
+        for i, body in enumerate(self.bodies):
+            self.T[i] = body.getTransform().matrix()
+        f_S = np.ascontiguousarray(cmd.f_S, dtype=float).reshape(-1, 3)
+        trace_row.row_fill(self.kinematic, self.T, r.com(), r.com_velocity(), r.positions(), r.velocities(),
+                           np.asarray(tau, dtype=float), contact.forces, contact.points, contact.active, self.acc,
+                           np.asarray(cmd.zmp_des, dtype=float), f_S, len(f_S), self.mu, self.feet, self.centres, 1,
+                           self.n_corners)
+        self.rows.append(trace_row.assemble(t, self.kinematic, refs, self.scenario.swing_target(),
+                                            qp_trace.qp_columns(getattr(cmd, "qp", None), self.log_timing),
+                                            command_values(cmd.f_S, cmd.support_points), energy_values,
+                                            self.scenario.extra_values()))
 
 
 def _fallen(robot, com0_z: float) -> str | None:

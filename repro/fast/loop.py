@@ -21,7 +21,6 @@ tau_a): the squat, stand_push, reach, walking, hopping, running (``repro.fast.un
 """
 from __future__ import annotations
 
-import math
 import time
 
 import numba
@@ -33,12 +32,13 @@ from repro.control.qp import TRACE_COLUMNS as QP_COLUMNS, qp_columns
 from repro.errors import ConfigError
 from repro.interrupt import STOP
 from repro.loops import FALL_BODIES, LoopResult, controller_failed, fall_reason, non_finite, step_counts, stopped
-from repro.fast.controller import (N_PAR, layout, N_REFS, CompiledController, distribute_qp, pack_joint_torque, pack_refs,
+from repro.fast.controller import (N_PAR, N_REFS, CompiledController, distribute_qp, pack_joint_torque, pack_refs,
                                    snapshot, tick_forces, tick_torques)
 from repro.fast.kinematics import kinematics, tree_from_skeleton
 from repro.model.robot import SIDES
 from repro.sim import contact as cs, energy
 from repro.sim.ground import GROUND_Z
+from repro.trace_row import ACC_SIZE, ROW_FIXED, assemble, row_fill
 
 
 class Block:
@@ -77,11 +77,6 @@ S_DT, S_DAMPED, S_MU, S_ALPHA, S_TAU_Z = range(5)  # the entries of ``scalars``
 # the torso joints, the ankle joints (2 x 3), the HAT body
 INTS = ("parent", "dof", "jtype", "feet", "support", "floating", "torso", "ankles", "hat")
 I_PARENT, I_DOF, I_JTYPE, I_FEET, I_SUPPORT, I_FLOATING, I_TORSO, I_ANKLES, I_HAT = range(len(INTS))
-# The kinematic row of ``row_fill`` in the segments the trace splices the references between: CoM and its velocity;
-# ground force, measured and desired ZMP, HAT roll/pitch/yaw; base position, quaternion, yaw and per foot its sole's
-# centre, roll/pitch/yaw and contact flag; push, then q, dq, tau (3 n) and the QP's pulling and cone counts (2).
-RW_COM, RW_GRF, RW_BASE, RW_PUSH, RW_JOINTS = layout(com=6, grf=10, base=3 + 4 + 1 + 2 * 7, push=3)
-ROW_FIXED = RW_JOINTS + 2  # kinematic row entries besides q, dq, tau (43): the segments and the QP's two counts
 
 
 @numba.njit(cache=True)
@@ -97,90 +92,6 @@ def _v2(a, off, i, n0, n1):
 @numba.njit(cache=True)
 def _v3(a, off, i, n0, n1, n2):
     return a[off[i]:off[i] + n0 * n1 * n2].reshape((n0, n1, n2))
-
-
-@numba.njit(cache=True)
-def _rpy(R, out, o):
-    """``repro.control.rotations.rpy_from_matrix`` into out[o:o+3]."""
-    out[o + 1] = math.asin(min(max(-R[2, 0], -1.0), 1.0))
-    out[o] = math.atan2(R[2, 1], R[2, 2])
-    out[o + 2] = math.atan2(R[1, 0], R[0, 0])
-
-
-@numba.njit(cache=True)
-def _quaternion(R, out, o):
-    """``repro.control.rotations.quaternion_from_matrix`` (w, x, y, z), w >= 0, into out[o:o+4]."""
-    w = math.sqrt(max(0.0, 1.0 + R[0, 0] + R[1, 1] + R[2, 2])) / 2.0
-    x = math.copysign(math.sqrt(max(0.0, 1.0 + R[0, 0] - R[1, 1] - R[2, 2])) / 2.0, R[2, 1] - R[1, 2])
-    y = math.copysign(math.sqrt(max(0.0, 1.0 - R[0, 0] + R[1, 1] - R[2, 2])) / 2.0, R[0, 2] - R[2, 0])
-    z = math.copysign(math.sqrt(max(0.0, 1.0 - R[0, 0] - R[1, 1] + R[2, 2])) / 2.0, R[1, 0] - R[0, 1])
-    norm = math.sqrt(w * w + x * x + y * y + z * z)
-    out[o], out[o + 1], out[o + 2], out[o + 3] = w / norm, x / norm, y / norm, z / norm
-
-
-@numba.njit(cache=True)
-def row_fill(row, T, V, com, com_vel, q, dq, tau, F, P_last, active, acc, zmp_des, f_S, alpha, mu, feet, centres,
-             hat, nc_foot):
-    """The kinematic entries of a trace row (``repro.run.Logger.row``'s), in the order ``compiled_loop`` splices.
-
-    com (3), com velocity (3); mean ground force since the last row (3), measured ZMP (2, NaN when
-    the feet carry 1 N or less), desired ZMP (2); HAT roll, pitch, yaw (3); base position (3),
-    quaternion (4), yaw (1); per foot sole centre (3), roll, pitch, yaw (3), contact (1); mean
-    push (3); q, dq, tau of the joints; pulling points and cone violations of the commanded f_S.
-    """
-    for a in range(3):
-        row[a], row[3 + a] = com[a], com_vel[a]
-    m = max(acc[6], 1.0)
-    for a in range(3):
-        row[6 + a] = acc[a] / m
-    fz, mx, my = 0.0, 0.0, 0.0
-    for r in range(F.shape[0]):
-        if active[r]:
-            fz += F[r, 2]
-    if fz > 1.0:
-        for r in range(F.shape[0]):
-            if active[r]:
-                mx += P_last[r, 0] * F[r, 2]
-                my += P_last[r, 1] * F[r, 2]
-        row[9], row[10] = mx / fz, my / fz
-    else:
-        row[9], row[10] = np.nan, np.nan
-    row[11], row[12] = zmp_des[0], zmp_des[1]
-    _rpy(T[hat], row, 13)
-    for a in range(3):
-        row[16 + a] = T[0, a, 3]
-    _quaternion(T[0], row, 19)
-    row[23] = math.atan2(T[0, 1, 0], T[0, 0, 0])  # base yaw, as rpy_from_matrix
-    o = 24
-    for k in range(feet.shape[0]):
-        Tb = T[feet[k]]
-        c = centres[k]
-        for a in range(3):
-            row[o + a] = Tb[a, 0] * c[0] + Tb[a, 1] * c[1] + Tb[a, 2] * c[2] + Tb[a, 3]
-        _rpy(Tb, row, o + 3)
-        touching = False
-        for i in range(nc_foot):
-            touching = touching or active[k * nc_foot + i]
-        row[o + 6] = 1.0 if touching else 0.0
-        o += 7
-    for a in range(3):
-        row[o + a] = acc[3 + a] / m
-    o += 3
-    n = tau.shape[0]
-    nb = q.shape[0] - n
-    for j in range(n):
-        row[o + j], row[o + n + j], row[o + 2 * n + j] = q[nb + j], dq[nb + j], tau[j]
-    o += 3 * n
-    pull, outside = 0, 0
-    for r in range(alpha):
-        normal = -f_S[r, 2]
-        if normal < 0:
-            pull += 1
-        elif math.sqrt(f_S[r, 0] * f_S[r, 0] + f_S[r, 1] * f_S[r, 1]) > mu * normal + 1e-9:
-            outside += 1
-    row[o], row[o + 1] = pull, outside
-    for a in range(7):
-        acc[a] = 0.0
 
 
 @numba.njit(cache=True)
@@ -278,7 +189,7 @@ def _finish(fb, ib, fo, io, dims, q, dq, active, log, push):
     tau = _v1(fb, fo, F_TAU, n)
     acc, P_last = _v1(fb, fo, F_ACC, 7), _v2(fb, fo, F_P_LAST, nc, 3)
     if log:
-        row_fill(_v1(fb, fo, F_ROW, ROW_FIXED + 3 * n), T, V, _v1(fb, fo, F_COM, 3), _v1(fb, fo, F_COM_VEL, 3), q,
+        row_fill(_v1(fb, fo, F_ROW, ROW_FIXED + 3 * n), T, _v1(fb, fo, F_COM, 3), _v1(fb, fo, F_COM_VEL, 3), q,
                  dq, tau, F, P_last, active, acc, _v1(fb, fo, F_ZMP_DES, 2), _v2(fb, fo, F_F_S, 2 * ncf, 3),
                  int(sc[S_ALPHA]), sc[S_MU], feet, _v2(fb, fo, F_CENTRES, nf, 3), ib[io[I_HAT]], ncf)
     cs.corner_forces(P, Vc, _v1(fb, fo, F_CONTACT, 6), _v2(fb, fo, F_ANCHOR, nc, 2), F, active)
@@ -354,7 +265,7 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
               "J_hat": (6, n), "dq_j": n, "refs": N_REFS, "flo": (3, ncf, 3), "par": N_PAR, "damping_c": n, "tau": n,
               "f_P": 3, "zmp_des": 2, "zmp_raw": 2, "zmp_bal": 2, "f_S": (2 * ncf, 3), "f_F": (ncf, 3),
               "points": (2 * ncf, 3), "work": (6 * ncf, 2),
-              "row": ROW_FIXED + 3 * n, "gen": nd, "acc": 7, "scalars": 5, "tau_a": n,
+              "row": ROW_FIXED + 3 * n, "gen": nd, "acc": ACC_SIZE, "scalars": 5, "tau_a": n,
               "parent": nb, "dof": nb, "jtype": nb, "feet": nf, "support": 1 + nf, "floating": 3, "torso": len(torso),
               "ankles": (nf, 3), "hat": 1}
     fb = Block(np.float64, [(name, shapes[name]) for name in FLOATS])
@@ -451,11 +362,10 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
                             int(fb.scalars[S_ALPHA]), fb.scalars[S_TAU_Z], floating, qp)
         if log:
             e = float(skel.computeKineticEnergy()) + mass * g * float(fb.com[2])
-            r = row.tolist()
-            rows.append(np.array([t, *r[RW_COM:RW_GRF], *refs.com, refs.com_velocity[0], *r[RW_GRF:RW_BASE], *refs.torso_rpy,
-                                  *r[RW_BASE:RW_PUSH], *scenario.swing_target(), *r[RW_PUSH:], *qp_columns(qp, cfg.controller.qp.log_timing),
-                                  *command_values(fb.f_S[:int(fb.scalars[S_ALPHA])], fb.points[:int(fb.scalars[S_ALPHA])]),
-                                  e - e0, *book[:4].tolist(), *scenario.extra_values()]))
+            alpha = int(fb.scalars[S_ALPHA])
+            rows.append(assemble(t, row, refs, scenario.swing_target(), qp_columns(qp, cfg.controller.qp.log_timing),
+                                 command_values(fb.f_S[:alpha], fb.points[:alpha]), [e - e0, *book[:4].tolist()],
+                                 scenario.extra_values()))
             reason = (non_finite(t, joint_torques=fb.tau, contact_forces=fb.F, state=q, velocities=dq)
                       or fall_reason(fb.com, com0_z, ((name, fb.T[b, 2, 3]) for b, name in fall), dq))
             if reason is not None:
