@@ -180,10 +180,14 @@ class _Level:
         self.A_fixed = all(r < 3 for r in hard.tolist())
         if self.A_fixed and self.n_eq:
             self.A[-self.n_eq:] = E0[self.hard]
-        n, k = 3 * alpha, len(soft)
-        # buffers of the soft rows' cost terms (``_level_terms``), filled in place each tick
-        self.EsW, self.H, self.we, self.Ew, self.c = (np.zeros((n, k)), np.zeros((n, n)), np.zeros(k), np.zeros(n),
-                                                      np.zeros(n))
+        # buffers of the soft rows' cost terms, made on the level's first use (``_level_terms``): a cold call
+        # without a workspace builds every level's tables and uses one
+        self.EsW = self.H = self.we = self.Ew = self.c = None
+
+    def make_buffers(self, alpha: int) -> None:
+        """Allocate the buffers ``_level_terms`` fills in place each tick."""
+        n, k = 3 * alpha, self.w.shape[0]
+        self.EsW, self.H, self.we, self.Ew, self.c = np.zeros((n, k)), np.zeros((n, n)), np.zeros(k), np.zeros(n), np.zeros(n)
 
 
 def _as_slice(rows: np.ndarray):
@@ -328,6 +332,8 @@ def _level_terms(eye: np.ndarray, lv: _Level, E: np.ndarray, x_ref: np.ndarray, 
         H, c = eye, -x_ref
     else:
         Es = E[lv.soft]
+        if lv.H is None:
+            lv.make_buffers(len(x_ref) // 3)
         H = np.matmul(np.multiply(Es.T, lv.w, out=lv.EsW), Es, out=lv.H)
         H += eye
         c = np.negative(x_ref, out=lv.c)
