@@ -58,6 +58,9 @@ LEVEL_NAMES = ("all hard", "CoP and yaw soft", "horizontal GAF soft", "all soft"
 # rows of the equality block: 0-2 GAF x, y, z; 3-4 CoP x, y; 5 yaw moment
 HARD_ROWS_BY_LEVEL = ((0, 1, 2, 3, 4, 5), (0, 1, 2), (2,), ())
 _LEVEL_ROWS = [(np.array(h, dtype=int), np.array([i for i in range(6) if i not in h], dtype=int)) for h in HARD_ROWS_BY_LEVEL]
+# levels whose hard rows are GAF rows only (1, 2): those rows of E do not depend on the points, so the level's
+# constraint matrix is constant (written in its template; no tick rewrites it or hands it to daqp's update)
+_A_FIXED = tuple(all(r < 3 for r in h) for h in HARD_ROWS_BY_LEVEL)
 
 
 @dataclass
@@ -100,11 +103,13 @@ def _template(alpha: int, faces: int, mu: float, fz_min: float, level: int):
     """daqp's constraint data of one level, equality targets left at zero: (A, upper, lower, sense).
 
     Simple bounds first (f_z <= -fz_min, f_x and f_y free), then the pyramid rows G f <= 0, then
-    the level's hard equality rows (filled per tick). Read-only: callers copy what they fill.
+    the level's hard equality rows (filled per tick, or here when they are constant: ``_A_FIXED``).
+    Read-only: callers copy what they fill.
     """
     G = _cone_rows(alpha, faces, mu)
-    n_eq = len(_LEVEL_ROWS[level][0])
-    A = np.vstack([G, np.zeros((n_eq, 3 * alpha))])
+    hard = _LEVEL_ROWS[level][0]
+    n_eq = len(hard)
+    A = np.vstack([G, wrench_rows(np.zeros((alpha, 2)))[hard] if _A_FIXED[level] else np.zeros((n_eq, 3 * alpha))])
     upper = np.concatenate([np.full(3 * alpha, INF), np.zeros(len(G) + n_eq)])
     upper[2:3 * alpha:3] = -fz_min
     lower = np.concatenate([np.full(3 * alpha + len(G), -INF), np.zeros(n_eq)])
@@ -166,7 +171,7 @@ class _Level:
 
     __slots__ = ("hard", "soft", "w", "n_eq", "A", "upper", "lower", "sense", "A_fixed", "EsW", "H", "we", "Ew", "c")
 
-    def __init__(self, alpha: int, cfg: QpCfg, level: int, E0: np.ndarray):
+    def __init__(self, alpha: int, cfg: QpCfg, level: int):
         hard, soft = _LEVEL_ROWS[level]
         A, upper, lower, sense = _template(alpha, cfg.cone_faces, cfg.mu, cfg.fz_min, level)
         self.n_eq = len(hard)
@@ -175,11 +180,7 @@ class _Level:
         self.w = np.where(soft < 3, cfg.w_force, cfg.w_moment) if len(soft) else None
         # the tick writes its hard rows and their targets into these in place and hands them to daqp
         self.A, self.upper, self.lower, self.sense = A.copy(), upper.copy(), lower.copy(), sense
-        # the GAF rows (0-2) of E do not depend on the points: a level whose hard rows are all GAF rows has a
-        # constant constraint matrix, written here once (no tick rewrites it or hands it to daqp's update again)
-        self.A_fixed = all(r < 3 for r in hard.tolist())
-        if self.A_fixed and self.n_eq:
-            self.A[-self.n_eq:] = E0[self.hard]
+        self.A_fixed = _A_FIXED[level]  # its hard rows are constant, already in the template's A
         # buffers of the soft rows' cost terms, made on the level's first use (``_level_terms``): a cold call
         # without a workspace builds every level's tables and uses one
         self.EsW = self.H = self.we = self.Ew = self.c = None
@@ -211,7 +212,7 @@ class _Tables:
         n = 3 * alpha
         j = np.arange(alpha)
         self.E_slots = np.concatenate([3 * n + 3 * j + 2, 5 * n + 3 * j + 1, 4 * n + 3 * j + 2, 5 * n + 3 * j])
-        self.levels = [_Level(alpha, cfg, level, E0) for level in range(len(_LEVEL_ROWS))]
+        self.levels = [_Level(alpha, cfg, level) for level in range(len(_LEVEL_ROWS))]
         self.n_min = alpha * cfg.fz_min  # N, least total normal force
 
 
