@@ -7,7 +7,7 @@ sim:
   physics_step: 0.0005    # s
   control_period: 0.001   # s
   log_period: 0.005       # s
-  loop: compiled          # repro.fast: the same laws in numba, the flight branch included (tests/test_compiled_controller.py)
+  loop: compiled          # repro.fast: the same laws in numba, the flight branch included (the one tick of repro/control/controller.py)
   contact:
     model: corner_springs # the paper's unilateral spring-dampers at each sole corner
     stiffness: 1.0e5      # N/m per corner

@@ -1,17 +1,17 @@
-"""Sign mutations: negate each control term in turn, in every loop that computes it, and run its physical tests.
+"""Sign mutations: negate each control term in turn, in the one kernel that computes it, and run its physical tests.
 
 ``make mutations`` (``python -m repro.mutations``). For each entry of ``MUTANTS`` (a term, the
-loop whose code it patches, the file, an exact text and its negation), in a temporary copy of
-the repository (``repro/``, ``tests/``, ``configs/``, ``pyproject.toml``; the working tree is
-never edited) the text is replaced, asserting that it occurs exactly once so that a refactor
-fails here loudly instead of testing an unmutated program; then pytest runs that term's tests
-of ``tests/test_terms.py`` on that loop (``-k``, ``-x``) with ``PYTHONPATH`` and
-``NUMBA_CACHE_DIR`` pointing into the copy. A mutant is caught when a test fails. Two copies
-("slots") run side by side; each first runs the unmutated tests (they must pass, and they warm
-the slot's numba cache). For a mutant of ``repro/fast/controller.py`` the cache entries of that
-file and of the loop functions that call it are deleted, since numba's cache does not see
-changes in a callee's file. Prints a table and, last, ``sign mutations caught: K/N``; exits 0
-only when K = N.
+loops it serves, the file, an exact text and its negation), in a temporary copy of the repository
+(``repro/``, ``tests/``, ``configs/``, ``pyproject.toml``; the working tree is never edited) the
+text is replaced, asserting that it occurs exactly once so that a refactor fails here loudly
+instead of testing an unmutated program; then pytest runs that term's tests of
+``tests/test_terms.py`` (``-k``, ``-x``: on both loops for a kernel, which both run) with
+``PYTHONPATH`` and ``NUMBA_CACHE_DIR`` pointing into the copy. A mutant is caught when a test
+fails. Two copies ("slots") run side by side; each first runs the unmutated tests (they must
+pass, and they warm the slot's numba cache). For a mutant of a kernel module (``KERNELS``) the
+cache entries of every kernel module and of the compiled loop's functions that call the tick are
+deleted (``STALE``), since numba's cache does not see changes in a callee's file. Prints a table
+and, last, ``sign mutations caught: K/N``; exits 0 only when K = N.
 """
 from __future__ import annotations
 
@@ -30,15 +30,17 @@ from queue import Queue
 ROOT = Path(__file__).resolve().parent.parent
 COPIED = ("repro", "tests", "configs", "pyproject.toml")
 TESTS = "tests/test_terms.py"
-FAST = "repro/fast/controller.py"
-# numba cache entries to drop for a mutant of FAST: its own, and those of repro/fast/loop.py's functions that call it
-STALE = re.compile(r"^(controller\.|loop\.(_forces|_torques|step|step_forces|step_torques)-)")
+# the modules holding the controller's kernels (repro.jit); a mutant of one drops the numba cache entries of them all
+# and of repro/fast/loop.py's and perturbed.py's functions that inline the tick
+KERNEL_MODULES = ("attitude", "controller", "distribution", "gaf", "rotations", "support", "swing", "torque", "yaw")
+KERNELS = tuple(f"repro/control/{m}.py" for m in KERNEL_MODULES)
+STALE = re.compile(rf"^(({'|'.join(KERNEL_MODULES)})\.|loop\.(_forces|_torques|step|step_forces|step_torques)-|perturbed\.)")
 
 
 @dataclass(frozen=True)
 class Mutant:
     term: str  # the paper's equation (or departure)
-    loop: str  # python | compiled: whose code is patched
+    loop: str  # both (a kernel both loops run) | python (code in Python that serves both loops)
     path: str  # file in the repository
     old: str  # exact text, occurring once
     new: str  # the same with the term's sign negated
@@ -46,37 +48,23 @@ class Mutant:
     test_file: str = TESTS  # the test file, when not TESTS (the stepping layer's: tests/test_stepping.py)
 
 
-def _both(term: str, tests: str, python: tuple[str, str, str], compiled: tuple[str, str]) -> list[Mutant]:
-    """The term's mutant in its Python module (path, old, new) and in FAST (old, new), with the tests of each loop."""
-    return [Mutant(term, "python", *python, f"{tests} and python"),
-            Mutant(term, "compiled", FAST, *compiled, f"{tests} and compiled")]
+def _kernel(term: str, tests: str, path: str, old: str, new: str) -> Mutant:
+    """The term's mutant in its kernel (``path`` in repro/control), judged by its tests on both loops."""
+    return Mutant(term, "both", f"repro/control/{path}", old, new, tests)
 
 
 MUTANTS: list[Mutant] = [
-    *_both("eqs. 10-11 (ZMP weighting)", "eq10_11",
-           ("repro/control/distribution.py", "np.array([zmp[0], zmp[1], 1.0])", "np.array([-zmp[0], -zmp[1], 1.0])"),
-           ("zx, zy = zmp_des[0], zmp_des[1]", "zx, zy = -zmp_des[0], -zmp_des[1]")),
-    *_both("eq. 12 (joint damping)", "eq12",
-           ("repro/control/torque.py", "reshape(-1) - damping * dq", "reshape(-1) + damping * dq"),
-           ("tau[i] = tau[i] - damping[i] * dq[i]", "tau[i] = tau[i] + damping[i] * dq[i]")),
-    *_both("eq. 13 (gravity compensation)", "eq13",
-           ("repro/control/gaf.py", "f_P = mass * GRAVITY - np.asarray", "f_P = -mass * GRAVITY - np.asarray"),
-           ("f_P[a] = mass * (GRAVITY_Z", "f_P[a] = -mass * (GRAVITY_Z")),
-    *_both("eq. 14 (swing PD)", "eq14",
-           ("repro/control/swing.py", "return -kp * (np.asarray(r_F) - r_des)", "return kp * (np.asarray(r_F) - r_des)"),
-           ("f_F[j, a] = -par[P_SW_KP + a]", "f_F[j, a] = par[P_SW_KP + a]")),
-    *_both("eq. 15 (GAF compensation)", "eq15",
-           ("repro/control/swing.py", "return np.asarray(f_P) - np.asarray(f_F)", "return np.asarray(f_P) + np.asarray(f_F)"),
-           ("f_P[a] = f_P[a] - s", "f_P[a] = f_P[a] + s")),
-    *_both("eq. 19 (heading PD)", "eq19",
-           ("repro/control/yaw.py", "return -kp * wrap_angle(yaw - yaw_des)", "return kp * wrap_angle(yaw - yaw_des)"),
-           ("tau_z += -par[P_YAW_KP]", "tau_z += par[P_YAW_KP]")),
-    *_both("eq. 20 (swing yaw compensation)", "eq20",
-           ("repro/control/yaw.py", "return float(np.sum(d[:, 0] * f[:, 1]", "return -float(np.sum(d[:, 0] * f[:, 1]"),
-           ("        tau_z += s\n", "        tau_z -= s\n")),
-    *_both("eq. 21 (yaw couple B^# tau_z)", "eq21",
-           ("repro/control/yaw.py", "distribute_yaw_moment(-tau_z,", "distribute_yaw_moment(tau_z,"),
-           ("s = -tau_z / bb", "s = tau_z / bb")),
+    _kernel("eqs. 10-11 (ZMP weighting)", "eq10_11", "distribution.py", "zx, zy = zmp[0], zmp[1]",
+            "zx, zy = -zmp[0], -zmp[1]"),
+    _kernel("eq. 12 (joint damping)", "eq12", "torque.py", "tau[i] = tau[i] - damping[i] * dq[i]",
+            "tau[i] = tau[i] + damping[i] * dq[i]"),
+    _kernel("eq. 13 (gravity compensation)", "eq13", "gaf.py", "f_P[a] = mass * (GRAVITY_Z", "f_P[a] = -mass * (GRAVITY_Z"),
+    _kernel("eq. 14 (swing PD)", "eq14", "swing.py", "f_F[j, a] = -kp[a] * (r_F[j, a]", "f_F[j, a] = kp[a] * (r_F[j, a]"),
+    _kernel("eq. 15 (GAF compensation)", "eq15", "swing.py", "f_P[a] = f_P[a] - s", "f_P[a] = f_P[a] + s"),
+    _kernel("eq. 19 (heading PD)", "eq19", "yaw.py", "return -kp * wrap_angle(yaw - yaw_des)",
+            "return kp * wrap_angle(yaw - yaw_des)"),
+    _kernel("eq. 20 (swing yaw compensation)", "eq20", "yaw.py", "s += (r_F[j, 0] - zmp[0])", "s -= (r_F[j, 0] - zmp[0])"),
+    _kernel("eq. 21 (yaw couple B^# tau_z)", "eq21", "yaw.py", "add_yaw_forces(-tau_z, points", "add_yaw_forces(tau_z, points"),
     # eq. 22 lives in Python only (repro/scenarios/walking.py and repro/control/swc.py serve both loops)
     Mutant("eq. 22 (mirror, horizontal)", "python", "repro/control/swc.py",
            "[2 * r_C[0] - r_P[0], 2 * r_C[1] - r_P[1],", "[r_P[0], r_P[1],", "eq22_swing_sole_lands"),
@@ -89,18 +77,11 @@ MUTANTS: list[Mutant] = [
            "(1.0 - s) * vz", "(1.0 + s) * vz", "hop_energy_rule"),
     Mutant("hopping flight hold (eq. 12's tau_a)", "python", "repro/control/posture.py",
            "tau[held] = -kp[held] * (", "tau[held] = kp[held] * (", "hop_flight_hold"),
-    *_both("eq. 23 (CoM PD, position)", "eq23_position",
-           ("repro/control/gaf.py", "return -np.asarray(kp) * e -", "return np.asarray(kp) * e -"),
-           ("f_u = -par[P_KP + a] * e -", "f_u = par[P_KP + a] * e -")),
-    *_both("eq. 23 (CoM PD, velocity)", "eq23_velocity",
-           ("repro/control/gaf.py", "* e - np.asarray(kd) * de", "* e + np.asarray(kd) * de"),
-           ("* e - par[P_KD + a] * de", "* e + par[P_KD + a] * de")),
-    *_both("eq. 24 (torso attitude)", "eq24",
-           ("repro/control/attitude.py", "return J_w_torso.T @ M", "return -(J_w_torso.T @ M)"),
-           ("tau[t] += J_hat[0, t] * M[0]", "tau[t] -= J_hat[0, t] * M[0]")),
-    *_both("pelvis hold (departure)", "pelvis",
-           ("repro/control/attitude.py", "tau = tau - w * (J.T @ M)", "tau = tau + w * (J.T @ M)"),
-           ("tau[i] = tau[i] - w * (J[0, i] * M[0]", "tau[i] = tau[i] + w * (J[0, i] * M[0]")),
+    _kernel("eq. 23 (CoM PD, position)", "eq23_position", "gaf.py", "f_u[a] = -kp[a] * e -", "f_u[a] = kp[a] * e -"),
+    _kernel("eq. 23 (CoM PD, velocity)", "eq23_velocity", "gaf.py", "* e - kd[a] * de", "* e + kd[a] * de"),
+    _kernel("eq. 24 (torso attitude)", "eq24", "attitude.py", "tau[t] += J_hat[0, t] * M[0]", "tau[t] -= J_hat[0, t] * M[0]"),
+    _kernel("pelvis hold (departure)", "pelvis", "attitude.py", "tau[i] = tau[i] - w * (J[0, i] * M[0]",
+            "tau[i] = tau[i] + w * (J[0, i] * M[0]"),
     # the stepping layer (issue 20, a departure) lives in Python only and serves both loops
     Mutant("stepping: lateral DCM deviation kept (departure)", "python", "repro/control/stepping.py",
            "+ (1 - cfg.lateral_gain) * dev", "- (1 - cfg.lateral_gain) * dev", "stepping_lateral", "tests/test_stepping.py"),
@@ -112,7 +93,7 @@ MUTANTS: list[Mutant] = [
 ]
 
 # the unmutated tests each slot runs first (they must pass; the compiled ones warm the slot's numba cache)
-BASELINES = ("compiled or eq22", "python or (compiled and (eq21 or eq10_11_measured))")
+BASELINES = ("compiled or eq22", "python or eq21 or eq10_11_ground")
 
 
 @dataclass
@@ -165,7 +146,7 @@ def run_mutant(slot: Path, m: Mutant) -> Outcome:
     clean = (ROOT / m.path).read_text()
     target.write_text(patch(clean, m))
     try:
-        if m.path == FAST:
+        if m.path in KERNELS:
             drop_stale_cache(slot)
         rc, out = pytest_run(slot, m.tests, m.test_file)
     finally:
@@ -204,7 +185,7 @@ def run_all(mutants: list[Mutant] = MUTANTS, slots: int = 2) -> list[Outcome]:
             print(f"  {'caught' if out.caught_by else 'NOT CAUGHT'}: {m.term}, {m.loop} ({out.seconds:.0f} s)", flush=True)
             return out
 
-        order = sorted(mutants, key=lambda m: m.loop != "compiled")  # the recompiling ones first
+        order = sorted(mutants, key=lambda m: m.path not in KERNELS)  # the recompiling ones first
         with ThreadPoolExecutor(slots) as pool:
             done = list(pool.map(job, order))
     return sorted(done, key=lambda o: mutants.index(o.mutant))

@@ -4,10 +4,10 @@
 (``sim.loop``), with ``--set`` overrides, an optional perturbation of the initial state and
 the test-only switch that no config has (eq. 13's gravity term), and returns the trace. Runs
 are memoised for the session: the tests of several terms read the same baseline run.
-``posed`` steps a posed state for a few hundred milliseconds with the controller of either
-loop (``Controller`` or ``CompiledController``, the same ``tick_forces``/``tick_torques`` that
-``repro.fast.loop`` runs) and records every physics step's corner forces, for the checks that
-need the simulator's per-corner forces, which no trace column holds.
+``posed`` steps a posed state for a few hundred milliseconds with the controller (``Controller``,
+whose compiled tick both loops run) on DART's kinematics and the Python corner springs, and records
+every physics step's corner forces, for the checks that need the simulator's per-corner forces,
+which no trace column holds.
 """
 from __future__ import annotations
 
@@ -73,11 +73,10 @@ _RUNS: dict = {}
 
 
 def _switches(stack: ExitStack, gravity_compensation: bool, perturb: str | None) -> None:
-    import repro.control.controller as pyc
+    import repro.control.custom as custom
     import repro.fast.loop as fast_loop
     import repro.run as runner
-    from repro.control.gaf import desired_gaf
-    from repro.fast.controller import P_MASS, CompiledController
+    from repro.control.controller import P_MASS, Controller
 
     if perturb is not None:
         stand = runner.stand
@@ -88,13 +87,13 @@ def _switches(stack: ExitStack, gravity_compensation: bool, perturb: str | None)
 
         stack.enter_context(_patched(runner, "stand", perturbed_stand))
     if not gravity_compensation:  # eq. 13 without M g: f_P = -f_u (test-only; no config switches it)
-        class WithoutGravity(CompiledController):
+        class WithoutGravity(Controller):
             def __init__(self, robot, cfg):
                 super().__init__(robot, cfg)
                 self.fixed[1][P_MASS] = 0.0  # par: the mass of eq. 13's M g (feed-forward is off)
 
-        stack.enter_context(_patched(pyc, "desired_gaf", lambda f_u, mass, fz_min: desired_gaf(f_u, 0.0, fz_min)))
-        stack.enter_context(_patched(fast_loop, "CompiledController", WithoutGravity))
+        stack.enter_context(_patched(custom, "Controller", WithoutGravity))  # the Python loop's (make_controller)
+        stack.enter_context(_patched(fast_loop, "Controller", WithoutGravity))
 
 
 def simulate(config: str, loop: str, *overrides: str, duration: float, perturb: str | None = None,
@@ -123,17 +122,16 @@ class Posed:
     commands: list
 
 
-def posed(config: str, loop: str, *overrides: str, seconds: float, perturb: str | None = None) -> Posed:
-    """Step ``configs/<config>.yaml``'s initial state (``perturb``-ed) for ``seconds`` with either loop's controller."""
+def posed(config: str, *overrides: str, seconds: float, perturb: str | None = None) -> Posed:
+    """Step ``configs/<config>.yaml``'s initial state (``perturb``-ed) for ``seconds`` with the controller."""
     from repro.control.controller import Controller
-    from repro.fast.controller import CompiledController
     from repro.model.pose import stand
     from repro.model.robot import load_robot
     from repro.run import step_counts
     from repro.scenarios import SCENARIOS
     from repro.sim.world import Simulation
 
-    cfg = load_config(CONFIGS / f"{config}.yaml", [f"duration={seconds}", f"sim.loop={loop}", *overrides])
+    cfg = load_config(CONFIGS / f"{config}.yaml", [f"duration={seconds}", "sim.loop=python", *overrides])
     robot = load_robot(cfg.model)
     sim = Simulation(robot, cfg.sim)
     c = cfg.sim.contact
@@ -143,8 +141,7 @@ def posed(config: str, loop: str, *overrides: str, seconds: float, perturb: str 
         PERTURBATIONS[perturb](robot)
     scenario = SCENARIOS[cfg.scenario.type](cfg, robot)
     scenario.start()
-    compiled = loop == "compiled"
-    ctrl = CompiledController(robot, cfg.controller) if compiled else Controller(robot, cfg.controller)
+    ctrl = Controller(robot, cfg.controller)
     n_steps, ctrl_every, _, _ = step_counts(cfg)
     ts, forces, points, commands = [], [], [], []
     cmd = None
@@ -154,12 +151,8 @@ def posed(config: str, loop: str, *overrides: str, seconds: float, perturb: str 
         if k % ctrl_every == 0:
             sensed = {"left": bool(contact.active[:4].any()), "right": bool(contact.active[4:8].any())}
             refs = scenario.references(t, sensed, cmd)
-            if compiled:
-                sim.tau = ctrl.compute(ctrl.sense(), refs).copy()
-                cmd = ctrl.command()
-            else:
-                cmd = ctrl.compute(refs)
-                sim.tau = cmd.tau
+            cmd = ctrl.compute(refs)
+            sim.tau = cmd.tau
             commands.append(cmd)
         sim.contact.apply(contact)
         sim.push = scenario.push(t)

@@ -28,7 +28,10 @@ def test_pelvis_moment_does_the_virtual_work_of_M(seed):
     skel.setVelocities(dq)
     w_pelvis = robot.angular_velocity(skel.getBodyNode(0))
     M = rng.normal(size=3) * 10.0  # N m
-    tau = pelvis_attitude_torques([robot.body_jacobian_joints(foot.body)[:3]], [1.0], M)
+    J_feet = np.zeros((2, 6, robot.n_joints))
+    J_feet[0] = robot.body_jacobian_joints(foot.body)
+    tau = np.zeros(robot.n_joints)
+    pelvis_attitude_torques(tau, J_feet, np.array([0]), np.zeros((4, 3)), 4, M)  # the left sole supports alone
     power = float(tau @ dq[N_BASE:])
     assert power == pytest.approx(float(M @ w_pelvis), rel=1e-9, abs=1e-9)
     assert np.abs(tau[robot.groups["right"]]).max() == 0.0  # only the supporting leg acts

@@ -116,17 +116,33 @@ def test_unsupported_configs_are_refused_naming_the_field(tmp_path):
         load_config(path, ["sim.loop=compiled"])
 
 
-def test_floating_points_on_two_bodies_stop_the_compiled_run(tmp_path, monkeypatch):
-    """A scenario asking for two floating bodies (the compiled controller has one floating foot): a ConfigError."""
-    from repro.control.controller import References
+def test_floating_points_on_too_many_bodies_stop_the_compiled_run(tmp_path, monkeypatch):
+    """A scenario asking for floating points on more bodies than the tick's MAX_FLOATING slots: a ConfigError."""
+    from repro.control.controller import MAX_FLOATING, References
     from repro.control.swing import FloatingTarget
     from repro.scenarios.stand_push import StandPush
     z = np.zeros((1, 3))
-    two = References(com=np.zeros(3), floating=[FloatingTarget(f"{s}_foot", z, z, z) for s in ("left", "right")])
-    monkeypatch.setattr(StandPush, "references", lambda self, t, sensed=None, last=None: two)
+    many = References(com=np.zeros(3), floating=[FloatingTarget("left_foot", z, z, z)] * (MAX_FLOATING + 1))
+    monkeypatch.setattr(StandPush, "references", lambda self, t, sensed=None, last=None: many)
     cfg = load_config(REPO_ROOT / "configs" / "stand_push.yaml", ["sim.loop=compiled", "duration=0.01"])
-    with pytest.raises(ConfigError, match="at t = 0.000 s: floating points on 2 bodies"):
+    with pytest.raises(ConfigError, match=f"at t = 0.000 s: floating points on {MAX_FLOATING + 1} bodies"):
         run_config(cfg, tmp_path / "out")
+
+
+def test_compiled_loop_runs_the_hands_as_floating_points(tmp_path):
+    """configs/reach_hands.yaml (one sole and both hands floating, beta = 12) in the compiled loop on the corner
+    springs: the hands follow their targets as in the Python loop on DART's contact (the hands' position error
+    over 0.5-2 s, while the swing sole lifts and the hands move to their sinusoids)."""
+    cfg = load_config(REPO_ROOT / "configs" / "reach_hands.yaml",
+                      ["sim.loop=compiled", "sim.contact.model=corner_springs", "sim.physics_step=0.0005", "duration=2.0"])
+    res = run_config(cfg, tmp_path / "out")
+    assert res.status == "ok" and res.meta["loop"] == "compiled"
+    d = read_trace(tmp_path / "out" / "trace.csv")
+    e = d[d["t"] >= 0.5]
+    err = max(float(np.abs(e[f"{h}_{a}"] - e[f"{h}_{a}_des"]).max()) for h in ("lhand", "rhand") for a in "xyz")
+    moved = max(float(np.abs(e[f"{h}_{a}_des"] - d[f"{h}_{a}_des"].iloc[0]).max()) for h in ("lhand", "rhand") for a in "xyz")
+    assert moved > 0.02  # m: the targets moved (measured 5 cm)
+    assert err < 0.01  # m; measured 2.1 mm
 
 
 def test_another_controller_runs_in_the_python_loop(tmp_path):

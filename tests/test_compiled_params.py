@@ -1,10 +1,9 @@
-"""Every controller config field reaches the compiled controller's parameters.
+"""Every controller config field reaches the compiled tick's parameters.
 
-The compiled tick (``repro.fast.controller``) reads its gains from one parameter vector ``par``
-and the joint damping D of eq. 12 from an array, both filled in ``CompiledController.__init__``.
-A field the constructor forgets would leave the compiled loop running the default while the
-Python loop runs the config: the twin tests would not see it unless one of their 29 cases
-happens to set that field. Here each leaf field of the controller sections the tick reads is
+The tick (``repro.control.controller.tick_forces`` / ``tick_torques``, run by both loops) reads its
+gains from one parameter vector ``par`` and the joint damping D of eq. 12 from an array, both filled
+in ``Controller.__init__``. A field the constructor forgets would leave both loops running the
+default whatever the config says. Here each leaf field of the controller sections the tick reads is
 changed on its own, and the arrays the tick gets must change with it.
 """
 from __future__ import annotations
@@ -16,7 +15,7 @@ import pytest
 from pydantic import BaseModel
 
 from repro.config import ControllerCfg
-from repro.fast.controller import CompiledController
+from repro.control.controller import Controller
 from repro.model.robot import load_robot
 
 # Sections the compiled tick reads through ``par`` and ``damping``. ``distribution`` picks the loop's
@@ -80,7 +79,7 @@ def test_field_reaches_compiled_parameters(robot, path):
     base = ControllerCfg()
     field = dict(_leaves(ControllerCfg))[path]
     changed = _with(base, path, _changed(_get(base, path), field))
-    a, b = CompiledController(robot, base), CompiledController(robot, changed)
+    a, b = Controller(robot, base), Controller(robot, changed)
     _, par_a, damp_a, *_ = a.fixed
     _, par_b, damp_b, *_ = b.fixed
     assert not (np.array_equal(par_a, par_b) and np.array_equal(damp_a, damp_b)), \

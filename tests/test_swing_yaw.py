@@ -15,15 +15,26 @@ SOLE = np.array([[-0.05, 0.04, 0.0], [-0.05, 0.14, 0.0], [0.10, 0.14, 0.0], [0.1
 
 
 def test_floating_force_pulls_towards_the_target():
-    f = floating_point_forces([[0.1, 0.0, 0.2]], [[0.0, 0.0, 0.0]], np.array([[0.0, 0.0, 0.3]]), np.zeros((1, 3)), 1000, 10)
+    f = np.zeros((1, 3))
+    floating_point_forces(np.array([[0.1, 0.0, 0.2]]), np.zeros((1, 3)), np.array([[0.0, 0.0, 0.3]]), np.zeros((1, 3)), 1,
+                          np.full(3, 1000.0), np.full(3, 10.0), f)
     np.testing.assert_allclose(f, [[-100.0, 0.0, 100.0]])
+
+
+def test_floating_force_damps_the_points_velocity():
+    """At the target, moving at 0.2 m/s up: eq. 14's D term pushes down, with the vertical gain of a per-axis pair."""
+    f = np.zeros((1, 3))
+    floating_point_forces(np.zeros((1, 3)), np.array([[0.0, 0.0, 0.2]]), np.zeros((1, 3)), np.zeros((1, 3)), 1,
+                          np.full(3, 1000.0), np.array([10.0, 10.0, 80.0]), f)
+    np.testing.assert_allclose(f, [[0.0, 0.0, -16.0]])
 
 
 def test_support_forces_stay_at_the_compensated_gaf():
     """With eq. 15 the contact forces sum to f_P - sum f_F, and the CoP stays the desired ZMP."""
     f_P = np.array([10.0, -5.0, -700.0])
     f_F = np.array([[30.0, 0.0, 40.0], [-5.0, 12.0, 3.0]])
-    f_comp = compensate_gaf(f_P, f_F)
+    f_comp = f_P.copy()
+    compensate_gaf(f_comp, f_F, len(f_F))
     f_S = distribute_contact_forces(f_comp, np.array([0.02, 0.09]), SOLE)
     np.testing.assert_allclose(f_S.sum(axis=0) + f_F.sum(axis=0), f_P, atol=1e-9)
 

@@ -6,9 +6,12 @@ ground force or centre of pressure, a joint rate, a swing-sole error, a yaw angl
 landing position, an attitude. The term switched off (a config switch, a gain set to 0, or the
 test-only switch of ``term_runs`` for eq. 13's gravity term) must leave that quantity clearly
 worse; with its sign negated (``make mutations``, ``repro.mutations``) the test fails. Every bound
-is the value measured on the correct program with the margin stated beside it; tests of terms
-that both loops compute run on both (``sim.loop``). Test names start with the term
-(``test_eq13_``, ``test_pelvis_``, ...), which is how ``repro.mutations`` selects them.
+is the value measured on the correct program with the margin stated beside it. Each law is one
+compiled kernel (repro/control/*.py) that both loops run, the Python loop on DART's kinematics and
+contact, the compiled loop on its own (``sim.loop``); the runs of a term's test on both loops test the
+one kernel in both settings, and its one sign mutant must fail them. The posed-state tests step the
+Python loop's machinery only. Test names start with the term (``test_eq13_``, ``test_pelvis_``, ...),
+which is how ``repro.mutations`` selects them.
 """
 import numpy as np
 import pytest
@@ -98,11 +101,10 @@ def test_eq10_11_measured_cop_follows_the_commanded_zmp(loop):
     assert abs(shifted.zmp_y - shifted.zmp_y_des) < 0.004  # m ... and the measured CoP with it (measured 2.2 mm)
 
 
-@loops
-def test_eq10_11_ground_gives_the_commanded_gaf(loop):
+def test_eq10_11_ground_gives_the_commanded_gaf():
     """Standing with a CoM velocity kick, the simulator's total corner force on the robot over 10-100 ms is the
     commanded GAF's reaction -f_P (mean over the same span)."""
-    p = posed("stand_push", loop, "scenario.push_force=0", "initial.com_velocity=[0.1, 0.05, 0]", seconds=0.1)
+    p = posed("stand_push", "scenario.push_force=0", "initial.com_velocity=[0.1, 0.05, 0]", seconds=0.1)
     grf = p.forces.sum(axis=1)[20:].mean(axis=0)  # N, physics steps from 10 ms
     wanted = -np.mean([c.f_P for c in p.commands[10:]], axis=0)  # N, control ticks from 10 ms
     assert abs(grf[2] - wanted[2]) < 0.005 * MASS * 9.81  # measured 1.8 N of 736 N (0.25 %), 2x margin
@@ -189,8 +191,7 @@ def test_eq20_swing_compensation_reduces_base_yaw(loop):
     assert peak[True] <= 0.8 * peak[False]
 
 
-@loops
-def test_eq21_contact_couple_gives_the_commanded_yaw_moment(loop):
+def test_eq21_contact_couple_gives_the_commanded_yaw_moment():
     """B^# tau_z (eq. 21): the simulator's corner forces put the commanded yaw moment on the robot.
 
     Standing turned by 0.1 rad with eq. 19 on (tau_z = -100 N m at first), the yaw moment of the corner forces
@@ -199,7 +200,7 @@ def test_eq21_contact_couple_gives_the_commanded_yaw_moment(loop):
     """
     moment = {}
     for on in (True, False):
-        p = posed("stand_push", loop, "scenario.push_force=0", f"controller.yaw.heading={str(on).lower()}",
+        p = posed("stand_push", "scenario.push_force=0", f"controller.yaw.heading={str(on).lower()}",
                   seconds=0.06, perturb="yaw_offset")
         r = p.points - p.points.mean(axis=1, keepdims=True)
         M_z = (r[..., 0] * p.forces[..., 1] - r[..., 1] * p.forces[..., 0]).sum(axis=1)  # N m, per physics step

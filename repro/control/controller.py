@@ -1,36 +1,54 @@
-"""The full-body force controller: the paper's layers composed in its order (Sec. II-III).
+"""The full-body force controller: the paper's layers composed in its order (Sec. II-III), one compiled tick.
 
-Per control tick:
-  1. f_u, the CoM PD of eq. 23 (upper layer S2);
+Per control tick (``tick_forces`` then ``tick_torques``, numba, composing the kernels of the layer modules):
+  1. f_u, the CoM PD of eq. 23 (upper layer S2; ``repro.control.gaf.com_pd_force``), plus M r_C,des''
+     with ``controller.com.feedforward``;
   2. the desired GAF f_P = M g - f_u with gravity compensation, eq. 13 (lowest layer S1), its
-     vertical reaction bounded below;
-  3. the desired ZMP of f_P, truncated to the support polygon, f_P recomputed (footnote 2);
-  4. f_P distributed to the contact points by the minimum-norm inverse, eqs. 9-11;
-  5. joint torques tau = J_S^T f_S - D q' (eq. 12), plus the torso attitude PD tau_A (eq. 24)
-     and the pelvis attitude hold (a departure, see ``repro.control.attitude``).
-Floating points (swing sole, hands) add J_F^T f_F with f_F of eq. 14 and, by eq. 15, are
-subtracted from the GAF before step 3; the yaw moments of eqs. 19-20 add B^# forces (eq. 21)
-after step 4. Flight branch (hopping, running: docs/hopping.md): with no supporting sole, or a GAF that asks no
-vertical push (``controller.gaf.fz_min = 0``), steps 3-4 and the yaw forces are skipped and nothing is
-distributed; ``References.joint_torque`` adds eq. 12's tau_a, and a NaN torso reference switches eq. 24 off.
+     vertical reaction bounded below (``desired_gaf``);
+  3. floating points (swing sole, hands): f_F of eq. 14 and, by eq. 15, their sum subtracted from
+     the GAF (``repro.control.swing``), the bound again;
+  4. the desired ZMP of f_P, truncated to the support polygon (the convex hull of the supporting
+     corners, shrunk by ``controller.gaf.zmp_margin``; ``repro.control.support``), f_P recomputed
+     (footnote 2, ``truncate_gaf``), and the balance layer's ZMP (that of the GAF before eq. 15);
+  5. f_P distributed to the contact points by the minimum-norm inverse, eqs. 9-11
+     (``repro.control.distribution.distribute_forces``), plus the couple of eq. 21 for the yaw
+     moments of eqs. 19-20 (``repro.control.yaw``);
+  -- ``controller.distribution: qp`` runs the QP in Python here (``repro.control.qp.distribute``) --
+  6. joint torques tau = J_S^T f_S - D q' (eq. 12, ``repro.control.torque``) + J_F^T f_F, the
+     swing-sole attitude, eq. 12's tau_a, the torso attitude PD tau_A (eq. 24) and the pelvis
+     attitude hold (a departure, ``repro.control.attitude``).
+Flight branch (hopping, running: docs/hopping.md): with no supporting sole, or a GAF that asks no
+vertical push (``controller.gaf.fz_min = 0``), steps 4-5 are skipped, f_P = 0, the ZMPs NaN and nothing
+is distributed; ``References.joint_torque`` adds eq. 12's tau_a, and a NaN torso reference switches
+eq. 24 off.
+
+``Controller`` is a function of a state snapshot (``State``, world frame, DART's conventions) and the
+``References``: ``Controller.tick(state, refs)`` returns the ``Command``. The Python loop
+(``repro.run.python_loop``) senses the state from DART (``Controller.sense``, through ``compute(refs)``);
+the compiled loop (``repro.fast.loop``) calls ``tick_forces`` and ``tick_torques`` from compiled code on
+the state of its own kinematics. Both run the same compiled functions.
 """
 from __future__ import annotations
 
+import math
+from collections import namedtuple
 from dataclasses import dataclass, field
 
+import dartpy
 import numpy as np
 
 from repro.config import ControllerCfg
 from repro.control.attitude import attitude_moment, pelvis_attitude_torques, torso_attitude_torques
-from repro.control.distribution import distribute_contact_forces
-from repro.control.gaf import com_pd_force, desired_gaf, truncate_gaf_to_support
-from repro.control.rotations import rpy_from_matrix
-from repro.control.support import convex_hull
-from repro.control.swing import FloatingTarget, compensate_gaf, floating_point_forces
+from repro.control.distribution import distribute_forces
+from repro.control.gaf import GRAVITY_Z, bound_vertical, com_pd_force, desired_gaf, truncate_gaf, zmp_of_gaf
 from repro.control.qp import QpResult, QpWorkspace, distribute
-from repro.control.torque import joint_torques
-from repro.control.yaw import heading_moment, swing_compensation_moment, yaw_contact_forces
-from repro.model.robot import Robot
+from repro.control.rotations import body_point, body_point_velocity
+from repro.control.support import hull_into, project, shrink_into
+from repro.control.swing import FloatingTarget, compensate_gaf, floating_point_forces, sole_attitude_torques
+from repro.control.torque import add_point_force, joint_torques
+from repro.control.yaw import floating_compensation_moment, heading_moment, yaw_couple
+from repro.jit import njit
+from repro.model.robot import N_BASE, SIDES, Robot
 from repro.sim.ground import GROUND_Z
 
 NAN3 = np.full(3, np.nan)
@@ -100,107 +118,350 @@ def joint_damping(robot: Robot, damping) -> np.ndarray:
     return d
 
 
+def layout(**sizes: int) -> tuple[int, ...]:
+    """The start of each named field of a flat vector, in the order given, then the vector's length.
+
+    ``layout(com=3, yaw=1)`` is (0, 3, 4). The compiled functions read the starts as module
+    constants, so one field's size is written once and no offset is counted by hand.
+    """
+    starts, o = [], 0
+    for n in sizes.values():
+        starts.append(o)
+        o += n
+    return (*starts, o)
+
+
+# refs: the References of one tick as a vector (m, m/s, m/s^2, rad, rad/s, rad)
+R_COM, R_VEL, R_ACC, R_RPY, R_RATE, R_YAW, N_REFS = layout(com=3, vel=3, acc=3, rpy=3, rate=3, yaw=1)
+# par: the controller config as a vector (flags 0.0 / 1.0), filled by Controller.__init__
+(P_KP, P_KD, P_MASS, P_FZ_MIN, P_MARGIN, P_ATT_KP, P_ATT_KD, P_PELVIS, P_PEL_KP, P_PEL_KD, P_PEL_AXES,
+ P_HEADING, P_YAW_KP, P_YAW_KD, P_FEEDFORWARD, P_SW_KP, P_SW_KD, P_SW_ATT_KP, P_SW_ATT_KD, P_COMPENSATE,
+ P_YAW_SWING, N_PAR) = layout(kp=3, kd=3, mass=1, fz_min=1, margin=1, att_kp=1, att_kd=1, pelvis=1, pel_kp=1,
+                              pel_kd=1, pel_axes=3, heading=1, yaw_kp=1, yaw_kd=1, feedforward=1, sw_kp=3, sw_kd=3,
+                              sw_att_kp=1, sw_att_kd=1, compensate=1, yaw_swing=1)
+# floating bodies: per slot (MAX_FLOATING) as ints its point count k (0: slot unused), the flat flag and the three
+# joints of its sole attitude (-1: none); flo (MAX_FLOATING x 3 x MAX_FLOATING_POINTS x 3): its points in the body
+# frame, their targets and target rates (world frame, m, m/s)
+FL_K, FL_FLAT, FL_JOINTS, N_FL = layout(k=1, flat=1, joints=3)
+MAX_FLOATING = 4  # two soles and two hands (Fig. 4(b): one sole and both hands)
+MAX_FLOATING_POINTS = 4  # points per floating body (a sole's corners, a hand's four points)
+MAX_POINTS = 8  # supporting corners: two soles of 4
+WORLD = dartpy.dynamics.Frame.World()
+
+State = namedtuple("State", "r_C v_C Jc T_feet J_feet R_pel w_pel R_hat w_hat J_hat dq T_flo J_flo V_flo")
+State.__doc__ = """The kinematic state a tick reads (world frame, DART's conventions; n actuated joints, Jacobians' joint
+columns only): r_C, v_C (3) the CoM and its velocity (m, m/s); Jc (3 x n) the CoM Jacobian; T_feet (2 x 4 x 4)
+and J_feet (2 x 6 x n, [angular; linear] at the body origin) of the left and right foot; R_pel (3 x 3), w_pel (3,
+rad/s) of the pelvis; R_hat, w_hat and J_hat (6 x n) of the HAT; dq (n, rad/s) the joint rates; T_flo, J_flo and
+V_flo (MAX_FLOATING x ..., V = [w; v of the origin]) of the floating bodies in the References' order."""
+
+
+@njit
+def tick_forces(r_C, v_C, T_feet, R_pel, w_pel, T_flo, V_flo, support, fl, refs, flo, corners, par, f_P, zmp_des,
+                zmp_raw, zmp_balance, f_S, f_F, r_F, v_F, points, work):
+    """The tick up to the distribution: eqs. 23, 13, 14-15, the truncation, eqs. 10-11 and the yaw forces of
+    eqs. 19-21 in f_S; returns (alpha, tau_z, beta), the supporting corners' count, eq. 19-20's yaw moment
+    (N m, on the robot) and the floating points' count.
+
+    Inputs: the ``State`` entries r_C, v_C, T_feet, R_pel, w_pel, T_flo, V_flo; support the indices of the
+    supporting feet (0 left, 1 right) in References.support's order (empty: flight); fl (MAX_FLOATING x N_FL)
+    and flo the floating bodies (FL_*); refs (N_REFS) and par (N_PAR) laid out by the R_* and P_* offsets;
+    corners (2 x c x 3) the soles' corners in the foot frame.
+    Outputs: f_P (3) after truncation, zmp_des, zmp_raw, zmp_balance (2), f_S and points (their first alpha
+    = c len(support) rows of MAX_POINTS x 3), f_F, r_F, v_F (the floating points' forces, positions and
+    velocities, their first beta rows); work (3 MAX_POINTS x 2) is scratch.
+    """
+    nc = corners.shape[1]
+    mass = par[P_MASS]
+    com_pd_force(r_C, v_C, refs[R_COM:R_COM + 3], refs[R_VEL:R_VEL + 3], par[P_KP:P_KP + 3], par[P_KD:P_KD + 3],
+                 f_P)  # eq. 23, f_u held in f_P until eq. 13
+    if par[P_FEEDFORWARD] != 0.0:  # departure: M r_C,des'' (NaN -> 0)
+        for a in range(3):
+            f_P[a] = f_P[a] + mass * (0.0 if math.isnan(refs[R_ACC + a]) else refs[R_ACC + a])
+    f_u = (f_P[0], f_P[1], f_P[2])
+    desired_gaf(f_u, mass, par[P_FZ_MIN], f_P)  # eq. 13
+
+    beta = 0  # eq. 14 at every floating body's points
+    for b in range(fl.shape[0]):
+        k = fl[b, FL_K]
+        for j in range(k):
+            p = body_point(T_flo[b], flo[b, 0, j])
+            v = body_point_velocity(T_flo[b], V_flo[b], p)
+            for a in range(3):
+                r_F[beta + j, a], v_F[beta + j, a] = p[a], v[a]
+        floating_point_forces(r_F[beta:beta + k], v_F[beta:beta + k], flo[b, 1], flo[b, 2], k, par[P_SW_KP:P_SW_KP + 3],
+                              par[P_SW_KD:P_SW_KD + 3], f_F[beta:beta + k])
+        beta += k
+    fb0, fb1, fb2 = f_P[0], f_P[1], f_P[2]  # the balance layer's GAF
+    if par[P_COMPENSATE] != 0.0 and beta > 0:  # eq. 15, its vertical bounded again
+        compensate_gaf(f_P, f_F, beta)
+        bound_vertical(f_P, par[P_FZ_MIN])
+    compensated = f_P[0] != fb0 or f_P[1] != fb1 or f_P[2] != fb2
+
+    alpha = 0  # the supporting corners in the world
+    for k in support:
+        for j in range(nc):
+            points[alpha, 0], points[alpha, 1], points[alpha, 2] = body_point(T_feet[k], corners[k, j])
+            alpha += 1
+    if alpha == 0 or not f_P[2] < 0.0:  # flight branch: no support or no push, no force
+        for a in range(3):
+            f_P[a] = 0.0
+        for a in range(2):
+            zmp_raw[a], zmp_des[a], zmp_balance[a] = np.nan, np.nan, np.nan
+        for j in range(alpha):
+            for a in range(3):
+                f_S[j, a] = 0.0
+        return alpha, 0.0, beta
+
+    # footnote 2: the ZMP of f_P, truncated to the (shrunk) support polygon, f_P recomputed
+    hull = work[MAX_POINTS:]
+    nh = hull_into(points, alpha, work[:MAX_POINTS], hull)
+    shrink_into(hull, nh, par[P_MARGIN])
+    truncate_gaf(f_P, r_C, hull, nh, GROUND_Z, zmp_raw, zmp_des)
+    if compensated:  # the balance layer's ZMP: that of the GAF before eq. 15, truncated
+        zb = zmp_of_gaf((fb0, fb1, fb2), r_C, GROUND_Z)
+        zmp_balance[0], zmp_balance[1] = project(zb[0], zb[1], hull, nh)
+    else:
+        zmp_balance[:] = zmp_des
+
+    distribute_forces(f_P, zmp_des, points, alpha, f_S)  # eqs. 10-11
+
+    tau_z = 0.0  # eqs. 19-20, added as eq. 21's couple
+    if par[P_HEADING] != 0.0:
+        tau_z += heading_moment(math.atan2(R_pel[1, 0], R_pel[0, 0]), refs[R_YAW], w_pel[2], par[P_YAW_KP],
+                                par[P_YAW_KD])
+    if par[P_YAW_SWING] != 0.0 and beta > 0:
+        tau_z += floating_compensation_moment(r_F, f_F, beta, zmp_des)
+    if tau_z != 0.0:
+        yaw_couple(tau_z, points, alpha, f_S)
+    return alpha, tau_z, beta
+
+
+@njit
+def tick_torques(Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, T_flo, J_flo, V_flo, support, fl, refs,
+                 tau_a, nc, par, damping, torso, tau, f_S, f_F, r_F, points):
+    """The tick after the distribution: tau (N m) of eq. 12 with the (distributed) f_S, J_F^T f_F and the sole
+    attitude, tau_a, eq. 24 and the pelvis hold weighted by f_S's vertical loads. nc corners per sole; tau_a (n)
+    eq. 12's tau_a (zeros when References.joint_torque is None); damping (n) the diagonal of D; torso the torso
+    joints' indices; the rest as ``tick_forces``'s."""
+    joint_torques(tau, T_feet, J_feet, Jc, support, nc, points, f_S, dq, damping)  # eq. 12
+    o = 0
+    for b in range(fl.shape[0]):  # tau_F = J_F^T f_F (eq. 14's forces through the points' Jacobian relative to the CoM)
+        k = fl[b, FL_K]
+        T = T_flo[b]
+        for j in range(o, o + k):
+            add_point_force(tau, J_flo[b], Jc, r_F[j, 0] - T[0, 3], r_F[j, 1] - T[1, 3], r_F[j, 2] - T[2, 3],
+                            f_F[j, 0], f_F[j, 1], f_F[j, 2])
+        o += k
+        if k > 0 and fl[b, FL_FLAT] != 0 and (par[P_SW_ATT_KP] > 0 or par[P_SW_ATT_KD] > 0):
+            sole_attitude_torques(tau, T, V_flo[b], J_flo[b], fl[b, FL_JOINTS:FL_JOINTS + 3], par[P_SW_ATT_KP],
+                                  par[P_SW_ATT_KD])
+    for i in range(tau.shape[0]):  # eq. 12's tau_a
+        tau[i] = tau[i] + tau_a[i]
+
+    # eq. 24: torso attitude through the torso joints (a NaN reference: off)
+    if not (math.isnan(refs[R_RPY]) or math.isnan(refs[R_RPY + 1]) or math.isnan(refs[R_RPY + 2])):
+        M = attitude_moment(R_hat, w_hat, refs[R_RPY:R_RPY + 3], refs[R_RATE:R_RATE + 3], par[P_ATT_KP],
+                            par[P_ATT_KD], (1.0, 1.0, 1.0))
+        torso_attitude_torques(tau, J_hat, torso, M)
+
+    if par[P_PELVIS] != 0.0:  # pelvis hold through the supporting legs
+        M = attitude_moment(R_pel, w_pel, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), par[P_PEL_KP], par[P_PEL_KD],
+                            par[P_PEL_AXES:P_PEL_AXES + 3])
+        pelvis_attitude_torques(tau, J_feet, support, f_S, nc, M)
+
+
+@njit
+def tick(r_C, v_C, Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, T_flo, J_flo, V_flo, support, fl, refs,
+         flo, tau_a, corners, par, damping, torso, tau, f_P, zmp_des, zmp_raw, zmp_balance, f_S, f_F, r_F, v_F, points,
+         work):
+    """One whole tick with eq. 10's distribution (pinv): ``tick_forces`` then ``tick_torques``; returns
+    (alpha, tau_z, beta). The first 14 arguments are a ``State``."""
+    alpha, tau_z, beta = tick_forces(r_C, v_C, T_feet, R_pel, w_pel, T_flo, V_flo, support, fl, refs, flo, corners,
+                                     par, f_P, zmp_des, zmp_raw, zmp_balance, f_S, f_F, r_F, v_F, points, work)
+    tick_torques(Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, T_flo, J_flo, V_flo, support, fl, refs,
+                 tau_a, corners.shape[1], par, damping, torso, tau, f_S, f_F, r_F, points)
+    return alpha, tau_z, beta
+
+
+def parameters(robot: Robot, cfg: ControllerCfg) -> np.ndarray:
+    """The tick's ``par`` (N_PAR, the P_* layout) of a controller config for a robot of ``robot.mass`` kg."""
+    c = cfg.com
+    par = np.zeros(N_PAR)
+    par[P_KP:P_KP + 3], par[P_KD:P_KD + 3] = (c.kp_xy, c.kp_xy, c.kp_z), (c.kd_xy, c.kd_xy, c.kd_z)
+    par[[P_MASS, P_FZ_MIN, P_MARGIN]] = robot.mass, cfg.gaf.fz_min, cfg.gaf.zmp_margin
+    par[[P_ATT_KP, P_ATT_KD]] = cfg.attitude.kp, cfg.attitude.kd
+    par[[P_PELVIS, P_PEL_KP, P_PEL_KD]] = cfg.pelvis.enabled, cfg.pelvis.kp, cfg.pelvis.kd
+    par[P_PEL_AXES:P_PEL_AXES + 3] = cfg.pelvis.axes
+    par[[P_HEADING, P_YAW_KP, P_YAW_KD, P_FEEDFORWARD]] = cfg.yaw.heading, cfg.yaw.kp, cfg.yaw.kd, c.feedforward
+    par[P_SW_KP:P_SW_KP + 3], par[P_SW_KD:P_SW_KD + 3] = swing_gains(cfg.swing)  # eq. 14, scalars broadcast
+    s = cfg.swing
+    par[[P_SW_ATT_KP, P_SW_ATT_KD, P_COMPENSATE, P_YAW_SWING]] = (s.attitude_kp, s.attitude_kd, s.compensate,
+                                                                   cfg.yaw.compensate_swing)
+    return par
+
+
 class Controller:
-    """Composes the layers of the paper for one robot; each layer takes its own config section."""
+    """The paper's controller for one robot: parameters and buffers made once, ``tick(state, refs)`` per control tick.
+
+    ``fixed`` holds the arrays every tick reads, fixed for the run: the soles' corners, ``par``, D, the
+    torso joints. ``compute(refs)`` is ``tick(sense(refs), refs)``, the Python loop's (and another
+    controller's, ``repro.control.custom``) interface. The diagnostics of the last tick are the attributes
+    f_P, zmp_des, zmp_raw, zmp_balance, tau_z, alpha (f_S[:alpha], points[:alpha]), beta (f_F[:beta]) and qp.
+    With ``controller.distribution: qp`` the QP runs in Python between ``tick_forces`` and ``tick_torques``
+    (``distribute``, on ``qp_workspace``, prepared before the run: one sole's corners, or both soles').
+    """
 
     def __init__(self, robot: Robot, cfg: ControllerCfg):
-        self.robot, self.cfg = robot, cfg
-        c = cfg.com
-        self.kp = np.array([c.kp_xy, c.kp_xy, c.kp_z])
-        self.kd = np.array([c.kd_xy, c.kd_xy, c.kd_z])
-        self.damping = joint_damping(robot, cfg.damping)
-        self.ankles = {f"{side}_foot": np.array([robot.joint_index(f"{side}_ankle_{a}") for a in ("yaw", "pitch", "roll")])
-                       for side in ("left", "right")}
-        self.hat = robot.skel.getBodyNode("hat")
-        self.pelvis = robot.skel.getBodyNode(0)
-        self.swing_kp, self.swing_kd = swing_gains(cfg.swing)  # eq. 14's K_PF, K_DF (fixed for the run)
-        self.qp_workspace = QpWorkspace()  # daqp models warm-started from this run's previous ticks
-        if cfg.distribution == "qp":  # set up before the run: one sole's corners, or both soles'
-            n = len(next(iter(robot.feet.values())).corners_local)
-            self.qp_workspace.prepare((n, 2 * n), cfg.qp)
+        self.robot, self.cfg, n = robot, cfg, robot.n_joints
+        corners = np.ascontiguousarray([robot.feet[s].corners_local for s in SIDES], dtype=float)
+        self.fixed = (corners, parameters(robot, cfg), joint_damping(robot, cfg.damping),
+                      np.ascontiguousarray(robot.groups["torso"], dtype=np.int64))
+        self.ankles = {robot.feet[s].body.getName(): [robot.joint_index(f"{s}_ankle_{a}") for a in ("yaw", "pitch", "roll")]
+                       for s in SIDES}
+        self._support = {s: np.array([SIDES.index(x) for x in s], dtype=np.int64)
+                         for s in (("left", "right"), ("right", "left"), ("left",), ("right",), ())}
+        nc = corners.shape[1]
+        self.refs, self.fl = np.zeros(N_REFS), np.zeros((MAX_FLOATING, N_FL), dtype=np.int64)
+        self.flo = np.zeros((MAX_FLOATING, 3, MAX_FLOATING_POINTS, 3))
+        self.fl_bodies: list = []  # the floating bodies of the last pack_floating
+        self.tau_a = np.zeros(n)
+        self.tau, self.f_P, self.zmp_des, self.zmp_raw, self.zmp_balance = (np.zeros(k) for k in (n, 3, 2, 2, 2))
+        self.f_S, self.points = np.zeros((MAX_POINTS, 3)), np.zeros((MAX_POINTS, 3))
+        nf = MAX_FLOATING * MAX_FLOATING_POINTS
+        self.f_F, self.r_F, self.v_F = np.zeros((nf, 3)), np.zeros((nf, 3)), np.zeros((nf, 3))
+        self.work = np.zeros((3 * MAX_POINTS, 2))
+        self.alpha, self.beta, self.tau_z, self.qp = 0, 0, 0.0, None
+        self.qp_workspace = QpWorkspace()
+        if cfg.distribution == "qp":
+            self.qp_workspace.prepare((nc, 2 * nc), cfg.qp)
+        self._feet = [robot.feet[s].body for s in SIDES]
+        self._pelvis, self._hat = robot.skel.getBodyNode(0), robot.skel.getBodyNode("hat")
+        self.state = State(np.zeros(3), np.zeros(3), np.zeros((3, n)), np.zeros((2, 4, 4)), np.zeros((2, 6, n)),
+                           np.zeros((3, 3)), np.zeros(3), np.zeros((3, 3)), np.zeros(3), np.zeros((6, n)), np.zeros(n),
+                           np.zeros((MAX_FLOATING, 4, 4)), np.zeros((MAX_FLOATING, 6, n)), np.zeros((MAX_FLOATING, 6)))
+
+    def pack_floating(self, floating: list[FloatingTarget], fl: np.ndarray, flo: np.ndarray) -> list:
+        """refs.floating into the tick's fl (FL_*) and flo; returns the floating bodies (DART body nodes), in order.
+
+        ValueError for more than MAX_FLOATING bodies or MAX_FLOATING_POINTS points on one, an unknown body,
+        or a flat body that is not a foot (the sole attitude acts through the ankle joints).
+        """
+        check_floating_count(floating)
+        fl[:] = 0
+        fl[:, FL_JOINTS:] = -1
+        bodies = []
+        for b, ft in enumerate(floating):
+            body = self.robot.skel.getBodyNode(ft.body_name)
+            if body is None:
+                raise ValueError(f"floating points on {ft.body_name!r}: the model has no such body")
+            k = len(ft.points_local)
+            if k > MAX_FLOATING_POINTS:
+                raise ValueError(f"{k} floating points on {ft.body_name}: the controller takes at most "
+                                 f"{MAX_FLOATING_POINTS} per body")
+            flo[b, 0, :k], flo[b, 1, :k], flo[b, 2, :k] = ft.points_local, ft.position, ft.velocity
+            fl[b, FL_K], fl[b, FL_FLAT] = k, ft.flat
+            if ft.flat:
+                if ft.body_name not in self.ankles:
+                    raise ValueError(f"a flat floating body {ft.body_name}: only a foot's sole attitude is held")
+                fl[b, FL_JOINTS:] = self.ankles[ft.body_name]
+            bodies.append(body)
+        return bodies
+
+    def pack(self, refs) -> np.ndarray:
+        """The References into the tick's refs, fl, flo and tau_a buffers; returns the support indices."""
+        pack_refs(refs, self.refs)
+        self.fl_bodies = self.pack_floating(refs.floating, self.fl, self.flo)
+        pack_joint_torque(refs, self.tau_a)
+        return self._support[tuple(refs.support)]
+
+    def sense(self, refs=None) -> State:
+        """``self.state`` filled from DART through ``Robot``'s kinematics (the robot the controller reads: the
+        simulated one, or the perturbed model of ``repro.sim.perturb``); the floating bodies those of
+        ``refs.floating`` (none when ``refs`` is None)."""
+        r, st = self.robot, self.state
+        st.r_C[:], st.v_C[:], st.Jc[:] = r.com(), r.com_velocity(), r.com_jacobian_joints()
+        for k, body in enumerate(self._feet):
+            st.T_feet[k], st.J_feet[k] = r.world_transform(body), r.body_jacobian_joints(body)
+        st.R_pel[:], st.w_pel[:] = r.rotation(self._pelvis), r.angular_velocity(self._pelvis)
+        st.R_hat[:], st.w_hat[:] = r.rotation(self._hat), r.angular_velocity(self._hat)
+        st.J_hat[:] = r.body_jacobian_joints(self._hat)
+        st.dq[:] = r.velocities()[N_BASE:]
+        floating = refs.floating if refs is not None else ()
+        check_floating_count(floating)
+        for b, ft in enumerate(floating):
+            body = r.skel.getBodyNode(ft.body_name)
+            if body is None:
+                raise ValueError(f"floating points on {ft.body_name!r}: the model has no such body")
+            st.T_flo[b], st.J_flo[b] = r.world_transform(body), r.body_jacobian_joints(body)
+            st.V_flo[b] = body.getSpatialVelocity(WORLD, WORLD)
+        return st
+
+    def tick(self, state: State, refs) -> Command:
+        """The Command of the paper's controller at ``state`` under ``refs`` (copies; the buffers hold the same)."""
+        support = self.pack(refs)
+        corners, par, damping, torso = self.fixed
+        out = (self.f_P, self.zmp_des, self.zmp_raw, self.zmp_balance, self.f_S, self.f_F, self.r_F, self.v_F,
+               self.points, self.work)
+        if self.cfg.distribution != "qp":
+            self.alpha, self.tau_z, self.beta = tick(*state, support, self.fl, self.refs, self.flo, self.tau_a,
+                                                     corners, par, damping, torso, self.tau, *out)
+            self.qp = None
+        else:
+            st = state
+            self.alpha, self.tau_z, self.beta = tick_forces(st.r_C, st.v_C, st.T_feet, st.R_pel, st.w_pel, st.T_flo,
+                                                            st.V_flo, support, self.fl, self.refs, self.flo, corners,
+                                                            par, *out)
+            self.qp = distribute_qp(self.cfg, self.f_S, self.points, self.alpha, self.qp_workspace, self.f_P)
+            tick_torques(st.Jc, st.T_feet, st.J_feet, st.R_pel, st.w_pel, st.R_hat, st.w_hat, st.J_hat, st.dq,
+                         st.T_flo, st.J_flo, st.V_flo, support, self.fl, self.refs, self.tau_a, corners.shape[1], par,
+                         damping, torso, self.tau, self.f_S, self.f_F, self.r_F, self.points)
+        return self.command()
 
     def compute(self, refs: References) -> Command:
-        robot, cfg = self.robot, self.cfg
-        r_C, v_C = robot.com(), robot.com_velocity()
-        R_p, w_pel = robot.rotation(self.pelvis), robot.angular_velocity(self.pelvis)  # eq. 19 and the pelvis hold
-        dq = robot.velocities()[6:]
+        """The Command at the robot's present state (``sense``) under ``refs``."""
+        return self.tick(self.sense(refs), refs)
 
-        f_u = com_pd_force(r_C, v_C, refs.com, refs.com_velocity, self.kp, self.kd)  # eq. 23
-        if cfg.com.feedforward:  # departure: M r_C,des'' added to eq. 23 (the paper: "no feed-forward")
-            f_u = f_u + robot.mass * np.nan_to_num(refs.com_acceleration)
-        f_P = desired_gaf(f_u, robot.mass, cfg.gaf.fz_min)  # eq. 13
+    def command(self) -> Command:
+        """The last tick as a ``Command`` (copies)."""
+        return snapshot(self.tau, self.f_P, self.zmp_des, self.zmp_raw, self.f_S, self.points, self.f_F,
+                        self.zmp_balance, self.alpha, self.tau_z, self.beta, self.qp)
 
-        # floating points, eq. 14, and their compensation in the GAF, eq. 15
-        tau_F = np.zeros(robot.n_joints)
-        r_F_all, f_F_all = [np.zeros((0, 3))], [np.zeros((0, 3))]
-        for ft in refs.floating:
-            body = robot.skel.getBodyNode(ft.body_name)
-            r_F = robot.points_world(body, ft.points_local)
-            v_F = robot.points_velocity(body, ft.points_local)
-            f_F = floating_point_forces(r_F, v_F, ft.position, ft.velocity, self.swing_kp, self.swing_kd)
-            J_body = robot.body_jacobian_joints(body)  # once: the points' Jacobian and the sole attitude's
-            tau_F += robot.points_jacobian(body, ft.points_local, J_body).T @ f_F.reshape(-1)
-            if ft.flat and (cfg.swing.attitude_kp > 0 or cfg.swing.attitude_kd > 0):
-                # swing-sole attitude: a moment on the sole through its ankle joints (reacted by the shank)
-                M_f = attitude_moment(robot.rotation(body), robot.angular_velocity(body), np.zeros(3), np.zeros(3),
-                                      cfg.swing.attitude_kp, cfg.swing.attitude_kd)
-                ankle = self.ankles[ft.body_name]
-                tau_F[ankle] += J_body[:3, ankle].T @ M_f
-            r_F_all.append(r_F)
-            f_F_all.append(f_F)
-        r_F_all, f_F_all = np.vstack(r_F_all), np.vstack(f_F_all)
-        f_P_balance = f_P.copy()
-        if cfg.swing.compensate and len(f_F_all):
-            f_P = compensate_gaf(f_P, f_F_all)
-            f_P[2] = min(f_P[2], -cfg.gaf.fz_min)
 
-        feet = [robot.feet[s] for s in refs.support]
-        J_feet = [robot.body_jacobian_joints(f.body) for f in feet]
-        points = np.vstack([robot.points_world(f.body, f.corners_local) for f in feet]) if feet else np.zeros((0, 3))
-        tau_z, qp = 0.0, None
-        if not feet or not f_P[2] < 0.0:
-            # flight branch: no sole in contact, or no vertical push asked of the ground (fz_min = 0): a
-            # unilateral contact then carries no force, so there is nothing to distribute (the truncation
-            # would divide by f_zP = 0); eq. 12 keeps -D q' + J_F^T f_F + tau_a
-            z = truncate_gaf_to_support(f_P, r_C, np.zeros((0, 2)), GROUND_Z, cfg.gaf.zmp_margin)  # f_P = 0, NaN ZMP
-            zmp_balance, f_S = z.zmp, np.zeros_like(points)
-        else:
-            hull = convex_hull(points)
-            z = truncate_gaf_to_support(f_P, r_C, hull, ground_z=GROUND_Z, margin=cfg.gaf.zmp_margin)
-            # the balance layer's ZMP (before eq. 15) differs only when floating-point forces moved the GAF
-            zmp_balance = z.zmp if np.array_equal(f_P_balance, f_P) else \
-                truncate_gaf_to_support(f_P_balance, r_C, hull, GROUND_Z, cfg.gaf.zmp_margin).zmp
-            f_S = distribute_contact_forces(z.f_P, z.zmp, points)  # eqs. 10-11
+def check_floating_count(floating) -> None:
+    """ValueError when References.floating names more bodies than the tick's MAX_FLOATING slots."""
+    if len(floating) > MAX_FLOATING:
+        raise ValueError(f"floating points on {len(floating)} bodies: the controller takes at most {MAX_FLOATING}")
 
-            # yaw moments, eqs. 19-21
-            if cfg.yaw.heading:
-                yaw = rpy_from_matrix(R_p)[2]
-                tau_z += heading_moment(yaw, refs.yaw, w_pel[2], cfg.yaw.kp, cfg.yaw.kd)
-            if cfg.yaw.compensate_swing and len(f_F_all):
-                tau_z += swing_compensation_moment(r_F_all, f_F_all, z.zmp)
-            if tau_z != 0.0:
-                f_S = f_S + yaw_contact_forces(tau_z, points)
-            f_S, qp = distribute(cfg, f_S, points, self.qp_workspace)  # pinv: as is; qp: unilateral + friction (repro.control.qp)
 
-        J_S = np.vstack([robot.points_jacobian(f.body, f.corners_local, J) for f, J in zip(feet, J_feet)]) if feet \
-            else np.zeros((0, robot.n_joints))
-        tau = joint_torques(J_S, f_S, dq, self.damping) + tau_F  # eq. 12
-        if refs.joint_torque is not None:
-            tau = tau + refs.joint_torque  # eq. 12's tau_a
+def pack_refs(refs, out: np.ndarray) -> None:
+    """A tick's ``References`` (CoM, its velocity and acceleration, torso rpy and rate, yaw) into ``out`` (R_*)."""
+    out[R_COM:R_COM + 3], out[R_VEL:R_VEL + 3] = refs.com, refs.com_velocity
+    out[R_ACC:R_ACC + 3], out[R_RPY:R_RPY + 3] = refs.com_acceleration, refs.torso_rpy
+    out[R_RATE:R_RATE + 3], out[R_YAW] = refs.torso_rate, refs.yaw
 
-        # eq. 24: torso attitude, a local feedback through the torso joints
-        tg = robot.groups["torso"]
-        J_hat = robot.body_jacobian_joints(self.hat)
-        R_hat, w_hat = robot.rotation(self.hat), robot.angular_velocity(self.hat)
-        if not np.isnan(refs.torso_rpy).any():  # a NaN reference: eq. 24 off (hopping's flight holds the joints)
-            M_t = attitude_moment(R_hat, w_hat, refs.torso_rpy, refs.torso_rate, cfg.attitude.kp, cfg.attitude.kd)
-            tau[tg] += torso_attitude_torques(J_hat[:3][:, tg], M_t)
 
-        if cfg.pelvis.enabled and feet:
-            M_p = attitude_moment(R_p, w_pel, np.zeros(3), np.zeros(3), cfg.pelvis.kp, cfg.pelvis.kd, cfg.pelvis.axes)
-            load = np.array([-f_S[4 * k:4 * k + 4, 2].sum() for k in range(len(feet))])
-            w = np.clip(load, 0, None)
-            w = w / w.sum() if w.sum() > 0 else np.full(len(feet), 1.0 / len(feet))
-            tau += pelvis_attitude_torques([J[:3] for J in J_feet], list(w), M_p)
+def pack_joint_torque(refs, out: np.ndarray) -> None:
+    """``References.joint_torque`` (eq. 12's tau_a, N m) into ``out``; zeros when it is None."""
+    if refs.joint_torque is None:
+        out[:] = 0.0
+    else:
+        out[:] = refs.joint_torque
 
-        return Command(tau, z.f_P, z.zmp, z.zmp_raw, f_S, points, f_F_all, zmp_balance, tau_z, qp)
+
+def distribute_qp(cfg: ControllerCfg, f_S: np.ndarray, points: np.ndarray, alpha: int, workspace: QpWorkspace,
+                  f_P: np.ndarray):
+    """``distribute`` (qp) of f_S[:alpha] at points[:alpha] written back into f_S; returns the ``QpResult``, or None
+    without solving after the flight branch (``tick_forces`` left no vertical push in f_P)."""
+    if not f_P[2] < 0.0:
+        return None
+    f, res = distribute(cfg, f_S[:alpha], points[:alpha], workspace)
+    f_S[:alpha] = f
+    return res
+
+
+def snapshot(tau, f_P, zmp_des, zmp_raw, f_S, points, f_F, zmp_balance, alpha, tau_z, beta, qp) -> Command:
+    """A tick's outputs (the tick's buffers, alpha, tau_z, beta, its ``QpResult`` or None) as a ``Command`` of
+    copies, which the next tick does not overwrite."""
+    return Command(tau.copy(), f_P.copy(), zmp_des.copy(), zmp_raw.copy(), f_S[:alpha].copy(), points[:alpha].copy(),
+                   f_F[:beta].copy(), zmp_balance.copy(), float(tau_z), qp)

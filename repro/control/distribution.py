@@ -5,10 +5,18 @@ at the contact points (pointing down when standing), as in the paper's definitio
 f_P := -lambda (Sec. III-A). Positions ``r_S`` may be given relative to the CoM (as printed) or
 in any frame translated from it: the minimum-norm solution of eq. 10 is the same (the row of
 ones makes it invariant to a shift of origin).
+
+``distribute_forces`` (eqs. 10-11) and ``add_yaw_forces`` (eq. 18) are the controller's kernels;
+``distribute_contact_forces`` and ``distribute_yaw_moment`` are their array forms (tests, ``repro verify``).
+``distribution_matrix``, ``moment_matrix`` and ``min_norm_right_inverse`` build the printed matrices
+A_z, B and A^# for the symbolic checks, which compare them and the kernels with CasADi.
 """
 from __future__ import annotations
 
 import numpy as np
+from numpy.linalg import LinAlgError
+
+from repro.jit import njit
 
 
 def distribution_matrix(points: np.ndarray) -> np.ndarray:
@@ -31,18 +39,42 @@ def min_norm_right_inverse(A: np.ndarray) -> np.ndarray:
     return A.T @ np.linalg.inv(A @ A.T)
 
 
-def distribute_contact_forces(f_P: np.ndarray, zmp: np.ndarray, points: np.ndarray) -> np.ndarray:
-    """Desired contact forces f_S (alpha x 3, N) for a desired GAF and ZMP, eqs. 10-11.
+@njit
+def distribute_forces(f_P, zmp, points, alpha, f_S):
+    """Desired contact forces f_S[:alpha] (N, on the ground) for a desired GAF and ZMP, eqs. 10-11, into ``f_S``.
 
     f_zS = A_z^# f_zP [x_P, y_P, 1]^T (eq. 10), and the horizontal GAF components are distributed
     through the same weighting, f_xS = A_z^# f_xP [x_P, y_P, 1]^T, likewise y (eq. 11, where the
-    paper omits A_x, A_y). ``f_P`` is the GAF (force on the ground, N), ``zmp`` the desired ZMP
-    (x_P, y_P) in the frame of ``points`` (m). The forces sum to f_P and their centre of pressure
-    is the ZMP; they are not constrained to be pushing (a corner can be asked to pull).
+    paper omits A_x, A_y): f_Sj = w_j f_P with w = A_z^T (A_z A_z^T)^-1 [x_P, y_P, 1]^T, weights
+    summing to 1. ``f_P`` the GAF (force on the ground, N), ``zmp`` the desired ZMP (x_P, y_P) in the
+    frame of ``points`` (alpha x 2 or more, m). The forces sum to f_P and their centre of pressure is
+    the ZMP; they are not constrained to be pushing (a corner can be asked to pull). The symmetric
+    3 x 3 A_z A_z^T is inverted in closed form (cofactors); LinAlgError when it is singular (the points
+    on one line).
     """
-    A = distribution_matrix(points)
-    w = min_norm_right_inverse(A) @ np.array([zmp[0], zmp[1], 1.0])  # alpha weights summing to 1
-    return np.outer(w, np.asarray(f_P, dtype=float))
+    sxx = sxy = syy = sx = sy = 0.0
+    for j in range(alpha):
+        x, y = points[j, 0], points[j, 1]
+        sxx, sxy, syy, sx, sy = sxx + x * x, sxy + x * y, syy + y * y, sx + x, sy + y
+    c00, c01, c02 = syy * alpha - sy * sy, sx * sy - sxy * alpha, sxy * sy - syy * sx  # cofactors (symmetric)
+    c11, c12, c22 = sxx * alpha - sx * sx, sxy * sx - sxx * sy, sxx * syy - sxy * sxy
+    det = sxx * c00 + sxy * c01 + sx * c02
+    if det == 0.0:
+        raise LinAlgError("Singular matrix")
+    zx, zy = zmp[0], zmp[1]
+    y0, y1, y2 = (c00 * zx + c01 * zy + c02) / det, (c01 * zx + c11 * zy + c12) / det, (c02 * zx + c12 * zy + c22) / det
+    for j in range(alpha):
+        w = points[j, 0] * y0 + points[j, 1] * y1 + y2
+        for a in range(3):
+            f_S[j, a] = w * f_P[a]
+
+
+def distribute_contact_forces(f_P: np.ndarray, zmp: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """``distribute_forces`` on arrays: the alpha x 3 contact forces (N) for the GAF ``f_P`` and ZMP ``zmp``."""
+    p = np.ascontiguousarray(np.asarray(points, dtype=float))
+    f = np.zeros((len(p), 3))
+    distribute_forces(np.asarray(f_P, dtype=float), np.asarray(zmp, dtype=float), p, len(p), f)
+    return f
 
 
 def moment_matrix(points: np.ndarray) -> np.ndarray:
@@ -57,15 +89,31 @@ def moment_matrix(points: np.ndarray) -> np.ndarray:
     return np.column_stack([-p[:, 1], p[:, 0]]).reshape(1, -1)
 
 
-def distribute_yaw_moment(tau_z: float, points: np.ndarray) -> np.ndarray:
-    """Horizontal contact forces (alpha x 2, N) producing the yaw moment tau_z (N m), eq. 18.
+@njit
+def add_yaw_forces(tau_z, points, alpha, cx, cy, f_S):
+    """f_S[:alpha, :2] += B^# tau_z (N), eq. 18: the horizontal contact forces whose yaw moment about (cx, cy) is tau_z.
 
-    f = B^# tau_z with B^# = B^T (B B^T)^-1. The moment is about the origin of ``points``.
-    Callers that want a pure couple (no net horizontal force) pass points relative to their
-    centroid; see ``repro.control.yaw``.
+    B = [-(y_S1 - cy), x_S1 - cx, ..., -(y_Salpha - cy), x_Salpha - cx] (eq. 17 about (cx, cy)), so
+    B^# = B^T (B B^T)^-1 = B^T / sum_j |r_Sj - c|^2. ``tau_z`` in N m, ``points`` (m) x, y.
     """
-    B = moment_matrix(points)
-    return (B.T * (float(tau_z) / float((B @ B.T)[0, 0]))).reshape(-1, 2)
+    bb = 0.0
+    for j in range(alpha):
+        bb += (points[j, 1] - cy) ** 2
+        bb += (points[j, 0] - cx) ** 2
+    s = tau_z / bb
+    for j in range(alpha):
+        f_S[j, 0] += -(points[j, 1] - cy) * s
+        f_S[j, 1] += (points[j, 0] - cx) * s
+
+
+def distribute_yaw_moment(tau_z: float, points: np.ndarray) -> np.ndarray:
+    """Horizontal contact forces (alpha x 2, N) producing the yaw moment tau_z (N m) about the origin of ``points``,
+    eq. 18 (``add_yaw_forces``). Callers that want a pure couple pass points relative to their centroid
+    (``repro.control.yaw``)."""
+    p = np.ascontiguousarray(np.asarray(points, dtype=float))
+    f = np.zeros((len(p), 3))
+    add_yaw_forces(float(tau_z), p, len(p), 0.0, 0.0, f)
+    return f[:, :2].copy()
 
 
 def centre_of_pressure(forces: np.ndarray, points: np.ndarray) -> np.ndarray:

@@ -1,7 +1,61 @@
-"""Rotation helpers: roll-pitch-yaw (Z-Y-X) angles and the rotation-vector error of two frames."""
+"""Rotation and rigid-body helpers: roll-pitch-yaw (Z-Y-X) angles, the rotation-vector error of two frames,
+points of a body. The kernels (``rpy_matrix``, ``rotation_vector_error``, ``body_point``,
+``body_point_velocity``) are what the controller's tick runs; the array functions below them are their
+Python-facing forms for the rest of repro (metrics, plots, passivity, traces).
+"""
 from __future__ import annotations
 
+import math
+
 import numpy as np
+
+from repro.jit import njit
+
+
+@njit
+def dot3(a, b):
+    """a . b of the first three entries of two vectors (or rows)."""
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+@njit
+def rpy_matrix(r, p, y):
+    """R = Rz(yaw) Ry(pitch) Rx(roll) of (roll, pitch, yaw) in rad, its rows as tuples."""
+    cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
+    return ((cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr),
+            (sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr),
+            (-sp, cp * sr, cp * cr))
+
+
+@njit
+def rotation_vector_error(R, D):
+    """World-frame rotation vector e (rad, a 3-tuple) of E = R D^T: the rotation taking D to R.
+
+    ``R`` and ``D`` are rotations given by their rows (3 x 3, or the top-left block of a 4 x 4
+    transform; tuples or arrays). e = angle / (2 sin angle) [E_21 - E_12, E_02 - E_20, E_10 - E_01],
+    angle = acos((tr E - 1) / 2), and half the bracket below 1e-9 rad.
+    """
+    R0, R1, R2 = R[0], R[1], R[2]  # E_ij = R_i . D_j
+    c = min(max((dot3(R0, D[0]) + dot3(R1, D[1]) + dot3(R2, D[2]) - 1.0) / 2.0, -1.0), 1.0)
+    angle = math.acos(c)
+    s = 0.5 if angle < 1e-9 else angle / (2.0 * math.sin(angle))
+    return ((dot3(R2, D[1]) - dot3(R1, D[2])) * s, (dot3(R0, D[2]) - dot3(R2, D[0])) * s,
+            (dot3(R1, D[0]) - dot3(R0, D[1])) * s)
+
+
+@njit
+def body_point(T, c):
+    """World position (m, a 3-tuple) R c + o of the point c (body frame, m) of the body at T (4 x 4)."""
+    return (c[0] * T[0, 0] + c[1] * T[0, 1] + c[2] * T[0, 2] + T[0, 3], c[0] * T[1, 0] + c[1] * T[1, 1] + c[2] * T[1, 2]
+            + T[1, 3], c[0] * T[2, 0] + c[1] * T[2, 1] + c[2] * T[2, 2] + T[2, 3])
+
+
+@njit
+def body_point_velocity(T, V, p):
+    """World velocity (m/s, a 3-tuple) v_o + w x (p - o) of the world point p of the body at T moving with
+    V = [w; v_o] (DART's spatial velocity in the world frame, rad/s and m/s)."""
+    dx, dy, dz = p[0] - T[0, 3], p[1] - T[1, 3], p[2] - T[2, 3]
+    return V[3] + (V[1] * dz - V[2] * dy), V[4] + (V[2] * dx - V[0] * dz), V[5] + (V[0] * dy - V[1] * dx)
 
 
 def rpy_from_matrix(R: np.ndarray) -> np.ndarray:
@@ -11,25 +65,14 @@ def rpy_from_matrix(R: np.ndarray) -> np.ndarray:
 
 
 def matrix_from_rpy(rpy) -> np.ndarray:
-    """R = Rz(yaw) Ry(pitch) Rx(roll)."""
-    r, p, y = rpy
-    cr, sr, cp, sp, cy, sy = np.cos(r), np.sin(r), np.cos(p), np.sin(p), np.cos(y), np.sin(y)
-    return np.array([
-        [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-        [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-        [-sp, cp * sr, cp * cr],
-    ])
+    """R = Rz(yaw) Ry(pitch) Rx(roll) as an array (``rpy_matrix``)."""
+    r, p, y = (float(a) for a in rpy)
+    return np.array(rpy_matrix(r, p, y))
 
 
 def rotation_error(R: np.ndarray, R_des: np.ndarray) -> np.ndarray:
-    """World-frame rotation vector e (rad) of R R_des^T: the rotation taking R_des to R."""
-    E = R @ R_des.T
-    c = np.clip((np.trace(E) - 1.0) / 2.0, -1.0, 1.0)
-    angle = np.arccos(c)
-    v = np.array([E[2, 1] - E[1, 2], E[0, 2] - E[2, 0], E[1, 0] - E[0, 1]])
-    if angle < 1e-9:
-        return v / 2.0
-    return v * (angle / (2.0 * np.sin(angle)))
+    """World-frame rotation vector e (rad) of R R_des^T as an array (``rotation_vector_error``)."""
+    return np.array(rotation_vector_error(np.ascontiguousarray(R, dtype=float), np.ascontiguousarray(R_des, dtype=float)))
 
 
 def quaternion_from_matrix(R: np.ndarray) -> np.ndarray:

@@ -1,14 +1,23 @@
-"""Floating points: task-space PD forces for points not in contact (eqs. 14-15, Sec. III-D)."""
+"""Floating points: task-space PD forces for points not in contact (eqs. 14-15, Sec. III-D), and the swing-sole attitude.
+
+The kernels are ``floating_point_forces`` (eq. 14), ``compensate_gaf`` (eq. 15) and ``sole_attitude_torques``
+(a departure); ``floating_forces`` is eq. 14's array form.
+"""
 from __future__ import annotations
 
 from dataclasses import dataclass
 
 import numpy as np
 
+from repro.control.attitude import attitude_moment
+from repro.jit import njit
+
+ZERO3 = (0.0, 0.0, 0.0)
+
 
 @dataclass
 class FloatingTarget:
-    """Targets for points of one body that is not in contact (a swing foot, later a hand).
+    """Targets for points of one body that is not in contact (a swing foot, a hand).
 
     ``points_local`` (k x 3, m) in the body frame; ``position`` and ``velocity`` (k x 3) the
     world-frame targets r_F,des (m) and r_F,des' (m/s).
@@ -21,22 +30,57 @@ class FloatingTarget:
     flat: bool = False  # also hold the body level with zero yaw (swing sole attitude, a departure)
 
 
-def floating_point_forces(r_F, v_F, r_des, v_des, kp, kd) -> np.ndarray:
-    """f_F of eq. 14 (k x 3, N): -K_PF (r_F - r_F,des) - K_DF (r_F' - r_F,des').
+@njit
+def floating_point_forces(r_F, v_F, r_des, v_des, k, kp, kd, f_F):
+    """f_F of eq. 14 (N, into f_F[:k]): -K_PF (r_F - r_F,des) - K_DF (r_F' - r_F,des') at k floating points.
 
-    ``kp`` (N/m) and ``kd`` (N s/m) are scalars (the paper's equal diagonal) or (x, y, z) 3-vectors.
+    ``r_F`` (m), ``v_F`` (m/s) the points and their velocities, ``r_des``, ``v_des`` their targets
+    (k x 3, world frame); ``kp`` (N/m) and ``kd`` (N s/m) the (x, y, z) diagonals (the paper's are
+    equal, ``repro.control.controller.swing_gains``).
 
     The forces the robot applies at its floating points (the same convention as f_S: mapped to
     torques by tau = J_F^T f_F with J_F the Jacobian relative to the CoM, they act on the point
     like an external force f_F, accelerating it towards the target).
     """
-    return -kp * (np.asarray(r_F) - r_des) - kd * (np.asarray(v_F) - v_des)
+    for j in range(k):
+        for a in range(3):
+            f_F[j, a] = -kp[a] * (r_F[j, a] - r_des[j, a]) - kd[a] * (v_F[j, a] - v_des[j, a])
 
 
-def compensate_gaf(f_P: np.ndarray, f_F: np.ndarray) -> np.ndarray:
-    """Eq. 15: f_P <- f_P - sum_j f_Fj, so the supports still produce the wanted CoM motion.
+@njit
+def compensate_gaf(f_P, f_F, k):
+    """Eq. 15 in place: f_P <- f_P - sum_j f_Fj over f_F[:k], so the supports still produce the wanted CoM motion.
 
     J_F^T f_F relative to the CoM acts like +f_F at the points and -f_F at the CoM; the ground
-    must add the reaction +f_F, i.e. the force on the ground changes by -f_F.
+    must add the reaction +f_F, i.e. the force on the ground changes by -f_F (N).
     """
-    return np.asarray(f_P) - np.asarray(f_F).reshape(-1, 3).sum(axis=0)
+    for a in range(3):
+        s = 0.0
+        for j in range(k):
+            s += f_F[j, a]
+        f_P[a] = f_P[a] - s
+
+
+@njit
+def sole_attitude_torques(tau, T, V, J, joints, kp, kd):
+    """tau[joints] += J_w^T M (N m): the swing sole held level with zero yaw through its ankle joints.
+
+    M = -kp e - kd w (N m, world frame; ``attitude_moment`` against roll = pitch = yaw = 0) of the sole
+    at T (4 x 4) turning at V[:3] (rad/s), J (6 x n) its Jacobian's joint columns ([angular; linear]),
+    ``joints`` the ankle joints' indices; the shank takes the reaction. ``kp`` [N m/rad], ``kd`` [N m s/rad].
+
+    Differs from the paper: eq. 14 controls points only. Off unless the scenario asks for a flat sole
+    (``FloatingTarget.flat``) and ``controller.swing.attitude_kp`` or ``attitude_kd`` is set.
+    """
+    M = attitude_moment(T, V, ZERO3, ZERO3, kp, kd, (1.0, 1.0, 1.0))
+    for t in joints:
+        tau[t] += J[0, t] * M[0] + J[1, t] * M[1] + J[2, t] * M[2]
+
+
+def floating_forces(r_F, v_F, r_des, v_des, kp, kd) -> np.ndarray:
+    """``floating_point_forces`` on arrays (k x 3, N); ``kp``, ``kd`` scalars or (x, y, z)."""
+    arr = [np.ascontiguousarray(np.asarray(x, dtype=float).reshape(-1, 3)) for x in (r_F, v_F, r_des, v_des)]
+    f = np.zeros_like(arr[0])
+    floating_point_forces(*arr, len(f), np.broadcast_to(np.asarray(kp, dtype=float), 3).copy(),
+                          np.broadcast_to(np.asarray(kd, dtype=float), 3).copy(), f)
+    return f

@@ -1,39 +1,17 @@
-"""The compiled loop (``sim.loop: compiled``, issue 9): kinematics, contact and the paper's controller in numba.
+"""The compiled loop (``sim.loop: compiled``): kinematics and contact in numba, around the paper's controller.
 
-The Python modules of ``repro.control``, ``repro.model`` and ``repro.sim`` are the reference;
-this package computes the same quantities, compiled, for the configs it supports, and the tests
-hold it to them (tests/test_compiled_*.py). Every scenario and both distributions run (the QP in
-Python between the tick's two compiled parts); floating points on two bodies or on another body
-than a foot stop the run with a ConfigError when a scenario asks for them.
+The controller's laws are written once, as numba kernels in their layers' modules
+(repro/control/*.py), and composed by one compiled tick (``repro.control.controller.tick_forces`` and
+``tick_torques``) that both loops call: the Python loop with a state sensed from DART
+(``Controller.sense``), this package's loop (``repro.fast.loop``) with the state of its own compiled
+kinematics (``repro.fast.kinematics``) and the corner springs of ``repro.fast.contact``. Every
+scenario and both distributions run here (the QP in Python between the tick's two parts); DART's
+constraint contact and the perturbations that give the controller its own model run in the Python
+loop only (``unsupported_reason``).
 
-numba's on-disk cache (``cache=True``) is keyed on each function's own source file, so a function of
-``loop.py`` that inlined a kernel of ``controller.py`` would keep the old kernel after an edit of
-``controller.py`` alone. The cache therefore lives in a folder named after the SHA-256 of every source
-file of this package: any edit here compiles afresh (``NUMBA_CACHE_DIR``, when set, holds those folders).
+numba's on-disk cache is keyed on the sources of every file with compiled code (``repro.jit``).
 """
-import hashlib as _hashlib
-import os as _os
-from pathlib import Path as _Path
-
-
-def _cache_dir() -> str:
-    here = _Path(__file__).resolve().parent
-    digest = _hashlib.sha256()
-    for f in sorted(here.glob("*.py")):
-        digest.update(f.name.encode() + b"\0" + f.read_bytes())
-    base = _os.environ.get("NUMBA_CACHE_DIR") or str(here / "__pycache__")
-    if _os.environ.get("REPRO_NUMBA_CACHE_KEYED", "1") == "0":  # repro.mutations: it drops the stale entries itself
-        return base
-    return _os.path.join(base, f"numba-{digest.hexdigest()[:16]}")
-
-
-def _use_source_keyed_cache() -> None:
-    import numba
-
-    numba.config.CACHE_DIR = _cache_dir()
-
-
-_use_source_keyed_cache()
+from repro.jit import cache_dir as _cache_dir  # noqa: F401  (sets numba's cache folder before any kernel)
 
 
 def unsupported_reason(cfg) -> str | None:

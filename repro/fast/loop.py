@@ -1,22 +1,22 @@
 """The compiled loop (``sim.loop: compiled``): one run of ``repro.run.python_loop``'s steps, compiled.
 
 Per physics step the Python side reads q and dq from DART, makes one compiled call (``step``:
-the kinematics of ``repro.fast.kinematics``, on a control tick the controller of
-``repro.fast.controller``, on a log tick the row's kinematic entries, then the corner springs,
-the energy book and the generalized forces of ``repro.fast.contact``), and hands the forces to
-DART (``setForces``, ``world.step()``). Per control tick the scenario's references come from
-Python, as in the reference loop (walking's read the last tick's Command, a ``snapshot`` of
-copies). With ``controller.distribution: qp`` a control step is two compiled calls with the QP
-in Python between them: ``step_forces`` up to f_S of eqs. 10-11 and 21, ``distribute`` (daqp),
-``step_torques`` with the QP's f_S for the rest. The trace has the reference loop's
-columns and meanings; its numbers agree with the reference loop's to rounding at first and then
-as two runs of a dynamical system whose floating-point rounding differs
-(tests/test_compiled_loop.py, docs/performance.md).
+the kinematics of ``repro.fast.kinematics``, on a control tick the controller's tick
+(``repro.control.controller.tick_forces`` and ``tick_torques``, the same compiled functions the
+Python loop calls, here on the state of these kinematics), on a log tick the row's kinematic
+entries, then the corner springs, the energy book and the generalized forces of
+``repro.fast.contact``), and hands the forces to DART (``setForces``, ``world.step()``). Per control
+tick the scenario's references come from Python, as in the reference loop (walking's read the last
+tick's Command, a ``snapshot`` of copies). With ``controller.distribution: qp`` a control step is two
+compiled calls with the QP in Python between them: ``step_forces`` up to f_S of eqs. 10-11 and 21,
+``distribute`` (daqp), ``step_torques`` with the QP's f_S for the rest. The trace has the reference
+loop's columns and meanings; its numbers agree with the reference loop's to rounding at first (the
+kinematics and the contact are computed by other code) and then as two runs of a dynamical system
+whose floating-point rounding differs (tests/test_compiled_loop.py, docs/performance.md).
 
-Supported: the paper's controller with either distribution, the corner-spring contact and a
-scenario with floating points (eqs. 14-15, 20) on at most one foot, and the flight branch (no support, eq. 12's
-tau_a): the squat, stand_push, reach, walking, hopping, running (``repro.fast.unsupported_reason``, which
-``load_config`` applies).
+Supported: the paper's controller with either distribution, floating points on up to
+``MAX_FLOATING`` bodies, the flight branch, the corner-spring contact (``repro.fast.unsupported_reason``,
+which ``load_config`` applies).
 """
 from __future__ import annotations
 
@@ -33,8 +33,8 @@ from repro.errors import ConfigError
 from repro.interrupt import STOP
 from repro.loops import FALL_BODIES, LoopResult, controller_failed, fall_reason, non_finite, step_counts, stopped
 from repro.fast import contact as fc
-from repro.fast.controller import (N_PAR, layout, N_REFS, CompiledController, distribute_qp, pack_joint_torque, pack_refs,
-                                   snapshot, tick_forces, tick_torques)
+from repro.control.controller import (MAX_FLOATING, MAX_FLOATING_POINTS, N_FL, N_PAR, N_REFS, Controller, distribute_qp,
+                                      layout, pack_joint_torque, pack_refs, snapshot, tick_forces, tick_torques)
 from repro.fast.kinematics import kinematics, tree_from_skeleton
 from repro.model.robot import SIDES
 from repro.sim import energy
@@ -62,21 +62,22 @@ FLOATS = ("T_pj", "T_cj_inv", "axis", "mass", "com_local",  # the tree (repro.fa
           "T", "J", "V", "com", "com_vel", "J_com",  # its kinematics
           "corners", "centres", "P", "Vc", "P_last", "contact", "anchor", "F",  # the soles and the corner springs
           "book", "damping", "tau0", "dq0", "F0", "push0",  # the energy book (DART's passive joint damping)
-          "r_C", "v_C", "Jc", "T_feet", "J_feet", "V_feet", "R_pel", "w_pel", "R_hat", "w_hat", "J_hat",  # tick's
-          "dq_j", "refs", "flo", "par", "damping_c",  # inputs
-          "tau", "f_P", "zmp_des", "zmp_raw", "zmp_bal", "f_S", "f_F", "points", "work",  # and outputs
+          "r_C", "v_C", "Jc", "T_feet", "J_feet", "R_pel", "w_pel", "R_hat", "w_hat", "J_hat",  # tick's
+          "dq_j", "T_flo", "J_flo", "V_flo", "refs", "flo", "par", "damping_c",  # inputs
+          "tau", "f_P", "zmp_des", "zmp_raw", "zmp_bal", "f_S", "f_F", "r_F", "v_F", "points", "work",  # and outputs
           "row", "gen", "acc", "scalars",  # a row's kinematic entries, the generalized forces, the row's sums
           "tau_a")  # the tick's eq. 12 tau_a (References.joint_torque)
 (F_T_PJ, F_T_CJ_INV, F_AXIS, F_MASS, F_COM_LOCAL, F_T, F_J, F_V, F_COM, F_COM_VEL, F_J_COM, F_CORNERS, F_CENTRES,
  F_P, F_VC, F_P_LAST, F_CONTACT, F_ANCHOR, F_F, F_BOOK, F_DAMPING, F_TAU0, F_DQ0, F_F0, F_PUSH0, F_R_C, F_V_C, F_JC,
- F_T_FEET, F_J_FEET, F_V_FEET, F_R_PEL, F_W_PEL, F_R_HAT, F_W_HAT, F_J_HAT, F_DQ_J, F_REFS, F_FLO, F_PAR, F_DAMPING_C,
- F_TAU, F_F_P, F_ZMP_DES, F_ZMP_RAW, F_ZMP_BAL, F_F_S, F_F_F, F_POINTS, F_WORK, F_ROW, F_GEN, F_ACC,
- F_SCALARS, F_TAU_A) = range(len(FLOATS))
-S_DT, S_DAMPED, S_MU, S_ALPHA, S_TAU_Z = range(5)  # the entries of ``scalars``
-# the tree's, the soles' bodies, the support (its count, then 0 left / 1 right), the floating foot (tick's FL_*),
-# the torso joints, the ankle joints (2 x 3), the HAT body
-INTS = ("parent", "dof", "jtype", "feet", "support", "floating", "torso", "ankles", "hat")
-I_PARENT, I_DOF, I_JTYPE, I_FEET, I_SUPPORT, I_FLOATING, I_TORSO, I_ANKLES, I_HAT = range(len(INTS))
+ F_T_FEET, F_J_FEET, F_R_PEL, F_W_PEL, F_R_HAT, F_W_HAT, F_J_HAT, F_DQ_J, F_T_FLO, F_J_FLO, F_V_FLO, F_REFS, F_FLO, F_PAR,
+ F_DAMPING_C, F_TAU, F_F_P, F_ZMP_DES, F_ZMP_RAW, F_ZMP_BAL, F_F_S, F_F_F, F_R_F, F_V_F, F_POINTS, F_WORK, F_ROW, F_GEN,
+ F_ACC, F_SCALARS, F_TAU_A) = range(len(FLOATS))
+S_DT, S_DAMPED, S_MU, S_ALPHA, S_TAU_Z, S_BETA, N_SCALARS = range(7)  # the entries of ``scalars``
+# the tree's, the soles' bodies, the support (its count, then 0 left / 1 right), the floating bodies (the tick's
+# fl, MAX_FLOATING x N_FL) and their skeleton indices, the torso joints, the HAT body
+INTS = ("parent", "dof", "jtype", "feet", "support", "fl", "fl_body", "torso", "hat")
+I_PARENT, I_DOF, I_JTYPE, I_FEET, I_SUPPORT, I_FL, I_FL_BODY, I_TORSO, I_HAT = range(len(INTS))
+NFP = MAX_FLOATING * MAX_FLOATING_POINTS  # rows of the floating points' buffers
 # The kinematic row of ``row_fill`` in the segments the trace splices the references between: CoM and its velocity;
 # ground force, measured and desired ZMP, HAT roll/pitch/yaw; base position, quaternion, yaw and per foot its sole's
 # centre, roll/pitch/yaw and contact flag; push, then q, dq, tau (3 n) and the QP's pulling and cone counts (2).
@@ -97,6 +98,11 @@ def _v2(a, off, i, n0, n1):
 @numba.njit(cache=True)
 def _v3(a, off, i, n0, n1, n2):
     return a[off[i]:off[i] + n0 * n1 * n2].reshape((n0, n1, n2))
+
+
+@numba.njit(cache=True)
+def _v4(a, off, i, n0, n1, n2, n3):
+    return a[off[i]:off[i] + n0 * n1 * n2 * n3].reshape((n0, n1, n2, n3))
 
 
 @numba.njit(cache=True)
@@ -184,9 +190,10 @@ def row_fill(row, T, V, com, com_vel, q, dq, tau, F, P_last, active, acc, zmp_de
 
 
 @numba.njit(cache=True)
-def controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, hat, r_C, v_C, Jc, T_feet, J_feet, V_feet, R_pel,
-                      w_pel, R_hat, w_hat, J_hat, dq_joints):
-    """The kinematic inputs of ``repro.fast.controller.tick`` (joint columns only) from the kinematics' buffers."""
+def controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, hat, fl, fl_body, r_C, v_C, Jc, T_feet, J_feet, R_pel,
+                      w_pel, R_hat, w_hat, J_hat, dq_joints, T_flo, J_flo, V_flo):
+    """The ``repro.control.controller.State`` of the tick (joint columns only) from the kinematics' buffers; the
+    floating bodies those of fl_body whose fl slot has points."""
     n_base = dq.shape[0] - dq_joints.shape[0]
     for a in range(3):
         r_C[a], v_C[a] = com[a], com_vel[a]
@@ -200,9 +207,19 @@ def controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, hat, r_C, v_C, Jc,
             for b in range(4):
                 T_feet[k, a, b] = T[feet[k], a, b]
         for a in range(6):
-            V_feet[k, a] = V[feet[k], a]
             for j in range(dq_joints.shape[0]):
                 J_feet[k, a, j] = J[feet[k], a, n_base + j]
+    for b in range(fl.shape[0]):
+        if fl[b, 0] == 0:
+            continue
+        i = fl_body[b]
+        for a in range(4):
+            for c in range(4):
+                T_flo[b, a, c] = T[i, a, c]
+        for a in range(6):
+            V_flo[b, a] = V[i, a]
+            for j in range(dq_joints.shape[0]):
+                J_flo[b, a, j] = J[i, a, n_base + j]
     for a in range(6):
         for j in range(dq_joints.shape[0]):
             J_hat[a, j] = J[hat, a, n_base + j]
@@ -223,11 +240,13 @@ def _sense(fb, ib, fo, io, dims, q, dq, control):
     feet = _v1(ib, io, I_FEET, nf)
     fc.corners(T, V, feet, _v3(fb, fo, F_CORNERS, nf, ncf, 3), _v2(fb, fo, F_P, nc, 3), _v2(fb, fo, F_VC, nc, 3))
     if control:
-        controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, ib[io[I_HAT]], _v1(fb, fo, F_R_C, 3),
+        controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, ib[io[I_HAT]], _v2(ib, io, I_FL, MAX_FLOATING, N_FL),
+                          _v1(ib, io, I_FL_BODY, MAX_FLOATING), _v1(fb, fo, F_R_C, 3),
                           _v1(fb, fo, F_V_C, 3), _v2(fb, fo, F_JC, 3, n), _v3(fb, fo, F_T_FEET, nf, 4, 4),
-                          _v3(fb, fo, F_J_FEET, nf, 6, n), _v2(fb, fo, F_V_FEET, nf, 6), _v2(fb, fo, F_R_PEL, 3, 3),
+                          _v3(fb, fo, F_J_FEET, nf, 6, n), _v2(fb, fo, F_R_PEL, 3, 3),
                           _v1(fb, fo, F_W_PEL, 3), _v2(fb, fo, F_R_HAT, 3, 3), _v1(fb, fo, F_W_HAT, 3),
-                          _v2(fb, fo, F_J_HAT, 6, n), _v1(fb, fo, F_DQ_J, n))
+                          _v2(fb, fo, F_J_HAT, 6, n), _v1(fb, fo, F_DQ_J, n), _v3(fb, fo, F_T_FLO, MAX_FLOATING, 4, 4),
+                          _v3(fb, fo, F_J_FLO, MAX_FLOATING, 6, n), _v2(fb, fo, F_V_FLO, MAX_FLOATING, 6))
 
 
 @numba.njit(cache=True)
@@ -238,31 +257,34 @@ def _support(ib, io):
 
 @numba.njit(cache=True)
 def _forces(fb, ib, fo, io, dims):
-    """``repro.fast.controller.tick_forces`` on the block: f_S of eqs. 10-11 and 21, the support points; alpha
-    and tau_z into the scalars."""
-    nf, ncf = dims[3], dims[4]
-    sc = _v1(fb, fo, F_SCALARS, 5)
-    sc[S_ALPHA], sc[S_TAU_Z] = tick_forces(
-        _v1(fb, fo, F_R_C, 3), _v1(fb, fo, F_V_C, 3), _v3(fb, fo, F_T_FEET, nf, 4, 4), _v2(fb, fo, F_V_FEET, nf, 6),
-        _v2(fb, fo, F_R_PEL, 3, 3), _v1(fb, fo, F_W_PEL, 3), _support(ib, io), _v1(ib, io, I_FLOATING, 3),
-        _v1(fb, fo, F_REFS, N_REFS), _v3(fb, fo, F_FLO, 3, ncf, 3), _v3(fb, fo, F_CORNERS, nf, ncf, 3),
+    """``repro.control.controller.tick_forces`` on the block: f_S of eqs. 10-11 and 21, the support points; alpha,
+    tau_z and beta into the scalars."""
+    n, nf, ncf = dims[2], dims[3], dims[4]
+    sc = _v1(fb, fo, F_SCALARS, N_SCALARS)
+    sc[S_ALPHA], sc[S_TAU_Z], sc[S_BETA] = tick_forces(
+        _v1(fb, fo, F_R_C, 3), _v1(fb, fo, F_V_C, 3), _v3(fb, fo, F_T_FEET, nf, 4, 4), _v2(fb, fo, F_R_PEL, 3, 3),
+        _v1(fb, fo, F_W_PEL, 3), _v3(fb, fo, F_T_FLO, MAX_FLOATING, 4, 4), _v2(fb, fo, F_V_FLO, MAX_FLOATING, 6),
+        _support(ib, io), _v2(ib, io, I_FL, MAX_FLOATING, N_FL), _v1(fb, fo, F_REFS, N_REFS),
+        _v4(fb, fo, F_FLO, MAX_FLOATING, 3, MAX_FLOATING_POINTS, 3), _v3(fb, fo, F_CORNERS, nf, ncf, 3),
         _v1(fb, fo, F_PAR, N_PAR), _v1(fb, fo, F_F_P, 3), _v1(fb, fo, F_ZMP_DES, 2), _v1(fb, fo, F_ZMP_RAW, 2),
-        _v1(fb, fo, F_ZMP_BAL, 2), _v2(fb, fo, F_F_S, 2 * ncf, 3), _v2(fb, fo, F_F_F, ncf, 3),
-        _v2(fb, fo, F_POINTS, 2 * ncf, 3), _v2(fb, fo, F_WORK, 6 * ncf, 2))
+        _v1(fb, fo, F_ZMP_BAL, 2), _v2(fb, fo, F_F_S, 2 * ncf, 3), _v2(fb, fo, F_F_F, NFP, 3),
+        _v2(fb, fo, F_R_F, NFP, 3), _v2(fb, fo, F_V_F, NFP, 3), _v2(fb, fo, F_POINTS, 2 * ncf, 3),
+        _v2(fb, fo, F_WORK, 6 * ncf, 2))
 
 
 @numba.njit(cache=True)
 def _torques(fb, ib, fo, io, dims):
-    """``repro.fast.controller.tick_torques`` on the block: tau from the (distributed) f_S."""
+    """``repro.control.controller.tick_torques`` on the block: tau from the (distributed) f_S."""
     n, nf, ncf = dims[2], dims[3], dims[4]
     tick_torques(_v2(fb, fo, F_JC, 3, n), _v3(fb, fo, F_T_FEET, nf, 4, 4), _v3(fb, fo, F_J_FEET, nf, 6, n),
-                 _v2(fb, fo, F_V_FEET, nf, 6), _v2(fb, fo, F_R_PEL, 3, 3), _v1(fb, fo, F_W_PEL, 3),
+                 _v2(fb, fo, F_R_PEL, 3, 3), _v1(fb, fo, F_W_PEL, 3),
                  _v2(fb, fo, F_R_HAT, 3, 3), _v1(fb, fo, F_W_HAT, 3), _v2(fb, fo, F_J_HAT, 6, n),
-                 _v1(fb, fo, F_DQ_J, n), _support(ib, io), _v1(ib, io, I_FLOATING, 3), _v1(fb, fo, F_REFS, N_REFS),
-                 _v3(fb, fo, F_FLO, 3, ncf, 3), _v1(fb, fo, F_TAU_A, n), ncf, _v1(fb, fo, F_PAR, N_PAR),
-                 _v1(fb, fo, F_DAMPING_C, n),
-                 ib[io[I_TORSO]:io[I_TORSO + 1]], _v2(ib, io, I_ANKLES, nf, 3), _v1(fb, fo, F_TAU, n),
-                 _v2(fb, fo, F_F_S, 2 * ncf, 3), _v2(fb, fo, F_F_F, ncf, 3), _v2(fb, fo, F_POINTS, 2 * ncf, 3))
+                 _v1(fb, fo, F_DQ_J, n), _v3(fb, fo, F_T_FLO, MAX_FLOATING, 4, 4),
+                 _v3(fb, fo, F_J_FLO, MAX_FLOATING, 6, n), _v2(fb, fo, F_V_FLO, MAX_FLOATING, 6), _support(ib, io),
+                 _v2(ib, io, I_FL, MAX_FLOATING, N_FL), _v1(fb, fo, F_REFS, N_REFS), _v1(fb, fo, F_TAU_A, n), ncf,
+                 _v1(fb, fo, F_PAR, N_PAR), _v1(fb, fo, F_DAMPING_C, n), ib[io[I_TORSO]:io[I_TORSO + 1]],
+                 _v1(fb, fo, F_TAU, n), _v2(fb, fo, F_F_S, 2 * ncf, 3), _v2(fb, fo, F_F_F, NFP, 3),
+                 _v2(fb, fo, F_R_F, NFP, 3), _v2(fb, fo, F_POINTS, 2 * ncf, 3))
 
 
 @numba.njit(cache=True)
@@ -271,7 +293,7 @@ def _finish(fb, ib, fo, io, dims, q, dq, active, log, push):
     energy book, the generalized forces and the row's sums."""
     nb, nd, n, nf, ncf = dims[0], dims[1], dims[2], dims[3], dims[4]
     nc = nf * ncf
-    sc = _v1(fb, fo, F_SCALARS, 5)
+    sc = _v1(fb, fo, F_SCALARS, N_SCALARS)
     T, J, V = _v3(fb, fo, F_T, nb, 4, 4), _v3(fb, fo, F_J, nb, 6, nd), _v2(fb, fo, F_V, nb, 6)
     feet = _v1(ib, io, I_FEET, nf)
     P, Vc, F = _v2(fb, fo, F_P, nc, 3), _v2(fb, fo, F_VC, nc, 3), _v2(fb, fo, F_F, nc, 3)
@@ -339,8 +361,8 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
 
     skel, world = robot.skel, sim.world
     tree = tree_from_skeleton(skel)
-    ctrl = CompiledController(robot, cfg.controller)
-    corners_, par, damping_c, torso, ankles = ctrl.fixed
+    ctrl = Controller(robot, cfg.controller)
+    corners_, par, damping_c, torso = ctrl.fixed
     feet_ = [robot.feet[s] for s in SIDES]
     nb, nd, n = len(tree.parent), skel.getNumDofs(), robot.n_joints
     nf, ncf = len(feet_), len(feet_[0].corners_local)
@@ -350,13 +372,14 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
               "corners": (nf, ncf, 3), "centres": (nf, 3), "P": (nc, 3), "Vc": (nc, 3), "P_last": (nc, 3),
               "contact": 6, "anchor": (nc, 2), "F": (nc, 3), "book": fc.BOOK_SIZE, "damping": n, "tau0": n,
               "dq0": n, "F0": (nc, 3), "push0": 3, "r_C": 3, "v_C": 3, "Jc": (3, n), "T_feet": (nf, 4, 4),
-              "J_feet": (nf, 6, n), "V_feet": (nf, 6), "R_pel": (3, 3), "w_pel": 3, "R_hat": (3, 3), "w_hat": 3,
-              "J_hat": (6, n), "dq_j": n, "refs": N_REFS, "flo": (3, ncf, 3), "par": N_PAR, "damping_c": n, "tau": n,
-              "f_P": 3, "zmp_des": 2, "zmp_raw": 2, "zmp_bal": 2, "f_S": (2 * ncf, 3), "f_F": (ncf, 3),
-              "points": (2 * ncf, 3), "work": (6 * ncf, 2),
-              "row": ROW_FIXED + 3 * n, "gen": nd, "acc": 7, "scalars": 5, "tau_a": n,
-              "parent": nb, "dof": nb, "jtype": nb, "feet": nf, "support": 1 + nf, "floating": 3, "torso": len(torso),
-              "ankles": (nf, 3), "hat": 1}
+              "J_feet": (nf, 6, n), "R_pel": (3, 3), "w_pel": 3, "R_hat": (3, 3), "w_hat": 3,
+              "J_hat": (6, n), "dq_j": n, "T_flo": (MAX_FLOATING, 4, 4), "J_flo": (MAX_FLOATING, 6, n),
+              "V_flo": (MAX_FLOATING, 6), "refs": N_REFS, "flo": (MAX_FLOATING, 3, MAX_FLOATING_POINTS, 3), "par": N_PAR,
+              "damping_c": n, "tau": n, "f_P": 3, "zmp_des": 2, "zmp_raw": 2, "zmp_bal": 2, "f_S": (2 * ncf, 3),
+              "f_F": (NFP, 3), "r_F": (NFP, 3), "v_F": (NFP, 3), "points": (2 * ncf, 3), "work": (6 * ncf, 2),
+              "row": ROW_FIXED + 3 * n, "gen": nd, "acc": 7, "scalars": N_SCALARS, "tau_a": n,
+              "parent": nb, "dof": nb, "jtype": nb, "feet": nf, "support": 1 + nf, "fl": (MAX_FLOATING, N_FL),
+              "fl_body": MAX_FLOATING, "torso": len(torso), "hat": 1}
     fb = Block(np.float64, [(name, shapes[name]) for name in FLOATS])
     ib = Block(np.int64, [(name, shapes[name]) for name in INTS])
     fb.T_pj[:], fb.T_cj_inv[:], fb.axis[:], fb.mass[:], fb.com_local[:] = (tree.T_pj, tree.T_cj_inv, tree.axis,
@@ -367,15 +390,15 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
     fb.anchor[:] = np.nan
     fb.damping[:] = [skel.getDof(i).getDampingCoefficient() for i in range(nd - n, nd)]
     fb.par[:], fb.damping_c[:] = par, damping_c
-    fb.scalars[:] = cfg.sim.physics_step, float(fb.damping.any()), c.friction, 0.0, 0.0
+    fb.scalars[:] = cfg.sim.physics_step, float(fb.damping.any()), c.friction, 0.0, 0.0, 0.0
     ib.parent[:], ib.dof[:], ib.jtype[:] = tree.parent, tree.dof, tree.jtype
     ib.feet[:] = [f.body.getIndexInSkeleton() for f in feet_]
-    ib.torso[:], ib.ankles[:], ib.hat[:] = torso, ankles, skel.getBodyNode("hat").getIndexInSkeleton()
+    ib.torso[:], ib.hat[:] = torso, skel.getBodyNode("hat").getIndexInSkeleton()
     dims = np.array([nb, nd, n, nf, ncf], dtype=np.int64)
     active = np.zeros(nc, dtype=np.bool_)
     columns = trace_columns(robot.joint_names, list(QP_COLUMNS) + COMMAND_COLUMNS + energy.COLUMNS + list(scenario.extra_columns))
     fall = [(skel.getBodyNode(name).getIndexInSkeleton(), name) for name in FALL_BODIES if skel.getBodyNode(name) is not None]
-    refs_buf, flo, floating, row, book, gen = fb.refs, fb.flo, ib.floating, fb.row, fb.book, fb.gen
+    refs_buf, flo, fl, row, book, gen = fb.refs, fb.flo, ib.fl, fb.row, fb.book, fb.gen
     support = ()
     mass, g = robot.mass, energy.G
     no_push = np.zeros(3)
@@ -411,7 +434,7 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
             act = active.tolist()
             refs = scenario.references(t, {"left": any(act[:ncf]), "right": any(act[ncf:2 * ncf])}, last)
             try:
-                ctrl.pack_floating(refs.floating, floating, flo)
+                ib.fl_body[:len(refs.floating)] = [b.getIndexInSkeleton() for b in ctrl.pack_floating(refs.floating, fl, flo)]
             except ValueError as exc:
                 raise ConfigError(f"{cfg.name}: sim.loop = compiled at t = {t:.3f} s: {exc}") from None
             pack_refs(refs, refs_buf)
@@ -448,7 +471,7 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
         t2 = clock()
         if control and reads_last:  # the Command the next tick's references read
             last = snapshot(fb.tau, fb.f_P, fb.zmp_des, fb.zmp_raw, fb.f_S, fb.points, fb.f_F, fb.zmp_bal,
-                            int(fb.scalars[S_ALPHA]), fb.scalars[S_TAU_Z], floating, qp)
+                            int(fb.scalars[S_ALPHA]), fb.scalars[S_TAU_Z], int(fb.scalars[S_BETA]), qp)
         if log:
             e = float(skel.computeKineticEnergy()) + mass * g * float(fb.com[2])
             r = row.tolist()

@@ -3,7 +3,7 @@
 Defined once here and read by every part that needs the ground's height: both contact backends
 (the corner springs of ``repro.sim.contact`` and ``repro.fast.contact``, DART's box in
 ``repro.sim.dart_contact``), the controller's ZMP height (footnote 2, ``repro.control.gaf`` and
-``repro.fast.controller``), the initial pose (``repro.model.pose.stand``) and the springs'
+``repro.control.controller``), the initial pose (``repro.model.pose.stand``) and the springs'
 potential in ``repro.passivity``.
 """
 GROUND_Z = 0.0  # m, world z of the ground's surface
