@@ -130,19 +130,21 @@ def test_floating_points_on_too_many_bodies_stop_the_compiled_run(tmp_path, monk
 
 
 def test_compiled_loop_runs_the_hands_as_floating_points(tmp_path):
-    """configs/reach_hands.yaml (one sole and both hands floating, beta = 12) in the compiled loop on the corner
-    springs: the hands follow their targets as in the Python loop on DART's contact (the hands' position error
-    over 0.5-2 s, while the swing sole lifts and the hands move to their sinusoids)."""
+    """configs/reach_hands.yaml (one sole and both hands floating, beta = 12) in the compiled loop, on the corner
+    springs (the compiled loop has no DART contact): over 2.5-4 s the hands' targets sweep 0.25 m and the hands
+    follow them within 6 mm (measured 4.4 mm; the Python loop's reference on DART's contact, 1.8 mm). Hands left
+    out of the tick would hang at their initial places, 0.25 m from the targets."""
     cfg = load_config(REPO_ROOT / "configs" / "reach_hands.yaml",
-                      ["sim.loop=compiled", "sim.contact.model=corner_springs", "sim.physics_step=0.0005", "duration=2.0"])
+                      ["sim.loop=compiled", "sim.contact.model=corner_springs", "sim.physics_step=0.0005", "duration=4.0"])
     res = run_config(cfg, tmp_path / "out")
     assert res.status == "ok" and res.meta["loop"] == "compiled"
     d = read_trace(tmp_path / "out" / "trace.csv")
-    e = d[d["t"] >= 0.5]
-    err = max(float(np.abs(e[f"{h}_{a}"] - e[f"{h}_{a}_des"]).max()) for h in ("lhand", "rhand") for a in "xyz")
-    moved = max(float(np.abs(e[f"{h}_{a}_des"] - d[f"{h}_{a}_des"].iloc[0]).max()) for h in ("lhand", "rhand") for a in "xyz")
-    assert moved > 0.02  # m: the targets moved (measured 5 cm)
-    assert err < 0.01  # m; measured 2.1 mm
+    e = d[d["t"] >= 2.5]
+    hands = [f"{h}_{a}" for h in ("lhand", "rhand") for a in "xyz"]
+    moved = max(float(np.abs(e[c + "_des"] - d[c + "_des"].iloc[0]).max()) for c in hands)
+    err = max(float(np.abs(e[c] - e[c + "_des"]).max()) for c in hands)
+    assert moved > 0.2  # m (measured 0.25 m)
+    assert err < 0.006  # m (measured 4.4 mm)
 
 
 def test_another_controller_runs_in_the_python_loop(tmp_path):
