@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 
-import repro.fast  # noqa: F401  (numba's cache folder, keyed on every kernel's source: repro/fast/__init__.py)
+import repro.jit  # noqa: F401  (numba's cache folder, keyed on every kernel's source, before any kernel)
 
 import numba
 import numpy as np

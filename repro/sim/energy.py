@@ -26,7 +26,7 @@ took out 766 J unbooked (docs/walking.md).
 """
 from __future__ import annotations
 
-import repro.fast  # noqa: F401  (numba's cache folder, keyed on every kernel's source: repro/fast/__init__.py)
+import repro.jit  # noqa: F401  (numba's cache folder, keyed on every kernel's source, before any kernel)
 
 import numba
 import numpy as np
