@@ -95,8 +95,11 @@ def test_non_finite_names_what_went_non_finite():
 def test_a_signal_stops_the_run_at_a_control_tick_writes_the_trace_so_far_and_exits_130(tmp_path, sig, loop):
     out = tmp_path / "run"
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    # no push: the robot stands for the 60 s, so the signal (after 2 s of wall) stops a running run, however fast
+    # the loop is (with the config's push it falls at 2.3 s, which a loop at 1.2 x real time reaches first)
     proc = subprocess.Popen([sys.executable, "-m", "repro", "run", str(STAND), "--out", str(out), "--set", "duration=60",
-                             "--set", f"sim.loop={loop}"], stderr=subprocess.PIPE, text=True, env=env, cwd=tmp_path)
+                             "--set", "scenario.push_force=0", "--set", f"sim.loop={loop}"], stderr=subprocess.PIPE,
+                            text=True, env=env, cwd=tmp_path)
     assert proc.stderr.readline().startswith("read ")  # the run is about to start
     time.sleep(2.0)
     proc.send_signal(sig)

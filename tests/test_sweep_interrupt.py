@@ -17,7 +17,7 @@ SQUAT = ROOT / "configs" / "squat.yaml"
 def test_a_signal_to_the_sweeps_process_group_ends_it_in_one_line_with_exit_130(tmp_path, sig):
     out = tmp_path / "sweep"
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
-    proc = subprocess.Popen([sys.executable, "-m", "repro", "sweep", str(SQUAT), "--grid", "duration=30,31",
+    proc = subprocess.Popen([sys.executable, "-m", "repro", "sweep", str(SQUAT), "--grid", "duration=120,121",
                              "--set", "sim.loop=python", "--workers", "2", "--out", str(out)],
                             stderr=subprocess.PIPE, text=True, env=env, cwd=tmp_path, start_new_session=True,
                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))  # as a terminal's job
