@@ -30,6 +30,11 @@ CONFIG_DIR = REPO_ROOT / "configs"
 REFERENCE_PERIOD = 0.01  # s: references keep one row per 10 ms (100 Hz)
 TIME_DECIMALS = 6  # rows are matched on t rounded to 1 us
 MAX_LINES = 10  # mismatching columns listed in a message
+# roll-pitch-yaw angles (rad, each in (-pi, pi]): +pi and -pi are one orientation, so their deviation is taken
+# modulo 2 pi (a sole's yaw of 3.1415 against -3.1415 is 0.0002 rad apart, not 6.28); joint angles q_* are not
+# wrapped (their limits keep them inside (-pi, pi), and a joint that turned a whole revolution has moved)
+ANGLE_COLUMNS = ("torso_roll", "torso_pitch", "torso_yaw", "torso_*_des", "base_yaw", "?foot_roll", "?foot_pitch",
+                 "?foot_yaw")
 
 
 class ReferenceMissing(ReproError):
@@ -197,8 +202,8 @@ def compare(actual: pd.DataFrame, reference: pd.DataFrame, tolerances: list[Tole
             reference_name: str = "the reference", until: float | None = None) -> Comparison:
     """Compare ``actual`` with ``reference`` on the reference's rows with t <= ``until`` (s; all when None).
 
-    Rows are matched on t (to 1 us). Per column, the deviation is max |actual - expected|; NaN
-    matches NaN only. Structural problems: reference rows missing from ``actual`` (e.g. a run
+    Rows are matched on t (to 1 us). Per column, the deviation is max |actual - expected| (for the
+    roll-pitch-yaw columns of ``ANGLE_COLUMNS`` taken modulo 2 pi); NaN matches NaN only. Structural problems: reference rows missing from ``actual`` (e.g. a run
     that fell earlier), a reference that ends before the compared span (``actual``'s rows up to
     ``until``), and columns in one of them only.
     """
@@ -236,7 +241,10 @@ def compare(actual: pd.DataFrame, reference: pd.DataFrame, tolerances: list[Tole
         e = ref[col].to_numpy(dtype=float)
         a = act[col].to_numpy(dtype=float)
         nan_e, nan_a = np.isnan(e), np.isnan(a)
-        d = np.where(nan_e & nan_a, 0.0, np.abs(a - e))
+        diff = a - e
+        if any(fnmatch.fnmatchcase(col, pat) for pat in ANGLE_COLUMNS):
+            diff = np.remainder(diff + np.pi, 2 * np.pi) - np.pi
+        d = np.where(nan_e & nan_a, 0.0, np.abs(diff))
         d[nan_e != nan_a] = np.inf
         if not len(d):
             continue

@@ -129,6 +129,20 @@ def test_nan_matches_only_nan():
     assert not cmp.ok and cmp.worst.column == "swing_x_des" and cmp.worst.t == 0.01
 
 
+def test_an_angle_across_pi_is_one_orientation_and_a_joint_angle_is_not_wrapped():
+    """A sole's yaw of pi - 1e-4 against -pi + 1e-4 rad is 2e-4 rad apart (within the 2 mrad tolerance), not 6.28;
+    a real 0.1 rad difference still fails; a joint angle 2 pi apart is a whole revolution, and fails."""
+    tols = load_tolerances()
+    t = [0.0, 0.01]
+    near = np.pi - 1e-4
+    assert compare(_tiny(t, lfoot_yaw=[0.0, near], torso_pitch_des=[0.0, -near]),
+                   _tiny(t, lfoot_yaw=[0.0, -near], torso_pitch_des=[0.0, near]), tols).ok
+    cmp = compare(_tiny(t, rfoot_roll=[0.0, near]), _tiny(t, rfoot_roll=[0.0, -near + 0.1]), tols)
+    assert not cmp.ok and cmp.worst.deviation == pytest.approx(0.1 + 2e-4)  # across pi: 0.1 + 1e-4 + 1e-4
+    assert not compare(_tiny(t, q_left_knee_pitch=[0.0, 0.3 + 2 * np.pi]), _tiny(t, q_left_knee_pitch=[0.0, 0.3]),
+                       tols).ok
+
+
 def test_a_trace_that_ends_early_is_a_mismatch():
     tols = load_tolerances()
     ref = _tiny([0.0, 0.01, 0.02], com_z=[0.7, 0.7, 0.7])
