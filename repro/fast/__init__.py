@@ -4,7 +4,7 @@ The controller's laws are written once, as numba kernels in their layers' module
 (repro/control/*.py), and composed by one compiled tick (``repro.control.controller.tick_forces`` and
 ``tick_torques``) that both loops call: the Python loop with a state sensed from DART
 (``Controller.sense``), this package's loop (``repro.fast.loop``) with the state of its own compiled
-kinematics (``repro.fast.kinematics``) and the corner springs of ``repro.fast.contact``. Every
+kinematics (``repro.fast.kinematics``) and the corner springs of ``repro.sim.contact``. Every
 scenario and both distributions run here (the QP in Python between the tick's two parts); DART's
 constraint contact and the perturbations that give the controller its own model run in the Python
 loop only (``unsupported_reason``).
