@@ -164,17 +164,19 @@ def test_cop_reachability_matches_the_convex_hull(seed):
 def test_solve_time_is_a_fraction_of_the_control_period():
     """Median over 200 pulling cases: wall time of the whole QP step and daqp's own < 0.2 ms (20 % of 1 ms).
 
-    Each case is solved three times and its cost is the fastest of the three, the estimator of `repro bench`
+    Each case is solved five times and its cost is the fastest of the five, the estimator of `repro bench`
     (docs/qp.md): a single wall-clock sample also measures this shared machine's load and the first call's cold
     caches (one sample per case: medians of 148-153 us, and one failure in a full suite run; the fastest of
-    three: 88 us, daqp's own 42 us).
+    three: 88 us, daqp's own 42 us; in a slow spell of the machine, DART's step at 42 us instead of 17, the
+    fastest of three gave 155-161 us in the trees before and after session 10 alike, and 265 us once in a full
+    suite: five samples, the same bound).
     """
     r = np.random.default_rng(11)
     wall, solver = [], []
     for _ in range(200):
         f_P, zmp = _random_case(r, zmp_scale=1.5, horizontal=200.0)
         f_ref = distribute_contact_forces(f_P, zmp, FEET)
-        runs = [project_contact_forces(f_ref, FEET, CFG, shortcut=False) for _ in range(3)]
+        runs = [project_contact_forces(f_ref, FEET, CFG, shortcut=False) for _ in range(5)]
         wall.append(min(res.wall_s for res in runs))
         solver.append(min(res.solver_s for res in runs))
     assert np.median(solver) < 2e-4 and np.median(wall) < 2e-4
