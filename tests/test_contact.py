@@ -206,3 +206,26 @@ def test_foot_wrenches_through_the_jacobian_move_dart_as_its_external_forces_do(
         after.append(np.asarray(skel.getVelocities()).copy())
     assert np.abs(after[0] - dq0).max() > 0.1
     np.testing.assert_allclose(after[1], after[0], rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_a_floating_points_position_and_velocity_are_darts(seed):
+    """eq. 14 reads r_F and r_F' through ``rotations.body_point`` and ``body_point_velocity`` (v_o + w x (p - o)); at
+    random states of model I they equal DART's point kinematics to 1e-12 (a cross product of the other sign, or the
+    body frame's offset read as a world one, is off by the body's rotation rate times the lever, ~0.1-1 m/s here)."""
+    from repro.control.rotations import body_point, body_point_velocity
+
+    robot = load_robot("model_i")
+    skel = robot.skel
+    rng = np.random.default_rng(seed)
+    skel.setPositions(rng.normal(scale=0.5, size=skel.getNumDofs()))
+    skel.setVelocities(rng.normal(size=skel.getNumDofs()))
+    for name in ("left_foot", "right_shank", "hat"):
+        body = skel.getBodyNode(name)
+        T = np.asarray(body.getTransform().matrix())
+        V = np.asarray(body.getSpatialVelocity(WORLD, WORLD))
+        for c in rng.normal(scale=0.1, size=(4, 3)):
+            p = np.array(body_point(T, c))
+            assert np.allclose(p, T[:3, :3] @ c + T[:3, 3], atol=1e-12)
+            v = np.array(body_point_velocity(T, V, p))
+            assert np.allclose(v, np.asarray(body.getLinearVelocity(c, WORLD, WORLD)), atol=1e-12), name

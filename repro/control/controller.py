@@ -324,7 +324,7 @@ class Controller:
         nc = corners.shape[1]
         self.refs, self.fl = np.zeros(N_REFS), np.zeros((MAX_FLOATING, N_FL), dtype=np.int64)
         self.flo = np.zeros((MAX_FLOATING, 3, MAX_FLOATING_POINTS, 3))
-        self.fl_bodies: list = []  # the floating bodies of the last pack_floating
+        self._bodies: dict = {}  # floating bodies' DART nodes by name, looked up once (``body``)
         self.tau_a = np.zeros(n)
         self.tau, self.f_P, self.zmp_des, self.zmp_raw, self.zmp_balance = (np.zeros(k) for k in (n, 3, 2, 2, 2))
         self.f_S, self.points = np.zeros((MAX_POINTS, 3)), np.zeros((MAX_POINTS, 3))
@@ -352,9 +352,7 @@ class Controller:
         fl[:, FL_JOINTS:] = -1
         bodies = []
         for b, ft in enumerate(floating):
-            body = self.robot.skel.getBodyNode(ft.body_name)
-            if body is None:
-                raise ValueError(f"floating points on {ft.body_name!r}: the model has no such body")
+            body = self.body(ft.body_name)
             k = len(ft.points_local)
             if k > MAX_FLOATING_POINTS:
                 raise ValueError(f"{k} floating points on {ft.body_name}: the controller takes at most "
@@ -368,10 +366,20 @@ class Controller:
             bodies.append(body)
         return bodies
 
+    def body(self, name: str):
+        """The DART body node ``name`` of a floating target, looked up once per run; ValueError when the model has none."""
+        body = self._bodies.get(name)
+        if body is None:
+            body = self.robot.skel.getBodyNode(name)
+            if body is None:
+                raise ValueError(f"floating points on {name!r}: the model has no such body")
+            self._bodies[name] = body
+        return body
+
     def pack(self, refs) -> np.ndarray:
         """The References into the tick's refs, fl, flo and tau_a buffers; returns the support indices."""
         pack_refs(refs, self.refs)
-        self.fl_bodies = self.pack_floating(refs.floating, self.fl, self.flo)
+        self.pack_floating(refs.floating, self.fl, self.flo)
         pack_joint_torque(refs, self.tau_a)
         return self._support[tuple(refs.support)]
 
@@ -390,9 +398,7 @@ class Controller:
         floating = refs.floating if refs is not None else ()
         check_floating_count(floating)
         for b, ft in enumerate(floating):
-            body = r.skel.getBodyNode(ft.body_name)
-            if body is None:
-                raise ValueError(f"floating points on {ft.body_name!r}: the model has no such body")
+            body = self.body(ft.body_name)
             st.T_flo[b], st.J_flo[b] = r.world_transform(body), r.body_jacobian_joints(body)
             st.V_flo[b] = body.getSpatialVelocity(WORLD, WORLD)
         return st
