@@ -15,8 +15,6 @@ interrupted sweep loses only the cells that were running. A cell that raises is 
 """
 from __future__ import annotations
 
-import importlib
-import importlib.util
 import json
 import logging
 import os
@@ -33,6 +31,7 @@ from typing import Any, Callable
 import numpy as np
 import pandas as pd
 
+from repro.assess import assess
 from repro.control.custom import PAPER
 from repro.config import Config
 from repro.studies import Cell
@@ -80,13 +79,6 @@ def generic_metrics(trace: pd.DataFrame, meta: dict) -> dict[str, float]:
     return out
 
 
-def _scenario_metrics_module():
-    """repro.assess when it exists (the claims of each scenario), else None."""
-    if importlib.util.find_spec("repro.assess") is None:
-        return None
-    return importlib.import_module("repro.assess")
-
-
 UNIT_SUFFIX = {"%": "pct", "": "", "1": ""}
 VOLATILE_COLUMNS = ("wall_time_s",)  # differs between identical runs: kept in meta.json, not in results
 
@@ -103,11 +95,8 @@ def metric_column(name: str, unit: str) -> str:
 
 
 def scenario_metrics(trace: pd.DataFrame, meta: dict) -> dict[str, Any]:
-    """The scenario's own numbers from ``repro.metrics.assess`` (when that module exists), and its verdict."""
-    mod = _scenario_metrics_module()
-    if mod is None or not hasattr(mod, "assess"):
-        return {}
-    assessment = mod.assess(trace, meta)
+    """The scenario's own numbers from ``repro.assess.assess``, and its verdict."""
+    assessment = assess(trace, meta)
     out: dict[str, Any] = {metric_column(m.name, m.unit): float(m.value) for m in assessment.metrics}
     for c in VOLATILE_COLUMNS:
         out.pop(c, None)
