@@ -76,7 +76,7 @@ def _switches(stack: ExitStack, gravity_compensation: bool, perturb: str | None)
     import repro.control.custom as custom
     import repro.fast.loop as fast_loop
     import repro.run as runner
-    from repro.control.controller import P_MASS, Controller
+    from repro.control.controller import Controller
 
     if perturb is not None:
         stand = runner.stand
@@ -90,7 +90,7 @@ def _switches(stack: ExitStack, gravity_compensation: bool, perturb: str | None)
         class WithoutGravity(Controller):
             def __init__(self, robot, cfg):
                 super().__init__(robot, cfg)
-                self.fixed[1][P_MASS] = 0.0  # par: the mass of eq. 13's M g (feed-forward is off)
+                self.fixed[1]["mass"] = 0.0  # par: the mass of eq. 13's M g (feed-forward is off)
 
         stack.enter_context(_patched(custom, "Controller", WithoutGravity))  # the Python loop's (make_controller)
         stack.enter_context(_patched(fast_loop, "Controller", WithoutGravity))

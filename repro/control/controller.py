@@ -118,31 +118,39 @@ def joint_damping(robot: Robot, damping) -> np.ndarray:
     return d
 
 
-def layout(**sizes: int) -> tuple[int, ...]:
-    """The start of each named field of a flat vector, in the order given, then the vector's length.
-
-    ``layout(com=3, yaw=1)`` is (0, 3, 4). The compiled functions read the starts as module
-    constants, so one field's size is written once and no offset is counted by hand.
-    """
-    starts, o = [], 0
-    for n in sizes.values():
-        starts.append(o)
-        o += n
-    return (*starts, o)
-
-
-# refs: the References of one tick as a vector (m, m/s, m/s^2, rad, rad/s, rad)
-R_COM, R_VEL, R_ACC, R_RPY, R_RATE, R_YAW, N_REFS = layout(com=3, vel=3, acc=3, rpy=3, rate=3, yaw=1)
-# par: the controller config as a vector (flags 0.0 / 1.0), filled by Controller.__init__
-(P_KP, P_KD, P_MASS, P_FZ_MIN, P_MARGIN, P_ATT_KP, P_ATT_KD, P_PELVIS, P_PEL_KP, P_PEL_KD, P_PEL_AXES,
- P_HEADING, P_YAW_KP, P_YAW_KD, P_FEEDFORWARD, P_SW_KP, P_SW_KD, P_SW_ATT_KP, P_SW_ATT_KD, P_COMPENSATE,
- P_YAW_SWING, N_PAR) = layout(kp=3, kd=3, mass=1, fz_min=1, margin=1, att_kp=1, att_kd=1, pelvis=1, pel_kp=1,
-                              pel_kd=1, pel_axes=3, heading=1, yaw_kp=1, yaw_kd=1, feedforward=1, sw_kp=3, sw_kd=3,
-                              sw_att_kp=1, sw_att_kd=1, compensate=1, yaw_swing=1)
-# floating bodies: per slot (MAX_FLOATING) as ints its point count k (0: slot unused), the flat flag and the three
-# joints of its sole attitude (-1: none); flo (MAX_FLOATING x 3 x MAX_FLOATING_POINTS x 3): its points in the body
-# frame, their targets and target rates (world frame, m, m/s)
-FL_K, FL_FLAT, FL_JOINTS, N_FL = layout(k=1, flat=1, joints=3)
+# The tick's parameters and references are numpy structured records (numba reads them as records:
+# ``par.kp``, ``refs.com``), each field named once here with its unit. The compiled functions take a
+# one-element array of the dtype (a record array costs numba's dispatcher as little as a plain array)
+# and read its element.
+# refs: the References of one tick
+REFS = np.dtype([
+    ("com", np.float64, 3),  # m, CoM reference (NaN axis: not controlled)
+    ("vel", np.float64, 3),  # m/s, its velocity (NaN: not damped)
+    ("acc", np.float64, 3),  # m/s^2, its acceleration (controller.com.feedforward)
+    ("rpy", np.float64, 3),  # rad, torso roll-pitch-yaw of eq. 24 (NaN: eq. 24 off)
+    ("rate", np.float64, 3),  # rad/s, torso rate, world frame
+    ("yaw", np.float64),  # rad, base heading reference of eq. 19
+], align=True)
+# par: the controller config, filled by ``parameters``
+PAR = np.dtype([
+    ("kp", np.float64, 3), ("kd", np.float64, 3),  # N/m, N s/m: eq. 23's K_PC, K_DC (x, y, z)
+    ("mass", np.float64),  # kg, M of eq. 13
+    ("fz_min", np.float64),  # N, eq. 13's lower bound on the GAF's vertical push
+    ("margin", np.float64),  # m, the support polygon shrunk by this (controller.gaf.zmp_margin)
+    ("att_kp", np.float64), ("att_kd", np.float64),  # N m/rad, N m s/rad: eq. 24
+    ("pelvis", np.bool_), ("pel_kp", np.float64), ("pel_kd", np.float64),  # the pelvis hold (departure)
+    ("pel_axes", np.float64, 3),  # 1, its weights of world roll, pitch, yaw
+    ("heading", np.bool_), ("yaw_kp", np.float64), ("yaw_kd", np.float64),  # eq. 19, N m/rad, N m s/rad
+    ("feedforward", np.bool_),  # M r_C,des'' added to eq. 23 (departure)
+    ("sw_kp", np.float64, 3), ("sw_kd", np.float64, 3),  # N/m, N s/m per point: eq. 14's K_PF, K_DF (x, y, z)
+    ("sw_att_kp", np.float64), ("sw_att_kd", np.float64),  # N m/rad, N m s/rad: swing-sole attitude (departure)
+    ("compensate", np.bool_),  # eq. 15
+    ("yaw_swing", np.bool_),  # eq. 20
+], align=True)
+# floating bodies, one record per slot (MAX_FLOATING): its point count k (0: slot unused), whether its sole is
+# held level (flat) and the three joints of that sole attitude (-1: none); flo (MAX_FLOATING x 3 x
+# MAX_FLOATING_POINTS x 3) holds its points in the body frame, their targets and target rates (world, m, m/s)
+FLOATING = np.dtype([("k", np.int64), ("flat", np.bool_), ("joints", np.int64, 3)], align=True)
 MAX_FLOATING = 4  # two soles and two hands (Fig. 4(b): one sole and both hands)
 MAX_FLOATING_POINTS = 4  # points per floating body (a sole's corners, a hand's four points)
 MAX_POINTS = 8  # supporting corners: two soles of 4
@@ -164,38 +172,38 @@ def tick_forces(r_C, v_C, T_feet, R_pel, w_pel, T_flo, V_flo, support, fl, refs,
     (N m, on the robot) and the floating points' count.
 
     Inputs: the ``State`` entries r_C, v_C, T_feet, R_pel, w_pel, T_flo, V_flo; support the indices of the
-    supporting feet (0 left, 1 right) in References.support's order (empty: flight); fl (MAX_FLOATING x N_FL)
-    and flo the floating bodies (FL_*); refs (N_REFS) and par (N_PAR) laid out by the R_* and P_* offsets;
+    supporting feet (0 left, 1 right) in References.support's order (empty: flight); fl (MAX_FLOATING records
+    of FLOATING) and flo the floating bodies; refs and par one-element arrays of REFS and PAR;
     corners (2 x c x 3) the soles' corners in the foot frame.
     Outputs: f_P (3) after truncation, zmp_des, zmp_raw, zmp_balance (2), f_S and points (their first alpha
     = c len(support) rows of MAX_POINTS x 3), f_F, r_F, v_F (the floating points' forces, positions and
     velocities, their first beta rows); work (3 MAX_POINTS x 2) is scratch.
     """
     nc = corners.shape[1]
-    mass = par[P_MASS]
-    com_pd_force(r_C, v_C, refs[R_COM:R_COM + 3], refs[R_VEL:R_VEL + 3], par[P_KP:P_KP + 3], par[P_KD:P_KD + 3],
-                 f_P)  # eq. 23, f_u held in f_P until eq. 13
-    if par[P_FEEDFORWARD] != 0.0:  # departure: M r_C,des'' (NaN -> 0)
+    cfg, ref = par[0], refs[0]  # the records
+    mass = cfg.mass
+    com_pd_force(r_C, v_C, ref.com, ref.vel, cfg.kp, cfg.kd, f_P)  # eq. 23, f_u held in f_P until eq. 13
+    if cfg.feedforward:  # departure: M r_C,des'' (NaN -> 0)
         for a in range(3):
-            f_P[a] = f_P[a] + mass * (0.0 if math.isnan(refs[R_ACC + a]) else refs[R_ACC + a])
+            f_P[a] = f_P[a] + mass * (0.0 if math.isnan(ref.acc[a]) else ref.acc[a])
     f_u = (f_P[0], f_P[1], f_P[2])
-    desired_gaf(f_u, mass, par[P_FZ_MIN], f_P)  # eq. 13
+    desired_gaf(f_u, mass, cfg.fz_min, f_P)  # eq. 13
 
     beta = 0  # eq. 14 at every floating body's points
     for b in range(fl.shape[0]):
-        k = fl[b, FL_K]
+        k = fl[b].k
         for j in range(k):
             p = body_point(T_flo[b], flo[b, 0, j])
             v = body_point_velocity(T_flo[b], V_flo[b], p)
             for a in range(3):
                 r_F[beta + j, a], v_F[beta + j, a] = p[a], v[a]
-        floating_point_forces(r_F[beta:beta + k], v_F[beta:beta + k], flo[b, 1], flo[b, 2], k, par[P_SW_KP:P_SW_KP + 3],
-                              par[P_SW_KD:P_SW_KD + 3], f_F[beta:beta + k])
+        floating_point_forces(r_F[beta:beta + k], v_F[beta:beta + k], flo[b, 1], flo[b, 2], k, cfg.sw_kp, cfg.sw_kd,
+                              f_F[beta:beta + k])
         beta += k
     fb0, fb1, fb2 = f_P[0], f_P[1], f_P[2]  # the balance layer's GAF
-    if par[P_COMPENSATE] != 0.0 and beta > 0:  # eq. 15, its vertical bounded again
+    if cfg.compensate and beta > 0:  # eq. 15, its vertical bounded again
         compensate_gaf(f_P, f_F, beta)
-        bound_vertical(f_P, par[P_FZ_MIN])
+        bound_vertical(f_P, cfg.fz_min)
     compensated = f_P[0] != fb0 or f_P[1] != fb1 or f_P[2] != fb2
 
     alpha = 0  # the supporting corners in the world
@@ -216,7 +224,7 @@ def tick_forces(r_C, v_C, T_feet, R_pel, w_pel, T_flo, V_flo, support, fl, refs,
     # footnote 2: the ZMP of f_P, truncated to the (shrunk) support polygon, f_P recomputed
     hull = work[MAX_POINTS:]
     nh = hull_into(points, alpha, work[:MAX_POINTS], hull)
-    shrink_into(hull, nh, par[P_MARGIN])
+    shrink_into(hull, nh, cfg.margin)
     truncate_gaf(f_P, r_C, hull, nh, GROUND_Z, zmp_raw, zmp_des)
     if compensated:  # the balance layer's ZMP: that of the GAF before eq. 15, truncated
         zb = zmp_of_gaf((fb0, fb1, fb2), r_C, GROUND_Z)
@@ -227,10 +235,9 @@ def tick_forces(r_C, v_C, T_feet, R_pel, w_pel, T_flo, V_flo, support, fl, refs,
     distribute_forces(f_P, zmp_des, points, alpha, f_S)  # eqs. 10-11
 
     tau_z = 0.0  # eqs. 19-20, added as eq. 21's couple
-    if par[P_HEADING] != 0.0:
-        tau_z += heading_moment(math.atan2(R_pel[1, 0], R_pel[0, 0]), refs[R_YAW], w_pel[2], par[P_YAW_KP],
-                                par[P_YAW_KD])
-    if par[P_YAW_SWING] != 0.0 and beta > 0:
+    if cfg.heading:
+        tau_z += heading_moment(math.atan2(R_pel[1, 0], R_pel[0, 0]), ref.yaw, w_pel[2], cfg.yaw_kp, cfg.yaw_kd)
+    if cfg.yaw_swing and beta > 0:
         tau_z += floating_compensation_moment(r_F, f_F, beta, zmp_des)
     if tau_z != 0.0:
         yaw_couple(tau_z, points, alpha, f_S)
@@ -244,30 +251,28 @@ def tick_torques(Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, T_fl
     attitude, tau_a, eq. 24 and the pelvis hold weighted by f_S's vertical loads. nc corners per sole; tau_a (n)
     eq. 12's tau_a (zeros when References.joint_torque is None); damping (n) the diagonal of D; torso the torso
     joints' indices; the rest as ``tick_forces``'s."""
+    cfg, ref = par[0], refs[0]  # the records
     joint_torques(tau, T_feet, J_feet, Jc, support, nc, points, f_S, dq, damping)  # eq. 12
     o = 0
     for b in range(fl.shape[0]):  # tau_F = J_F^T f_F (eq. 14's forces through the points' Jacobian relative to the CoM)
-        k = fl[b, FL_K]
+        k = fl[b].k
         T = T_flo[b]
         for j in range(o, o + k):
             add_point_force(tau, J_flo[b], Jc, r_F[j, 0] - T[0, 3], r_F[j, 1] - T[1, 3], r_F[j, 2] - T[2, 3],
                             f_F[j, 0], f_F[j, 1], f_F[j, 2])
         o += k
-        if k > 0 and fl[b, FL_FLAT] != 0 and (par[P_SW_ATT_KP] > 0 or par[P_SW_ATT_KD] > 0):
-            sole_attitude_torques(tau, T, V_flo[b], J_flo[b], fl[b, FL_JOINTS:FL_JOINTS + 3], par[P_SW_ATT_KP],
-                                  par[P_SW_ATT_KD])
+        if k > 0 and fl[b].flat and (cfg.sw_att_kp > 0 or cfg.sw_att_kd > 0):
+            sole_attitude_torques(tau, T, V_flo[b], J_flo[b], fl[b].joints, cfg.sw_att_kp, cfg.sw_att_kd)
     for i in range(tau.shape[0]):  # eq. 12's tau_a
         tau[i] = tau[i] + tau_a[i]
 
     # eq. 24: torso attitude through the torso joints (a NaN reference: off)
-    if not (math.isnan(refs[R_RPY]) or math.isnan(refs[R_RPY + 1]) or math.isnan(refs[R_RPY + 2])):
-        M = attitude_moment(R_hat, w_hat, refs[R_RPY:R_RPY + 3], refs[R_RATE:R_RATE + 3], par[P_ATT_KP],
-                            par[P_ATT_KD], (1.0, 1.0, 1.0))
+    if not (math.isnan(ref.rpy[0]) or math.isnan(ref.rpy[1]) or math.isnan(ref.rpy[2])):
+        M = attitude_moment(R_hat, w_hat, ref.rpy, ref.rate, cfg.att_kp, cfg.att_kd, (1.0, 1.0, 1.0))
         torso_attitude_torques(tau, J_hat, torso, M)
 
-    if par[P_PELVIS] != 0.0:  # pelvis hold through the supporting legs
-        M = attitude_moment(R_pel, w_pel, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), par[P_PEL_KP], par[P_PEL_KD],
-                            par[P_PEL_AXES:P_PEL_AXES + 3])
+    if cfg.pelvis:  # pelvis hold through the supporting legs
+        M = attitude_moment(R_pel, w_pel, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), cfg.pel_kp, cfg.pel_kd, cfg.pel_axes)
         pelvis_attitude_torques(tau, J_feet, support, f_S, nc, M)
 
 
@@ -285,19 +290,20 @@ def tick(r_C, v_C, Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, T_
 
 
 def parameters(robot: Robot, cfg: ControllerCfg) -> np.ndarray:
-    """The tick's ``par`` (N_PAR, the P_* layout) of a controller config for a robot of ``robot.mass`` kg."""
-    c = cfg.com
-    par = np.zeros(N_PAR)
-    par[P_KP:P_KP + 3], par[P_KD:P_KD + 3] = (c.kp_xy, c.kp_xy, c.kp_z), (c.kd_xy, c.kd_xy, c.kd_z)
-    par[[P_MASS, P_FZ_MIN, P_MARGIN]] = robot.mass, cfg.gaf.fz_min, cfg.gaf.zmp_margin
-    par[[P_ATT_KP, P_ATT_KD]] = cfg.attitude.kp, cfg.attitude.kd
-    par[[P_PELVIS, P_PEL_KP, P_PEL_KD]] = cfg.pelvis.enabled, cfg.pelvis.kp, cfg.pelvis.kd
-    par[P_PEL_AXES:P_PEL_AXES + 3] = cfg.pelvis.axes
-    par[[P_HEADING, P_YAW_KP, P_YAW_KD, P_FEEDFORWARD]] = cfg.yaw.heading, cfg.yaw.kp, cfg.yaw.kd, c.feedforward
-    par[P_SW_KP:P_SW_KP + 3], par[P_SW_KD:P_SW_KD + 3] = swing_gains(cfg.swing)  # eq. 14, scalars broadcast
-    s = cfg.swing
-    par[[P_SW_ATT_KP, P_SW_ATT_KD, P_COMPENSATE, P_YAW_SWING]] = (s.attitude_kp, s.attitude_kd, s.compensate,
-                                                                   cfg.yaw.compensate_swing)
+    """The tick's ``par`` (a one-element PAR array) of a controller config for a robot of ``robot.mass`` kg."""
+    c, s = cfg.com, cfg.swing
+    par = np.zeros(1, dtype=PAR)
+    p = par[0]
+    p["kp"], p["kd"] = (c.kp_xy, c.kp_xy, c.kp_z), (c.kd_xy, c.kd_xy, c.kd_z)
+    p["mass"], p["fz_min"], p["margin"] = robot.mass, cfg.gaf.fz_min, cfg.gaf.zmp_margin
+    p["att_kp"], p["att_kd"] = cfg.attitude.kp, cfg.attitude.kd
+    p["pelvis"], p["pel_kp"], p["pel_kd"], p["pel_axes"] = (cfg.pelvis.enabled, cfg.pelvis.kp, cfg.pelvis.kd,
+                                                            cfg.pelvis.axes)
+    p["heading"], p["yaw_kp"], p["yaw_kd"], p["yaw_swing"] = (cfg.yaw.heading, cfg.yaw.kp, cfg.yaw.kd,
+                                                              cfg.yaw.compensate_swing)
+    p["feedforward"] = c.feedforward
+    p["sw_kp"], p["sw_kd"] = swing_gains(cfg.swing)  # eq. 14, scalars broadcast
+    p["sw_att_kp"], p["sw_att_kd"], p["compensate"] = s.attitude_kp, s.attitude_kd, s.compensate
     return par
 
 
@@ -322,7 +328,7 @@ class Controller:
         self._support = {s: np.array([SIDES.index(x) for x in s], dtype=np.int64)
                          for s in (("left", "right"), ("right", "left"), ("left",), ("right",), ())}
         nc = corners.shape[1]
-        self.refs, self.fl = np.zeros(N_REFS), np.zeros((MAX_FLOATING, N_FL), dtype=np.int64)
+        self.refs, self.fl = np.zeros(1, dtype=REFS), np.zeros(MAX_FLOATING, dtype=FLOATING)
         self.flo = np.zeros((MAX_FLOATING, 3, MAX_FLOATING_POINTS, 3))
         self._bodies: dict = {}  # floating bodies' DART nodes by name, looked up once (``body``)
         self.tau_a = np.zeros(n)
@@ -342,14 +348,14 @@ class Controller:
                            np.zeros((MAX_FLOATING, 4, 4)), np.zeros((MAX_FLOATING, 6, n)), np.zeros((MAX_FLOATING, 6)))
 
     def pack_floating(self, floating: list[FloatingTarget], fl: np.ndarray, flo: np.ndarray) -> list:
-        """refs.floating into the tick's fl (FL_*) and flo; returns the floating bodies (DART body nodes), in order.
+        """refs.floating into the tick's fl (FLOATING records) and flo; returns the floating bodies (DART body nodes), in order.
 
         ValueError for more than MAX_FLOATING bodies or MAX_FLOATING_POINTS points on one, an unknown body,
         or a flat body that is not a foot (the sole attitude acts through the ankle joints).
         """
         check_floating_count(floating)
         fl[:] = 0
-        fl[:, FL_JOINTS:] = -1
+        fl["joints"] = -1
         bodies = []
         for b, ft in enumerate(floating):
             body = self.body(ft.body_name)
@@ -358,11 +364,11 @@ class Controller:
                 raise ValueError(f"{k} floating points on {ft.body_name}: the controller takes at most "
                                  f"{MAX_FLOATING_POINTS} per body")
             flo[b, 0, :k], flo[b, 1, :k], flo[b, 2, :k] = ft.points_local, ft.position, ft.velocity
-            fl[b, FL_K], fl[b, FL_FLAT] = k, ft.flat
+            fl["k"][b], fl["flat"][b] = k, ft.flat
             if ft.flat:
                 if ft.body_name not in self.ankles:
                     raise ValueError(f"a flat floating body {ft.body_name}: only a foot's sole attitude is held")
-                fl[b, FL_JOINTS:] = self.ankles[ft.body_name]
+                fl["joints"][b] = self.ankles[ft.body_name]
             bodies.append(body)
         return bodies
 
@@ -441,10 +447,11 @@ def check_floating_count(floating) -> None:
 
 
 def pack_refs(refs, out: np.ndarray) -> None:
-    """A tick's ``References`` (CoM, its velocity and acceleration, torso rpy and rate, yaw) into ``out`` (R_*)."""
-    out[R_COM:R_COM + 3], out[R_VEL:R_VEL + 3] = refs.com, refs.com_velocity
-    out[R_ACC:R_ACC + 3], out[R_RPY:R_RPY + 3] = refs.com_acceleration, refs.torso_rpy
-    out[R_RATE:R_RATE + 3], out[R_YAW] = refs.torso_rate, refs.yaw
+    """A tick's ``References`` (CoM, its velocity and acceleration, torso rpy and rate, yaw) into ``out`` (a one-element
+    REFS array)."""
+    r = out[0]
+    r["com"], r["vel"], r["acc"] = refs.com, refs.com_velocity, refs.com_acceleration
+    r["rpy"], r["rate"], r["yaw"] = refs.torso_rpy, refs.torso_rate, refs.yaw
 
 
 def pack_joint_torque(refs, out: np.ndarray) -> None:

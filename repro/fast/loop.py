@@ -31,7 +31,7 @@ from repro.control.qp import TRACE_COLUMNS as QP_COLUMNS, qp_columns
 from repro.errors import ConfigError
 from repro.interrupt import STOP
 from repro.loops import FALL_BODIES, LoopResult, controller_failed, fall_reason, non_finite, step_counts, stopped
-from repro.control.controller import (MAX_FLOATING, MAX_FLOATING_POINTS, N_FL, N_PAR, N_REFS, Controller, distribute_qp,
+from repro.control.controller import (FLOATING, MAX_FLOATING, MAX_FLOATING_POINTS, REFS, Controller, distribute_qp,
                                       pack_joint_torque, pack_refs, snapshot, tick_forces, tick_torques)
 from repro.fast.kinematics import kinematics, tree_from_skeleton
 from repro.model.robot import SIDES
@@ -62,20 +62,22 @@ FLOATS = ("T_pj", "T_cj_inv", "axis", "mass", "com_local",  # the tree (repro.fa
           "corners", "centres", "P", "Vc", "P_last", "contact", "anchor", "F",  # the soles and the corner springs
           "book", "damping", "tau0", "dq0", "F0", "push0",  # the energy book (DART's passive joint damping)
           "r_C", "v_C", "Jc", "T_feet", "J_feet", "R_pel", "w_pel", "R_hat", "w_hat", "J_hat",  # tick's
-          "dq_j", "T_flo", "J_flo", "V_flo", "refs", "flo", "par", "damping_c",  # inputs
+          "dq_j", "T_flo", "J_flo", "V_flo", "flo", "damping_c",  # inputs
           "tau", "f_P", "zmp_des", "zmp_raw", "zmp_bal", "f_S", "f_F", "r_F", "v_F", "points", "work",  # and outputs
           "row", "gen", "acc", "scalars",  # a row's kinematic entries, the generalized forces, the row's sums
           "tau_a")  # the tick's eq. 12 tau_a (References.joint_torque)
 (F_T_PJ, F_T_CJ_INV, F_AXIS, F_MASS, F_COM_LOCAL, F_T, F_J, F_V, F_COM, F_COM_VEL, F_J_COM, F_CORNERS, F_CENTRES,
  F_P, F_VC, F_P_LAST, F_CONTACT, F_ANCHOR, F_F, F_BOOK, F_DAMPING, F_TAU0, F_DQ0, F_F0, F_PUSH0, F_R_C, F_V_C, F_JC,
- F_T_FEET, F_J_FEET, F_R_PEL, F_W_PEL, F_R_HAT, F_W_HAT, F_J_HAT, F_DQ_J, F_T_FLO, F_J_FLO, F_V_FLO, F_REFS, F_FLO, F_PAR,
+ F_T_FEET, F_J_FEET, F_R_PEL, F_W_PEL, F_R_HAT, F_W_HAT, F_J_HAT, F_DQ_J, F_T_FLO, F_J_FLO, F_V_FLO, F_FLO,
  F_DAMPING_C, F_TAU, F_F_P, F_ZMP_DES, F_ZMP_RAW, F_ZMP_BAL, F_F_S, F_F_F, F_R_F, F_V_F, F_POINTS, F_WORK, F_ROW, F_GEN,
  F_ACC, F_SCALARS, F_TAU_A) = range(len(FLOATS))
 S_DT, S_DAMPED, S_MU, S_ALPHA, S_TAU_Z, S_BETA, N_SCALARS = range(7)  # the entries of ``scalars``
-# the tree's, the soles' bodies, the support (its count, then 0 left / 1 right), the floating bodies (the tick's
-# fl, MAX_FLOATING x N_FL) and their skeleton indices, the torso joints, the HAT body
-INTS = ("parent", "dof", "jtype", "feet", "support", "fl", "fl_body", "torso", "hat")
-I_PARENT, I_DOF, I_JTYPE, I_FEET, I_SUPPORT, I_FL, I_FL_BODY, I_TORSO, I_HAT = range(len(INTS))
+# the tree's, the soles' bodies, the support (its count, then 0 left / 1 right), the floating bodies' skeleton
+# indices, the torso joints, the HAT body
+INTS = ("parent", "dof", "jtype", "feet", "support", "fl_body", "torso", "hat")
+I_PARENT, I_DOF, I_JTYPE, I_FEET, I_SUPPORT, I_FL_BODY, I_TORSO, I_HAT = range(len(INTS))
+# The tick's named records go beside the blocks (repro.control.controller): refs (REFS), par (PAR) and fl
+# (MAX_FLOATING FLOATING records), so that a call takes (fb, ib, fo, io, dims, refs, par, fl, ...).
 NFP = MAX_FLOATING * MAX_FLOATING_POINTS  # rows of the floating points' buffers
 
 
@@ -120,7 +122,7 @@ def controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, hat, fl, fl_body, 
             for j in range(dq_joints.shape[0]):
                 J_feet[k, a, j] = J[feet[k], a, n_base + j]
     for b in range(fl.shape[0]):
-        if fl[b, 0] == 0:
+        if fl[b].k == 0:
             continue
         i = fl_body[b]
         for a in range(4):
@@ -138,7 +140,7 @@ def controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, hat, fl, fl_body, 
 
 
 @numba.njit(cache=True)
-def _sense(fb, ib, fo, io, dims, q, dq, control):
+def _sense(fb, ib, fo, io, dims, fl, q, dq, control):
     """The kinematics of (q, dq), the sole corners and, on a control tick, the controller's inputs."""
     nb, nd, n, nf, ncf = dims[0], dims[1], dims[2], dims[3], dims[4]
     nc = nf * ncf
@@ -150,7 +152,7 @@ def _sense(fb, ib, fo, io, dims, q, dq, control):
     feet = _v1(ib, io, I_FEET, nf)
     cs.corners(T, V, feet, _v3(fb, fo, F_CORNERS, nf, ncf, 3), _v2(fb, fo, F_P, nc, 3), _v2(fb, fo, F_VC, nc, 3))
     if control:
-        controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, ib[io[I_HAT]], _v2(ib, io, I_FL, MAX_FLOATING, N_FL),
+        controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, ib[io[I_HAT]], fl,
                           _v1(ib, io, I_FL_BODY, MAX_FLOATING), _v1(fb, fo, F_R_C, 3),
                           _v1(fb, fo, F_V_C, 3), _v2(fb, fo, F_JC, 3, n), _v3(fb, fo, F_T_FEET, nf, 4, 4),
                           _v3(fb, fo, F_J_FEET, nf, 6, n), _v2(fb, fo, F_R_PEL, 3, 3),
@@ -166,7 +168,7 @@ def _support(ib, io):
 
 
 @numba.njit(cache=True)
-def _forces(fb, ib, fo, io, dims):
+def _forces(fb, ib, fo, io, dims, refs, par, fl):
     """``repro.control.controller.tick_forces`` on the block: f_S of eqs. 10-11 and 21, the support points; alpha,
     tau_z and beta into the scalars."""
     n, nf, ncf = dims[2], dims[3], dims[4]
@@ -174,16 +176,16 @@ def _forces(fb, ib, fo, io, dims):
     sc[S_ALPHA], sc[S_TAU_Z], sc[S_BETA] = tick_forces(
         _v1(fb, fo, F_R_C, 3), _v1(fb, fo, F_V_C, 3), _v3(fb, fo, F_T_FEET, nf, 4, 4), _v2(fb, fo, F_R_PEL, 3, 3),
         _v1(fb, fo, F_W_PEL, 3), _v3(fb, fo, F_T_FLO, MAX_FLOATING, 4, 4), _v2(fb, fo, F_V_FLO, MAX_FLOATING, 6),
-        _support(ib, io), _v2(ib, io, I_FL, MAX_FLOATING, N_FL), _v1(fb, fo, F_REFS, N_REFS),
+        _support(ib, io), fl, refs,
         _v4(fb, fo, F_FLO, MAX_FLOATING, 3, MAX_FLOATING_POINTS, 3), _v3(fb, fo, F_CORNERS, nf, ncf, 3),
-        _v1(fb, fo, F_PAR, N_PAR), _v1(fb, fo, F_F_P, 3), _v1(fb, fo, F_ZMP_DES, 2), _v1(fb, fo, F_ZMP_RAW, 2),
+        par, _v1(fb, fo, F_F_P, 3), _v1(fb, fo, F_ZMP_DES, 2), _v1(fb, fo, F_ZMP_RAW, 2),
         _v1(fb, fo, F_ZMP_BAL, 2), _v2(fb, fo, F_F_S, 2 * ncf, 3), _v2(fb, fo, F_F_F, NFP, 3),
         _v2(fb, fo, F_R_F, NFP, 3), _v2(fb, fo, F_V_F, NFP, 3), _v2(fb, fo, F_POINTS, 2 * ncf, 3),
         _v2(fb, fo, F_WORK, 6 * ncf, 2))
 
 
 @numba.njit(cache=True)
-def _torques(fb, ib, fo, io, dims):
+def _torques(fb, ib, fo, io, dims, refs, par, fl):
     """``repro.control.controller.tick_torques`` on the block: tau from the (distributed) f_S."""
     n, nf, ncf = dims[2], dims[3], dims[4]
     tick_torques(_v2(fb, fo, F_JC, 3, n), _v3(fb, fo, F_T_FEET, nf, 4, 4), _v3(fb, fo, F_J_FEET, nf, 6, n),
@@ -191,8 +193,8 @@ def _torques(fb, ib, fo, io, dims):
                  _v2(fb, fo, F_R_HAT, 3, 3), _v1(fb, fo, F_W_HAT, 3), _v2(fb, fo, F_J_HAT, 6, n),
                  _v1(fb, fo, F_DQ_J, n), _v3(fb, fo, F_T_FLO, MAX_FLOATING, 4, 4),
                  _v3(fb, fo, F_J_FLO, MAX_FLOATING, 6, n), _v2(fb, fo, F_V_FLO, MAX_FLOATING, 6), _support(ib, io),
-                 _v2(ib, io, I_FL, MAX_FLOATING, N_FL), _v1(fb, fo, F_REFS, N_REFS), _v1(fb, fo, F_TAU_A, n), ncf,
-                 _v1(fb, fo, F_PAR, N_PAR), _v1(fb, fo, F_DAMPING_C, n), ib[io[I_TORSO]:io[I_TORSO + 1]],
+                 fl, refs, _v1(fb, fo, F_TAU_A, n), ncf,
+                 par, _v1(fb, fo, F_DAMPING_C, n), ib[io[I_TORSO]:io[I_TORSO + 1]],
                  _v1(fb, fo, F_TAU, n), _v2(fb, fo, F_F_S, 2 * ncf, 3), _v2(fb, fo, F_F_F, NFP, 3),
                  _v2(fb, fo, F_R_F, NFP, 3), _v2(fb, fo, F_POINTS, 2 * ncf, 3))
 
@@ -228,35 +230,35 @@ def _finish(fb, ib, fo, io, dims, q, dq, active, log, push):
 
 
 @numba.njit(cache=True)
-def step(fb, ib, fo, io, dims, q, dq, active, control, log, push):
+def step(fb, ib, fo, io, dims, refs, par, fl, q, dq, active, control, log, push):
     """One physics step's compiled work, before ``world.step()``: the kinematics of (q, dq), the
     controller on a control tick (its references already in the refs buffer; eq. 10's distribution),
     the kinematic part of a trace row on a log tick, then the corner forces, the energy book and the
     generalized forces.
 
     ``fb`` / ``ib`` the float / int blocks with offsets ``fo`` / ``io`` (the F_* / I_* orders);
-    ``dims`` = (bodies, dofs, joints, feet, corners per foot).
+    ``dims`` = (bodies, dofs, joints, feet, corners per foot); ``refs``, ``par``, ``fl`` the tick's records.
     """
-    _sense(fb, ib, fo, io, dims, q, dq, control)
+    _sense(fb, ib, fo, io, dims, fl, q, dq, control)
     if control:
-        _forces(fb, ib, fo, io, dims)
-        _torques(fb, ib, fo, io, dims)
+        _forces(fb, ib, fo, io, dims, refs, par, fl)
+        _torques(fb, ib, fo, io, dims, refs, par, fl)
     _finish(fb, ib, fo, io, dims, q, dq, active, log, push)
 
 
 @numba.njit(cache=True)
-def step_forces(fb, ib, fo, io, dims, q, dq):
+def step_forces(fb, ib, fo, io, dims, refs, par, fl, q, dq):
     """A control step with the QP, first part: ``step`` up to f_S of eqs. 10-11 and 21; returns alpha."""
-    _sense(fb, ib, fo, io, dims, q, dq, True)
-    _forces(fb, ib, fo, io, dims)
+    _sense(fb, ib, fo, io, dims, fl, q, dq, True)
+    _forces(fb, ib, fo, io, dims, refs, par, fl)
     return int(fb[fo[F_SCALARS] + S_ALPHA])
 
 
 @numba.njit(cache=True)
-def step_torques(fb, ib, fo, io, dims, q, dq, active, log, push):
+def step_torques(fb, ib, fo, io, dims, refs, par, fl, q, dq, active, log, push):
     """A control step with the QP, second part, the QP's f_S in the block: tau (eqs. 12, 24, the pelvis hold),
     then the rest of ``step``."""
-    _torques(fb, ib, fo, io, dims)
+    _torques(fb, ib, fo, io, dims, refs, par, fl)
     _finish(fb, ib, fo, io, dims, q, dq, active, log, push)
 
 
@@ -267,13 +269,13 @@ def step_torques(fb, ib, fo, io, dims, q, dq, active, log, push):
 # ``finish_only`` (the row, the corner springs, the energy book, the generalized forces with the applied torques).
 # The steps between ticks hold the applied torques (``step`` with ``control`` False reads the same buffer).
 @numba.njit(cache=True)
-def torques_only(fb, ib, fo, io, dims):
+def torques_only(fb, ib, fo, io, dims, refs, par, fl):
     """``_torques``: tau from the block's f_S, into the block's tau."""
-    _torques(fb, ib, fo, io, dims)
+    _torques(fb, ib, fo, io, dims, refs, par, fl)
 
 
 @numba.njit(cache=True)
-def finish_only(fb, ib, fo, io, dims, q, dq, active, log, push):
+def finish_only(fb, ib, fo, io, dims, refs, par, fl, q, dq, active, log, push):
     """``_finish``: the rest of the physics step, with the block's (applied) tau."""
     _finish(fb, ib, fo, io, dims, q, dq, active, log, push)
 
@@ -313,11 +315,11 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
               "dq0": n, "F0": (nc, 3), "push0": 3, "r_C": 3, "v_C": 3, "Jc": (3, n), "T_feet": (nf, 4, 4),
               "J_feet": (nf, 6, n), "R_pel": (3, 3), "w_pel": 3, "R_hat": (3, 3), "w_hat": 3,
               "J_hat": (6, n), "dq_j": n, "T_flo": (MAX_FLOATING, 4, 4), "J_flo": (MAX_FLOATING, 6, n),
-              "V_flo": (MAX_FLOATING, 6), "refs": N_REFS, "flo": (MAX_FLOATING, 3, MAX_FLOATING_POINTS, 3), "par": N_PAR,
+              "V_flo": (MAX_FLOATING, 6), "flo": (MAX_FLOATING, 3, MAX_FLOATING_POINTS, 3),
               "damping_c": n, "tau": n, "f_P": 3, "zmp_des": 2, "zmp_raw": 2, "zmp_bal": 2, "f_S": (2 * ncf, 3),
               "f_F": (NFP, 3), "r_F": (NFP, 3), "v_F": (NFP, 3), "points": (2 * ncf, 3), "work": (6 * ncf, 2),
               "row": ROW_FIXED + 3 * n, "gen": nd, "acc": ACC_SIZE, "scalars": N_SCALARS, "tau_a": n,
-              "parent": nb, "dof": nb, "jtype": nb, "feet": nf, "support": 1 + nf, "fl": (MAX_FLOATING, N_FL),
+              "parent": nb, "dof": nb, "jtype": nb, "feet": nf, "support": 1 + nf,
               "fl_body": MAX_FLOATING, "torso": len(torso), "hat": 1}
     fb = Block(np.float64, [(name, shapes[name]) for name in FLOATS])
     ib = Block(np.int64, [(name, shapes[name]) for name in INTS])
@@ -328,7 +330,7 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
     fb.contact[:] = GROUND_Z, c.stiffness, c.damping, c.tangential_stiffness, c.tangential_damping, c.friction
     fb.anchor[:] = np.nan
     fb.damping[:] = [skel.getDof(i).getDampingCoefficient() for i in range(nd - n, nd)]
-    fb.par[:], fb.damping_c[:] = par, damping_c
+    fb.damping_c[:] = damping_c
     fb.scalars[:] = cfg.sim.physics_step, float(fb.damping.any()), c.friction, 0.0, 0.0, 0.0
     ib.parent[:], ib.dof[:], ib.jtype[:] = tree.parent, tree.dof, tree.jtype
     ib.feet[:] = [f.body.getIndexInSkeleton() for f in feet_]
@@ -337,14 +339,15 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
     active = np.zeros(nc, dtype=np.bool_)
     columns = trace_columns(robot.joint_names, list(QP_COLUMNS) + COMMAND_COLUMNS + energy.COLUMNS + list(scenario.extra_columns))
     fall = [(skel.getBodyNode(name).getIndexInSkeleton(), name) for name in FALL_BODIES if skel.getBodyNode(name) is not None]
-    refs_buf, flo, fl, row, book, gen = fb.refs, fb.flo, ib.fl, fb.row, fb.book, fb.gen
+    refs_buf, fl = np.zeros(1, dtype=REFS), np.zeros(MAX_FLOATING, dtype=FLOATING)
+    flo, row, book, gen = fb.flo, fb.row, fb.book, fb.gen
     support = ()
     mass, g = robot.mass, energy.G
     no_push = np.zeros(3)
     with_qp, reads_last = cfg.controller.distribution == "qp", scenario.reads_last_command
     shaped = perturbation is not None and perturbation.shapes_torques
 
-    blocks = fb.data, ib.data, fb.offsets, ib.offsets, dims
+    blocks = fb.data, ib.data, fb.offsets, ib.offsets, dims, refs_buf, par, fl
     q, dq = np.asarray(skel.getPositions()), np.asarray(skel.getVelocities())
     step(*blocks, q, dq, active, False, False, no_push)  # the contact state before the first step (the
     # reference loop's first evaluate)
