@@ -99,6 +99,7 @@ class DartContact:
         self._last_mask = np.zeros((len(self.feet), 4), dtype=bool)  # its corner flags then
         self.held_steps = 0  # foot-steps whose flags CONTACT_HOLD kept (a count for docs/model_ii.md)
         self._latest: ContactState | None = None  # None until the first step
+        self._owners = self._shape_owners()
 
     def _detect(self):
         """The contacts of the current configuration without stepping (forces zero)."""
@@ -107,31 +108,61 @@ class DartContact:
         solver.getCollisionGroup().collide(solver.getCollisionOption(), result)
         return result
 
+    def _shape_owners(self) -> dict:
+        """id of each collision shape node -> (foot index or None, body name, whether it is the ground's).
+
+        The nodes are kept (``self._shape_nodes``), so dartpy hands back the same Python objects for them from a
+        contact's ``getShapeFrame()``: 0.25 us a call, where a new wrapper and its ``getName()`` cost 13 us
+        (measured), about 16 times per step."""
+        owners, self._shape_nodes = {}, []
+        for skel in (self.robot.skel, self.ground):
+            for i in range(skel.getNumBodyNodes()):
+                body = skel.getBodyNode(i)
+                for node in body.getShapeNodes():
+                    if node.hasCollisionAspect():
+                        self._shape_nodes.append(node)
+                        owners[id(node)] = (self._foot_index.get(body.getName()), body.getName(), skel is self.ground)
+        return owners
+
+    def _owner(self, frame) -> tuple:
+        """(foot index or None, body name, ground's) of a contact's shape frame; by name for a wrapper not seen before."""
+        hit = self._owners.get(id(frame))
+        if hit is None:
+            name = frame.getName()
+            hit = next(self._owners[id(n)] for n in self._shape_nodes if n.getName() == name)
+        return hit
+
     def _from_collisions(self, result) -> ContactState:
-        """Per-corner state from a collision result (module docstring); records foreign contacts."""
+        """Per-corner state from a collision result (module docstring); records foreign contacts.
+
+        The sums run over the contacts in DART's order on Python floats, the same additions as numpy's
+        elementwise ones."""
         n_feet = len(self.feet)
-        F = np.zeros((n_feet, 3))  # total force on each foot, N
-        Fp = np.zeros((n_feet, 2))  # sum f_z p_xy, N m
+        F = [[0.0, 0.0, 0.0] for _ in range(n_feet)]  # total force on each foot, N
+        Fp = [[0.0, 0.0] for _ in range(n_feet)]  # sum f_z p_xy, N m
         touch_points = [[] for _ in range(n_feet)]
-        for i in range(result.getNumContacts()):
-            c = result.getContact(i)
-            b1 = c.collisionObject1.getShapeFrame().getBodyNodePtr()
-            b2 = c.collisionObject2.getShapeFrame().getBodyNodePtr()
+        owner = self._owner
+        contacts = result.getContacts()
+        for c in contacts:
             # DART's contact force acts on object 1; the robot's side gets it or its reaction
-            if b1.getSkeleton().getName() == self.ground.getName():
-                body, f = b2, -np.asarray(c.force)
+            k, name, ground = owner(c.collisionObject1.getShapeFrame())
+            if ground:
+                k, name, ground = owner(c.collisionObject2.getShapeFrame())
+                fx, fy, fz = (-c.force).tolist()
             else:
-                body, f = b1, np.asarray(c.force)
-            k = self._foot_index.get(body.getName())
+                fx, fy, fz = c.force.tolist()
             if k is None:
-                if body.getSkeleton().getName() != self.ground.getName() and body.getName() not in self.foreign_contacts:
-                    self.foreign_contacts.append(body.getName())
+                if not ground and name not in self.foreign_contacts:  # a robot body other than a sole
+                    self.foreign_contacts.append(name)
                 continue
-            p = np.asarray(c.point)
-            F[k] += f
-            Fp[k] += f[2] * p[:2]
+            p = c.point
+            px, py = float(p[0]), float(p[1])
+            Fk, Fpk = F[k], Fp[k]
+            Fk[0], Fk[1], Fk[2] = Fk[0] + fx, Fk[1] + fy, Fk[2] + fz
+            Fpk[0], Fpk[1] = Fpk[0] + fz * px, Fpk[1] + fz * py
             touch_points[k].append(p)
-        self.n_contacts = result.getNumContacts()
+        F, Fp = np.array(F), np.array(Fp)
+        self.n_contacts = len(contacts)
         T = np.array([f.body.getTransform().matrix() for f in self.feet])  # n_feet x 4 x 4
         corners = self._corners_local @ T[:, :3, :3].transpose(0, 2, 1) + T[:, None, :3, 3]  # world, m
         forces = np.zeros((n_feet, 4, 3))
@@ -143,8 +174,8 @@ class DartContact:
                 cop = Fp[k] / F[k, 2]
                 local = T[k, :3, :3].T @ (np.array([cop[0], cop[1], 0.0]) - T[k, :3, 3])
                 heel_right = self._corners_local[k, 0]
-                u = np.clip((local[0] - heel_right[0]) / foot.length, 0.0, 1.0)
-                v = np.clip((local[1] - heel_right[1]) / foot.width, 0.0, 1.0)
+                u = min(max(float((local[0] - heel_right[0]) / foot.length), 0.0), 1.0)
+                v = min(max(float((local[1] - heel_right[1]) / foot.width), 0.0), 1.0)
                 w = bilinear_weights(u, v)
                 forces[k] = w[:, None] * F[k]
                 active[k] = w > 0.0
