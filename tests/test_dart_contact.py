@@ -23,7 +23,7 @@ def test_bilinear_weights_reproduce_the_point():
     corners = np.array([[0, 0], [0, 1], [1, 1], [1, 0]], dtype=float)  # heel-right, heel-left, toe-left, toe-right
     rng = np.random.default_rng(0)
     for u, v in rng.uniform(0, 1, (10, 2)):
-        w = bilinear_weights(u, v)
+        w = np.array(bilinear_weights(u, v))
         assert w.sum() == pytest.approx(1.0, abs=1e-15)
         assert w @ corners == pytest.approx([u, v], abs=1e-15)
         assert (w >= 0).all()

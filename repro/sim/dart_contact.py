@@ -69,9 +69,9 @@ def ground_skeleton(friction: float, ground_z: float = GROUND_Z):
     return ground
 
 
-def bilinear_weights(u: float, v: float) -> np.ndarray:
+def bilinear_weights(u: float, v: float) -> tuple[float, float, float, float]:
     """Weights of the corners heel-right, heel-left, toe-left, toe-right at (u, v) in [0, 1]^2."""
-    return np.array([(1 - u) * (1 - v), (1 - u) * v, u * v, u * (1 - v)])
+    return (1 - u) * (1 - v), (1 - u) * v, u * v, u * (1 - v)
 
 
 class DartContact:
@@ -176,9 +176,10 @@ class DartContact:
                 heel_right = self._corners_local[k, 0]
                 u = min(max(float((local[0] - heel_right[0]) / foot.length), 0.0), 1.0)
                 v = min(max(float((local[1] - heel_right[1]) / foot.width), 0.0), 1.0)
-                w = bilinear_weights(u, v)
-                forces[k] = w[:, None] * F[k]
-                active[k] = w > 0.0
+                fk = F[k].tolist()
+                for j, w in enumerate(bilinear_weights(u, v)):
+                    forces[k, j] = (w * fk[0], w * fk[1], w * fk[2])
+                    active[k, j] = w > 0.0
             else:  # touching without load: the corners nearest the contact points, no force
                 for p in touch_points[k]:
                     active[k, int(np.argmin(np.linalg.norm(corners[k] - p, axis=1)))] = True
