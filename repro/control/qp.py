@@ -368,7 +368,7 @@ def project_contact_forces(f_ref: np.ndarray, points: np.ndarray, cfg: QpCfg, sh
     is the optimum, cost zero); ``shortcut=False`` always solves (the tests compare both).
     ``workspace``: the run's QpWorkspace (warm-started models); None solves cold in a new one.
 
-    Written for the control tick's time budget (docs/qp.md, "Fewer calls per tick"): constant
+    Written for the control tick's time budget (docs/qp.md, "Solve time per tick"): constant
     data and buffers come from the workspace, scalar tests run on Python floats, and every number
     handed to daqp is computed by the same operations as in the plain formulation (the traces are
     the same bytes).
