@@ -110,10 +110,38 @@ def test_compiled_runs_are_byte_identical(tmp_path):
 
 
 def test_unsupported_configs_are_refused_naming_the_field(tmp_path):
-    """A config the compiled loop does not run is a ConfigError at load time, naming the file and the field."""
-    path, field = REPO_ROOT / "configs" / "squat_full_body.yaml", "sim.contact.model = dart"
+    """A config the compiled loop does not run (a perturbation that gives the controller its own model) is a
+    ConfigError at load time, naming the file and the field."""
+    path, field = SQUAT, "perturb.mass_scale = 0.9"
     with pytest.raises(ConfigError, match=f"{path}: sim.loop = compiled does not support {field}".replace(".", r"\.")):
-        load_config(path, ["sim.loop=compiled"])
+        load_config(path, ["sim.loop=compiled", "perturb.mass_scale=0.9"])
+
+
+@pytest.fixture(scope="module")
+def dart_pair(tmp_path_factory):
+    """0.6 s of the full-body squat on DART's constraint contact in both loops."""
+    tmp = tmp_path_factory.mktemp("dart")
+    full_body = REPO_ROOT / "configs" / "squat_full_body.yaml"
+    return (_run(tmp, "python", "python", 0.6, config=full_body), _run(tmp, "compiled", "compiled", 0.6, config=full_body))
+
+
+def test_compiled_loop_runs_dart_contact(dart_pair):
+    """DART's contact in the compiled loop: the logged ground force is DART's, read after each step, and obeys
+    Newton's law over the last 0.3 s (mean grf_z = m (g + change of com_vz / 0.3 s) within 1 %; both soles
+    flagged), and the CoM follows the Python loop's to 0.1 mm (measured 5e-5 m over the shipped 10 s). A loop that
+    kept the corner springs' forces would log about 0 N (the soles sit 10 um in the ground, where the springs carry
+    1 N each), one that dropped the contact readout would log the first step's forces throughout."""
+    (rp, tp), (rc, tc) = dart_pair
+    assert rp.status == rc.status == "ok" and rc.meta["loop"] == "compiled"
+    late = tc[tc.t > 0.3]  # each row's grf is the mean over the log period before it
+    m = rc.meta["total_mass"]
+    v = tc.com_vz.values
+    newton = m * (9.81 + (v[-1] - v[-len(late) - 1]) / (late.t.iloc[-1] - tc.t.values[-len(late) - 1]))
+    assert abs(late.grf_z.mean() - newton) < 0.01 * newton
+    assert (late.lfoot_contact == 1).all() and (late.rfoot_contact == 1).all()
+    assert late.grf_z.std() > 0  # read every step, not held
+    assert np.abs(tc.com_z.values - tp.com_z.values).max() < 1e-4
+    assert np.isnan(tc.work_contact.iloc[1:]).all() and np.isnan(tp.work_contact.iloc[1:]).all()  # not booked (DART)
 
 
 def test_floating_points_on_too_many_bodies_stop_the_compiled_run(tmp_path, monkeypatch):
@@ -131,7 +159,7 @@ def test_floating_points_on_too_many_bodies_stop_the_compiled_run(tmp_path, monk
 
 def test_compiled_loop_runs_the_hands_as_floating_points(tmp_path):
     """configs/reach_hands.yaml (one sole and both hands floating, beta = 12) in the compiled loop, on the corner
-    springs (the compiled loop has no DART contact): over 2.5-4 s the hands' targets sweep 0.25 m and the hands
+    springs: over 2.5-4 s the hands' targets sweep 0.25 m and the hands
     follow them within 6 mm (measured 4.4 mm; the Python loop's reference on DART's contact, 1.8 mm). Hands left
     out of the tick would hang at their initial places, 0.25 m from the targets."""
     cfg = load_config(REPO_ROOT / "configs" / "reach_hands.yaml",
@@ -157,10 +185,10 @@ def test_another_controller_runs_in_the_python_loop(tmp_path):
 
 def test_cli_refuses_an_unsupported_compiled_run_with_exit_2(tmp_path):
     out = tmp_path / "out"
-    p = subprocess.run([sys.executable, "-m", "repro", "run", str(REPO_ROOT / "configs" / "squat_full_body.yaml"),
-                        "--out", str(out), "--set", "sim.loop=compiled"], capture_output=True, text=True, timeout=120)
+    p = subprocess.run([sys.executable, "-m", "repro", "run", str(SQUAT), "--out", str(out), "--set", "sim.loop=compiled",
+                        "--set", "perturb.noise_q=0.001"], capture_output=True, text=True, timeout=120)
     assert p.returncode == 2
-    assert "sim.contact.model = dart" in p.stderr and len(p.stderr.strip().splitlines()) == 1
+    assert "perturb.noise_q = 0.001" in p.stderr and len(p.stderr.strip().splitlines()) == 1
     assert not out.exists()
 
 

@@ -4,10 +4,11 @@ The controller's laws are written once, as numba kernels in their layers' module
 (repro/control/*.py), and composed by one compiled tick (``repro.control.controller.tick_forces`` and
 ``tick_torques``) that both loops call: the Python loop with a state sensed from DART
 (``Controller.sense``), this package's loop (``repro.fast.loop``) with the state of its own compiled
-kinematics (``repro.fast.kinematics``) and the corner springs of ``repro.sim.contact``. Every
-scenario and both distributions run here (the QP in Python between the tick's two parts); DART's
-constraint contact and the perturbations that give the controller its own model run in the Python
-loop only (``unsupported_reason``).
+kinematics (``repro.fast.kinematics``) and either contact: the corner springs of ``repro.sim.contact``
+(compiled, in the step) or DART's constraint contact (``repro.sim.dart_contact``, read after each
+``world.step()``). Every scenario and both distributions run here (the QP in Python between the
+tick's two parts); the perturbations that give the controller its own model run in the Python loop
+only (``unsupported_reason``).
 
 numba's on-disk cache is keyed on the sources of every file with compiled code (``repro.jit``).
 """
@@ -16,7 +17,5 @@ from repro.jit import cache_dir as _cache_dir  # noqa: F401  (sets numba's cache
 
 def unsupported_reason(cfg) -> str | None:
     """The first field of ``cfg`` that ``sim.loop: compiled`` does not run, as 'field = value (why)', or None."""
-    if cfg.sim.contact.model != "corner_springs":
-        return f"sim.contact.model = {cfg.sim.contact.model} (the compiled loop has the corner springs only)"
     from repro.sim.perturb import compiled_unsupported
     return compiled_unsupported(cfg)

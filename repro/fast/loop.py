@@ -71,7 +71,9 @@ FLOATS = ("T_pj", "T_cj_inv", "axis", "mass", "com_local",  # the tree (repro.fa
  F_T_FEET, F_J_FEET, F_R_PEL, F_W_PEL, F_R_HAT, F_W_HAT, F_J_HAT, F_DQ_J, F_T_FLO, F_J_FLO, F_V_FLO, F_FLO,
  F_DAMPING_C, F_TAU, F_F_P, F_ZMP_DES, F_ZMP_RAW, F_ZMP_BAL, F_F_S, F_F_F, F_R_F, F_V_F, F_POINTS, F_WORK, F_ROW, F_GEN,
  F_ACC, F_SCALARS, F_TAU_A) = range(len(FLOATS))
-S_DT, S_DAMPED, S_MU, S_ALPHA, S_TAU_Z, S_BETA, N_SCALARS = range(7)  # the entries of ``scalars``
+# the entries of ``scalars``; S_DART: 1.0 under DART's constraint contact (``sim.contact.model: dart``), whose forces
+# come from DART after each step into F, P_last and active
+S_DT, S_DAMPED, S_MU, S_ALPHA, S_TAU_Z, S_BETA, S_DART, N_SCALARS = range(8)
 # the tree's, the soles' bodies, the support (its count, then 0 left / 1 right), the floating bodies' skeleton
 # indices, the torso joints, the HAT body
 INTS = ("parent", "dof", "jtype", "feet", "support", "fl_body", "torso", "hat")
@@ -202,7 +204,11 @@ def _torques(fb, ib, fo, io, dims, refs, par, fl):
 @numba.njit(cache=True)
 def _finish(fb, ib, fo, io, dims, q, dq, active, log, push):
     """The rest of a physics step: on a log tick the row's kinematic entries, then the corner forces, the
-    energy book, the generalized forces and the row's sums."""
+    energy book, the generalized forces and the row's sums.
+
+    Under DART's contact (S_DART) F, P_last and active hold DART's contact of the last step (``compiled_loop``
+    writes them after each step, with the row's sums): no corner springs, the energy book without the contact's
+    work (NaN corner velocities, as the Python loop's), the generalized forces of the torques and the push only."""
     nb, nd, n, nf, ncf = dims[0], dims[1], dims[2], dims[3], dims[4]
     nc = nf * ncf
     sc = _v1(fb, fo, F_SCALARS, N_SCALARS)
@@ -215,11 +221,19 @@ def _finish(fb, ib, fo, io, dims, q, dq, active, log, push):
         row_fill(_v1(fb, fo, F_ROW, ROW_FIXED + 3 * n), T, _v1(fb, fo, F_COM, 3), _v1(fb, fo, F_COM_VEL, 3), q,
                  dq, tau, F, P_last, active, acc, _v1(fb, fo, F_ZMP_DES, 2), _v2(fb, fo, F_F_S, 2 * ncf, 3),
                  int(sc[S_ALPHA]), sc[S_MU], feet, _v2(fb, fo, F_CENTRES, nf, 3), ib[io[I_HAT]], ncf)
-    cs.corner_forces(P, Vc, _v1(fb, fo, F_CONTACT, 6), _v2(fb, fo, F_ANCHOR, nc, 2), F, active)
+    dart = sc[S_DART] != 0.0
+    if dart:
+        for r in range(nc):
+            for a in range(3):
+                Vc[r, a] = np.nan
+    else:
+        cs.corner_forces(P, Vc, _v1(fb, fo, F_CONTACT, 6), _v2(fb, fo, F_ANCHOR, nc, 2), F, active)
     energy.book_step(_v1(fb, fo, F_BOOK, energy.BOOK_SIZE), sc[S_DT], dq[nd - n:], Vc, V[0, 3:], _v1(fb, fo, F_DAMPING, n),
                  sc[S_DAMPED] != 0.0, tau, F, push, _v1(fb, fo, F_TAU0, n), _v1(fb, fo, F_DQ0, n),
                  _v2(fb, fo, F_F0, nc, 3), _v1(fb, fo, F_PUSH0, 3))
-    cs.generalized_forces(T, J, feet, ncf, P, F, push, 0, tau, _v1(fb, fo, F_GEN, nd))
+    cs.generalized_forces(T, J, feet[:0] if dart else feet, ncf, P, F, push, 0, tau, _v1(fb, fo, F_GEN, nd))
+    if dart:
+        return
     for r in range(nc):
         for a in range(3):
             P_last[r, a] = P[r, a]
@@ -292,6 +306,11 @@ def shaped_torques(blocks, tau, perturbation, q, dq, active, log, push, forces_d
     finish_only(*blocks, q, dq, active, log, push)
 
 
+def _dart_contact(state, F, P, active) -> None:
+    """DART's contact (``repro.sim.dart_contact``'s per-corner ``ContactState``) into the corner buffers."""
+    F[:], P[:], active[:] = state.forces, state.points, state.active
+
+
 def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
     """``repro.run.python_loop`` with the compiled kinematics, contact, energy book and controller (``step``).
 
@@ -331,7 +350,8 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
     fb.anchor[:] = np.nan
     fb.damping[:] = [skel.getDof(i).getDampingCoefficient() for i in range(nd - n, nd)]
     fb.damping_c[:] = damping_c
-    fb.scalars[:] = cfg.sim.physics_step, float(fb.damping.any()), c.friction, 0.0, 0.0, 0.0
+    dart = c.model == "dart"
+    fb.scalars[:] = cfg.sim.physics_step, float(fb.damping.any()), c.friction, 0.0, 0.0, 0.0, float(dart)
     ib.parent[:], ib.dof[:], ib.jtype[:] = tree.parent, tree.dof, tree.jtype
     ib.feet[:] = [f.body.getIndexInSkeleton() for f in feet_]
     ib.torso[:], ib.hat[:] = torso, skel.getBodyNode("hat").getIndexInSkeleton()
@@ -352,6 +372,8 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
     step(*blocks, q, dq, active, False, False, no_push)  # the contact state before the first step (the
     # reference loop's first evaluate)
     book[:] = 0.0  # ... which books no work
+    if dart:  # DART's contacts of the initial configuration (no forces yet), as the reference loop's first evaluate
+        _dart_contact(sim.contact.evaluate(), fb.F, fb.P_last, active)
     e0 = float(skel.computeKineticEnergy()) + mass * g * float(fb.com[2])
     fb.acc[:] = 0.0
     n_steps, ctrl_every, log_every, prog_every = step_counts(cfg)
@@ -421,7 +443,8 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
                                  command_values(fb.f_S[:alpha], fb.points[:alpha]), [e - e0, *book[:4].tolist()],
                                  scenario.extra_values()))
             reason = (non_finite(t, joint_torques=fb.tau, contact_forces=fb.F, state=q, velocities=dq)
-                      or fall_reason(fb.com, com0_z, ((name, fb.T[b, 2, 3]) for b, name in fall), dq))
+                      or fall_reason(fb.com, com0_z, ((name, fb.T[b, 2, 3]) for b, name in fall), dq)
+                      or (sim.fall_reason() if dart else None))
             if reason is not None:
                 status = "diverged" if reason.startswith("diverged") else "fell"
                 break
@@ -432,6 +455,12 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
         t3 = clock()
         skel.setForces(gen)
         world.step()
+        if dart:  # the contact DART solved in this step, into the row's buffers and sums
+            sim.contact.after_step()
+            _dart_contact(sim.contact.latest, fb.F, fb.P_last, active)
+            fb.acc[:3] += fb.F.sum(axis=0)
+            fb.acc[3:6] += push
+            fb.acc[6] += 1.0
         t4 = clock()
         t_refs += t1 - t0
         t_qp += t_solve

@@ -218,6 +218,11 @@ class DartContact:
             self._state.forces[:] = self._latest.forces
             self._state.active[:] = self._latest.active
 
+    @property
+    def latest(self) -> ContactState | None:
+        """The contacts of the last step (``after_step``'s reading; None before the first step)."""
+        return self._latest
+
     def fall_reason(self) -> str | None:
         """Why the run has fallen by its contacts (a body other than the soles on the ground), or None."""
         if self.foreign_contacts:
