@@ -137,3 +137,33 @@ def test_unsupported_joints_raise_model_error():
     joint.setTransformFromChildBodyNode(random_offset(np.random.default_rng(0)))
     with pytest.raises(ModelError, match="floating"):
         tree_from_skeleton(skel)
+
+
+def test_partial_call_gives_the_full_calls_bits():
+    """``full`` False (a plain physics step of the compiled loop): T, V and the Jacobians of the flagged bodies (the
+    soles and their ancestors) are the full call's to the bit, the other bodies' Jacobians and the CoM untouched;
+    every Jacobian column outside ``ancestor_columns`` is exactly 0."""
+    from repro.fast.kinematics import jacobian_bodies, kinematics
+
+    robot = load_robot("model_i")
+    skel = robot.skel
+    tree = tree_from_skeleton(skel)
+    feet = [robot.feet[s].body.getIndexInSkeleton() for s in ("left", "right")]
+    jac = jacobian_bodies(tree.parent, feet)
+    assert jac[0] == 1 and jac[feet].all() and not jac.all()
+    full = Kinematics(tree)
+    for seed in range(5):
+        q, dq = random_state(skel, seed)
+        full.update(q, dq)
+        out = [np.full_like(getattr(full, name), 7.0) for name in OUTPUTS]
+        out[1][:] = 0.0  # J: zeroed, as the contract asks
+        J_stale = out[1].copy()
+        kinematics(*tree, q, dq, *out, jac, False)
+        T, J, V, com, com_vel, J_com = out
+        assert np.array_equal(T, full.T) and np.array_equal(V, full.V)
+        assert np.array_equal(J[jac == 1], full.J[jac == 1])
+        assert np.array_equal(J[jac == 0], J_stale[jac == 0])
+        assert (com == 7.0).all() and (com_vel == 7.0).all() and (J_com == 7.0).all()
+        for b in range(len(tree.parent)):
+            outside = np.setdiff1d(np.arange(len(q)), tree.cols[tree.col_ptr[b]:tree.col_ptr[b + 1]])
+            assert (full.J[b][:, outside] == 0.0).all()

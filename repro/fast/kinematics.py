@@ -44,6 +44,8 @@ class Tree(NamedTuple):
     axis: np.ndarray  # (nb, 3) revolute axis in the joint frame (zeros otherwise)
     mass: np.ndarray  # (nb,) kg
     com_local: np.ndarray  # (nb, 3) centre of mass in the body frame, m
+    col_ptr: np.ndarray  # (nb + 1,) int64: body b's Jacobian columns are cols[col_ptr[b]:col_ptr[b + 1]]
+    cols: np.ndarray  # int64, per body the dofs of its own joint and its ancestors' (the others' columns are 0)
 
 
 def tree_from_skeleton(skel) -> Tree:
@@ -73,7 +75,34 @@ def tree_from_skeleton(skel) -> Tree:
         if jtype[b] == REVOLUTE:
             axis[b] = joint.getAxis()
         mass[b], com_local[b] = body.getMass(), body.getLocalCOM()
-    return Tree(parent, dof, jtype, T_pj, T_cj_inv, axis, mass, com_local)
+    col_ptr, cols = ancestor_columns(parent, dof, jtype)
+    return Tree(parent, dof, jtype, T_pj, T_cj_inv, axis, mass, com_local, col_ptr, cols)
+
+
+def ancestor_columns(parent: np.ndarray, dof: np.ndarray, jtype: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per body (parent before child), the dofs that move it: its own joint's and its ancestors', ascending.
+
+    Returns (col_ptr, cols), body b's at ``cols[col_ptr[b]:col_ptr[b + 1]]``. Every other column of its
+    Jacobian is 0 (exactly +0.0 through the recursion of ``kinematics``, which therefore leaves them unwritten).
+    """
+    own = [list(range(d, d + NDOF[t])) if d >= 0 else [] for d, t in zip(dof, jtype)]
+    per_body: list[list[int]] = []
+    for b, p in enumerate(parent):
+        per_body.append(sorted((per_body[p] if p >= 0 else []) + own[b]))
+    col_ptr = np.concatenate([[0], np.cumsum([len(c) for c in per_body])]).astype(np.int64)
+    cols = np.array([c for cs in per_body for c in cs], dtype=np.int64)
+    return col_ptr, cols
+
+
+def jacobian_bodies(parent: np.ndarray, bodies) -> np.ndarray:
+    """(nb,) int64 flags: the given bodies and their ancestors, whose Jacobians ``kinematics`` computes on
+    every call (``full`` False computes only these)."""
+    flags = np.zeros(len(parent), dtype=np.int64)
+    for b in bodies:
+        while b >= 0 and not flags[b]:
+            flags[b] = 1
+            b = parent[b]
+    return flags
 
 
 @numba.njit(cache=True)
@@ -114,9 +143,35 @@ def _rmul_exp(A, w0, w1, w2, t0, t1, t2):
 
 
 @numba.njit(cache=True)
-def kinematics(parent, dof, jtype, T_pj, T_cj_inv, axis, mass, com_local, q, dq, T, J, V, com,
-               com_vel, J_com):
-    """Fills T (nb,4,4), J (nb,6,n), V (nb,6), com (3), com_vel (3), J_com (3,n) from q, dq (n).
+def _own_column(T, p, jt, k, c, a0, a1, a2, o0, o1, o2):
+    """Row k of the c-th own column of a joint (jt REVOLUTE: [a; a x o], c = 0; FREE: [R_p e_c; 0] for c < 3,
+    [0; R_p e_(c-3)] after, R_p = T[p]'s rotation, I for a root p < 0)."""
+    if jt == REVOLUTE:
+        if k == 0:
+            return a0
+        if k == 1:
+            return a1
+        if k == 2:
+            return a2
+        if k == 3:
+            return a1 * o2 - a2 * o1
+        if k == 4:
+            return a2 * o0 - a0 * o2
+        return a0 * o1 - a1 * o0
+    if (k < 3) != (c < 3):
+        return 0.0
+    i, r = c % 3, k % 3
+    return (1.0 if r == i else 0.0) if p < 0 else T[p, r, i]
+
+
+@numba.njit(cache=True)
+def kinematics(parent, dof, jtype, T_pj, T_cj_inv, axis, mass, com_local, col_ptr, cols, q, dq, T, J, V, com,
+               com_vel, J_com, jac, full):
+    """Fills T (nb,4,4), V (nb,6) and J (nb,6,n) from q, dq (n); with ``full`` also com (3), com_vel (3), J_com (3,n).
+
+    J[b] is computed for the bodies flagged in ``jac`` (an ancestor-closed set, ``jacobian_bodies``), every
+    body's with ``full``; of each, only the columns ``cols[col_ptr[b]:col_ptr[b + 1]]`` (``ancestor_columns``)
+    are written: the others are 0 and must be so in the J and J_com passed in (zeroed buffers).
 
     Body b, parent p (T_p = I, R_p = I, V_p = 0, J_p = 0 for a root): T_b = T_p T_pj X(q) T_cj_inv
     with X = Rot(axis, q_i) (revolute), [exp([q_0:3]x) q_3:6; 0 1] (free), I (weld). With
@@ -128,12 +183,15 @@ def kinematics(parent, dof, jtype, T_pj, T_cj_inv, axis, mass, com_local, q, dq,
     """
     nb, n = parent.shape[0], q.shape[0]
     M = 0.0
-    for k in range(3):
-        com[k] = com_vel[k] = 0.0
-        for c in range(n):
-            J_com[k, c] = 0.0
+    if full:
+        for k in range(3):
+            com[k] = com_vel[k] = 0.0
+            for c in range(n):
+                J_com[k, c] = 0.0
     for b in range(nb):
         p, d, jt = parent[b], dof[b], jtype[b]
+        own = NDOF[jt]
+        with_J = full or jac[b] != 0
         Tb = T[b]
         for r in range(4):
             for c in range(4):
@@ -150,35 +208,32 @@ def kinematics(parent, dof, jtype, T_pj, T_cj_inv, axis, mass, com_local, q, dq,
         if p < 0:
             for k in range(6):
                 V[b, k] = 0.0
-                for c in range(n):
-                    J[b, k, c] = 0.0
         else:
             s0, s1, s2 = Tb[0, 3] - T[p, 0, 3], Tb[1, 3] - T[p, 1, 3], Tb[2, 3] - T[p, 2, 3]
-            for c in range(n):
-                w0, w1, w2 = J[p, 0, c], J[p, 1, c], J[p, 2, c]
-                J[b, 0, c], J[b, 1, c], J[b, 2, c] = w0, w1, w2
-                J[b, 3, c] = J[p, 3, c] + w1 * s2 - w2 * s1
-                J[b, 4, c] = J[p, 4, c] + w2 * s0 - w0 * s2
-                J[b, 5, c] = J[p, 5, c] + w0 * s1 - w1 * s0
+            if with_J:
+                for i in range(col_ptr[b], col_ptr[b + 1]):
+                    c = cols[i]
+                    if d <= c < d + own:
+                        continue
+                    w0, w1, w2 = J[p, 0, c], J[p, 1, c], J[p, 2, c]
+                    J[b, 0, c], J[b, 1, c], J[b, 2, c] = w0, w1, w2
+                    J[b, 3, c] = J[p, 3, c] + w1 * s2 - w2 * s1
+                    J[b, 4, c] = J[p, 4, c] + w2 * s0 - w0 * s2
+                    J[b, 5, c] = J[p, 5, c] + w0 * s1 - w1 * s0
             w0, w1, w2 = V[p, 0], V[p, 1], V[p, 2]
             V[b, 0], V[b, 1], V[b, 2] = w0, w1, w2
             V[b, 3] = V[p, 3] + w1 * s2 - w2 * s1
             V[b, 4] = V[p, 4] + w2 * s0 - w0 * s2
             V[b, 5] = V[p, 5] + w0 * s1 - w1 * s0
-        if jt == REVOLUTE:
-            o0, o1, o2 = Tb[0, 3] - j0, Tb[1, 3] - j1, Tb[2, 3] - j2
-            J[b, 0, d], J[b, 1, d], J[b, 2, d] = a0, a1, a2
-            J[b, 3, d], J[b, 4, d] = a1 * o2 - a2 * o1, a2 * o0 - a0 * o2
-            J[b, 5, d] = a0 * o1 - a1 * o0
-        elif jt == FREE:
-            for k in range(3):
-                for i in range(3):
-                    R = (1.0 if k == i else 0.0) if p < 0 else T[p, k, i]
-                    J[b, k, d + i], J[b, 3 + k, d + i] = R, 0.0
-                    J[b, k, d + 3 + i], J[b, 3 + k, d + 3 + i] = 0.0, R
-        for c in range(d, d + NDOF[jt]):
+        o0, o1, o2 = Tb[0, 3] - j0, Tb[1, 3] - j1, Tb[2, 3] - j2
+        for c in range(own):
             for k in range(6):
-                V[b, k] += J[b, k, c] * dq[c]
+                x = _own_column(T, p, jt, k, c, a0, a1, a2, o0, o1, o2)
+                if with_J:
+                    J[b, k, d + c] = x
+                V[b, k] += x * dq[d + c]
+        if not full:
+            continue
         m = mass[b]
         M += m
         r0, r1, r2 = _rot(Tb, com_local[b, 0], com_local[b, 1], com_local[b, 2])
@@ -188,15 +243,17 @@ def kinematics(parent, dof, jtype, T_pj, T_cj_inv, axis, mass, com_local, q, dq,
         com_vel[0] += m * (V[b, 3] + V[b, 1] * r2 - V[b, 2] * r1)
         com_vel[1] += m * (V[b, 4] + V[b, 2] * r0 - V[b, 0] * r2)
         com_vel[2] += m * (V[b, 5] + V[b, 0] * r1 - V[b, 1] * r0)
-        for c in range(n):
+        for i in range(col_ptr[b], col_ptr[b + 1]):
+            c = cols[i]
             J_com[0, c] += m * (J[b, 3, c] + J[b, 1, c] * r2 - J[b, 2, c] * r1)
             J_com[1, c] += m * (J[b, 4, c] + J[b, 2, c] * r0 - J[b, 0, c] * r2)
             J_com[2, c] += m * (J[b, 5, c] + J[b, 0, c] * r1 - J[b, 1, c] * r0)
-    for k in range(3):
-        com[k] /= M
-        com_vel[k] /= M
-        for c in range(n):
-            J_com[k, c] /= M
+    if full:
+        for k in range(3):
+            com[k] /= M
+            com_vel[k] /= M
+            for c in range(n):
+                J_com[k, c] /= M
 
 
 class Kinematics:
@@ -208,7 +265,8 @@ class Kinematics:
         self.tree = tree
         self.T, self.J, self.V = np.zeros((nb, 4, 4)), np.zeros((nb, 6, n_dofs)), np.zeros((nb, 6))
         self.com, self.com_vel, self.J_com = np.zeros(3), np.zeros(3), np.zeros((3, n_dofs))
+        self._all = np.ones(nb, dtype=np.int64)
 
     def update(self, q: np.ndarray, dq: np.ndarray) -> None:
         """Recomputes every buffer from q, dq (float64, length n_dofs)."""
-        kinematics(*self.tree, q, dq, self.T, self.J, self.V, self.com, self.com_vel, self.J_com)
+        kinematics(*self.tree, q, dq, self.T, self.J, self.V, self.com, self.com_vel, self.J_com, self._all, True)

@@ -33,7 +33,7 @@ from repro.interrupt import STOP
 from repro.loops import FALL_BODIES, LoopResult, controller_failed, fall_reason, non_finite, step_counts, stopped
 from repro.control.controller import (MAX_FLOATING, MAX_FLOATING_POINTS, N_FL, N_PAR, N_REFS, Controller, distribute_qp,
                                       pack_joint_torque, pack_refs, snapshot, tick_forces, tick_torques)
-from repro.fast.kinematics import kinematics, tree_from_skeleton
+from repro.fast.kinematics import jacobian_bodies, kinematics, tree_from_skeleton
 from repro.model.robot import SIDES
 from repro.sim import contact as cs, energy
 from repro.sim.ground import GROUND_Z
@@ -72,10 +72,13 @@ FLOATS = ("T_pj", "T_cj_inv", "axis", "mass", "com_local",  # the tree (repro.fa
  F_DAMPING_C, F_TAU, F_F_P, F_ZMP_DES, F_ZMP_RAW, F_ZMP_BAL, F_F_S, F_F_F, F_R_F, F_V_F, F_POINTS, F_WORK, F_ROW, F_GEN,
  F_ACC, F_SCALARS, F_TAU_A) = range(len(FLOATS))
 S_DT, S_DAMPED, S_MU, S_ALPHA, S_TAU_Z, S_BETA, N_SCALARS = range(7)  # the entries of ``scalars``
-# the tree's, the soles' bodies, the support (its count, then 0 left / 1 right), the floating bodies (the tick's
-# fl, MAX_FLOATING x N_FL) and their skeleton indices, the torso joints, the HAT body
-INTS = ("parent", "dof", "jtype", "feet", "support", "fl", "fl_body", "torso", "hat")
-I_PARENT, I_DOF, I_JTYPE, I_FEET, I_SUPPORT, I_FL, I_FL_BODY, I_TORSO, I_HAT = range(len(INTS))
+# the tree's (its Jacobians' columns too), the bodies whose Jacobians every step needs (the soles and the pelvis,
+# for the generalized forces, and their ancestors), the soles' bodies, the support (its count, then 0 left /
+# 1 right), the floating bodies (the tick's fl, MAX_FLOATING x N_FL) and their skeleton indices, the torso joints,
+# the HAT body
+INTS = ("parent", "dof", "jtype", "col_ptr", "cols", "jac", "feet", "support", "fl", "fl_body", "torso", "hat")
+(I_PARENT, I_DOF, I_JTYPE, I_COL_PTR, I_COLS, I_JAC, I_FEET, I_SUPPORT, I_FL, I_FL_BODY, I_TORSO,
+ I_HAT) = range(len(INTS))
 NFP = MAX_FLOATING * MAX_FLOATING_POINTS  # rows of the floating points' buffers
 
 
@@ -138,15 +141,21 @@ def controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, hat, fl, fl_body, 
 
 
 @numba.njit(cache=True)
-def _sense(fb, ib, fo, io, dims, q, dq, control):
-    """The kinematics of (q, dq), the sole corners and, on a control tick, the controller's inputs."""
+def _sense(fb, ib, fo, io, dims, q, dq, control, full):
+    """The kinematics of (q, dq), the sole corners and, on a control tick, the controller's inputs.
+
+    ``full`` (a control or a log tick): every body's Jacobian, the CoM, its velocity and Jacobian; otherwise
+    the transforms and velocities, and the Jacobians of the ``jac`` bodies only (what the corners and the
+    generalized forces read).
+    """
     nb, nd, n, nf, ncf = dims[0], dims[1], dims[2], dims[3], dims[4]
     nc = nf * ncf
     T, J, V = _v3(fb, fo, F_T, nb, 4, 4), _v3(fb, fo, F_J, nb, 6, nd), _v2(fb, fo, F_V, nb, 6)
     com, com_vel, J_com = _v1(fb, fo, F_COM, 3), _v1(fb, fo, F_COM_VEL, 3), _v2(fb, fo, F_J_COM, 3, nd)
     kinematics(_v1(ib, io, I_PARENT, nb), _v1(ib, io, I_DOF, nb), _v1(ib, io, I_JTYPE, nb),
                _v3(fb, fo, F_T_PJ, nb, 4, 4), _v3(fb, fo, F_T_CJ_INV, nb, 4, 4), _v2(fb, fo, F_AXIS, nb, 3),
-               _v1(fb, fo, F_MASS, nb), _v2(fb, fo, F_COM_LOCAL, nb, 3), q, dq, T, J, V, com, com_vel, J_com)
+               _v1(fb, fo, F_MASS, nb), _v2(fb, fo, F_COM_LOCAL, nb, 3), _v1(ib, io, I_COL_PTR, nb + 1),
+               ib[io[I_COLS]:io[I_COLS + 1]], q, dq, T, J, V, com, com_vel, J_com, _v1(ib, io, I_JAC, nb), full)
     feet = _v1(ib, io, I_FEET, nf)
     cs.corners(T, V, feet, _v3(fb, fo, F_CORNERS, nf, ncf, 3), _v2(fb, fo, F_P, nc, 3), _v2(fb, fo, F_VC, nc, 3))
     if control:
@@ -237,7 +246,7 @@ def step(fb, ib, fo, io, dims, q, dq, active, control, log, push):
     ``fb`` / ``ib`` the float / int blocks with offsets ``fo`` / ``io`` (the F_* / I_* orders);
     ``dims`` = (bodies, dofs, joints, feet, corners per foot).
     """
-    _sense(fb, ib, fo, io, dims, q, dq, control)
+    _sense(fb, ib, fo, io, dims, q, dq, control, control or log)
     if control:
         _forces(fb, ib, fo, io, dims)
         _torques(fb, ib, fo, io, dims)
@@ -247,7 +256,7 @@ def step(fb, ib, fo, io, dims, q, dq, active, control, log, push):
 @numba.njit(cache=True)
 def step_forces(fb, ib, fo, io, dims, q, dq):
     """A control step with the QP, first part: ``step`` up to f_S of eqs. 10-11 and 21; returns alpha."""
-    _sense(fb, ib, fo, io, dims, q, dq, True)
+    _sense(fb, ib, fo, io, dims, q, dq, True, True)
     _forces(fb, ib, fo, io, dims)
     return int(fb[fo[F_SCALARS] + S_ALPHA])
 
@@ -317,7 +326,7 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
               "damping_c": n, "tau": n, "f_P": 3, "zmp_des": 2, "zmp_raw": 2, "zmp_bal": 2, "f_S": (2 * ncf, 3),
               "f_F": (NFP, 3), "r_F": (NFP, 3), "v_F": (NFP, 3), "points": (2 * ncf, 3), "work": (6 * ncf, 2),
               "row": ROW_FIXED + 3 * n, "gen": nd, "acc": ACC_SIZE, "scalars": N_SCALARS, "tau_a": n,
-              "parent": nb, "dof": nb, "jtype": nb, "feet": nf, "support": 1 + nf, "fl": (MAX_FLOATING, N_FL),
+              "parent": nb, "dof": nb, "jtype": nb, "col_ptr": nb + 1, "cols": len(tree.cols), "jac": nb, "feet": nf, "support": 1 + nf, "fl": (MAX_FLOATING, N_FL),
               "fl_body": MAX_FLOATING, "torso": len(torso), "hat": 1}
     fb = Block(np.float64, [(name, shapes[name]) for name in FLOATS])
     ib = Block(np.int64, [(name, shapes[name]) for name in INTS])
@@ -331,7 +340,9 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
     fb.par[:], fb.damping_c[:] = par, damping_c
     fb.scalars[:] = cfg.sim.physics_step, float(fb.damping.any()), c.friction, 0.0, 0.0, 0.0
     ib.parent[:], ib.dof[:], ib.jtype[:] = tree.parent, tree.dof, tree.jtype
+    ib.col_ptr[:], ib.cols[:] = tree.col_ptr, tree.cols
     ib.feet[:] = [f.body.getIndexInSkeleton() for f in feet_]
+    ib.jac[:] = jacobian_bodies(tree.parent, [*ib.feet, 0])  # generalized_forces: the soles', the pelvis's
     ib.torso[:], ib.hat[:] = torso, skel.getBodyNode("hat").getIndexInSkeleton()
     dims = np.array([nb, nd, n, nf, ncf], dtype=np.int64)
     active = np.zeros(nc, dtype=np.bool_)
@@ -346,8 +357,8 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
 
     blocks = fb.data, ib.data, fb.offsets, ib.offsets, dims
     q, dq = np.asarray(skel.getPositions()), np.asarray(skel.getVelocities())
-    step(*blocks, q, dq, active, False, False, no_push)  # the contact state before the first step (the
-    # reference loop's first evaluate)
+    step(*blocks, q, dq, active, False, True, no_push)  # the contact state before the first step (the
+    # reference loop's first evaluate), and the CoM (a log step's kinematics) for e0
     book[:] = 0.0  # ... which books no work
     e0 = float(skel.computeKineticEnergy()) + mass * g * float(fb.com[2])
     fb.acc[:] = 0.0
