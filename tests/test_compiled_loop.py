@@ -238,3 +238,16 @@ def test_compiled_speed_walking_runs_with_the_walking_columns(tmp_path):
     assert tr[["swing_fx", "zmp_balance_x", "yaw_moment"]].iloc[0].isna().all()
     assert np.isfinite(later[["swing_fx", "swing_fz", "zmp_balance_x", "zmp_balance_y", "yaw_moment"]]).all().all()
     assert (later.qp_wall_us > 0).all() and (later.qp_solver_us >= 0).all()
+
+
+@pytest.mark.parametrize("config", [SQUAT, PUSH_WALKING], ids=["pinv", "qp"])
+def test_compiled_peak_torque_is_the_largest_applied_torque_of_every_tick(tmp_path, config):
+    """meta.json's peak_torque (the compiled step keeps the peaks, ``Perturbation.record`` takes them once at the
+    end) is max |tau| over every control tick: logged here on every tick, pinv (``step``) and QP (``step_torques``)."""
+    cfg = load_config(config, ["duration=0.3", "sim.loop=compiled", "sim.log_period=0.001"])
+    res = run_config(cfg, tmp_path / "run")
+    trace = read_trace(tmp_path / "run" / "trace.csv")
+    tau = trace[[c for c in trace.columns if c.startswith("tau_")]]
+    assert len(tau) == 301 and len(tau.columns) == len(res.meta["peak_torque"])
+    # meta rounds to 1e-6 N m, the trace keeps 10 digits
+    assert res.meta["peak_torque"] == {c[4:]: pytest.approx(float(np.abs(tau[c]).max()), abs=2e-6) for c in tau.columns}

@@ -30,7 +30,8 @@ from repro.control.distribution import COMMAND_COLUMNS, command_values
 from repro.control.qp import TRACE_COLUMNS as QP_COLUMNS, qp_columns
 from repro.errors import ConfigError
 from repro.interrupt import STOP
-from repro.loops import FALL_BODIES, LoopResult, controller_failed, fall_reason, non_finite, step_counts, stopped
+from repro.loops import (FALL_BODIES, FALL_CLEARANCE, FALL_HEIGHT_RATIO, LoopResult, controller_failed, fall_reason, non_finite,
+                         step_counts, stopped)
 from repro.control.controller import (MAX_FLOATING, MAX_FLOATING_POINTS, N_FL, N_PAR, N_REFS, Controller, distribute_qp,
                                       pack_joint_torque, pack_refs, snapshot, tick_forces, tick_torques)
 from repro.fast.kinematics import jacobian_bodies, kinematics, tree_from_skeleton
@@ -65,12 +66,13 @@ FLOATS = ("T_pj", "T_cj_inv", "axis", "mass", "com_local",  # the tree (repro.fa
           "dq_j", "T_flo", "J_flo", "V_flo", "refs", "flo", "par", "damping_c",  # inputs
           "tau", "f_P", "zmp_des", "zmp_raw", "zmp_bal", "f_S", "f_F", "r_F", "v_F", "points", "work",  # and outputs
           "row", "gen", "acc", "scalars",  # a row's kinematic entries, the generalized forces, the row's sums
-          "tau_a")  # the tick's eq. 12 tau_a (References.joint_torque)
+          "tau_a",  # the tick's eq. 12 tau_a (References.joint_torque)
+          "peak")  # max |tau| over the ticks whose torque is applied as computed (Perturbation.record's, once at the end)
 (F_T_PJ, F_T_CJ_INV, F_AXIS, F_MASS, F_COM_LOCAL, F_T, F_J, F_V, F_COM, F_COM_VEL, F_J_COM, F_CORNERS, F_CENTRES,
  F_P, F_VC, F_P_LAST, F_CONTACT, F_ANCHOR, F_F, F_BOOK, F_DAMPING, F_TAU0, F_DQ0, F_F0, F_PUSH0, F_R_C, F_V_C, F_JC,
  F_T_FEET, F_J_FEET, F_R_PEL, F_W_PEL, F_R_HAT, F_W_HAT, F_J_HAT, F_DQ_J, F_T_FLO, F_J_FLO, F_V_FLO, F_REFS, F_FLO, F_PAR,
  F_DAMPING_C, F_TAU, F_F_P, F_ZMP_DES, F_ZMP_RAW, F_ZMP_BAL, F_F_S, F_F_F, F_R_F, F_V_F, F_POINTS, F_WORK, F_ROW, F_GEN,
- F_ACC, F_SCALARS, F_TAU_A) = range(len(FLOATS))
+ F_ACC, F_SCALARS, F_TAU_A, F_PEAK) = range(len(FLOATS))
 S_DT, S_DAMPED, S_MU, S_ALPHA, S_TAU_Z, S_BETA, N_SCALARS = range(7)  # the entries of ``scalars``
 # the tree's (its Jacobians' columns too), the bodies whose Jacobians every step needs (the soles and the pelvis,
 # for the generalized forces, and their ancestors), the soles' bodies, the support (its count, then 0 left /
@@ -237,6 +239,18 @@ def _finish(fb, ib, fo, io, dims, q, dq, active, log, push):
 
 
 @numba.njit(cache=True)
+def _peak(fb, fo, dims):
+    """peak = max(peak, |tau|) entrywise, NaN kept (``np.maximum``'s): the applied torque's peaks
+    (``repro.sim.perturb.Perturbation.record``, which the loop calls once with the result)."""
+    n = dims[2]
+    tau, peak = _v1(fb, fo, F_TAU, n), _v1(fb, fo, F_PEAK, n)
+    for i in range(n):
+        x = abs(tau[i])
+        if x > peak[i] or x != x:
+            peak[i] = x
+
+
+@numba.njit(cache=True)
 def step(fb, ib, fo, io, dims, q, dq, active, control, log, push):
     """One physics step's compiled work, before ``world.step()``: the kinematics of (q, dq), the
     controller on a control tick (its references already in the refs buffer; eq. 10's distribution),
@@ -250,6 +264,7 @@ def step(fb, ib, fo, io, dims, q, dq, active, control, log, push):
     if control:
         _forces(fb, ib, fo, io, dims)
         _torques(fb, ib, fo, io, dims)
+        _peak(fb, fo, dims)
     _finish(fb, ib, fo, io, dims, q, dq, active, log, push)
 
 
@@ -266,6 +281,7 @@ def step_torques(fb, ib, fo, io, dims, q, dq, active, log, push):
     """A control step with the QP, second part, the QP's f_S in the block: tau (eqs. 12, 24, the pelvis hold),
     then the rest of ``step``."""
     _torques(fb, ib, fo, io, dims)
+    _peak(fb, fo, dims)
     _finish(fb, ib, fo, io, dims, q, dq, active, log, push)
 
 
@@ -285,6 +301,32 @@ def torques_only(fb, ib, fo, io, dims):
 def finish_only(fb, ib, fo, io, dims, q, dq, active, log, push):
     """``_finish``: the rest of the physics step, with the block's (applied) tau."""
     _finish(fb, ib, fo, io, dims, q, dq, active, log, push)
+
+
+@numba.njit(cache=True)
+def _finite(a):
+    for x in a:
+        if not np.isfinite(x):
+            return False
+    return True
+
+
+@numba.njit(cache=True)
+def suspect(tau, F, q, dq, com, T, fall, com0_z):
+    """Whether a log step may end the run: a non-finite torque, corner force, state or CoM, the CoM below
+    FALL_HEIGHT_RATIO of com0_z, a ``fall`` body's origin below FALL_CLEARANCE, a velocity above 1e3. The loop
+    asks ``repro.loops``' ``non_finite`` and ``fall_reason`` (which say why, or None) only then."""
+    if not (_finite(tau) and _finite(q) and _finite(dq) and _finite(com) and _finite(F.ravel())):
+        return True
+    if com[2] < FALL_HEIGHT_RATIO * com0_z:
+        return True
+    for b in fall:
+        if not T[b, 2, 3] >= FALL_CLEARANCE:
+            return True
+    for x in dq:
+        if abs(x) > 1e3:
+            return True
+    return False
 
 
 def shaped_torques(blocks, tau, perturbation, q, dq, active, log, push, forces_done: bool) -> None:
@@ -325,7 +367,7 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
               "V_flo": (MAX_FLOATING, 6), "refs": N_REFS, "flo": (MAX_FLOATING, 3, MAX_FLOATING_POINTS, 3), "par": N_PAR,
               "damping_c": n, "tau": n, "f_P": 3, "zmp_des": 2, "zmp_raw": 2, "zmp_bal": 2, "f_S": (2 * ncf, 3),
               "f_F": (NFP, 3), "r_F": (NFP, 3), "v_F": (NFP, 3), "points": (2 * ncf, 3), "work": (6 * ncf, 2),
-              "row": ROW_FIXED + 3 * n, "gen": nd, "acc": ACC_SIZE, "scalars": N_SCALARS, "tau_a": n,
+              "row": ROW_FIXED + 3 * n, "gen": nd, "acc": ACC_SIZE, "scalars": N_SCALARS, "tau_a": n, "peak": n,
               "parent": nb, "dof": nb, "jtype": nb, "col_ptr": nb + 1, "cols": len(tree.cols), "jac": nb, "feet": nf, "support": 1 + nf, "fl": (MAX_FLOATING, N_FL),
               "fl_body": MAX_FLOATING, "torso": len(torso), "hat": 1}
     fb = Block(np.float64, [(name, shapes[name]) for name in FLOATS])
@@ -348,8 +390,10 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
     active = np.zeros(nc, dtype=np.bool_)
     columns = trace_columns(robot.joint_names, list(QP_COLUMNS) + COMMAND_COLUMNS + energy.COLUMNS + list(scenario.extra_columns))
     fall = [(skel.getBodyNode(name).getIndexInSkeleton(), name) for name in FALL_BODIES if skel.getBodyNode(name) is not None]
+    fall_idx = np.array([b for b, _ in fall], dtype=np.int64)
     refs_buf, flo, fl, row, book, gen = fb.refs, fb.flo, ib.fl, fb.row, fb.book, fb.gen
     support = ()
+    packed_empty = False
     mass, g = robot.mass, energy.G
     no_push = np.zeros(3)
     with_qp, reads_last = cfg.controller.distribution == "qp", scenario.reads_last_command
@@ -383,10 +427,12 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
         if control:
             act = active.tolist()
             refs = scenario.references(t, {"left": any(act[:ncf]), "right": any(act[ncf:2 * ncf])}, last)
-            try:
-                ib.fl_body[:len(refs.floating)] = [b.getIndexInSkeleton() for b in ctrl.pack_floating(refs.floating, fl, flo)]
-            except ValueError as exc:
-                raise ConfigError(f"{cfg.name}: sim.loop = compiled at t = {t:.3f} s: {exc}") from None
+            if refs.floating or not packed_empty:  # no floating targets again: fl and flo hold that already
+                try:
+                    ib.fl_body[:len(refs.floating)] = [b.getIndexInSkeleton() for b in ctrl.pack_floating(refs.floating, fl, flo)]
+                except ValueError as exc:
+                    raise ConfigError(f"{cfg.name}: sim.loop = compiled at t = {t:.3f} s: {exc}") from None
+                packed_empty = not refs.floating
             pack_refs(refs, refs_buf)
             pack_joint_torque(refs, fb.tau_a)
             if refs.support != support:
@@ -410,8 +456,6 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
                 shaped_torques(blocks, fb.tau, perturbation, q, dq, active, log, push, False)
             else:
                 step(*blocks, q, dq, active, control, log, push)
-            if control and not shaped and perturbation is not None:
-                perturbation.record(fb.tau)
         except LinAlgError as exc:  # e.g. a support polygon degenerated to a line
             status, reason = "diverged", f"diverged: controller failed ({exc})"
             break
@@ -428,8 +472,9 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
             rows.append(assemble(t, row, refs, scenario.swing_target(), qp_columns(qp, cfg.controller.qp.log_timing),
                                  command_values(fb.f_S[:alpha], fb.points[:alpha]), [e - e0, *book[:4].tolist()],
                                  scenario.extra_values()))
-            reason = (non_finite(t, joint_torques=fb.tau, contact_forces=fb.F, state=q, velocities=dq)
-                      or fall_reason(fb.com, com0_z, ((name, fb.T[b, 2, 3]) for b, name in fall), dq))
+            reason = ((non_finite(t, joint_torques=fb.tau, contact_forces=fb.F, state=q, velocities=dq)
+                       or fall_reason(fb.com, com0_z, ((name, fb.T[b, 2, 3]) for b, name in fall), dq))
+                      if suspect(fb.tau, fb.F, q, dq, fb.com, fb.T, fall_idx, com0_z) else None)
             if reason is not None:
                 status = "diverged" if reason.startswith("diverged") else "fell"
                 break
@@ -447,6 +492,8 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
         t_step[kind] += t2 - t1 - t_solve
         n_step[kind] += 1
         t_dart += t4 - t3
+    if perturbation is not None:  # the peaks of the ticks that applied their computed torque (``_peak``)
+        perturbation.record(fb.peak)
     # The compiled step does the controller and the contact in one call: the controller's share is
     # estimated as (mean control step - mean plain step) per tick, log steps at the control-step mean.
     extra = max(0.0, t_step[1] / max(n_step[1], 1) - t_step[0] / max(n_step[0], 1)) if n_step[0] and n_step[1] else 0.0
