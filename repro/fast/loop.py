@@ -37,6 +37,7 @@ from repro.control.controller import (MAX_FLOATING, MAX_FLOATING_POINTS, N_FL, N
 from repro.fast.kinematics import jacobian_bodies, kinematics, tree_from_skeleton
 from repro.model.robot import SIDES
 from repro.sim import contact as cs, energy
+from repro.scenarios.base import Scenario
 from repro.sim.ground import GROUND_Z
 from repro.trace_row import ACC_SIZE, ROW_FIXED, assemble, row_fill
 
@@ -396,6 +397,7 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
     packed_empty = False
     mass, g = robot.mass, energy.G
     no_push = np.zeros(3)
+    pushes = type(scenario).push is not Scenario.push  # the base class's push is zeros: no call per step
     with_qp, reads_last = cfg.controller.distribution == "qp", scenario.reads_last_command
     shaped = perturbation is not None and perturbation.shapes_torques
 
@@ -438,7 +440,7 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
             if refs.support != support:
                 support = refs.support
                 ib.support[:1 + len(support)] = [len(support)] + [SIDES.index(x) for x in support]
-        push = scenario.push(t) if k < n_steps else no_push
+        push = scenario.push(t) if pushes and k < n_steps else no_push
         t1 = clock()
         q, dq = np.asarray(skel.getPositions()), np.asarray(skel.getVelocities())
         t_solve = 0.0
