@@ -15,8 +15,9 @@ kinematics and the contact are computed by other code) and then as two runs of a
 whose floating-point rounding differs (tests/test_compiled_loop.py, docs/performance.md).
 
 Supported: the paper's controller with either distribution, floating points on up to
-``MAX_FLOATING`` bodies, the flight branch, the corner-spring contact (``repro.fast.unsupported_reason``,
-which ``load_config`` applies).
+``MAX_FLOATING`` bodies, the flight branch, either contact: the corner springs (in the step) or DART's
+constraint contact (its forces read after each ``world.step()``); not the perturbations that give the
+controller its own model (``repro.fast.unsupported_reason``, which ``load_config`` applies).
 """
 from __future__ import annotations
 
@@ -30,12 +31,14 @@ from repro.control.distribution import COMMAND_COLUMNS, command_values
 from repro.control.qp import TRACE_COLUMNS as QP_COLUMNS, qp_columns
 from repro.errors import ConfigError
 from repro.interrupt import STOP
-from repro.loops import FALL_BODIES, LoopResult, controller_failed, fall_reason, non_finite, step_counts, stopped
+from repro.loops import (FALL_BODIES, FALL_CLEARANCE, FALL_HEIGHT_RATIO, LoopResult, controller_failed, fall_reason, non_finite,
+                         step_counts, stopped)
 from repro.control.controller import (FLOATING, MAX_FLOATING, MAX_FLOATING_POINTS, REFS, Controller, distribute_qp,
                                       pack_joint_torque, pack_refs, snapshot, tick_forces, tick_torques)
-from repro.fast.kinematics import kinematics, tree_from_skeleton
+from repro.fast.kinematics import jacobian_bodies, kinematics, tree_from_skeleton
 from repro.model.robot import SIDES
 from repro.sim import contact as cs, energy
+from repro.scenarios.base import Scenario
 from repro.sim.ground import GROUND_Z
 from repro.trace_row import ACC_SIZE, ROW_FIXED, assemble, row_fill
 
@@ -65,21 +68,24 @@ FLOATS = ("T_pj", "T_cj_inv", "axis", "mass", "com_local",  # the tree (repro.fa
           "dq_j", "T_flo", "J_flo", "V_flo", "flo", "damping_c",  # inputs
           "tau", "f_P", "zmp_des", "zmp_raw", "zmp_bal", "f_S", "f_F", "r_F", "v_F", "points", "work",  # and outputs
           "row", "gen", "acc", "scalars",  # a row's kinematic entries, the generalized forces, the row's sums
-          "tau_a")  # the tick's eq. 12 tau_a (References.joint_torque)
+          "tau_a",  # the tick's eq. 12 tau_a (References.joint_torque)
+          "peak")  # max |tau| over the ticks whose torque is applied as computed (Perturbation.record's, once at the end)
 (F_T_PJ, F_T_CJ_INV, F_AXIS, F_MASS, F_COM_LOCAL, F_T, F_J, F_V, F_COM, F_COM_VEL, F_J_COM, F_CORNERS, F_CENTRES,
  F_P, F_VC, F_P_LAST, F_CONTACT, F_ANCHOR, F_F, F_BOOK, F_DAMPING, F_TAU0, F_DQ0, F_F0, F_PUSH0, F_R_C, F_V_C, F_JC,
  F_T_FEET, F_J_FEET, F_R_PEL, F_W_PEL, F_R_HAT, F_W_HAT, F_J_HAT, F_DQ_J, F_T_FLO, F_J_FLO, F_V_FLO, F_FLO,
  F_DAMPING_C, F_TAU, F_F_P, F_ZMP_DES, F_ZMP_RAW, F_ZMP_BAL, F_F_S, F_F_F, F_R_F, F_V_F, F_POINTS, F_WORK, F_ROW, F_GEN,
- F_ACC, F_SCALARS, F_TAU_A) = range(len(FLOATS))
+ F_ACC, F_SCALARS, F_TAU_A, F_PEAK) = range(len(FLOATS))
 # the entries of ``scalars``; S_DART: 1.0 under DART's constraint contact (``sim.contact.model: dart``), whose forces
 # come from DART after each step into F, P_last and active
 S_DT, S_DAMPED, S_MU, S_ALPHA, S_TAU_Z, S_BETA, S_DART, N_SCALARS = range(8)
-# the tree's, the soles' bodies, the support (its count, then 0 left / 1 right), the floating bodies' skeleton
-# indices, the torso joints, the HAT body
-INTS = ("parent", "dof", "jtype", "feet", "support", "fl_body", "torso", "hat")
-I_PARENT, I_DOF, I_JTYPE, I_FEET, I_SUPPORT, I_FL_BODY, I_TORSO, I_HAT = range(len(INTS))
+# the tree's (its Jacobians' columns too), the bodies whose Jacobians every step needs (the soles and the pelvis,
+# for the generalized forces, and their ancestors), the soles' bodies, the support (its count, then 0 left /
+# 1 right), the floating bodies' skeleton indices, the torso joints, the HAT body
+INTS = ("parent", "dof", "jtype", "col_ptr", "cols", "jac", "feet", "support", "fl_body", "torso", "hat")
+(I_PARENT, I_DOF, I_JTYPE, I_COL_PTR, I_COLS, I_JAC, I_FEET, I_SUPPORT, I_FL_BODY, I_TORSO, I_HAT) = range(len(INTS))
 # The tick's named records go beside the blocks (repro.control.controller): refs (REFS), par (PAR) and fl
-# (MAX_FLOATING FLOATING records), so that a call takes (fb, ib, fo, io, dims, refs, par, fl, ...).
+# (MAX_FLOATING FLOATING records), so that a call takes (fb, ib, fo, io, dims, refs, par, fl, ...). Their dtypes are
+# the same for every model, so each compiled function has one type signature per contact and distribution path.
 NFP = MAX_FLOATING * MAX_FLOATING_POINTS  # rows of the floating points' buffers
 
 
@@ -142,15 +148,21 @@ def controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, hat, fl, fl_body, 
 
 
 @numba.njit(cache=True)
-def _sense(fb, ib, fo, io, dims, fl, q, dq, control):
-    """The kinematics of (q, dq), the sole corners and, on a control tick, the controller's inputs."""
+def _sense(fb, ib, fo, io, dims, fl, q, dq, control, full):
+    """The kinematics of (q, dq), the sole corners and, on a control tick, the controller's inputs.
+
+    ``full`` (a control or a log tick): every body's Jacobian, the CoM, its velocity and Jacobian; otherwise
+    the transforms and velocities, and the Jacobians of the ``jac`` bodies only (what the corners and the
+    generalized forces read).
+    """
     nb, nd, n, nf, ncf = dims[0], dims[1], dims[2], dims[3], dims[4]
     nc = nf * ncf
     T, J, V = _v3(fb, fo, F_T, nb, 4, 4), _v3(fb, fo, F_J, nb, 6, nd), _v2(fb, fo, F_V, nb, 6)
     com, com_vel, J_com = _v1(fb, fo, F_COM, 3), _v1(fb, fo, F_COM_VEL, 3), _v2(fb, fo, F_J_COM, 3, nd)
     kinematics(_v1(ib, io, I_PARENT, nb), _v1(ib, io, I_DOF, nb), _v1(ib, io, I_JTYPE, nb),
                _v3(fb, fo, F_T_PJ, nb, 4, 4), _v3(fb, fo, F_T_CJ_INV, nb, 4, 4), _v2(fb, fo, F_AXIS, nb, 3),
-               _v1(fb, fo, F_MASS, nb), _v2(fb, fo, F_COM_LOCAL, nb, 3), q, dq, T, J, V, com, com_vel, J_com)
+               _v1(fb, fo, F_MASS, nb), _v2(fb, fo, F_COM_LOCAL, nb, 3), _v1(ib, io, I_COL_PTR, nb + 1),
+               ib[io[I_COLS]:io[I_COLS + 1]], q, dq, T, J, V, com, com_vel, J_com, _v1(ib, io, I_JAC, nb), full)
     feet = _v1(ib, io, I_FEET, nf)
     cs.corners(T, V, feet, _v3(fb, fo, F_CORNERS, nf, ncf, 3), _v2(fb, fo, F_P, nc, 3), _v2(fb, fo, F_VC, nc, 3))
     if control:
@@ -244,6 +256,18 @@ def _finish(fb, ib, fo, io, dims, q, dq, active, log, push):
 
 
 @numba.njit(cache=True)
+def _peak(fb, fo, dims):
+    """peak = max(peak, |tau|) entrywise, NaN kept (``np.maximum``'s): the applied torque's peaks
+    (``repro.sim.perturb.Perturbation.record``, which the loop calls once with the result)."""
+    n = dims[2]
+    tau, peak = _v1(fb, fo, F_TAU, n), _v1(fb, fo, F_PEAK, n)
+    for i in range(n):
+        x = abs(tau[i])
+        if x > peak[i] or x != x:
+            peak[i] = x
+
+
+@numba.njit(cache=True)
 def step(fb, ib, fo, io, dims, refs, par, fl, q, dq, active, control, log, push):
     """One physics step's compiled work, before ``world.step()``: the kinematics of (q, dq), the
     controller on a control tick (its references already in the refs buffer; eq. 10's distribution),
@@ -251,19 +275,20 @@ def step(fb, ib, fo, io, dims, refs, par, fl, q, dq, active, control, log, push)
     generalized forces.
 
     ``fb`` / ``ib`` the float / int blocks with offsets ``fo`` / ``io`` (the F_* / I_* orders);
-    ``dims`` = (bodies, dofs, joints, feet, corners per foot); ``refs``, ``par``, ``fl`` the tick's records.
+    ``dims`` = (bodies, dofs, joints, feet, corners per foot).
     """
-    _sense(fb, ib, fo, io, dims, fl, q, dq, control)
+    _sense(fb, ib, fo, io, dims, fl, q, dq, control, control or log)
     if control:
         _forces(fb, ib, fo, io, dims, refs, par, fl)
         _torques(fb, ib, fo, io, dims, refs, par, fl)
+        _peak(fb, fo, dims)
     _finish(fb, ib, fo, io, dims, q, dq, active, log, push)
 
 
 @numba.njit(cache=True)
 def step_forces(fb, ib, fo, io, dims, refs, par, fl, q, dq):
     """A control step with the QP, first part: ``step`` up to f_S of eqs. 10-11 and 21; returns alpha."""
-    _sense(fb, ib, fo, io, dims, fl, q, dq, True)
+    _sense(fb, ib, fo, io, dims, fl, q, dq, True, True)
     _forces(fb, ib, fo, io, dims, refs, par, fl)
     return int(fb[fo[F_SCALARS] + S_ALPHA])
 
@@ -273,6 +298,7 @@ def step_torques(fb, ib, fo, io, dims, refs, par, fl, q, dq, active, log, push):
     """A control step with the QP, second part, the QP's f_S in the block: tau (eqs. 12, 24, the pelvis hold),
     then the rest of ``step``."""
     _torques(fb, ib, fo, io, dims, refs, par, fl)
+    _peak(fb, fo, dims)
     _finish(fb, ib, fo, io, dims, q, dq, active, log, push)
 
 
@@ -292,6 +318,32 @@ def torques_only(fb, ib, fo, io, dims, refs, par, fl):
 def finish_only(fb, ib, fo, io, dims, refs, par, fl, q, dq, active, log, push):
     """``_finish``: the rest of the physics step, with the block's (applied) tau."""
     _finish(fb, ib, fo, io, dims, q, dq, active, log, push)
+
+
+@numba.njit(cache=True)
+def _finite(a):
+    for x in a:
+        if not np.isfinite(x):
+            return False
+    return True
+
+
+@numba.njit(cache=True)
+def suspect(tau, F, q, dq, com, T, fall, com0_z):
+    """Whether a log step may end the run: a non-finite torque, corner force, state or CoM, the CoM below
+    FALL_HEIGHT_RATIO of com0_z, a ``fall`` body's origin below FALL_CLEARANCE, a velocity above 1e3. The loop
+    asks ``repro.loops``' ``non_finite`` and ``fall_reason`` (which say why, or None) only then."""
+    if not (_finite(tau) and _finite(q) and _finite(dq) and _finite(com) and _finite(F.ravel())):
+        return True
+    if com[2] < FALL_HEIGHT_RATIO * com0_z:
+        return True
+    for b in fall:
+        if not T[b, 2, 3] >= FALL_CLEARANCE:
+            return True
+    for x in dq:
+        if abs(x) > 1e3:
+            return True
+    return False
 
 
 def shaped_torques(blocks, tau, perturbation, q, dq, active, log, push, forces_done: bool) -> None:
@@ -337,8 +389,8 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
               "V_flo": (MAX_FLOATING, 6), "flo": (MAX_FLOATING, 3, MAX_FLOATING_POINTS, 3),
               "damping_c": n, "tau": n, "f_P": 3, "zmp_des": 2, "zmp_raw": 2, "zmp_bal": 2, "f_S": (2 * ncf, 3),
               "f_F": (NFP, 3), "r_F": (NFP, 3), "v_F": (NFP, 3), "points": (2 * ncf, 3), "work": (6 * ncf, 2),
-              "row": ROW_FIXED + 3 * n, "gen": nd, "acc": ACC_SIZE, "scalars": N_SCALARS, "tau_a": n,
-              "parent": nb, "dof": nb, "jtype": nb, "feet": nf, "support": 1 + nf,
+              "row": ROW_FIXED + 3 * n, "gen": nd, "acc": ACC_SIZE, "scalars": N_SCALARS, "tau_a": n, "peak": n,
+              "parent": nb, "dof": nb, "jtype": nb, "col_ptr": nb + 1, "cols": len(tree.cols), "jac": nb, "feet": nf, "support": 1 + nf,
               "fl_body": MAX_FLOATING, "torso": len(torso), "hat": 1}
     fb = Block(np.float64, [(name, shapes[name]) for name in FLOATS])
     ib = Block(np.int64, [(name, shapes[name]) for name in INTS])
@@ -353,24 +405,29 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
     dart = c.model == "dart"
     fb.scalars[:] = cfg.sim.physics_step, float(fb.damping.any()), c.friction, 0.0, 0.0, 0.0, float(dart)
     ib.parent[:], ib.dof[:], ib.jtype[:] = tree.parent, tree.dof, tree.jtype
+    ib.col_ptr[:], ib.cols[:] = tree.col_ptr, tree.cols
     ib.feet[:] = [f.body.getIndexInSkeleton() for f in feet_]
+    ib.jac[:] = jacobian_bodies(tree.parent, [*ib.feet, 0])  # generalized_forces: the soles', the pelvis's
     ib.torso[:], ib.hat[:] = torso, skel.getBodyNode("hat").getIndexInSkeleton()
     dims = np.array([nb, nd, n, nf, ncf], dtype=np.int64)
     active = np.zeros(nc, dtype=np.bool_)
     columns = trace_columns(robot.joint_names, list(QP_COLUMNS) + COMMAND_COLUMNS + energy.COLUMNS + list(scenario.extra_columns))
     fall = [(skel.getBodyNode(name).getIndexInSkeleton(), name) for name in FALL_BODIES if skel.getBodyNode(name) is not None]
+    fall_idx = np.array([b for b, _ in fall], dtype=np.int64)
     refs_buf, fl = np.zeros(1, dtype=REFS), np.zeros(MAX_FLOATING, dtype=FLOATING)
     flo, row, book, gen = fb.flo, fb.row, fb.book, fb.gen
     support = ()
+    packed_empty = False
     mass, g = robot.mass, energy.G
     no_push = np.zeros(3)
+    pushes = type(scenario).push is not Scenario.push  # the base class's push is zeros: no call per step
     with_qp, reads_last = cfg.controller.distribution == "qp", scenario.reads_last_command
     shaped = perturbation is not None and perturbation.shapes_torques
 
     blocks = fb.data, ib.data, fb.offsets, ib.offsets, dims, refs_buf, par, fl
     q, dq = np.asarray(skel.getPositions()), np.asarray(skel.getVelocities())
-    step(*blocks, q, dq, active, False, False, no_push)  # the contact state before the first step (the
-    # reference loop's first evaluate)
+    step(*blocks, q, dq, active, False, True, no_push)  # the contact state before the first step (the
+    # reference loop's first evaluate), and the CoM (a log step's kinematics) for e0
     book[:] = 0.0  # ... which books no work
     if dart:  # DART's contacts of the initial configuration (no forces yet), as the reference loop's first evaluate
         _dart_contact(sim.contact.evaluate(), fb.F, fb.P_last, active)
@@ -397,16 +454,18 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
         if control:
             act = active.tolist()
             refs = scenario.references(t, {"left": any(act[:ncf]), "right": any(act[ncf:2 * ncf])}, last)
-            try:
-                ib.fl_body[:len(refs.floating)] = [b.getIndexInSkeleton() for b in ctrl.pack_floating(refs.floating, fl, flo)]
-            except ValueError as exc:
-                raise ConfigError(f"{cfg.name}: sim.loop = compiled at t = {t:.3f} s: {exc}") from None
+            if refs.floating or not packed_empty:  # no floating targets again: fl and flo hold that already
+                try:
+                    ib.fl_body[:len(refs.floating)] = [b.getIndexInSkeleton() for b in ctrl.pack_floating(refs.floating, fl, flo)]
+                except ValueError as exc:
+                    raise ConfigError(f"{cfg.name}: sim.loop = compiled at t = {t:.3f} s: {exc}") from None
+                packed_empty = not refs.floating
             pack_refs(refs, refs_buf)
             pack_joint_torque(refs, fb.tau_a)
             if refs.support != support:
                 support = refs.support
                 ib.support[:1 + len(support)] = [len(support)] + [SIDES.index(x) for x in support]
-        push = scenario.push(t) if k < n_steps else no_push
+        push = scenario.push(t) if pushes and k < n_steps else no_push
         t1 = clock()
         q, dq = np.asarray(skel.getPositions()), np.asarray(skel.getVelocities())
         t_solve = 0.0
@@ -424,8 +483,6 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
                 shaped_torques(blocks, fb.tau, perturbation, q, dq, active, log, push, False)
             else:
                 step(*blocks, q, dq, active, control, log, push)
-            if control and not shaped and perturbation is not None:
-                perturbation.record(fb.tau)
         except LinAlgError as exc:  # e.g. a support polygon degenerated to a line
             status, reason = "diverged", f"diverged: controller failed ({exc})"
             break
@@ -442,9 +499,11 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
             rows.append(assemble(t, row, refs, scenario.swing_target(), qp_columns(qp, cfg.controller.qp.log_timing),
                                  command_values(fb.f_S[:alpha], fb.points[:alpha]), [e - e0, *book[:4].tolist()],
                                  scenario.extra_values()))
-            reason = (non_finite(t, joint_torques=fb.tau, contact_forces=fb.F, state=q, velocities=dq)
-                      or fall_reason(fb.com, com0_z, ((name, fb.T[b, 2, 3]) for b, name in fall), dq)
-                      or (sim.fall_reason() if dart else None))
+            reason = ((non_finite(t, joint_torques=fb.tau, contact_forces=fb.F, state=q, velocities=dq)
+                       or fall_reason(fb.com, com0_z, ((name, fb.T[b, 2, 3]) for b, name in fall), dq))
+                      if suspect(fb.tau, fb.F, q, dq, fb.com, fb.T, fall_idx, com0_z) else None)
+            if reason is None and dart:
+                reason = sim.fall_reason()  # a body other than the soles on the ground (DART's contacts)
             if reason is not None:
                 status = "diverged" if reason.startswith("diverged") else "fell"
                 break
@@ -468,6 +527,8 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
         t_step[kind] += t2 - t1 - t_solve
         n_step[kind] += 1
         t_dart += t4 - t3
+    if perturbation is not None:  # the peaks of the ticks that applied their computed torque (``_peak``)
+        perturbation.record(fb.peak)
     # The compiled step does the controller and the contact in one call: the controller's share is
     # estimated as (mean control step - mean plain step) per tick, log steps at the control-step mean.
     extra = max(0.0, t_step[1] / max(n_step[1], 1) - t_step[0] / max(n_step[0], 1)) if n_step[0] and n_step[1] else 0.0
