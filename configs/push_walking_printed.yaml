@@ -12,6 +12,7 @@ sim:
   physics_step: 0.0005    # s
   control_period: 0.001   # s
   log_period: 0.005       # s
+  loop: compiled          # repro.fast: the same laws in numba (docs/performance.md); python: the loop of another --controller
   contact:
     model: corner_springs
     stiffness: 1.0e5      # N/m per corner

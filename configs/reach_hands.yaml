@@ -7,7 +7,7 @@ sim:
   physics_step: 0.001     # s (DART's constraint contact at 1 ms, as configs/squat_full_body.yaml)
   control_period: 0.001   # s
   log_period: 0.005       # s
-  loop: python            # the compiled loop has no DART contact (it runs the hands with corner springs)
+  loop: compiled          # repro.fast: the same laws in numba (docs/performance.md); python: the loop of another --controller
   contact:
     model: dart           # DART's LCP contact with Coulomb friction, the paper's "advanced" contact for model II
     friction: 1.0

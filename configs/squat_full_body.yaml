@@ -7,6 +7,7 @@ sim:
   physics_step: 0.001     # s (DART's constraint contact is stable at 1 ms; docs/model_ii.md)
   control_period: 0.001   # s (paper: not stated)
   log_period: 0.005       # s
+  loop: compiled          # repro.fast: the same laws in numba (docs/performance.md); python: the loop of another --controller
   contact:
     model: dart           # DART's collision detection and LCP contact, the paper's "advanced" contact [23]
     friction: 1.0         # Coulomb coefficient of the soles and the ground
