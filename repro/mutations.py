@@ -90,6 +90,26 @@ MUTANTS: list[Mutant] = [
            "tests/test_stepping.py"),
     Mutant("stepping: learnt bias, use (departure)", "python", "repro/control/stepping.py",
            "want = want - self.plan.bias", "want = want + self.plan.bias", "stepping_bias", "tests/test_stepping.py"),
+    # balance: dcm (issue 20, a departure): the DCM tracking law, its placement, its bias, the swing force bound
+    Mutant("stepping: DCM tracking law (departure)", "python", "repro/control/stepping.py",
+           "(1.0 + self.cfg.dcm_gain / self.omega)", "(1.0 - self.cfg.dcm_gain / self.omega)", "dcm_law",
+           "tests/test_stepping.py"),
+    Mutant("stepping: DCM balance GAF (departure)", "python", "repro/scenarios/walking.py",
+           "w2 * (c[0] - z[0]), w2 * (c[1] - z[1])", "w2 * (z[0] - c[0]), w2 * (z[1] - c[1])",
+           "dcm_balance_on_the_robot", "tests/test_stepping.py"),
+    Mutant("stepping: DCM speed reference (departure)", "python", "repro/control/stepping.py",
+           "b0[0] = b0[0] + cfg.speed_gain * (self.steady_start(", "b0[0] = b0[0] - cfg.speed_gain * (self.steady_start(",
+           "dcm_speed", "tests/test_stepping.py"),
+    Mutant("stepping: DCM lateral deviation kept (departure)", "python", "repro/control/stepping.py",
+           "+ (1.0 - cfg.lateral_gain) * (dev / E)", "- (1.0 - cfg.lateral_gain) * (dev / E)", "dcm_placement",
+           "tests/test_stepping.py"),
+    Mutant("stepping: DCM start-offset bias, update (departure)", "python", "repro/control/stepping.py",
+           "np.clip(cfg.bias_gain * err + pl.bias", "np.clip(-cfg.bias_gain * err + pl.bias", "dcm_bias",
+           "tests/test_stepping.py"),
+    Mutant("stepping: DCM start-offset bias, use (departure)", "python", "repro/control/stepping.py",
+           "return xiT - b0 + self.plan.bias", "return xiT - b0 - self.plan.bias", "dcm_bias", "tests/test_stepping.py"),
+    Mutant("stepping: swing PD bound (departure)", "python", "repro/control/stepping.py",
+           "k = max_force / n", "k = n / max_force", "pd_bound", "tests/test_stepping.py"),
 ]
 
 # the unmutated tests each slot runs first (they must pass; the compiled ones warm the slot's numba cache)

@@ -133,20 +133,25 @@ def _figure_of(cfg: dict) -> str:
 
 
 PRINTED = "_printed"  # a config named X_printed is figure X's controller as printed; X is the one with the project's departures
+STEPPING = "_stepping"  # a config named X_stepping is figure X with the stepping layer (scenario.stepping, docs/walking.md)
 
 
 def in_figure_order(entries: list[Entry]) -> list[Entry]:
     """Entries by the paper's figure number (Figs. 6-7, Fig. 8, ...), then those of no paper figure, by name;
-    a figure's as-printed config (``X_printed``) just before its counterpart ``X``."""
+    a figure's as-printed config (``X_printed``) just before its counterpart ``X``, its stepping-layer config
+    (``X_stepping``) just after."""
     def key(e: Entry):
         m = re.match(r"Figs?\. (\d+)", e.figure)
-        base = e.job.name.removesuffix(PRINTED)
-        return (int(m.group(1)) if m else 10 ** 6, base, e.job.name == base)
+        base = e.job.name.removesuffix(PRINTED).removesuffix(STEPPING)
+        rank = 0 if e.job.name.endswith(PRINTED) else 2 if e.job.name.endswith(STEPPING) else 1
+        return (int(m.group(1)) if m else 10 ** 6, base, rank)
     return sorted(entries, key=key)
 
 
 def _figure_cell(e: Entry, names: set[str]) -> str:
     """The summary's figure label; a figure run both ways says which is which (as printed / with the project's departures, docs/walking.md)."""
+    if e.job.name.endswith(STEPPING):
+        return f"{e.figure}, with the stepping layer"
     if e.job.name + PRINTED in names:
         return f"{e.figure}, with departures"
     return e.figure

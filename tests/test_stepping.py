@@ -147,3 +147,155 @@ def test_stepping_swing_force_bound_limits_the_swing_force():
 
     bounded, free = peak(), peak("scenario.stepping.max_swing_force=null")
     assert bounded < 0.8 * free  # N, over 4.0-4.4 s; measured 1440 N against 2314 N (the damping term is not bounded)
+
+
+# --- balance: dcm (the ZMP from the DCM tracking law), on the LIPM with that ZMP -----------------------
+INSET = 0.02  # m, SteppingCfg.zmp_inset's default
+
+
+def dcm_stepper(**kw) -> Stepper:
+    return stepper(balance="dcm", **kw)
+
+
+def walk_dcm(st: Stepper, steps: int, v0=(0.5, 0.0), kick=None, drag: float = 0.0, speed_ref=None, t_late: float = 0.0):
+    """Step the LIPM whose ZMP is the layer's tracking law (clipped to the sole shrunk by INSET) ``steps`` times.
+
+    As on the robot, the layer places the new sole at freeze_phase of the planned step (``place_dcm`` on its
+    prediction of the rest of the step, ``clamp``); at the touchdown it learns its start-offset bias
+    (``learn_start``) and starts the new step's DCM reference. ``kick`` (step, (dvx, dvy)) a velocity jump at a
+    touchdown; ``drag`` (N) a backward force the layer does not know; ``t_late`` (s) each step lasts this much
+    longer than planned (a late touchdown the plan does not know). Returns per touchdown: CoM velocity (2,),
+    |DCM offset from the new sole - the planned one| (m) and the mean |ZMP - sole centre| over the step (m)."""
+    T = st.cfg.step_time
+    t_place = st.cfg.freeze_phase * T
+    omega = st.omega
+    c, v = np.array([0.0, -0.035]), np.array(v0, dtype=float)
+    foot, st.plan.stance = np.array([0.0, 0.035]), "left"
+    st.plan.b_start, st.plan.t_ref = c + v / omega - foot, 0.0
+    t = 0.0
+    out_v, out_e, out_z = [], [], []
+
+    def run(c, v, t, dur, zs):
+        n = max(int(round(dur / 0.002)), 1)
+        h = dur / n
+        for _ in range(n):
+            z = np.clip(st.zmp_law(c + v / omega, st.xi_ref(foot, t), foot), foot - HALF + INSET, foot + HALF - INSET)
+            zs.append(float(np.linalg.norm(z - foot)))
+            v = v + h * (omega ** 2 * (c - z) - np.array([drag / MASS, 0.0]))
+            c = c + h * v
+            t += h
+        return c, v, t
+
+    for k in range(steps):
+        zs = []
+        c, v, t = run(c, v, t, t_place, zs)
+        p, _, b0 = st.place_dcm(c + v / omega, foot, foot - HALF + INSET, foot + HALF - INSET, t, T - t_place,
+                                speed_ref)
+        side = 1.0 if st.plan.stance == "right" else -1.0  # the new sole's side
+        p, _ = st.clamp(p, foot, side)
+        st.plan.b0 = b0
+        c, v, t = run(c, v, t, T - t_place + t_late, zs)
+        if kick is not None and k == kick[0]:
+            v = v + np.asarray(kick[1])
+        xi = c + v / omega
+        st.learn_start(xi - p)
+        out_v.append(v.copy())
+        out_e.append(float(np.linalg.norm(xi - p - b0)))
+        out_z.append(float(np.mean(zs)))
+        foot = p
+        st.plan.b_start, st.plan.t_ref = b0.copy(), t
+        st.plan.stance = "right" if st.plan.stance == "left" else "left"
+    return np.array(out_v), np.array(out_e), np.array(out_z)
+
+
+def test_stepping_dcm_law_tracks_the_reference():
+    """Within a step the tracking law removes a DCM error (the ZMP moves towards it, inside the sole): a 3 cm error at
+    the step's start decays as e^(-k t) to 1.1 cm at its end (k = 4 1/s, 0.25 s); with the ZMP held at the sole
+    centre (the law off) it grows by e^(omega T) instead."""
+    def end_error(st):
+        foot = np.array([0.0, 0.0])
+        st.plan.b_start, st.plan.t_ref = np.array([0.10, 0.0]), 0.0
+        xi = foot + st.plan.b_start + np.array([0.03, 0.0])  # 3 cm ahead of the reference
+        T, n = st.cfg.step_time, 200
+        h = T / n
+        for k in range(n):
+            z = np.clip(st.zmp_law(xi, st.xi_ref(foot, k * h), foot), foot - HALF + INSET, foot + HALF - INSET)
+            xi = xi + h * st.omega * (xi - z)
+        return float(np.linalg.norm(xi - st.xi_ref(foot, T)))
+
+    on = end_error(dcm_stepper(dcm_gain=4.0))
+    st_off = dcm_stepper()
+    st_off.zmp_law = lambda xi, xi_ref, p: p  # the law off: the ZMP at the sole centre
+    off = end_error(st_off)
+    assert on < 0.015  # m, half the initial error; measured 0.011 m
+    assert off > 0.06  # m; measured 0.075 m (0.03 e^(omega 0.25))
+
+
+def test_stepping_dcm_speed_gain_walks_the_reference():
+    """With the speed reference 1 m/s and speed_gain 1 the gait walks 1 m/s; neutral (speed_gain 0) it keeps the
+    speed its first step gives (0.8 m/s from the 0.5 m/s start)."""
+    v_on, _, _ = walk_dcm(dcm_stepper(speed_gain=1.0), 30, speed_ref=1.0)
+    v_off, _, _ = walk_dcm(dcm_stepper(speed_gain=0.0), 30, speed_ref=1.0)
+    assert abs(np.mean(v_on[-6:, 0]) - 1.0) < 0.1  # m/s, touchdown speeds over the last 6 steps; measured 1.06 m/s
+    assert abs(np.mean(v_off[-6:, 0]) - 1.0) > 0.15  # m/s; measured 0.82 m/s
+
+
+def test_stepping_dcm_placement_keeps_walking_after_a_push():
+    """The placement on the tracking law's LIPM: after a 150 N s push from the front the gait walks on backwards at
+    a steady speed with the DCM where the plan puts it; with the lateral gain the lateral speed a 0.3 m/s side push
+    gives is removed (neutral, it is kept)."""
+    v, e, _ = walk_dcm(dcm_stepper(max_step=0.6), 40, kick=(10, (-2.0, 0.0)))
+    assert v[-1, 0] < -1.0 and abs(v[-1, 0] - v[-10, 0]) < 0.1  # m/s; measured -2.32, 0.05 m/s change over 9 steps
+    assert e[-10:].max() < 0.01  # m, start-offset error over the last 10 steps; measured 0.002 m
+    v_on, _, _ = walk_dcm(dcm_stepper(lateral_gain=0.8), 24, kick=(3, (0.0, 0.3)))
+    v_off, _, _ = walk_dcm(dcm_stepper(lateral_gain=0.0, step_width=[0.0, 0.45]), 24, kick=(3, (0.0, 0.3)))
+    assert abs(np.mean(v_on[-4:, 1])) < 0.02  # m/s mean lateral speed over the last 4 steps; measured 0.000 m/s
+    assert abs(np.mean(v_off[-4:, 1])) > 0.1  # m/s; measured 0.21 m/s
+
+
+def test_stepping_dcm_bias_learns_a_late_touchdown():
+    """Each step lasting 30 ms longer than planned (an error the plan does not know): with bias_gain 0.3 the DCM offset
+    from the new sole stays within 2 cm of the planned one; without, the gait runs away."""
+    _, e_on, _ = walk_dcm(dcm_stepper(bias_gain=0.3, max_bias=0.2), 30, t_late=0.03)
+    _, e_off, _ = walk_dcm(dcm_stepper(bias_gain=0.0), 30, t_late=0.03)
+    assert e_on[-5:].max() < 0.02  # m; measured 0.015 m
+    assert e_off[-5:].min() > 1.0  # m; measured > 4e4 m
+
+
+def test_stepping_pd_bound_limits_the_horizontal_swing_force():
+    """swing_bound: pd_xy: eq. 14's horizontal force, stiffness and damping together, at most max_swing_force, in its
+    direction; the bound off, the same errors ask for 520 N."""
+    from repro.control.stepping import bound_pd_xy
+
+    kp, kd = 4000.0, 200.0  # N/m, N s/m: eq. 14's gains summed over the four corners
+    sole, sole_v = np.array([0.0, 0.0, 0.02]), np.array([0.5, 0.0, 0.0])
+    target, vel = np.array([0.1, 0.03, 0.05]), np.array([1.5, 0.2, 0.0])
+
+    def force(tg, vl):
+        return kp * (tg[:2] - sole[:2]) + kd * (vl[:2] - sole_v[:2])
+
+    f_free = force(target, vel)
+    tg, vl = bound_pd_xy(target, vel, sole, sole_v, 200.0, kp, kd)
+    f = force(tg, vl)
+    assert np.linalg.norm(f_free) > 400.0  # N; 601 N
+    assert np.linalg.norm(f) == pytest.approx(200.0)  # N
+    assert np.allclose(f / np.linalg.norm(f), f_free / np.linalg.norm(f_free))  # the same direction
+    assert tg[2] == target[2]  # the vertical untouched
+
+
+def test_stepping_dcm_balance_on_the_robot_follows_the_speed_reference():
+    """balance: dcm on the robot (speed_walking_stepping unpushed, 3 s, the reference ramping 0.5 -> 1 m/s): the GAF
+    M omega^2 (r_C - ZMP) of the tracking law walks the last second faster, nearer the reference, than the printed
+    balancing under the same stepping layer (whose steps alone aim at the reference's DCM offsets)."""
+    from term_runs import simulate
+
+    def last_second_speed(*extra):
+        r = simulate("speed_walking_stepping", "compiled", "scenario.pushes=[]", *extra, duration=3.0)
+        d = r.trace
+        w = d[d.t >= 2.0]
+        return r.status, float((w.com_x.iloc[-1] - w.com_x.iloc[0]) / (w.t.iloc[-1] - w.t.iloc[0]))
+
+    status, v_on = last_second_speed()
+    _, v_printed = last_second_speed("scenario.stepping.balance=printed")
+    assert status == "ok"
+    assert v_on > v_printed + 0.08  # m/s; measured 0.86 against 0.71 m/s

@@ -31,6 +31,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from repro.control.support import convex_hull, project_to_polygon, shrink_polygon
+
 G = 9.81  # m/s^2
 GRID = np.linspace(-1.6, 0.8, 97)  # m, candidate landing points about the predicted DCM (2.5 cm apart)
 
@@ -116,6 +118,9 @@ class StepPlan:
     bias: np.ndarray = field(default_factory=lambda: np.zeros(2))  # m, learnt DCM-offset error of the LIPM prediction
     v_given: float = np.nan  # m/s, the forward speed the gait keeps (speed_memory)
     td_state: tuple | None = None  # (t, CoM x) at the last touchdown
+    b0: np.ndarray = field(default_factory=lambda: np.full(2, np.nan))  # m, balance: dcm, DCM offset the next step is to start with
+    b_start: np.ndarray = field(default_factory=lambda: np.zeros(2))  # m, balance: dcm, this step's planned start offset
+    t_ref: float = 0.0  # s, balance: dcm, when this step's DCM reference starts (its touchdown)
 
 
 def bound_target(target, sole, max_force: float, kp_total: float):
@@ -126,6 +131,23 @@ def bound_target(target, sole, max_force: float, kp_total: float):
     return np.asarray(target) if n <= lim else sole + err * (lim / n)
 
 
+def bound_pd_xy(target, vel, sole, sole_vel, max_force: float, kp_total: float, kd_total: float):
+    """The swing target's horizontal position and velocity errors scaled so that eq. 14's horizontal force is at most ``max_force`` (N).
+
+    The force of eq. 14 summed over the sole's points, K_P (r_des - r) + K_D (r_des' - r'), from the
+    sole centre's measured position ``sole`` and velocity ``sole_vel`` (m, m/s); both errors are scaled
+    by the same factor, so the force keeps its direction. The vertical is left alone.
+    """
+    target, vel = np.array(target, dtype=float), np.array(vel, dtype=float)
+    e, de = target[:2] - sole[:2], vel[:2] - sole_vel[:2]
+    f = kp_total * e + kd_total * de
+    n = float(np.linalg.norm(f))
+    if n > max_force:
+        k = max_force / n
+        target[:2], vel[:2] = sole[:2] + k * e, sole_vel[:2] + k * de
+    return target, vel
+
+
 def other(side: str) -> str:
     return "right" if side == "left" else "left"
 
@@ -133,15 +155,17 @@ def other(side: str) -> str:
 class Stepper:
     """The stepping layer (module docstring); ``cfg`` is a ``SteppingCfg``, ``sc`` the walking scenario config."""
 
-    def __init__(self, cfg, sc, contact_cfg, kp_swing: float, n_points: int):
+    def __init__(self, cfg, sc, contact_cfg, kp_swing: float, n_points: int, kd_swing: float = 0.0):
         self.cfg, self.sc = cfg, sc
         self.omega = float(np.sqrt(G / sc.com_height))
         self.k_contact, self.c_contact = float(contact_cfg.stiffness), float(contact_cfg.damping)
         self.kp_total = kp_swing * n_points  # N/m: eq. 14's stiffness summed over the swing sole's points
+        self.kd_total = kd_swing * n_points  # N s/m: its damping, the same
         self.plan = StepPlan("single", sc.first_stance, 0.0)
         self.load = {"left": 0.0, "right": 0.0}
         self.half_width = 0.05  # m, half the sole width, set from the sole on the first tick
         self.half_length = 0.075  # m, half the sole length, the same
+        self.zmp_ref = np.full(2, np.nan)  # m, balance: dcm, this tick's desired ZMP (world x, y)
 
     # --- measurements -------------------------------------------------------------------------------
     def sole(self, robot, side: str):
@@ -243,6 +267,90 @@ class Stepper:
             pl.bias = np.clip(pl.bias + cfg.bias_gain * err, -cfg.max_bias, cfg.max_bias)
         pl.want_next = pl.want.copy()
 
+    # --- balance: dcm (the ZMP held inside the sole by a DCM tracking law) ------------------------------
+    def steady_start(self, speed: float, stance: str) -> np.ndarray:
+        """DCM offset (m, x y) from the stance sole centre at the start of a step of the steady LIPM gait, ZMP at the centre.
+
+        Sagittally, steps of L = speed x step_time: b0 (e^{omega T} - 1) = L. Laterally, soles
+        ``width`` apart alternating: b0 (e^{omega T} + 1) = -w (towards the other sole).
+        """
+        E = float(np.exp(self.omega * self.cfg.step_time))
+        s = 1.0 if stance == "left" else -1.0
+        return np.array([speed * self.cfg.step_time / (E - 1.0), -s * self.cfg.width / (E + 1.0)])
+
+    def xi_ref(self, stance_xy, t: float):
+        """The step's reference DCM (m, 2) at t: xi_ref = p + b_start e^{omega (t - t_ref)}, the LIPM with its ZMP at the sole centre p
+        from the offset b_start planned for this step (latched at its touchdown)."""
+        pl = self.plan
+        return stance_xy + pl.b_start * float(np.exp(self.omega * (t - pl.t_ref)))
+
+    def zmp_law(self, xi, xi_ref, stance_xy):
+        """The DCM tracking law's ZMP before clipping: p + (1 + k / omega) (xi - xi_ref); with xi' = omega (xi - ZMP)
+        the error decays at rate k while the ZMP stays inside the sole."""
+        return stance_xy + (1.0 + self.cfg.dcm_gain / self.omega) * (np.asarray(xi) - xi_ref)
+
+    def predict_dcm(self, xi, stance_xy, lo, hi, t: float, tau: float, n: int = 20):
+        """The DCM (m, 2) tau s from t under the tracking law with its ZMP clipped to [lo, hi] per axis (Euler, n steps)."""
+        xi = np.array(xi, dtype=float)
+        if tau <= 0:
+            return xi
+        h = tau / n
+        for k in range(n):
+            z = np.clip(self.zmp_law(xi, self.xi_ref(stance_xy, t + k * h), stance_xy), lo, hi)
+            xi = xi + h * self.omega * (xi - z)
+        return xi
+
+    def place_dcm(self, xi, stance_xy, lo, hi, t: float, tau: float, speed_ref):
+        """Landing point (2,), the DCM offset at touchdown from the stance centre, and the next step's start offset (balance: dcm).
+
+        The DCM at touchdown is predicted under the tracking law (``predict_dcm``, the ZMP clipped to the
+        sole). The new sole goes where the next step starts with offset b0: sagittally the neutral rule
+        (the next nominal step ends with the offset this one ends with: b0 = b_T e^{-omega T}), pulled
+        by ``speed_gain`` towards the steady gait at the kept speed; laterally the steady alternating
+        offset plus (1 - ``lateral_gain``) of this step's deviation from it.
+        """
+        cfg, stance = self.cfg, self.plan.stance
+        E = float(np.exp(self.omega * cfg.step_time))
+        xiT = self.predict_dcm(xi, stance_xy, lo, hi, t, tau)
+        bT = xiT - stance_xy
+        b0 = np.empty(2)
+        b0[0] = bT[0] / E
+        v_keep = speed_ref if speed_ref is not None else (self.plan.v_given if cfg.speed_memory > 0 else None)
+        if v_keep is not None and np.isfinite(v_keep) and cfg.speed_gain > 0:
+            b0[0] = b0[0] + cfg.speed_gain * (self.steady_start(v_keep, other(stance))[0] - b0[0])
+        dev = bT[1] - self.steady_start(0.0, stance)[1] * E
+        b0[1] = self.steady_start(0.0, other(stance))[1] + (1.0 - cfg.lateral_gain) * (dev / E)
+        self.plan.want = b0 * E
+        return xiT - b0 + self.plan.bias, bT, b0
+
+    def learn_start(self, b_td) -> None:
+        """balance: dcm, at a touchdown: the learnt bias moves by bias_gain x (the DCM offset from the new sole - the planned b0).
+
+        One step's error counts at most max_bias_step, the bias at most max_bias (m, per axis); the
+        placement then puts the sole the bias further along (``place_dcm``), so a systematic landing
+        error (the DCM growing slower than the LIPM's, an early touchdown) is learnt away.
+        """
+        cfg, pl = self.cfg, self.plan
+        if cfg.bias_gain > 0:
+            err = np.clip(np.asarray(b_td) - pl.b0, -cfg.max_bias_step, cfg.max_bias_step)
+            pl.bias = np.clip(cfg.bias_gain * err + pl.bias, -cfg.max_bias, cfg.max_bias)
+
+    def dcm_zmp(self, xi, stance_xy, corners, t: float):
+        """The desired ZMP (m, 2) of the DCM tracking law at t, within the stance sole shrunk by ``zmp_inset``."""
+        return self.clip_to_sole(self.zmp_law(xi, self.xi_ref(stance_xy, t), stance_xy), corners)
+
+    @staticmethod
+    def sole_centre_xy(corners):
+        """The centre (x, y) of a sole's corners (4 x 3, m)."""
+        return 0.5 * (corners[:, :2].max(axis=0) + corners[:, :2].min(axis=0))
+
+    def clip_to_sole(self, z, corners):
+        """``z`` (m, x y) projected into the sole's corners' hull shrunk by ``zmp_inset``."""
+        hull = convex_hull(corners)
+        if self.cfg.zmp_inset > 0:
+            hull = shrink_polygon(hull, self.cfg.zmp_inset)
+        return project_to_polygon(np.asarray(z, dtype=float), hull)
+
     def clamp(self, p, stance_xy, swing_side: float):
         """The landing point within the leg's reach and the step-width band (m)."""
         cfg = self.cfg
@@ -268,6 +376,7 @@ class Stepper:
             self.half_width = 0.5 * float(np.ptp(f.corners_local[:, 1]))
             self.half_length = 0.5 * float(np.ptp(f.corners_local[:, 0]))
             pl.v_given, pl.td_state = float(v[0]), (t, float(c[0]))
+            pl.b_start, pl.t_ref = c + v / self.omega - self.sole_centre_xy(soles[pl.stance][2]), t
             self._start_step(t, soles)
         if pl.phase == "double":
             total = self.load["left"] + self.load["right"]
@@ -276,6 +385,9 @@ class Stepper:
                     or t - pl.t0 >= cfg.max_double_support):
                 self._start_step(t, soles)
             else:
+                if cfg.balance == "dcm":  # the new sole's tracking law while the old one unloads
+                    self.zmp_ref = self.dcm_zmp(c + v / self.omega, self.sole_centre_xy(soles[pl.stance][2]),
+                                                soles[pl.stance][2], t)
                 return (pl.old, pl.stance), None, None, None
         swing = other(pl.stance)
         corners = soles[pl.stance][2]
@@ -292,7 +404,19 @@ class Stepper:
                 pl.v_given += cfg.speed_memory * (v_step - pl.v_given)
             pl.td_state = (t, float(c[0]))
             pl.old, pl.stance, pl.phase, pl.t0 = pl.stance, swing, "double", t
+            if cfg.balance == "dcm":  # the new step's DCM reference: the offset planned for it, from now
+                new_st = self.sole_centre_xy(soles[swing][2])
+                b_td = c + v / self.omega - new_st
+                if np.all(np.isfinite(pl.b0)):
+                    pl.b_start = pl.b0.copy()
+                    self.learn_start(b_td)
+                else:
+                    pl.b_start = b_td
+                pl.t_ref = t
             if cfg.double_support:
+                if cfg.balance == "dcm":  # the new sole's tracking law while the old one unloads
+                    self.zmp_ref = self.dcm_zmp(c + v / self.omega, self.sole_centre_xy(soles[pl.stance][2]),
+                                                soles[pl.stance][2], t)
                 return (pl.old, pl.stance), None, None, None
             self._start_step(t, soles)
             return self.update_single(t, robot, soles, c, v, speed_ref)
@@ -315,11 +439,20 @@ class Stepper:
         # timing: the nominal landing time, or sooner when the step would exceed the reach
         t_min = pl.t0 + cfg.min_step_time
         tau_nom = max(pl.t0 + cfg.step_time - t, 0.0)
-        p, b = self.place(c, v, st_xy, half, tau_nom, speed_ref)
+        dcm = cfg.balance == "dcm"
+        xi = c + v / self.omega
+
+        def place(tau):
+            if dcm:
+                return self.place_dcm(xi, st_xy, lo + cfg.zmp_inset, hi - cfg.zmp_inset, t, tau, speed_ref)
+            p_, b_ = self.place(c, v, st_xy, half, tau, speed_ref)
+            return p_, b_, None
+
+        p, b, b0 = place(tau_nom)
         t_land = pl.t0 + cfg.step_time
         if np.linalg.norm(p - st_xy) > cfg.max_step and t_land > t_min:
             for tau in np.linspace(tau_nom, max(t_min - t, 0.0), 6)[1:]:
-                p, b = self.place(c, v, st_xy, half, tau, speed_ref)
+                p, b, b0 = place(tau)
                 t_land = t + tau
                 if np.linalg.norm(p - st_xy) <= cfg.max_step:
                     break
@@ -329,7 +462,11 @@ class Stepper:
         phase = (t - pl.t0) / max(pl.t_land - pl.t0, 1e-3)
         if phase >= cfg.freeze_phase and np.all(np.isfinite(pl.landing)):
             p, t_land = pl.landing, pl.t_land  # late in the step the landing point and time stay put
+            b0 = pl.b0
         pl.landing, pl.t_land, pl.offset = p, t_land, b
+        if dcm:
+            pl.b0 = b0
+            self.zmp_ref = self.dcm_zmp(xi, st_xy, corners, t)
         # the swing path: quintic from the current planned state (at lift-off: the measured one)
         if pl.coeffs is None:
             p0, v0 = pl.start_state
@@ -376,6 +513,9 @@ class Stepper:
         # gains exactly m a: -K_P (r - r_des - m a / K_P) = -K_P (r - r_des) + m a)
         acc = np.array([axy[0], axy[1], ddz / (T * T)])
         target = target + cfg.swing_mass * acc / self.kp_total
-        if cfg.max_swing_force:
+        if cfg.max_swing_force and cfg.swing_bound == "pd_xy":
+            target, vel = bound_pd_xy(target, vel, soles[swing][0], soles[swing][1], cfg.max_swing_force,
+                                      self.kp_total, self.kd_total)
+        elif cfg.max_swing_force:
             target = bound_target(target, soles[swing][0], cfg.max_swing_force, self.kp_total)
         return (pl.stance,), swing, target, vel

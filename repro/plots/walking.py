@@ -355,3 +355,14 @@ def figures_push_walking_printed(run_dir: Path, out_dir: Path) -> list[Path]:
 def figures_speed_walking_printed(run_dir: Path, out_dir: Path) -> list[Path]:
     """Fig. 12 as printed (the figure of config speed_walking_printed), named ``fig12_speed_walking_printed.png``."""
     return fig12_speed_walking(run_dir, out_dir, suffix="_printed")
+
+
+def figures_push_walking_stepping(run_dir: Path, out_dir: Path) -> list[Path]:
+    """Fig. 11 with the stepping layer (config push_walking_stepping): the same two figures, named ``*_stepping``."""
+    return (fig11_push_walking_frames(run_dir, out_dir, suffix="_stepping")
+            + fig11_push_walking(run_dir, out_dir, suffix="_stepping"))
+
+
+def figures_speed_walking_stepping(run_dir: Path, out_dir: Path) -> list[Path]:
+    """Fig. 12 with the stepping layer (config speed_walking_stepping), named ``fig12_speed_walking_stepping.png``."""
+    return fig12_speed_walking(run_dir, out_dir, suffix="_stepping")

@@ -33,9 +33,10 @@ from repro.control.support import convex_hull, project_to_polygon
 from repro.control.stepping import Stepper
 from repro.control.swc import SupportExchange, heading_of, limit_step_width, mirror_target
 from repro.control.swing import FloatingTarget
+from repro.errors import ConfigError
 from repro.metrics import walking_metrics
-from repro.plots.walking import (figures_push_walking, figures_push_walking_printed, figures_speed_walking,
-                                 figures_speed_walking_printed)
+from repro.plots.walking import (figures_push_walking, figures_push_walking_printed, figures_push_walking_stepping,
+                                 figures_speed_walking, figures_speed_walking_printed, figures_speed_walking_stepping)
 from repro.scenarios.base import Scenario, ScenarioEntry
 from repro.schema import F, PushCfg, Section, SteppingCfg
 
@@ -84,7 +85,9 @@ class Walking(Scenario):
         self.last_zmp = None
         sw = self.cfg.controller.swing
         n_pts = 4 if sw.points == "corners" else 1
-        self.stepper = None if p.stepping is None else Stepper(p.stepping, p, self.cfg.sim.contact, sw.kp, n_pts)
+        self.stepper = None if p.stepping is None else Stepper(p.stepping, p, self.cfg.sim.contact, sw.kp, n_pts, sw.kd)
+        if p.stepping is not None and p.stepping.balance == "dcm" and not self.cfg.controller.com.feedforward:
+            raise ConfigError("scenario.stepping.balance = dcm needs controller.com.feedforward: true (its GAF is M r_C,des'')")
         self._v0 = float(self.cfg.initial.com_velocity[0])
         # per side, fixed for the run: the swing sole's floating points (eq. 14) and their offsets from its centre
         self._points = {}
@@ -151,6 +154,15 @@ class Walking(Scenario):
         else:
             self.d_xy, self._target = np.nan, np.full(3, np.nan)
         com = np.array([np.nan, np.nan, p.com_height])
+        if p.stepping.balance == "dcm":
+            # departure: the horizontal GAF M omega^2 (r_C - ZMP) of the DCM law's ZMP (controller.com.feedforward
+            # adds M r_C,des''; eq. 23 acts on the height only)
+            z = self.stepper.zmp_ref
+            w2 = self.stepper.omega ** 2
+            c = r.com()
+            acc = np.array([w2 * (c[0] - z[0]), w2 * (c[1] - z[1]), 0.0])
+            return References(com=com, com_velocity=np.array([np.nan, np.nan, 0.0]), com_acceleration=acc,
+                              support=support, floating=floating)
         return References(com=com, com_velocity=np.array([v_ref, np.nan, 0.0]), support=support, floating=floating)
 
     def references(self, t: float, sensed=None, last=None) -> References:
@@ -240,4 +252,6 @@ class Walking(Scenario):
 ENTRY = ScenarioEntry(WalkingScenario, Walking, walking_metrics.scenario_metrics,
                       {"push_walking": figures_push_walking, "speed_walking": figures_speed_walking,  # Figs. 11, 12
                        "push_walking_printed": figures_push_walking_printed,  # as printed (no departures)
-                       "speed_walking_printed": figures_speed_walking_printed})
+                       "speed_walking_printed": figures_speed_walking_printed,
+                       "push_walking_stepping": figures_push_walking_stepping,  # with the stepping layer (beyond the paper)
+                       "speed_walking_stepping": figures_speed_walking_stepping})
