@@ -83,7 +83,9 @@ scenario:
     max_bias: 0.2         # m
     touchdown_phase: 0.85 # 1
     swing_bound: pd_xy    # the swing force bound on eq. 14's whole horizontal force (stiffness and damping)
-    max_swing_force: 300.0  # N (speed_walking_stepping: 200 N; 300 N survived one more single push of the search)
+    max_swing_force: 500.0  # N (speed_walking_stepping: 200 N; the search's choice with the torso counter-rotation)
+    torso_counter: 1.0    # 1, the HAT counter-rotates against the swing force's moment about the CoM (eq. 24's
+                          # reference shifted): the measured ZMP moves 0.2 mm per N of swing force, not 0.8
     swing_mass: 0.0       # kg, feed-forward off
   pushes:                 # on the base link, 0.1 s each (paper's order and magnitudes)
     - {start: 4.0, duration: 0.1, force: [-1500.0, 0.0, 0.0]}   # from the front

@@ -186,6 +186,7 @@ class SteppingCfg(Section):
     max_swing_force: float | None = F(300.0, "N, the swing target stays within this / (eq. 14's stiffness over the sole's points) of the sole (null: unbounded)", gt=0)
     swing_bound: Literal["stiffness", "pd_xy"] = F("stiffness", "what max_swing_force bounds: eq. 14's stiffness term (3-D), or its whole horizontal force, stiffness and damping (pd_xy; departure)")
     balance: Literal["printed", "dcm"] = F("printed", "the balancing layer's horizontal GAF: printed (f_xu = f_yu = 0, or eq. 23 with scenario.speed) or dcm (departure: the ZMP from a DCM tracking law, placement on the LIPM with that ZMP; needs controller.com.feedforward)")
+    torso_counter: float = F(0.0, "1, with balance: dcm, eq. 24's torso moment gains -this x the swing force's moment about the CoM, (r_F - r_C) x f_F of the last tick, through its reference: the HAT counter-rotates (departure; 0: off)", ge=0, le=2)
     dcm_gain: float = F(4.0, "1/s, with balance: dcm, decay rate k of the DCM error: ZMP = sole centre + (1 + k / omega) (xi - xi_ref)", ge=0, le=50)
     zmp_inset: float = F(0.02, "m, with balance: dcm, the desired ZMP is kept this far inside the stance sole's edges", ge=0, le=0.05)
 

@@ -299,3 +299,20 @@ def test_stepping_dcm_balance_on_the_robot_follows_the_speed_reference():
     _, v_printed = last_second_speed("scenario.stepping.balance=printed")
     assert status == "ok"
     assert v_on > v_printed + 0.08  # m/s; measured 0.86 against 0.71 m/s
+
+
+def test_stepping_torso_counter_keeps_the_swing_reaction_off_the_stance_sole():
+    """torso_counter: 1 (push_walking_stepping unpushed, 3 s): the HAT counter-rotating against the swing force's moment
+    about the CoM, the measured ZMP moves less per N of forward swing force (its distance from the ZMP of the
+    commanded contact forces, regressed on the swing force over single support) than with the counter-rotation off."""
+    from term_runs import simulate
+
+    def slope(*extra):
+        d = simulate("push_walking_stepping", "compiled", "scenario.pushes=[]", *extra, duration=3.0).trace
+        d = d[(d.t > 0.5) & ((d.lfoot_contact > 0.5) != (d.rfoot_contact > 0.5))]
+        d = d[np.isfinite(d.zmp_x) & np.isfinite(d.zmp_x_cmd) & np.isfinite(d.swing_fx)]
+        A = np.c_[d.swing_fx, np.ones(len(d))]
+        return float(np.linalg.lstsq(A, (d.zmp_x - d.zmp_x_cmd).to_numpy(), rcond=None)[0][0])
+
+    on, off = slope(), slope("scenario.stepping.torso_counter=0")
+    assert abs(on) < 0.5 * abs(off)  # m/N; measured -0.07 against 0.51 mm/N

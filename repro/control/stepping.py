@@ -24,6 +24,17 @@ Beyond the paper (every part a departure, switched on by ``scenario.stepping``, 
 - **Double support**: at touchdown both soles carry the GAF; the old one is released once the
   new one carries ``release_load`` of the measured vertical load (corner springs), or after
   ``max_double_support``.
+- **balance: dcm** (the balancing layer changed too; off by default): the horizontal GAF is
+  M omega^2 (r_C - p) (through ``controller.com.feedforward``) with the ZMP p of a DCM tracking
+  law, p = centre + (1 + k / omega) (xi - xi_ref), clipped to the stance sole shrunk by
+  ``zmp_inset``; xi_ref = centre + b_start e^{omega (t - t_td)} is the LIPM with its ZMP at the sole
+  centre from the start offset b_start planned for the step (``dcm_gain`` k: the error decays as
+  e^{-k t}). The placement predicts the DCM at touchdown under that law (``predict_dcm``) and puts
+  the new sole where the next step starts with the offset b0 of the same rules (neutral, or the
+  steady gait at the kept speed; the lateral steady offset); ``bias_gain`` learns the start offset's
+  error at each touchdown (``learn_start``), which the placement adds.
+- **swing_bound: pd_xy**: ``max_swing_force`` bounds eq. 14's whole horizontal force (stiffness and
+  damping), the vertical left alone (``bound_pd_xy``).
 """
 from __future__ import annotations
 

@@ -20,6 +20,9 @@ layer (before eq. 15) of the previous control tick.
 Beyond the paper: ``stepping`` (null by default) replaces SWC's exchange rule and mirror target by
 the stepping layer of ``repro.control.stepping`` (DCM placement and timing, a planned swing path,
 double support; docs/walking.md, "The stepping layer"). With it the SWC fields above are unused.
+With ``stepping.balance: dcm`` the layer also sets the horizontal GAF: the reference CoM acceleration
+omega^2 (r_C - ZMP) of its DCM tracking law (``controller.com.feedforward`` must be on), eq. 23 then
+acting on the height only.
 """
 from __future__ import annotations
 
@@ -148,6 +151,7 @@ class Walking(Scenario):
             local, offsets = self._points[swing]
             floating = [FloatingTarget(f"{swing}_foot", local, target + offsets, np.tile(vel, (len(local), 1)), flat=True)]
             c = r.points_world(sw.body, sw.centre_local[None])[0]
+            self._sole_xyz = c
             st = r.feet[pl.stance]
             self.d_xy = float(np.linalg.norm(c[:2] - r.points_world(st.body, st.centre_local[None])[0][:2]))
             self._target = target
@@ -161,8 +165,15 @@ class Walking(Scenario):
             w2 = self.stepper.omega ** 2
             c = r.com()
             acc = np.array([w2 * (c[0] - z[0]), w2 * (c[1] - z[1]), 0.0])
+            rpy = np.zeros(3)
+            k = p.stepping.torso_counter
+            if k and swing is not None and last is not None and len(last.f_F):
+                # departure: the HAT counter-rotates against the swing force's moment about the CoM (eq. 24's
+                # reference shifted by -k M / K_PA), so that less of the swing leg's reaction reaches the stance sole
+                m = np.cross(self._sole_xyz - c, np.asarray(last.f_F).sum(axis=0))
+                rpy[:2] = -k * m[:2] / self.cfg.controller.attitude.kp
             return References(com=com, com_velocity=np.array([np.nan, np.nan, 0.0]), com_acceleration=acc,
-                              support=support, floating=floating)
+                              torso_rpy=rpy, support=support, floating=floating)
         return References(com=com, com_velocity=np.array([v_ref, np.nan, 0.0]), support=support, floating=floating)
 
     def references(self, t: float, sensed=None, last=None) -> References:
