@@ -154,3 +154,17 @@ def test_a_figure_run_as_printed_and_with_the_stepping_layer_is_shown_as_a_pair(
     assert [r.split("]")[0][3:] for r in rows] == ["push_walking_printed", "push_walking", "speed_walking"]
     assert "| Fig. 11 as printed |" in rows[0] and "| Fig. 11, with departures |" in rows[1]
     assert "| Fig. 12 |" in rows[2]
+
+
+def test_a_figure_with_the_stepping_layer_comes_after_its_twins_with_its_own_label(project):
+    """push_walking_stepping (Fig. 11 with the stepping layer) comes just after push_walking_printed and push_walking,
+    labelled as the stepping-layer version, with a verdict of its own."""
+    base, figs = project
+    _run_folder(base, "push_walking_printed", t_end=1.295)
+    _run_folder(base, "push_walking_stepping", t_end=5.31)
+    names = ("push_walking_stepping", "speed_walking", "push_walking", "push_walking_printed")
+    text = render([_job(base, n, False, None) for n in names], figs, base, base / "reference")
+    rows = [line for line in text.splitlines() if line.startswith("| [")]
+    assert [r.split("]")[0][3:] for r in rows] == ["push_walking_printed", "push_walking", "push_walking_stepping",
+                                                   "speed_walking"]
+    assert "| Fig. 11, with the stepping layer |" in rows[2] and "| Fig. 11, with departures |" in rows[1]

@@ -22,7 +22,8 @@ the stepping layer of ``repro.control.stepping`` (DCM placement and timing, a pl
 double support; docs/walking.md, "The stepping layer"). With it the SWC fields above are unused.
 With ``stepping.balance: dcm`` the layer also sets the horizontal GAF: the reference CoM acceleration
 omega^2 (r_C - ZMP) of its DCM tracking law (``controller.com.feedforward`` must be on), eq. 23 then
-acting on the height only.
+acting on the height only; ``stepping.torso_counter`` shifts eq. 24's reference so that the HAT
+counter-rotates against the swing force's moment about the CoM.
 """
 from __future__ import annotations
 
