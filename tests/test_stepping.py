@@ -308,11 +308,13 @@ def test_stepping_torso_counter_keeps_the_swing_reaction_off_the_stance_sole():
     from term_runs import simulate
 
     def slope(*extra):
-        d = simulate("push_walking_stepping", "compiled", "scenario.pushes=[]", *extra, duration=3.0).trace
+        r = simulate("push_walking_stepping", "compiled", "scenario.pushes=[]", *extra, duration=3.0)
+        d = r.trace
         d = d[(d.t > 0.5) & ((d.lfoot_contact > 0.5) != (d.rfoot_contact > 0.5))]
         d = d[np.isfinite(d.zmp_x) & np.isfinite(d.zmp_x_cmd) & np.isfinite(d.swing_fx)]
         A = np.c_[d.swing_fx, np.ones(len(d))]
-        return float(np.linalg.lstsq(A, (d.zmp_x - d.zmp_x_cmd).to_numpy(), rcond=None)[0][0])
+        return r.status, float(np.linalg.lstsq(A, (d.zmp_x - d.zmp_x_cmd).to_numpy(), rcond=None)[0][0])
 
-    on, off = slope(), slope("scenario.stepping.torso_counter=0")
+    (status, on), (_, off) = slope(), slope("scenario.stepping.torso_counter=0")
+    assert status == "ok"  # the counter-rotation the other way round falls at 1.27 s
     assert abs(on) < 0.5 * abs(off)  # m/N; measured -0.07 against 0.51 mm/N
