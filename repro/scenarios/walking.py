@@ -20,6 +20,10 @@ layer (before eq. 15) of the previous control tick.
 Beyond the paper: ``stepping`` (null by default) replaces SWC's exchange rule and mirror target by
 the stepping layer of ``repro.control.stepping`` (DCM placement and timing, a planned swing path,
 double support; docs/walking.md, "The stepping layer"). With it the SWC fields above are unused.
+With ``stepping.balance: dcm`` the layer also sets the horizontal GAF: the reference CoM acceleration
+omega^2 (r_C - ZMP) of its DCM tracking law (``controller.com.feedforward`` must be on), eq. 23 then
+acting on the height only; ``stepping.torso_counter`` shifts eq. 24's reference so that the HAT
+counter-rotates against the swing force's moment about the CoM.
 """
 from __future__ import annotations
 
@@ -33,9 +37,10 @@ from repro.control.support import convex_hull, project_to_polygon
 from repro.control.stepping import Stepper
 from repro.control.swc import SupportExchange, heading_of, limit_step_width, mirror_target
 from repro.control.swing import FloatingTarget
+from repro.errors import ConfigError
 from repro.metrics import walking_metrics
-from repro.plots.walking import (figures_push_walking, figures_push_walking_printed, figures_speed_walking,
-                                 figures_speed_walking_printed)
+from repro.plots.walking import (figures_push_walking, figures_push_walking_printed, figures_push_walking_stepping,
+                                 figures_speed_walking, figures_speed_walking_printed, figures_speed_walking_stepping)
 from repro.scenarios.base import Scenario, ScenarioEntry
 from repro.schema import F, PushCfg, Section, SteppingCfg
 
@@ -84,7 +89,9 @@ class Walking(Scenario):
         self.last_zmp = None
         sw = self.cfg.controller.swing
         n_pts = 4 if sw.points == "corners" else 1
-        self.stepper = None if p.stepping is None else Stepper(p.stepping, p, self.cfg.sim.contact, sw.kp, n_pts)
+        self.stepper = None if p.stepping is None else Stepper(p.stepping, p, self.cfg.sim.contact, sw.kp, n_pts, sw.kd)
+        if p.stepping is not None and p.stepping.balance == "dcm" and not self.cfg.controller.com.feedforward:
+            raise ConfigError("scenario.stepping.balance = dcm needs controller.com.feedforward: true (its GAF is M r_C,des'')")
         self._v0 = float(self.cfg.initial.com_velocity[0])
         # per side, fixed for the run: the swing sole's floating points (eq. 14) and their offsets from its centre
         self._points = {}
@@ -145,12 +152,29 @@ class Walking(Scenario):
             local, offsets = self._points[swing]
             floating = [FloatingTarget(f"{swing}_foot", local, target + offsets, np.tile(vel, (len(local), 1)), flat=True)]
             c = r.points_world(sw.body, sw.centre_local[None])[0]
+            self._sole_xyz = c
             st = r.feet[pl.stance]
             self.d_xy = float(np.linalg.norm(c[:2] - r.points_world(st.body, st.centre_local[None])[0][:2]))
             self._target = target
         else:
             self.d_xy, self._target = np.nan, np.full(3, np.nan)
         com = np.array([np.nan, np.nan, p.com_height])
+        if p.stepping.balance == "dcm":
+            # departure: the horizontal GAF M omega^2 (r_C - ZMP) of the DCM law's ZMP (controller.com.feedforward
+            # adds M r_C,des''; eq. 23 acts on the height only)
+            z = self.stepper.zmp_ref
+            w2 = self.stepper.omega ** 2
+            c = r.com()
+            acc = np.array([w2 * (c[0] - z[0]), w2 * (c[1] - z[1]), 0.0])
+            rpy = np.zeros(3)
+            k = p.stepping.torso_counter
+            if k and swing is not None and last is not None and len(last.f_F):
+                # departure: the HAT counter-rotates against the swing force's moment about the CoM (eq. 24's
+                # reference shifted by -k M / K_PA), so that less of the swing leg's reaction reaches the stance sole
+                m = np.cross(self._sole_xyz - c, np.asarray(last.f_F).sum(axis=0))
+                rpy[:2] = -k * m[:2] / self.cfg.controller.attitude.kp
+            return References(com=com, com_velocity=np.array([np.nan, np.nan, 0.0]), com_acceleration=acc,
+                              torso_rpy=rpy, support=support, floating=floating)
         return References(com=com, com_velocity=np.array([v_ref, np.nan, 0.0]), support=support, floating=floating)
 
     def references(self, t: float, sensed=None, last=None) -> References:
@@ -240,4 +264,6 @@ class Walking(Scenario):
 ENTRY = ScenarioEntry(WalkingScenario, Walking, walking_metrics.scenario_metrics,
                       {"push_walking": figures_push_walking, "speed_walking": figures_speed_walking,  # Figs. 11, 12
                        "push_walking_printed": figures_push_walking_printed,  # as printed (no departures)
-                       "speed_walking_printed": figures_speed_walking_printed})
+                       "speed_walking_printed": figures_speed_walking_printed,
+                       "push_walking_stepping": figures_push_walking_stepping,  # with the stepping layer (beyond the paper)
+                       "speed_walking_stepping": figures_speed_walking_stepping})
