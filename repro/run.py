@@ -197,7 +197,7 @@ def run_config(cfg: Config, out: Path, progress=None, controller: str | None = N
     stand(robot, cfg.initial.knee, sink=sink, com_velocity=cfg.initial.com_velocity,
           feet_y=cfg.initial.feet_y, feet_x=tuple(cfg.initial.feet_x))
     spec = controller or PAPER
-    compiled = cfg.sim.loop == "compiled" and controller is None
+    compiled = cfg.sim.loop == "compiled" and spec == PAPER  # another controller runs in the Python loop
     controller = None if compiled else make_controller(perturbation.view or robot, cfg, spec)
     scenario = SCENARIOS[cfg.scenario.type](cfg, robot)
     scenario.start()

@@ -48,11 +48,15 @@ def test_naming_the_papers_controller_gives_the_default_trace_byte_for_byte(tmp_
     cfg = load_config(STAND, SHORT)
     a = run_config(cfg, tmp_path / "a")
     b = run_config(cfg, tmp_path / "b", controller=PAPER)
-    c = run_config(cfg, tmp_path / "c", controller=f"{__name__}:Recorder")
     assert (tmp_path / "a" / "trace.csv").read_bytes() == (tmp_path / "b" / "trace.csv").read_bytes()
-    # a wrapper that returns the paper's commands changes nothing either
-    assert (tmp_path / "a" / "trace.csv").read_bytes() == (tmp_path / "c" / "trace.csv").read_bytes()
-    assert a.meta["controller"] == b.meta["controller"] == PAPER
+    assert a.meta["controller"] == b.meta["controller"] == PAPER and a.meta["loop"] == b.meta["loop"]
+    # a wrapper that returns the paper's commands changes nothing either: it runs in the Python loop, whose
+    # trace with the paper's controller it equals
+    python = load_config(STAND, [*SHORT, "sim.loop=python"])
+    c = run_config(python, tmp_path / "c", controller=f"{__name__}:Recorder")
+    d = run_config(python, tmp_path / "d")
+    assert c.meta["loop"] == d.meta["loop"] == "python"
+    assert (tmp_path / "c" / "trace.csv").read_bytes() == (tmp_path / "d" / "trace.csv").read_bytes()
     assert c.meta["controller"] == f"{__name__}:Recorder"
 
 

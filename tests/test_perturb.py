@@ -131,7 +131,7 @@ def test_too_low_a_torque_limit_lets_the_squat_sag(tmp_path, loop):
 
 
 def test_payload_adds_its_mass_to_the_measured_weight(tmp_path):
-    cfg = load_config(PUSH, ["duration=1.0", "scenario.push_force=0", "perturb.payload=10"])
+    cfg = load_config(PUSH, ["duration=1.0", "scenario.push_force=0", "perturb.payload=10", "sim.loop=python"])
     res = run_config(cfg, tmp_path / "p")
     tr = pd.read_csv(res.out / "trace.csv")
     weight = tr.grf_z[tr.t > 0.7].mean()
