@@ -188,9 +188,11 @@ def run_all(mutants: list[Mutant] = MUTANTS, slots: int = 2) -> list[Outcome]:
         patch((ROOT / m.path).read_text(), m)
     with tempfile.TemporaryDirectory(prefix="repro-mutations-") as tmp:
         paths = [make_slot(Path(tmp), k) for k in range(slots)]
+        # the unmutated tests, split over the two slots (or all in one)
+        baselines = BASELINES if slots == len(BASELINES) else (" or ".join(f"({e})" for e in BASELINES),)
         with ThreadPoolExecutor(slots) as pool:
-            base = list(pool.map(lambda a: pytest_run(*a), zip(paths, BASELINES[:slots])))
-        for expr, (rc, out) in zip(BASELINES, base):
+            base = list(pool.map(lambda a: pytest_run(*a), zip(paths, baselines)))
+        for expr, (rc, out) in zip(baselines, base):
             if rc != 0:
                 tail = "\n".join(out.strip().splitlines()[-15:])
                 raise SystemExit(f"the unmutated tests fail (-k {expr!r}), so no mutant can be judged:\n{tail}")
@@ -223,10 +225,30 @@ def table(outcomes: list[Outcome]) -> str:
     return "\n".join(lines)
 
 
-def main() -> int:
+def parse_args(argv: list[str] | None = None):
+    """``--only TEXT`` (repeatable): the mutants whose term contains TEXT; ``--slots N``; ``--list``; ``--help``."""
+    import argparse
+    parser = argparse.ArgumentParser(prog="python -m repro.mutations", description="Negate each control term's sign "
+                                     "in turn (MUTANTS) and check that one of its physical tests fails; exit 0 when all are caught.")
+    parser.add_argument("--only", action="append", default=[], metavar="TEXT",
+                        help="run only the mutants whose term contains TEXT (repeatable; case-insensitive)")
+    parser.add_argument("--slots", type=int, default=2, choices=(1, 2), help="repository copies run side by side (default 2)")
+    parser.add_argument("--list", action="store_true", help="list the mutants and exit")
+    args = parser.parse_args(argv)
+    chosen = [m for m in MUTANTS if not args.only or any(t.lower() in m.term.lower() for t in args.only)]
+    if not chosen:
+        parser.error(f"--only {args.only}: no mutant's term contains it (see --list)")
+    return args, chosen
+
+
+def main(argv: list[str] | None = None) -> int:
+    args, chosen = parse_args(argv)
+    if args.list:
+        print("\n".join(f"{m.term} | {m.loop} | {m.path}" for m in chosen))
+        return 0
     t0 = time.perf_counter()
-    print(f"sign mutations: {len(MUTANTS)} mutants of {len({m.term for m in MUTANTS})} terms, tests {TESTS}, 2 slots")
-    outcomes = run_all()
+    print(f"sign mutations: {len(chosen)} mutants of {len({m.term for m in chosen})} terms, tests {TESTS}, {args.slots} slots")
+    outcomes = run_all(chosen, slots=args.slots)
     caught = sum(o.caught_by is not None for o in outcomes)
     print(table(outcomes))
     print(f"total {time.perf_counter() - t0:.0f} s")
