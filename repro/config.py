@@ -193,6 +193,10 @@ def config_from_dict(raw: dict, source: str = "<config>", overrides: list[str] |
         raise ConfigError(_format_error(source, err)) from None
     _check_periods(cfg, source)
     _check_delay(cfg, source)
+    check = REGISTRY[cfg.scenario.type].check
+    reason = check(cfg) if check is not None else None
+    if reason is not None:
+        raise ConfigError(f"{source}: {reason}")
     if cfg.sim.loop == "compiled":
         from repro.fast import unsupported_reason
         reason = unsupported_reason(cfg)

@@ -318,3 +318,15 @@ def test_stepping_torso_counter_keeps_the_swing_reaction_off_the_stance_sole():
     (status, on), (_, off) = slope(), slope("scenario.stepping.torso_counter=0")
     assert status == "ok"  # the counter-rotation the other way round falls at 1.27 s
     assert abs(on) < 0.5 * abs(off)  # m/N; measured -0.07 against 0.51 mm/N
+
+
+def test_dcm_balance_without_feedforward_is_refused_naming_the_file_and_field():
+    """balance: dcm puts its horizontal GAF in as M r_C,des'' (controller.com.feedforward); without it the layer's
+    ZMP law would be silently dropped, so load_config refuses the config, naming the file and the field."""
+    from repro.config import load_config
+    from repro.errors import ConfigError
+    from repro.run import REPO_ROOT
+    path = REPO_ROOT / "configs" / "speed_walking_stepping.yaml"
+    with pytest.raises(ConfigError, match=rf"^{path}: controller\.com\.feedforward = False: "):
+        load_config(path, ["controller.com.feedforward=false"])
+    assert load_config(path).controller.com.feedforward  # the shipped config has it on

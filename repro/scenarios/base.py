@@ -66,13 +66,16 @@ class ScenarioEntry:
     ``schema``: its config section, whose ``type`` field (a Literal) is the ``scenario.type`` that
     names it; ``cls``: the ``Scenario``; ``metrics``: the paper's claims and their numbers
     (``repro.metrics.claims``), or None; ``figures``: {config name: ``fig(run_dir, out_dir) -> list[Path]``},
-    the figures of the configs of this type that reproduce a paper figure.
+    the figures of the configs of this type that reproduce a paper figure; ``check``: ``check(cfg)``, what
+    the scenario needs of the other sections, as 'field = value: why' or None (``load_config`` raises it as
+    a ConfigError naming the file), or None.
     """
 
     schema: type
     cls: type[Scenario]
     metrics: ScenarioMetrics | None = None
     figures: dict[str, Callable] = field(default_factory=dict)
+    check: Callable | None = None
 
     @property
     def type(self) -> str:

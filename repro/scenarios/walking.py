@@ -37,7 +37,6 @@ from repro.control.support import convex_hull, project_to_polygon
 from repro.control.stepping import Stepper
 from repro.control.swc import SupportExchange, heading_of, limit_step_width, mirror_target
 from repro.control.swing import FloatingTarget
-from repro.errors import ConfigError
 from repro.metrics import walking_metrics
 from repro.plots.walking import (figures_push_walking, figures_push_walking_printed, figures_push_walking_stepping,
                                  figures_speed_walking, figures_speed_walking_printed, figures_speed_walking_stepping)
@@ -90,8 +89,6 @@ class Walking(Scenario):
         sw = self.cfg.controller.swing
         n_pts = 4 if sw.points == "corners" else 1
         self.stepper = None if p.stepping is None else Stepper(p.stepping, p, self.cfg.sim.contact, sw.kp, n_pts, sw.kd)
-        if p.stepping is not None and p.stepping.balance == "dcm" and not self.cfg.controller.com.feedforward:
-            raise ConfigError("scenario.stepping.balance = dcm needs controller.com.feedforward: true (its GAF is M r_C,des'')")
         self._v0 = float(self.cfg.initial.com_velocity[0])
         # per side, fixed for the run: the swing sole's floating points (eq. 14) and their offsets from its centre
         self._points = {}
@@ -261,9 +258,18 @@ class Walking(Scenario):
         return [0.0 if self.exchange.stance == "left" else 1.0, float(self.exchange.touchdowns), self.d_xy, *diag]
 
 
+def check(cfg) -> str | None:
+    """What walking needs of the other sections: the DCM balance's horizontal GAF comes in as M r_C,des''."""
+    st = cfg.scenario.stepping
+    if st is not None and st.balance == "dcm" and not cfg.controller.com.feedforward:
+        return ("controller.com.feedforward = False: scenario.stepping.balance = dcm needs it true "
+                "(its horizontal GAF is M r_C,des'')")
+    return None
+
+
 ENTRY = ScenarioEntry(WalkingScenario, Walking, walking_metrics.scenario_metrics,
                       {"push_walking": figures_push_walking, "speed_walking": figures_speed_walking,  # Figs. 11, 12
                        "push_walking_printed": figures_push_walking_printed,  # as printed (no departures)
                        "speed_walking_printed": figures_speed_walking_printed,
                        "push_walking_stepping": figures_push_walking_stepping,  # with the stepping layer (beyond the paper)
-                       "speed_walking_stepping": figures_speed_walking_stepping})
+                       "speed_walking_stepping": figures_speed_walking_stepping}, check=check)
