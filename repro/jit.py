@@ -17,10 +17,11 @@ from __future__ import annotations
 import hashlib
 import os
 import re
-from functools import partial
 from pathlib import Path
 
 import numba
+from numba.core import types
+from numba.core.registry import CPUDispatcher
 
 PACKAGE = Path(__file__).resolve().parent
 _COMPILED = re.compile(rb"^\s*(import|from)\s+(numba|repro\.jit)\b", re.MULTILINE)  # a file that may hold kernels
@@ -50,4 +51,30 @@ def cache_dir() -> str:
 
 
 numba.config.CACHE_DIR = cache_dir()
-njit = partial(numba.njit, cache=True, error_model="numpy")
+
+
+class _Dispatcher(CPUDispatcher):
+    """numba's CPU dispatcher, typing a call from compiled code on its arguments' plain types.
+
+    numba types a constant argument (a module-level int such as ``F_T``, a literal ``0`` or ``True``) as its
+    literal value, and a call from compiled code with a new literal compiles a new specialization: the compiled
+    loop's block views were compiled 64 times over, ``kinematics`` and ``_sense`` twice, for a third of the cold
+    compile (docs/performance.md, "Compile time"). Each kernel here has one specialization per argument type;
+    none reads a literal's value.
+    """
+
+    def get_call_template(self, args, kws):
+        return super().get_call_template(tuple(types.unliteral(a) for a in args),
+                                         {k: types.unliteral(v) for k, v in kws.items()})
+
+
+def njit(fn=None, **options):
+    """``numba.njit(cache=True, error_model="numpy", **options)`` with ``_Dispatcher``'s typing of calls."""
+    options = {"cache": True, "error_model": "numpy", **options}
+
+    def wrap(f):
+        dispatcher = numba.njit(**options)(f)
+        dispatcher.__class__ = _Dispatcher
+        return dispatcher
+
+    return wrap if fn is None else wrap(fn)

@@ -13,9 +13,8 @@ from __future__ import annotations
 
 import math
 
-import repro.jit  # noqa: F401  (numba's cache folder, keyed on every kernel's source, before any kernel)
 
-import numba
+from repro.jit import njit
 import numpy as np
 
 
@@ -37,7 +36,7 @@ ROW_FIXED = RW_JOINTS + 2  # kinematic row entries besides q, dq, tau (43): the 
 ACC_SIZE = 7  # the row's sums since the last row: ground force (3, N), push (3, N), physics steps (1)
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def _rpy(R, out, o):
     """``repro.control.rotations.rpy_from_matrix`` into out[o:o+3]: (roll, pitch, yaw), R = Rz Ry Rx, rad."""
     out[o + 1] = math.asin(min(max(-R[2, 0], -1.0), 1.0))
@@ -45,7 +44,7 @@ def _rpy(R, out, o):
     out[o + 2] = math.atan2(R[1, 0], R[0, 0])
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def _quaternion(R, out, o):
     """``repro.control.rotations.quaternion_from_matrix`` (w, x, y, z), w >= 0, into out[o:o+4]."""
     w = math.sqrt(max(0.0, 1.0 + R[0, 0] + R[1, 1] + R[2, 2])) / 2.0
@@ -56,7 +55,7 @@ def _quaternion(R, out, o):
     out[o], out[o + 1], out[o + 2], out[o + 3] = w / norm, x / norm, y / norm, z / norm
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def row_fill(row, T, com, com_vel, q, dq, tau, F, P_last, active, acc, zmp_des, f_S, alpha, mu, feet, centres,
              hat, nc_foot):
     """The kinematic half of a trace row into ``row`` (ROW_FIXED + 3 n entries, the RW_* segments); resets ``acc``.

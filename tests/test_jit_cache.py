@@ -49,3 +49,26 @@ def test_the_key_changes_with_a_kernel_file_and_not_with_another(tmp_path):
         assert jit.source_key(copy) != key, name
         f.write_text(text)
     assert jit.source_key(copy) == key
+
+
+def test_a_kernel_called_with_constants_compiles_once():
+    """numba types a constant argument as its literal value; ``repro.jit.njit`` types calls from compiled code on
+    the plain type, so a kernel called with the constants 3, 5 and 0 (a module-level int, literals) compiles one
+    specialization, not three, and returns what each call asks."""
+    import numpy as np
+
+    from repro.jit import njit
+
+    offset = 3
+
+    @njit(cache=False)
+    def view(a, i, n):
+        return a[i:i + n]
+
+    @njit(cache=False)
+    def caller(a):
+        return view(a, offset, 2).sum() + 10.0 * view(a, 5, 1).sum() + 100.0 * view(a, 0, 2).sum()
+
+    x = np.arange(10.0)
+    assert caller(x) == (3.0 + 4.0) + 10.0 * 5.0 + 100.0 * (0.0 + 1.0)
+    assert len(view.signatures) == 1, view.signatures

@@ -230,7 +230,7 @@ def tick_forces(r_C, v_C, T_feet, R_pel, w_pel, T_flo, V_flo, support, fl, refs,
         zb = zmp_of_gaf((fb0, fb1, fb2), r_C, GROUND_Z)
         zmp_balance[0], zmp_balance[1] = project(zb[0], zb[1], hull, nh)
     else:
-        zmp_balance[:] = zmp_des
+        zmp_balance[0], zmp_balance[1] = zmp_des[0], zmp_des[1]
 
     distribute_forces(f_P, zmp_des, points, alpha, f_S)  # eqs. 10-11
 

@@ -44,7 +44,8 @@ def hull_into(points, alpha, pts, hull):
         pts[i, 0], pts[i, 1] = x, y
         m += 1
     if m <= 2:
-        hull[:m] = pts[:m]
+        for i in range(m):  # a loop, not hull[:m] = pts[:m]: numba's slice copy compiles its shape-error message
+            hull[i, 0], hull[i, 1] = pts[i, 0], pts[i, 1]
         return m
     k = 0  # the lower half, then the upper half continuing in place: lower[:-1] + upper[:-1]
     for i in range(m):

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
-import numba
+from repro.jit import njit
 import numpy as np
 
 from repro.errors import ModelError
@@ -105,14 +105,14 @@ def jacobian_bodies(parent: np.ndarray, bodies) -> np.ndarray:
     return flags
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def _rot(A, x0, x1, x2):
     """The rotation part of the transform A applied to x: A[:3, :3] x, as 3 floats."""
     return (A[0, 0] * x0 + A[0, 1] * x1 + A[0, 2] * x2, A[1, 0] * x0 + A[1, 1] * x1 + A[1, 2] * x2,
             A[2, 0] * x0 + A[2, 1] * x1 + A[2, 2] * x2)
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def _rmul(A, B):
     """A <- A B for rigid 4 x 4 transforms (last rows [0 0 0 1]), in place, row by row."""
     for r in range(3):
@@ -122,7 +122,7 @@ def _rmul(A, B):
         A[r, 3] += x3
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def _rmul_exp(A, w0, w1, w2, t0, t1, t2):
     """A <- A [exp([w]x) t; 0 1] in place, exp by Rodrigues: I + a [w]x + b [w]x^2 with
     a = sin(th)/th, b = (1 - cos(th))/th^2, th = |w|, and a = 1, b = 1/2 below th = 1e-6
@@ -142,7 +142,7 @@ def _rmul_exp(A, w0, w1, w2, t0, t1, t2):
         A[r, 2] = x0 * R02 + x1 * R12 + x2 * R22
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def _own_column(T, p, jt, k, c, a0, a1, a2, o0, o1, o2):
     """Row k of the c-th own column of a joint (jt REVOLUTE: [a; a x o], c = 0; FREE: [R_p e_c; 0] for c < 3,
     [0; R_p e_(c-3)] after, R_p = T[p]'s rotation, I for a root p < 0)."""
@@ -164,7 +164,7 @@ def _own_column(T, p, jt, k, c, a0, a1, a2, o0, o1, o2):
     return (1.0 if r == i else 0.0) if p < 0 else T[p, r, i]
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def kinematics(parent, dof, jtype, T_pj, T_cj_inv, axis, mass, com_local, col_ptr, cols, q, dq, T, J, V, com,
                com_vel, J_com, jac, full):
     """Fills T (nb,4,4), V (nb,6) and J (nb,6,n) from q, dq (n); with ``full`` also com (3), com_vel (3), J_com (3,n).

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import time
 
-import numba
+from repro.jit import njit
 import numpy as np
 from numpy.linalg import LinAlgError
 
@@ -89,27 +89,27 @@ INTS = ("parent", "dof", "jtype", "col_ptr", "cols", "jac", "feet", "support", "
 NFP = MAX_FLOATING * MAX_FLOATING_POINTS  # rows of the floating points' buffers
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def _v1(a, off, i, n0):
     return a[off[i]:off[i] + n0]
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def _v2(a, off, i, n0, n1):
     return a[off[i]:off[i] + n0 * n1].reshape((n0, n1))
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def _v3(a, off, i, n0, n1, n2):
     return a[off[i]:off[i] + n0 * n1 * n2].reshape((n0, n1, n2))
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def _v4(a, off, i, n0, n1, n2, n3):
     return a[off[i]:off[i] + n0 * n1 * n2 * n3].reshape((n0, n1, n2, n3))
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, hat, fl, fl_body, r_C, v_C, Jc, T_feet, J_feet, R_pel,
                       w_pel, R_hat, w_hat, J_hat, dq_joints, T_flo, J_flo, V_flo):
     """The ``repro.control.controller.State`` of the tick (joint columns only) from the kinematics' buffers; the
@@ -147,7 +147,7 @@ def controller_inputs(T, V, J, J_com, com, com_vel, dq, feet, hat, fl, fl_body, 
         dq_joints[j] = dq[n_base + j]
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def _sense(fb, ib, fo, io, dims, fl, q, dq, control, full):
     """The kinematics of (q, dq), the sole corners and, on a control tick, the controller's inputs.
 
@@ -175,13 +175,13 @@ def _sense(fb, ib, fo, io, dims, fl, q, dq, control, full):
                           _v3(fb, fo, F_J_FLO, MAX_FLOATING, 6, n), _v2(fb, fo, F_V_FLO, MAX_FLOATING, 6))
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def _support(ib, io):
     """The supporting feet's indices (refs.support's order)."""
     return ib[io[I_SUPPORT] + 1:io[I_SUPPORT] + 1 + ib[io[I_SUPPORT]]]
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def _forces(fb, ib, fo, io, dims, refs, par, fl):
     """``repro.control.controller.tick_forces`` on the block: f_S of eqs. 10-11 and 21, the support points; alpha,
     tau_z and beta into the scalars."""
@@ -198,7 +198,7 @@ def _forces(fb, ib, fo, io, dims, refs, par, fl):
         _v2(fb, fo, F_WORK, 6 * ncf, 2))
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def _torques(fb, ib, fo, io, dims, refs, par, fl):
     """``repro.control.controller.tick_torques`` on the block: tau from the (distributed) f_S."""
     n, nf, ncf = dims[2], dims[3], dims[4]
@@ -213,7 +213,7 @@ def _torques(fb, ib, fo, io, dims, refs, par, fl):
                  _v2(fb, fo, F_R_F, NFP, 3), _v2(fb, fo, F_POINTS, 2 * ncf, 3))
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def _finish(fb, ib, fo, io, dims, q, dq, active, log, push):
     """The rest of a physics step: on a log tick the row's kinematic entries, then the corner forces, the
     energy book, the generalized forces and the row's sums.
@@ -255,7 +255,7 @@ def _finish(fb, ib, fo, io, dims, q, dq, active, log, push):
     acc[6] += 1.0
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def _peak(fb, fo, dims):
     """peak = max(peak, |tau|) entrywise, NaN kept (``np.maximum``'s): the applied torque's peaks
     (``repro.sim.perturb.Perturbation.record``, which the loop calls once with the result)."""
@@ -267,7 +267,7 @@ def _peak(fb, fo, dims):
             peak[i] = x
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def step(fb, ib, fo, io, dims, refs, par, fl, q, dq, active, control, log, push):
     """One physics step's compiled work, before ``world.step()``: the kinematics of (q, dq), the
     controller on a control tick (its references already in the refs buffer; eq. 10's distribution),
@@ -285,7 +285,7 @@ def step(fb, ib, fo, io, dims, refs, par, fl, q, dq, active, control, log, push)
     _finish(fb, ib, fo, io, dims, q, dq, active, log, push)
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def step_forces(fb, ib, fo, io, dims, refs, par, fl, q, dq):
     """A control step with the QP, first part: ``step`` up to f_S of eqs. 10-11 and 21; returns alpha."""
     _sense(fb, ib, fo, io, dims, fl, q, dq, True, True)
@@ -293,7 +293,7 @@ def step_forces(fb, ib, fo, io, dims, refs, par, fl, q, dq):
     return int(fb[fo[F_SCALARS] + S_ALPHA])
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def step_torques(fb, ib, fo, io, dims, refs, par, fl, q, dq, active, log, push):
     """A control step with the QP, second part, the QP's f_S in the block: tau (eqs. 12, 24, the pelvis hold),
     then the rest of ``step``."""
@@ -308,19 +308,19 @@ def step_torques(fb, ib, fo, io, dims, refs, par, fl, q, dq, active, log, push):
 # ``torques_only`` (eqs. 12, 24, the pelvis hold), the perturbation in Python on the torque buffer, then
 # ``finish_only`` (the row, the corner springs, the energy book, the generalized forces with the applied torques).
 # The steps between ticks hold the applied torques (``step`` with ``control`` False reads the same buffer).
-@numba.njit(cache=True)
+@njit(error_model="python")
 def torques_only(fb, ib, fo, io, dims, refs, par, fl):
     """``_torques``: tau from the block's f_S, into the block's tau."""
     _torques(fb, ib, fo, io, dims, refs, par, fl)
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def finish_only(fb, ib, fo, io, dims, refs, par, fl, q, dq, active, log, push):
     """``_finish``: the rest of the physics step, with the block's (applied) tau."""
     _finish(fb, ib, fo, io, dims, q, dq, active, log, push)
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def _finite(a):
     for x in a:
         if not np.isfinite(x):
@@ -328,7 +328,7 @@ def _finite(a):
     return True
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def suspect(tau, F, q, dq, com, T, fall, com0_z):
     """Whether a log step may end the run: a non-finite torque, corner force, state or CoM, the CoM below
     FALL_HEIGHT_RATIO of com0_z, a ``fall`` body's origin below FALL_CLEARANCE, a velocity above 1e3. The loop

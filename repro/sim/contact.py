@@ -50,10 +50,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import repro.jit  # noqa: F401  (numba's cache folder, keyed on every kernel's source, before any kernel)
 
 import dartpy as dart
-import numba
+from repro.jit import njit
 import numpy as np
 
 from repro.schema import ContactCfg
@@ -76,7 +75,7 @@ def rest_penetration(mass: float, cfg: ContactCfg, n_corners: int = 8) -> float:
     return mass * G / (n_corners * cfg.stiffness)
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def corners(T, V, feet, corners_local, P, Vc):
     """World positions P and velocities Vc ((n_feet*4) x 3, m and m/s) of the sole corners, into P and Vc.
 
@@ -98,7 +97,7 @@ def corners(T, V, feet, corners_local, P, Vc):
             Vc[r, 2] = w[5] + (w[0] * dy - w[1] * dx)
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def corner_forces(P, Vc, params, anchor, F, active):
     """Forces of the ground on the robot at each corner (N, world), into F; ``active`` the touching corners.
 
@@ -133,7 +132,7 @@ def corner_forces(P, Vc, params, anchor, F, active):
         F[r, 0], F[r, 1], F[r, 2] = fx, fy, fn
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def foot_wrenches(T, feet, n_corners, P, F, W):
     """Each foot's wrench W[k] = [M_k; F_k] (N m, N; world frame) about its origin o_k, into W (n_feet x 6).
 
@@ -156,7 +155,7 @@ def foot_wrenches(T, feet, n_corners, P, F, W):
             W[k, 5] += fz
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def generalized_forces(T, J, feet, n_corners, P, F, push, pelvis, tau, out):
     """out = [0; tau] + sum over feet J_k^T [M_k; F_k] + J_pelvis^T [0; push] (N, N m), the compiled loop's forces.
 

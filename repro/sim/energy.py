@@ -26,9 +26,8 @@ took out 766 J unbooked (docs/walking.md).
 """
 from __future__ import annotations
 
-import repro.jit  # noqa: F401  (numba's cache folder, keyed on every kernel's source, before any kernel)
 
-import numba
+from repro.jit import njit
 import numpy as np
 
 from repro.model.robot import Robot
@@ -47,7 +46,7 @@ W_JOINTS, W_CONTACT, W_PUSH, W_FLOW, PENDING, P_J, P_C, P_P, PUSHED = range(9)
 BOOK_SIZE = 9
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def book_settle(book, dt, dq, Vc, v_pelvis, damping, damped, tau0, dq0, F0, push0):
     """Add the pending step's work, with the velocities after it, to the book's works (J); no-op if none is pending.
 
@@ -90,7 +89,7 @@ def book_settle(book, dt, dq, Vc, v_pelvis, damping, damped, tau0, dq0, F0, push
     book[PENDING] = 0.0
 
 
-@numba.njit(cache=True)
+@njit(error_model="python")
 def book_step(book, dt, dq, Vc, v_pelvis, damping, damped, tau, F, push, tau0, dq0, F0, push0):
     """Before a physics step: settle the pending step at the current velocities, then pend this one.
 
