@@ -6,6 +6,13 @@ each a ``repro.run.run_config`` into ``runs/<name>/``), ``make_figures`` (throug
 ``repro.scenarios.figures()``), ``make_movies`` (``figures/movies/<name>.gif`` per paper-figure config,
 ``repro.plots.movie``), and ``repro.report.write_report``.
 
+Figures and movies are made again only when what they are drawn from changed (``RenderCache``): the
+SHA-256 of the config's traces (its own and its variants' ``trace.csv``, and ``meta.json`` without the
+wall times and the commit), every repro source file, and the installed versions; ``rendered.json``
+in ``figures/`` and ``figures/movies/`` holds that key and each file's SHA-256, so a figure edited or
+deleted by hand is drawn again. The same trace draws the same bytes (the committed figures come out
+unchanged), so on a fresh clone whose runs reproduce the committed traces nothing is drawn.
+
 Cache: a run folder is reused when its ``cache.json`` (beside ``meta.json``) holds the same key,
 the SHA-256 of four parts: the resolved config; the repro source files the run imported (their
 names and contents, recorded by the worker that ran it; the post-processing in
@@ -263,10 +270,76 @@ def _shown(p: Path) -> str:
 
 
 # --- figures ---------------------------------------------------------------------------------------
-def make_figures(jobs: list[Job], figures_dir: Path = FIGURES_DIR, log: Callable[[str], None] = print) -> tuple[dict[str, list[Path]], list[str]]:
-    """Each run's figures through repro.scenarios.figures(); returns (figures by name, errors)."""
+RENDERED_FILE = "rendered.json"
+VOLATILE_META = ("wall_time_s", "timing_s", "git_commit")  # meta.json entries no figure draws
+
+
+def _file_sha(path: Path) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def render_key(job: Job, jobs: list[Job], package: Path = PACKAGE) -> str | None:
+    """What ``job``'s figures and movie are drawn from, as one SHA-256; None when a run file is missing.
+
+    Its traces (its own run and its variants', ``trace.csv`` and ``meta.json`` less ``VOLATILE_META``), every
+    repro source file, and the versions of Python and the installed distributions.
+    """
+    runs = {}
+    for j in [job] + [v for v in jobs if v.parent == job.name]:
+        try:
+            meta = json.loads((j.run_dir / "meta.json").read_text())
+            runs[j.name] = {"trace": _file_sha(j.run_dir / "trace.csv"),
+                            "meta": _digest({k: v for k, v in meta.items() if k not in VOLATILE_META})}
+        except (OSError, ValueError):
+            return None
+    sources = source_hashes(sorted(p.relative_to(package).as_posix() for p in Path(package).rglob("*.py")
+                                   if "__pycache__" not in p.parts), package)
+    return _digest({"runs": runs, "sources": sources, "dependencies": dependency_versions()})
+
+
+class RenderCache:
+    """``out_dir/rendered.json``: per config, the ``render_key`` its files in ``out_dir`` were drawn from, and the files
+    (path relative to ``out_dir``, SHA-256) in the order the figure function returned them (the report's order)."""
+
+    def __init__(self, out_dir: Path, force: bool = False):
+        self.out_dir, self.path, self.force = Path(out_dir), Path(out_dir) / RENDERED_FILE, force
+        try:
+            self.entries = json.loads(self.path.read_text())
+        except (OSError, ValueError):
+            self.entries = {}
+        self.changed = False
+
+    def reuse(self, name: str, key: str | None) -> list[Path] | None:
+        """The files drawn for ``name`` from ``key``, when each is there unchanged; else None (draw them)."""
+        entry = self.entries.get(name)
+        if self.force or key is None or not entry or entry.get("key") != key:
+            return None
+        paths = [self.out_dir / rel for rel, _ in entry["files"]]
+        if not all(p.is_file() and _file_sha(p) == sha for p, (_, sha) in zip(paths, entry["files"])):
+            return None
+        return paths
+
+    def record(self, name: str, key: str | None, paths: list[Path]) -> None:
+        if key is None:
+            self.entries.pop(name, None)
+        else:
+            self.entries[name] = {"key": key, "files": [[Path(p).resolve().relative_to(self.out_dir.resolve()).as_posix(),
+                                                         _file_sha(p)] for p in paths]}  # in the figure's order
+        self.changed = True
+
+    def save(self) -> None:
+        if self.changed:
+            from repro.traces import write_meta  # atomic, sorted JSON
+
+            write_meta(self.path, self.entries)
+
+
+def make_figures(jobs: list[Job], figures_dir: Path = FIGURES_DIR, log: Callable[[str], None] = print,
+                 force: bool = False) -> tuple[dict[str, list[Path]], list[str]]:
+    """Each run's figures through repro.scenarios.figures(), unless ``RenderCache`` has them; returns (figures by name, errors)."""
     figures: dict[str, list[Path]] = {j.name: [] for j in jobs}
     errors: list[str] = []
+    cache = RenderCache(figures_dir, force)
     try:
         from repro.scenarios import figures as registered_figures
 
@@ -283,6 +356,12 @@ def make_figures(jobs: list[Job], figures_dir: Path = FIGURES_DIR, log: Callable
         if j.name not in FIGURES:
             log(f"{j.name}: no figure in its scenario's registry entry: figure skipped")
             continue
+        key = render_key(j, jobs)
+        reused = cache.reuse(j.name, key)
+        if reused is not None:
+            figures[j.name] = reused
+            log(f"{j.name}: figures up to date ({', '.join(_shown(p) for p in reused)})")
+            continue
         try:
             figures[j.name] = [Path(p) for p in FIGURES[j.name](j.run_dir, Path(figures_dir))]
         except Exception as exc:
@@ -290,15 +369,20 @@ def make_figures(jobs: list[Job], figures_dir: Path = FIGURES_DIR, log: Callable
             log(msg)
             errors.append(msg)
             continue
+        cache.record(j.name, key, figures[j.name])
         for p in figures[j.name]:
             log(f"wrote {_shown(p)}")
+    cache.save()
     return figures, errors
 
 
-def make_movies(jobs: list[Job], movies_dir: Path, log: Callable[[str], None] = print) -> tuple[dict[str, Path], list[str]]:
-    """``movies_dir/<name>.gif`` (repro.plots.movie) for each paper-figure config (those in repro.scenarios.figures()) that has a trace."""
+def make_movies(jobs: list[Job], movies_dir: Path, log: Callable[[str], None] = print,
+                force: bool = False) -> tuple[dict[str, Path], list[str]]:
+    """``movies_dir/<name>.gif`` (repro.plots.movie) for each paper-figure config (those in repro.scenarios.figures()) that has a
+    trace, unless ``RenderCache`` has it."""
     movies: dict[str, Path] = {}
     errors: list[str] = []
+    cache = RenderCache(movies_dir, force)
     try:
         from repro.scenarios import figures as registered_figures
 
@@ -311,19 +395,28 @@ def make_movies(jobs: list[Job], movies_dir: Path, log: Callable[[str], None] = 
     for j in jobs:
         if j.name not in FIGURES or j.status == "error" or not (j.run_dir / "trace.csv").is_file():
             continue
-        try:
-            movie = animate(j.run_dir, Path(movies_dir) / f"{j.name}.gif", progress=progress_lines(log, f"movie {j.name}"))
-        except Exception as exc:
-            msg = f"{j.name}: movie failed: {type(exc).__name__}: {exc}"
+        key = render_key(j, jobs)
+        reused = cache.reuse(j.name, key)
+        if reused is not None:
+            path = movies[j.name] = reused[0]
+            log(f"{j.name}: movie up to date ({_shown(path)})")
+        else:
+            try:
+                movie = animate(j.run_dir, Path(movies_dir) / f"{j.name}.gif", progress=progress_lines(log, f"movie {j.name}"))
+            except Exception as exc:
+                msg = f"{j.name}: movie failed: {type(exc).__name__}: {exc}"
+                log(msg)
+                errors.append(msg)
+                continue
+            path = movies[j.name] = movie.path
+            cache.record(j.name, key, [movie.path])
+            log(movie_summary(movie).replace(str(movie.path), _shown(movie.path)))
+        size = path.stat().st_size
+        if size > MAX_BYTES:
+            msg = f"{_shown(path)}: {size / 2 ** 20:.2f} MiB, over the {MAX_BYTES / 2 ** 20:g} MiB a movie may take"
             log(msg)
             errors.append(msg)
-            continue
-        movies[j.name] = movie.path
-        log(movie_summary(movie).replace(str(movie.path), _shown(movie.path)))
-        if movie.size_bytes > MAX_BYTES:
-            msg = f"{_shown(movie.path)}: {movie.size_bytes / 2 ** 20:.2f} MiB, over the {MAX_BYTES / 2 ** 20:g} MiB a movie may take"
-            log(msg)
-            errors.append(msg)
+    cache.save()
     return movies, errors
 
 
@@ -368,8 +461,8 @@ def reproduce_all(config_dir: Path = CONFIG_DIR, runs_dir: Path = RUNS_DIR, figu
             log(f"{j.name}: {j.error}")
     if run:
         execute(jobs, workers, overrides, log)
-    figures, errors = make_figures(jobs, figures_dir, log)
-    movies, movie_errors = make_movies(jobs, Path(figures_dir) / "movies", log)
+    figures, errors = make_figures(jobs, figures_dir, log, force)
+    movies, movie_errors = make_movies(jobs, Path(figures_dir) / "movies", log, force)
     for name, path in movies.items():
         figures[name].append(path)  # the report shows it after the figures
     errors += movie_errors

@@ -215,3 +215,38 @@ def test_reproduce_all_makes_a_movie_per_paper_figure_config_and_the_report_show
     monkeypatch.setattr(movie_module, "MAX_BYTES", 1000)
     _, errors = make_movies(jobs[:1], tmp_path / "movies", logs.append)
     assert len(errors) == 1 and "over the" in errors[0] and "squat.gif" in errors[0]
+
+
+def test_figures_and_movies_are_drawn_again_only_when_what_they_show_changed(run_dir, tmp_path):
+    """``repro.reproduce.RenderCache``: the same trace draws nothing (the files keep their bytes and times); a changed
+    trace, a figure edited or deleted by hand, or ``force`` draws again; the report's order of the files is kept."""
+    from repro.reproduce import Job, make_figures, make_movies
+
+    short = _first_seconds(run_dir, tmp_path, 0.2)
+    jobs = [Job("squat", REPO / "configs" / "squat.yaml", short, 0.2, None, None, None, status="ok")]
+    figs_dir, movies_dir = tmp_path / "figures", tmp_path / "figures" / "movies"
+    logs: list[str] = []
+    first, errors = make_figures(jobs, figs_dir, logs.append)
+    movies, movie_errors = make_movies(jobs, movies_dir, logs.append)
+    assert not errors and not movie_errors and len(first["squat"]) >= 2
+    stamps = {p: p.stat().st_mtime_ns for p in [*first["squat"], movies["squat"]]}
+    logs.clear()
+    again, _ = make_figures(jobs, figs_dir, logs.append)
+    movies_again, _ = make_movies(jobs, movies_dir, logs.append)
+    assert again["squat"] == first["squat"] and movies_again["squat"] == movies["squat"]  # same files, same order
+    assert {p: p.stat().st_mtime_ns for p in stamps} == stamps
+    assert any("figures up to date" in m for m in logs) and any("movie up to date" in m for m in logs)
+
+    first["squat"][0].write_bytes(b"edited by hand")  # an edited figure is drawn again; the others are not
+    make_figures(jobs, figs_dir, logs.append)
+    assert first["squat"][0].read_bytes() != b"edited by hand" and first["squat"][0].stat().st_mtime_ns != stamps[first["squat"][0]]
+
+    trace = short / "trace.csv"  # a changed trace draws the figures and the movie again
+    lines = trace.read_text().splitlines()
+    trace.write_text("\n".join(lines[:-1]) + "\n")
+    before = movies["squat"].stat().st_mtime_ns
+    make_movies(jobs, movies_dir, logs.append)
+    assert movies["squat"].stat().st_mtime_ns != before
+    before = movies["squat"].stat().st_mtime_ns
+    make_movies(jobs, movies_dir, logs.append, force=True)
+    assert movies["squat"].stat().st_mtime_ns != before
