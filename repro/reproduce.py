@@ -247,8 +247,11 @@ def execute(jobs: list[Job], workers: int | None = None, overrides: list[str] | 
     for j in todo:
         (j.run_dir / CACHE_FILE).unlink(missing_ok=True)  # a run interrupted from here on leaves no valid key
     t0 = time.perf_counter()
-    # a fresh process per run (spawn, one task each): its imports are exactly that run's
-    with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn"), max_tasks_per_child=1) as pool:
+    # spawned workers, each running jobs one after another: a process's imports cost 1.5 s, and every run imports the
+    # same simulation sources (the scenario registry imports every scenario), so a run's recorded sources are the
+    # same in a reused process as in a fresh one; runs are deterministic across and within processes (cmp of all
+    # of reproduce-all's traces, docs/performance.md)
+    with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
         futures = {pool.submit(_run_one, str(j.config_path), str(j.run_dir), list(overrides or []) + j.overrides): j
                    for j in todo}
         for n, fut in enumerate(as_completed(futures), 1):
