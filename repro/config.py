@@ -150,6 +150,11 @@ def _list_index(items: list, key: str, dotted: str, source: str) -> int:
     return int(key)
 
 
+def yaml_load(text: str):
+    """``yaml.safe_load`` on libyaml's parser (``CSafeLoader``, the same constructors; 10 x faster) when PyYAML has it."""
+    return yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+
+
 def parse_overrides(pairs: list[str], source: str) -> list[tuple[str, object]]:
     out = []
     for p in pairs or []:
@@ -170,7 +175,7 @@ def load_config(path: str | Path, overrides: list[str] | None = None) -> Config:
     if not path.is_file():
         raise ConfigError(f"{source}: config file not found")
     try:
-        raw = yaml.safe_load(path.read_text())
+        raw = yaml_load(path.read_text())
     except yaml.YAMLError as exc:
         line = getattr(getattr(exc, "problem_mark", None), "line", None)
         where = f" (line {line + 1})" if line is not None else ""

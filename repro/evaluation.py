@@ -61,9 +61,9 @@ def half_survival_impulse(impulse: np.ndarray, rate: np.ndarray) -> tuple[float,
 
 def _schedule() -> list[dict]:
     """Fig. 11's pushes as configs/push_walking.yaml sets them (start, duration in s; force in N)."""
-    import yaml
+    from repro.config import yaml_load
 
-    return yaml.safe_load((ROOT / "configs" / "push_walking.yaml").read_text())["scenario"]["pushes"]
+    return yaml_load((ROOT / "configs" / "push_walking.yaml").read_text())["scenario"]["pushes"]
 
 
 def _read(name: str, data_dir: Path) -> pd.DataFrame | None:

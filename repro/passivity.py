@@ -76,7 +76,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from repro.control.rotations import matrix_from_rpy
+from repro.control.rotations import rpy_matrices_into
 from repro.measure import G  # m/s^2, the simulator's gravity
 
 WINDOW = 1.0  # s, length of the per-window figures
@@ -86,7 +86,10 @@ ROUNDING = 5e-10  # relative rounding of a value written with 10 significant dig
 # --- vectorized geometry -------------------------------------------------------------------------
 def rpy_matrices(rpy: np.ndarray) -> np.ndarray:
     """n x 3 x 3 rotation matrices R = Rz(yaw) Ry(pitch) Rx(roll) of n x 3 roll-pitch-yaw (rad)."""
-    return np.array([matrix_from_rpy(a) for a in np.asarray(rpy, dtype=float)])
+    rpy = np.ascontiguousarray(rpy, dtype=float).reshape(-1, 3)
+    out = np.empty((len(rpy), 3, 3))
+    rpy_matrices_into(rpy, out)  # each row matrix_from_rpy's numbers, in one compiled loop
+    return out
 
 
 def quaternion_matrices(q: np.ndarray) -> np.ndarray:

@@ -19,8 +19,8 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import yaml
 
+from repro.config import yaml_load
 from repro.errors import ConfigError, ReproError, TraceMismatch
 from repro.traces import FLOAT_FORMAT, atomic_write, read_meta, read_trace
 
@@ -55,7 +55,7 @@ def load_tolerances(path: Path | None = None) -> list[Tolerance]:
     path = Path(path) if path is not None else REFERENCE_DIR / "tolerances.yaml"
     if not path.is_file():
         raise ConfigError(f"{path}: tolerance file not found")
-    raw = yaml.safe_load(path.read_text())
+    raw = yaml_load(path.read_text())
     if not isinstance(raw, dict) or not isinstance(raw.get("columns"), list):
         raise ConfigError(f"{path}: expected a mapping with a list 'columns'")
     out = []

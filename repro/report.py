@@ -295,14 +295,15 @@ def studies_section(report_dir: Path, study_dir: Path | None = None, runs_dir: P
     (a copy of the sweep's ``results.csv``, refreshed deliberately like a reference trace).
     """
     import pandas as pd
-    import yaml
+
+    from repro.config import yaml_load
 
     root = Path(__file__).resolve().parent.parent
     study_dir = study_dir or root / "configs" / "studies"
     runs_dir = runs_dir or root / "data" / "studies"
     lines = ["## Parameter studies", ""]
     for path in sorted(study_dir.glob("*.yaml")):
-        spec = yaml.safe_load(path.read_text()) or {}
+        spec = yaml_load(path.read_text()) or {}
         name = spec.get("name", path.stem)
         metric = spec.get("metric", "")
         lines += [f"### {name}", "", f"*{_cell(spec.get('description', ''))}*", "",

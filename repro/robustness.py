@@ -12,7 +12,8 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import yaml
+
+from repro.config import yaml_load
 
 ROOT = Path(__file__).resolve().parent.parent
 Z95 = 1.959964  # two-sided 95 % normal quantile
@@ -33,7 +34,7 @@ def studies(study_dir: Path | None = None, data_dir: Path | None = None) -> list
     """(study spec, its committed results) for every robustness study with results."""
     out = []
     for path in sorted((study_dir or ROOT / "configs" / "studies").glob("robustness*.yaml")):
-        spec = yaml.safe_load(path.read_text())
+        spec = yaml_load(path.read_text())
         csv = (data_dir or ROOT / "data" / "studies") / f"{spec['name']}.csv"
         if csv.is_file():
             out.append((spec, pd.read_csv(csv)))
@@ -44,7 +45,7 @@ def summary(spec: dict, df: pd.DataFrame) -> pd.DataFrame:
     """One row per grid level (all seeds): seeds, survived, rate and its Wilson interval, median and 90th
     percentile of the tracking error (mm, over all seeds' runs up to their end)."""
     keys = list(spec["grid"])
-    scenario = yaml.safe_load((ROOT / spec["base"]).read_text())["scenario"]["type"]
+    scenario = yaml_load((ROOT / spec["base"]).read_text())["scenario"]["type"]
     err = TRACKING[scenario]
     rows = []
     for level, g in df.groupby(keys, sort=False):

@@ -20,7 +20,7 @@ from typing import Any
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from repro.config import SCENARIOS, Config, load_config
+from repro.config import SCENARIOS, Config, load_config, yaml_load
 from repro.errors import ConfigError
 from repro.run import config_hash
 
@@ -73,7 +73,7 @@ class Study(BaseModel):
 def is_study_file(path: str | Path) -> bool:
     """True when the YAML file is a study (it has a top-level ``base``), not a run config."""
     try:
-        raw = yaml.safe_load(Path(path).read_text())
+        raw = yaml_load(Path(path).read_text())
     except (OSError, yaml.YAMLError):
         return False
     return isinstance(raw, dict) and "base" in raw
@@ -83,7 +83,7 @@ def load_study(path: str | Path) -> Study:
     """Read and validate a study file; raises ConfigError naming the file and field."""
     source = str(path)
     try:
-        raw = yaml.safe_load(Path(path).read_text())
+        raw = yaml_load(Path(path).read_text())
     except OSError:
         raise ConfigError(f"{source}: study file not found") from None
     except yaml.YAMLError:
@@ -135,7 +135,7 @@ def parse_grid(options: list[str], source: str) -> dict[str, list[Any]]:
             if v == "":
                 raise ConfigError(f"{source}: --grid {opt!r}: empty value")
             try:
-                values.append(yaml.safe_load(v))
+                values.append(yaml_load(v))
             except yaml.YAMLError:
                 raise ConfigError(f"{source}: --grid {key}: value {v!r} is not valid YAML") from None
         grid[key] = values

@@ -28,6 +28,16 @@ def rpy_matrix(r, p, y):
 
 
 @njit
+def rpy_matrices_into(rpy, out):
+    """out[i] = ``rpy_matrix`` of the row rpy[i] (roll, pitch, yaw, rad), for n x 3 rpy and n x 3 x 3 out."""
+    for i in range(rpy.shape[0]):
+        R = rpy_matrix(rpy[i, 0], rpy[i, 1], rpy[i, 2])
+        for a in range(3):
+            for b in range(3):
+                out[i, a, b] = R[a][b]
+
+
+@njit
 def rotation_vector_error(R, D):
     """World-frame rotation vector e (rad, a 3-tuple) of E = R D^T: the rotation taking D to R.
 
