@@ -72,3 +72,65 @@ def test_a_kernel_called_with_constants_compiles_once():
     x = np.arange(10.0)
     assert caller(x) == (3.0 + 4.0) + 10.0 * 5.0 + 100.0 * (0.0 + 1.0)
     assert len(view.signatures) == 1, view.signatures
+
+
+PROBE = '''
+from repro.jit import njit
+
+
+@njit
+def probe(x):
+    return 2.0 * x + 1.0
+
+
+if __name__ == "__main__":
+    import sys
+    assert probe(1.5) == 4.0
+    print(sum(probe.stats.cache_hits.values()), sum(probe.stats.cache_misses.values()))
+'''
+
+
+def test_another_checkout_of_the_same_sources_loads_the_compiled_code(tmp_path):
+    """Two copies of the package at different paths share the user cache folder of their (equal) sources: the
+    second loads the kernel the first compiled (a cache hit, no miss); a copy with an edited kernel file does not."""
+    import os
+    import subprocess
+    import sys
+
+    def copy_at(name: str) -> Path:
+        root = tmp_path / name
+        _copy(root)
+        (root / "repro" / "_probe.py").write_text(PROBE)
+        return root
+
+    env = dict(os.environ, XDG_CACHE_HOME=str(tmp_path / "cache"))
+    env.pop("NUMBA_CACHE_DIR", None)
+    env.pop("REPRO_NUMBA_CACHE_KEYED", None)
+
+    def run(root: Path) -> tuple[int, int]:
+        out = subprocess.run([sys.executable, "-m", "repro._probe"], cwd=root, env=dict(env, PYTHONPATH=str(root)),
+                             capture_output=True, text=True, check=True).stdout.split()
+        return int(out[0]), int(out[1])
+
+    assert run(copy_at("a")) == (0, 1)  # compiled, stored
+    assert run(copy_at("b")) == (1, 0)  # loaded: another path, the same sources
+    c = copy_at("c")
+    (c / "repro" / "_probe.py").write_text(PROBE.replace("2.0 * x + 1.0", "2.0 * x + 1.0 + 0.0 * x"))
+    assert run(c) == (0, 1)  # another kernel source: another folder, compiled afresh
+    assert len(list((tmp_path / "cache" / "repro" / "numba").glob("numba-*"))) == 2
+
+
+def test_prune_keeps_the_most_recent_folders_and_any_written_within_a_day(tmp_path):
+    import os
+    import time
+
+    for i in range(5):
+        d = tmp_path / f"numba-{i}"
+        d.mkdir()
+        os.utime(d, (time.time() - 3 * 86400 + i, time.time() - 3 * 86400 + i))
+    (tmp_path / "numba-new").mkdir()
+    (tmp_path / "other").mkdir()  # not a cache folder: left alone
+    removed = jit.prune(str(tmp_path), keep=2)
+    assert sorted(Path(p).name for p in removed) == ["numba-0", "numba-1", "numba-2", "numba-3"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["numba-4", "numba-new", "other"]
+    assert jit.prune(str(tmp_path), keep=0) == [str(tmp_path / "numba-4")]  # the day-old one goes, the new one stays
