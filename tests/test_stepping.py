@@ -330,3 +330,27 @@ def test_dcm_balance_without_feedforward_is_refused_naming_the_file_and_field():
     with pytest.raises(ConfigError, match=rf"^{path}: controller\.com\.feedforward = False: "):
         load_config(path, ["controller.com.feedforward=false"])
     assert load_config(path).controller.com.feedforward  # the shipped config has it on
+
+
+def test_dcm_prediction_on_floats_gives_the_array_formulation_bit_for_bit():
+    """``Stepper.predict_dcm`` runs its Euler steps on Python floats for speed; its numbers are those of the law
+    written on arrays (``xi_ref``, ``zmp_law``, ``np.clip``, xi + h omega (xi - z)) bit for bit, on 2000 random
+    states, ZMPs clipped on either side and NaN included."""
+    rng = np.random.default_rng(20)
+    st = dcm_stepper(dcm_gain=4.0)
+    for i in range(2000):
+        st.plan.b_start, st.plan.t_ref = rng.normal(0.0, 0.15, 2), float(rng.uniform(0.0, 5.0))
+        foot = rng.normal(0.0, 0.5, 2)
+        lo, hi = foot - HALF + INSET, foot + HALF - INSET
+        xi = foot + rng.normal(0.0, 0.2, 2)
+        if i % 97 == 0:
+            xi[i % 2] = np.nan
+        t, tau = st.plan.t_ref + float(rng.uniform(0.0, 0.3)), float(rng.uniform(-0.01, 0.3))
+        ref = np.array(xi, dtype=float)
+        if tau > 0:
+            h = tau / 20
+            for k in range(20):
+                z = np.clip(st.zmp_law(ref, st.xi_ref(foot, t + k * h), foot), lo, hi)
+                ref = ref + h * st.omega * (ref - z)
+        got = st.predict_dcm(xi, foot, lo, hi, t, tau)
+        assert got.tobytes() == ref.tobytes(), (i, got, ref)

@@ -289,27 +289,54 @@ class Stepper:
         s = 1.0 if stance == "left" else -1.0
         return np.array([speed * self.cfg.step_time / (E - 1.0), -s * self.cfg.width / (E + 1.0)])
 
+    def ref_growth(self, t: float) -> float:
+        """e^{omega (t - t_ref)}: the growth of the step's reference DCM offset since its touchdown."""
+        return float(np.exp(self.omega * (t - self.plan.t_ref)))
+
     def xi_ref(self, stance_xy, t: float):
         """The step's reference DCM (m, 2) at t: xi_ref = p + b_start e^{omega (t - t_ref)}, the LIPM with its ZMP at the sole centre p
         from the offset b_start planned for this step (latched at its touchdown)."""
-        pl = self.plan
-        return stance_xy + pl.b_start * float(np.exp(self.omega * (t - pl.t_ref)))
+        return stance_xy + self.plan.b_start * self.ref_growth(t)
+
+    def zmp_gain(self) -> float:
+        """1 + k / omega, the DCM tracking law's gain on the DCM error (``zmp_law``)."""
+        return (1.0 + self.cfg.dcm_gain / self.omega)
 
     def zmp_law(self, xi, xi_ref, stance_xy):
         """The DCM tracking law's ZMP before clipping: p + (1 + k / omega) (xi - xi_ref); with xi' = omega (xi - ZMP)
         the error decays at rate k while the ZMP stays inside the sole."""
-        return stance_xy + (1.0 + self.cfg.dcm_gain / self.omega) * (np.asarray(xi) - xi_ref)
+        return stance_xy + self.zmp_gain() * (np.asarray(xi) - xi_ref)
 
     def predict_dcm(self, xi, stance_xy, lo, hi, t: float, tau: float, n: int = 20):
-        """The DCM (m, 2) tau s from t under the tracking law with its ZMP clipped to [lo, hi] per axis (Euler, n steps)."""
+        """The DCM (m, 2) tau s from t under the tracking law with its ZMP clipped to [lo, hi] per axis (Euler, n steps).
+
+        Each Euler step is ``xi_ref``, ``zmp_law``, the clip and xi + h omega (xi - z), written on Python floats:
+        numpy's element-wise operations on these 2-vectors in the same order, so the same bits
+        (tests/test_stepping.py), at a tenth of the cost (it runs every tick).
+        """
         xi = np.array(xi, dtype=float)
         if tau <= 0:
             return xi
         h = tau / n
+        x0, x1 = xi.tolist()
+        s0, s1 = np.asarray(stance_xy, dtype=float).tolist()
+        b0, b1 = np.asarray(self.plan.b_start, dtype=float).tolist()
+        lo0, lo1 = np.broadcast_to(np.asarray(lo, dtype=float), (2,)).tolist()
+        hi0, hi1 = np.broadcast_to(np.asarray(hi, dtype=float), (2,)).tolist()
+        g, ho = self.zmp_gain(), h * self.omega
         for k in range(n):
-            z = np.clip(self.zmp_law(xi, self.xi_ref(stance_xy, t + k * h), stance_xy), lo, hi)
-            xi = xi + h * self.omega * (xi - z)
-        return xi
+            e = self.ref_growth(t + k * h)  # xi_ref = p + b_start e
+            z0, z1 = s0 + g * (x0 - (s0 + b0 * e)), s1 + g * (x1 - (s1 + b1 * e))  # zmp_law
+            if z0 < lo0:  # np.clip: max(lo), then min(hi); a NaN stays NaN
+                z0 = lo0
+            if z0 > hi0:
+                z0 = hi0
+            if z1 < lo1:
+                z1 = lo1
+            if z1 > hi1:
+                z1 = hi1
+            x0, x1 = x0 + ho * (x0 - z0), x1 + ho * (x1 - z1)
+        return np.array([x0, x1])
 
     def place_dcm(self, xi, stance_xy, lo, hi, t: float, tau: float, speed_ref):
         """Landing point (2,), the DCM offset at touchdown from the stance centre, and the next step's start offset (balance: dcm).
