@@ -204,12 +204,14 @@ def test_warm_started_workspace_gives_the_cold_answer_in_fewer_iterations():
 
 
 def test_prepared_workspace_sets_up_every_model_before_the_run_and_gives_the_cold_answer():
-    """``QpWorkspace.prepare`` sets up a model per (point count, level), so no tick pays daqp's setup;
-    solving from a prepared workspace then creates no model and gives a cold solve's forces."""
+    """``QpWorkspace.prepare`` sets up the four models (levels 0-3) of each point count, so no tick pays daqp's
+    setup; solving from a prepared workspace then creates no model and gives a cold solve's forces."""
     ws = QpWorkspace()
     ws.prepare((4, 8), CFG)
-    keys = set(ws._models)
-    assert keys == {(a, level) for a in (4, 8) for level in range(len(qp_module._LEVEL_ROWS))}
+    sets = dict(ws._sets)
+    assert set(sets) == {4, 8}
+    assert all(md.ctl.shape[0] == len(qp_module.HARD_ROWS_BY_LEVEL) and (md.ctl[:, :3] != 0).all() for md in sets.values())
+    assert all((md.ctl[:, 3] == 0).all() for md in sets.values())  # marked cold after the warm-up calls
     levels = set()
     for t in np.linspace(0.0, 1.0, 60):
         f_P = np.array([80.0 * np.sin(6 * t), 40.0 * np.cos(5 * t), -600.0])
@@ -220,12 +222,12 @@ def test_prepared_workspace_sets_up_every_model_before_the_run_and_gives_the_col
         assert warm.level == cold.level and warm.exitflag == 1
         np.testing.assert_allclose(warm.f_S, cold.f_S, atol=FORCE_TOL)
         levels.add(warm.level)
-    assert levels == {0, 1} and set(ws._models) == keys
+    assert levels == {0, 1} and ws._sets == sets
 
 
-def test_tick_tables_give_the_plain_formulas_bit_for_bit():
-    """The tick fills the wrench rows in place from Python floats (``_Tables``); they are the same
-    bits as ``wrench_rows`` of the points about their numpy centroid, on random yawed soles."""
+def test_tick_wrench_rows_are_those_of_the_points_about_their_centroid_bit_for_bit():
+    """The step writes the wrench rows about the points' centroid into the workspace; they are the same bits as
+    ``wrench_rows`` of the points minus their numpy centroid, on random yawed soles."""
     r = np.random.default_rng(17)
     ws = QpWorkspace()
     for _ in range(50):
@@ -237,8 +239,10 @@ def test_tick_tables_give_the_plain_formulas_bit_for_bit():
         project_contact_forces(f_ref, pts, CFG, shortcut=False, workspace=ws)
         xy = pts[:, :2]
         expected = wrench_rows(xy - xy.sum(axis=0) / len(xy))
-        assert np.array_equal(ws.tables(len(pts), CFG).E, expected)
-        assert _cop_reachable([tuple(q) for q in (xy - xy.mean(axis=0)).tolist()], np.zeros(2))
+        md = ws.models(len(pts), CFG)
+        o_E = 5 + 2 * CFG.cone_faces
+        assert np.array_equal(md.sh[o_E:o_E + expected.size].reshape(expected.shape), expected)
+        assert _cop_reachable(xy - xy.mean(axis=0), np.zeros(2))
 
 
 def test_workspace_serves_a_new_qp_config_with_that_configs_answer():
@@ -267,8 +271,8 @@ def test_warm_up_problems_run_every_level(cfg):
 def test_qp_controller_prepares_its_workspace():
     robot = load_robot("model_i")
     ctrl = Controller(robot, ControllerCfg(distribution="qp"))
-    assert {a for a, _ in ctrl.qp_workspace._models} == {4, 8}
-    assert not Controller(robot, ControllerCfg(distribution="pinv")).qp_workspace._models
+    assert set(ctrl.qp_workspace._sets) == {4, 8}
+    assert not Controller(robot, ControllerCfg(distribution="pinv")).qp_workspace._sets
 
 
 def test_pinv_dispatch_is_the_identity_and_counts_pulls():
@@ -348,28 +352,3 @@ def test_cpu_clock_is_read_only_when_the_timing_is_logged(monkeypatch):
     logged = project_contact_forces(f_ref, FEET, CFG.model_copy(update={"log_timing": True}), shortcut=False)
     assert len(reads) == 2 and logged.cpu_s == 0.25
     np.testing.assert_array_equal(logged.f_S, quiet.f_S)
-
-
-def test_level_terms_in_the_buffers_are_the_plain_formulas_bit_for_bit():
-    """Each level's cost terms, computed into its buffers, equal H = I + E_s' W E_s and c = -f_ref - E_s' W e_s
-    written as plain expressions, bit for bit, tick after tick (the buffers reused), for 4 and 8 points; the
-    levels whose hard rows are the GAF rows only keep their constraint rows equal to E's."""
-    r = np.random.default_rng(23)
-    ws = QpWorkspace()
-    for alpha in (4, 8):
-        tb = ws.tables(alpha, CFG)
-        for _ in range(20):
-            E = qp_module.wrench_rows(r.normal(0, 0.1, size=(alpha, 2)))
-            x_ref = r.normal(0, 100, size=3 * alpha)
-            e = E @ x_ref
-            for lv in tb.levels:
-                H, c = qp_module._level_terms(tb.eye, lv, E, x_ref, e)
-                if lv.soft is None:
-                    assert np.array_equal(H, np.eye(3 * alpha)) and np.array_equal(c, -x_ref)
-                else:
-                    Es = E[lv.soft]
-                    assert np.array_equal(H, np.eye(3 * alpha) + (Es.T * lv.w) @ Es)
-                    assert np.array_equal(c, -x_ref - Es.T @ (lv.w * e[lv.soft]))
-                if lv.n_eq:
-                    assert np.array_equal(lv.A[-lv.n_eq:], E[lv.hard])
-                    assert np.array_equal(lv.upper[-lv.n_eq:], e[lv.hard])

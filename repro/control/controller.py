@@ -13,7 +13,7 @@ Per control tick (``tick_forces`` then ``tick_torques``, numba, composing the ke
   5. f_P distributed to the contact points by the minimum-norm inverse, eqs. 9-11
      (``repro.control.distribution.distribute_forces``), plus the couple of eq. 21 for the yaw
      moments of eqs. 19-20 (``repro.control.yaw``);
-  -- ``controller.distribution: qp`` runs the QP in Python here (``repro.control.qp.distribute``) --
+  -- ``controller.distribution: qp`` runs the QP here, one compiled call (``repro.control.qp.project``) --
   6. joint torques tau = J_S^T f_S - D q' (eq. 12, ``repro.control.torque``) + J_F^T f_F, the
      swing-sole attitude, eq. 12's tau_a, the torso attitude PD tau_A (eq. 24) and the pelvis
      attitude hold (a departure, ``repro.control.attitude``).
@@ -41,7 +41,7 @@ from repro.schema import ControllerCfg
 from repro.control.attitude import attitude_moment, pelvis_attitude_torques, torso_attitude_torques
 from repro.control.distribution import distribute_forces
 from repro.control.gaf import GRAVITY_Z, bound_vertical, com_pd_force, desired_gaf, truncate_gaf, zmp_of_gaf
-from repro.control.qp import QpResult, QpWorkspace, distribute
+from repro.control.qp import QpResult, QpWorkspace, project_in_place
 from repro.control.rotations import body_point, body_point_velocity
 from repro.control.support import hull_into, project, shrink_into
 from repro.control.swing import FloatingTarget, compensate_gaf, floating_point_forces, sole_attitude_torques
@@ -314,8 +314,8 @@ class Controller:
     torso joints. ``compute(refs)`` is ``tick(sense(refs), refs)``, the Python loop's (and another
     controller's, ``repro.control.custom``) interface. The diagnostics of the last tick are the attributes
     f_P, zmp_des, zmp_raw, zmp_balance, tau_z, alpha (f_S[:alpha], points[:alpha]), beta (f_F[:beta]) and qp.
-    With ``controller.distribution: qp`` the QP runs in Python between ``tick_forces`` and ``tick_torques``
-    (``distribute``, on ``qp_workspace``, prepared before the run: one sole's corners, or both soles').
+    With ``controller.distribution: qp`` the QP step runs between ``tick_forces`` and ``tick_torques``
+    (``distribute_qp``, on ``qp_workspace``, prepared before the run: one sole's corners, or both soles').
     """
 
     def __init__(self, robot: Robot, cfg: ControllerCfg):
@@ -464,13 +464,12 @@ def pack_joint_torque(refs, out: np.ndarray) -> None:
 
 def distribute_qp(cfg: ControllerCfg, f_S: np.ndarray, points: np.ndarray, alpha: int, workspace: QpWorkspace,
                   f_P: np.ndarray):
-    """``distribute`` (qp) of f_S[:alpha] at points[:alpha] written back into f_S; returns the ``QpResult``, or None
-    without solving after the flight branch (``tick_forces`` left no vertical push in f_P)."""
+    """The QP (``repro.control.qp.project_in_place``) of f_S[:alpha] at points[:alpha], its forces written into f_S;
+    returns the ``QpResult``, or None without solving after the flight branch (``tick_forces`` left no vertical push
+    in f_P). Both loops call it."""
     if not f_P[2] < 0.0:
         return None
-    f, res = distribute(cfg, f_S[:alpha], points[:alpha], workspace)
-    f_S[:alpha] = f
-    return res
+    return project_in_place(f_S, points, alpha, cfg.qp, workspace)
 
 
 def snapshot(tau, f_P, zmp_des, zmp_raw, f_S, points, f_F, zmp_balance, alpha, tau_z, beta, qp) -> Command:

@@ -42,14 +42,20 @@ departure, selected by ``controller.distribution: qp`` (default ``pinv``, the pa
 """
 from __future__ import annotations
 
+import ctypes
 import math
 import time
+import weakref
 from dataclasses import dataclass
 from functools import lru_cache
+from importlib.metadata import version
 
 import daqp
+import llvmlite.binding
 import numpy as np
+from numba import types
 
+from repro.jit import njit
 from repro.schema import ControllerCfg, QpCfg
 
 INF = 1.0e30  # daqp's "no bound"
@@ -57,10 +63,39 @@ HARD, SOFT = 5, 0  # daqp sense codes: equality / inequality
 LEVEL_NAMES = ("all hard", "CoP and yaw soft", "horizontal GAF soft", "all soft", "clipped pinv")
 # rows of the equality block: 0-2 GAF x, y, z; 3-4 CoP x, y; 5 yaw moment
 HARD_ROWS_BY_LEVEL = ((0, 1, 2, 3, 4, 5), (0, 1, 2), (2,), ())
-_LEVEL_ROWS = [(np.array(h, dtype=int), np.array([i for i in range(6) if i not in h], dtype=int)) for h in HARD_ROWS_BY_LEVEL]
-# levels whose hard rows are GAF rows only (1, 2): those rows of E do not depend on the points, so the level's
-# constraint matrix is constant (written in its template; no tick rewrites it or hands it to daqp's update)
-_A_FIXED = tuple(all(r < 3 for r in h) for h in HARD_ROWS_BY_LEVEL)
+N_LEVELS = len(HARD_ROWS_BY_LEVEL)  # levels solved by daqp (0-3); level 4 is the clipped fallback
+
+# --- daqp's C API, called from compiled code ------------------------------------------------------------------------
+# The daqp Python package's shared object exports its C functions. The compiled QP step calls three of them
+# (daqp_update_ldp, daqp_solve, and at set-up setup_daqp_main) on structs this module lays out in numpy buffers, with
+# the sizes and field offsets of the installed version, read from its DWARF debug information
+# (``gdb -batch -ex "ptype /o DAQPProblem" daqp.cpython-311-x86_64-linux-gnu.so``). The calls are the ones
+# ``daqp.Model.setup``, ``update`` and ``solve`` make (checked: the same x, exit flag and iteration count on every
+# tick of recorded walking runs and on random problems, tests/test_qp_compiled.py). Pointers cross as 64-bit ints
+# (the x86-64 and AArch64 calling conventions pass both in the same registers).
+DAQP_VERSION = "0.11.0"  # the layouts below are this version's; requirements.lock pins it
+if version("daqp") != DAQP_VERSION:
+    raise ImportError(f"daqp {version('daqp')} is installed: repro.control.qp lays out daqp {DAQP_VERSION}'s C structs "
+                      f"(install daqp=={DAQP_VERSION}, or read the new layouts from its debug information)")
+_LIB = ctypes.CDLL(daqp.__file__)  # the same library the compiled calls resolve (loaded once per process)
+llvmlite.binding.load_library_permanently(daqp.__file__)
+_daqp_update_ldp = types.ExternalFunction("daqp_update_ldp", types.intc(types.intc, types.intp, types.intp))
+_daqp_solve = types.ExternalFunction("daqp_solve", types.void(types.intp, types.intp))
+_clock_gettime = types.ExternalFunction("clock_gettime", types.intc(types.intc, types.intp))
+CLOCK_MONOTONIC = 1  # Linux; the clock of time.perf_counter
+for _name, _args, _res in (("allocate_daqp_settings", [ctypes.c_void_p], None),
+                           ("setup_daqp_main", [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int],
+                            ctypes.c_int),
+                           ("free_daqp_workspace", [ctypes.c_void_p], None), ("free_daqp_ldp", [ctypes.c_void_p], None)):
+    getattr(_LIB, _name).argtypes, getattr(_LIB, _name).restype = _args, _res
+# daqp_update_ldp's mask bits (daqp's constants.h): which of the problem's arrays to read again
+UPDATE_RINV, UPDATE_M, UPDATE_V, UPDATE_D, UPDATE_SENSE = 1, 2, 4, 8, 16
+# One model's int64 row (``_Models.ib``): DAQPWorkspace (328 bytes), DAQPProblem (80), DAQPResult (64), then the
+# constraint senses (int32). DAQPProblem: int n, m, ms at bytes 0, 4, 8; pointers H, f, A, bupper, blower, sense,
+# break_points at 16-64; int nh, problem_type at 72, 76. DAQPResult: pointers x, lam at 0, 8; double fval at 16;
+# int exitflag, iter at 32, 36.
+W_WORK, W_QP, W_RES, W_SENSE = 0, 41, 51, 59  # int64 word offsets
+I_EXITFLAG, I_ITER = 2 * W_RES + 8, 2 * W_RES + 9  # int32 offsets
 
 
 @dataclass
@@ -98,122 +133,298 @@ def _cone_rows(alpha: int, faces: int, mu: float) -> np.ndarray:
     return G
 
 
-@lru_cache(maxsize=32)
-def _template(alpha: int, faces: int, mu: float, fz_min: float, level: int):
-    """daqp's constraint data of one level, equality targets left at zero: (A, upper, lower, sense).
-
-    Simple bounds first (f_z <= -fz_min, f_x and f_y free), then the pyramid rows G f <= 0, then
-    the level's hard equality rows (filled per tick, or here when they are constant: ``_A_FIXED``).
-    Read-only: callers copy what they fill.
-    """
-    G = _cone_rows(alpha, faces, mu)
-    hard = _LEVEL_ROWS[level][0]
-    n_eq = len(hard)
-    A = np.vstack([G, wrench_rows(np.zeros((alpha, 2)))[hard] if _A_FIXED[level] else np.zeros((n_eq, 3 * alpha))])
-    upper = np.concatenate([np.full(3 * alpha, INF), np.zeros(len(G) + n_eq)])
-    upper[2:3 * alpha:3] = -fz_min
-    lower = np.concatenate([np.full(3 * alpha + len(G), -INF), np.zeros(n_eq)])
-    sense = np.zeros(len(upper), dtype=np.int32)
-    sense[len(upper) - n_eq:] = HARD
-    for arr in (A, upper, lower, sense):
-        arr.setflags(write=False)
-    return A, upper, lower, sense
-
-
-def wrench_rows(points_c: np.ndarray) -> np.ndarray:
-    """The 6 x 3 alpha matrix E of the equality rows (module docstring), points relative to any origin.
+@njit
+def _fill_wrench(E, px, py, alpha):
+    """E (6 x 3 alpha) := the wrench rows of the points (px, py) (module docstring; rows 0-2 of ones, 3-5 of the points).
 
     E f = [sum f_x, sum f_y, sum f_z, sum x_j f_zj, sum y_j f_zj, sum (x_j f_yj - y_j f_xj)].
     """
-    alpha = len(points_c)
-    E = np.zeros((6, 3 * alpha))
-    E[0, 0::3] = E[1, 1::3] = E[2, 2::3] = 1.0
-    E[3, 2::3] = points_c[:, 0]
-    E[4, 2::3] = points_c[:, 1]
-    E[5, 0::3] = -points_c[:, 1]
-    E[5, 1::3] = points_c[:, 0]
+    for r in range(6):
+        for a in range(3 * alpha):
+            E[r, a] = 0.0
+    for j in range(alpha):
+        E[0, 3 * j] = E[1, 3 * j + 1] = E[2, 3 * j + 2] = 1.0
+        E[3, 3 * j + 2] = px[j]
+        E[4, 3 * j + 2] = py[j]
+        E[5, 3 * j] = -py[j]
+        E[5, 3 * j + 1] = px[j]
+
+
+def wrench_rows(points_c: np.ndarray) -> np.ndarray:
+    """The 6 x 3 alpha matrix E of the equality rows (module docstring), points relative to any origin."""
+    p = np.ascontiguousarray(points_c, dtype=float)
+    E = np.zeros((6, 3 * len(p)))
+    _fill_wrench(E, np.ascontiguousarray(p[:, 0]), np.ascontiguousarray(p[:, 1]), len(p))
     return E
 
 
+@njit
+def _clip(f, alpha, fz_min, mu_in):
+    """f (alpha x 3, N) moved into the constraint set in place: n_j >= fz_min, f_t scaled into the circle of mu_in n_j.
+
+    The circle of radius mu cos(pi/K) n_j is the one inscribed in the pyramid, so the result lies in the pyramid."""
+    for j in range(alpha):
+        f[j, 2] = min(f[j, 2], -fz_min)
+        limit = mu_in * (-f[j, 2])
+        t = math.sqrt(f[j, 0] * f[j, 0] + f[j, 1] * f[j, 1])
+        if t > limit:
+            s = limit / max(t, 1e-300)
+            f[j, 0] *= s
+            f[j, 1] *= s
+
+
 def clip_to_constraints(f_S: np.ndarray, cfg: QpCfg) -> np.ndarray:
-    """Forces moved into the constraint set: n_j >= fz_min, tangential force scaled into the pyramid."""
+    """Forces moved into the constraint set: n_j >= fz_min, tangential force scaled into the pyramid (level 4)."""
     f = np.array(f_S, dtype=float)
-    f[:, 2] = np.minimum(f[:, 2], -cfg.fz_min)
-    limit = cfg.mu * np.cos(np.pi / cfg.cone_faces) * (-f[:, 2])
-    t = np.linalg.norm(f[:, :2], axis=1)
-    scale = np.where(t > limit, limit / np.maximum(t, 1e-300), 1.0)
-    f[:, :2] *= scale[:, None]
+    _clip(f, len(f), float(cfg.fz_min), float(cfg.mu * np.cos(np.pi / cfg.cone_faces)))
     return f
 
 
-def _cop_reachable(p, q) -> bool:
-    """True when the point q (2) lies in the convex hull of the points p (alpha x 2, or (x, y) pairs), no hull built.
+@njit
+def cop_reachable(px, py, k, qx, qy):
+    """True when the point (qx, qy) lies in the convex hull of the k points (px, py), no hull built.
 
     q is in the hull exactly when no half-plane bounded by a line through q holds every point,
-    i.e. when the directions from q to the points leave no angular gap wider than pi. Plain
-    Python: for 4-8 points it is several times faster than the numpy equivalent.
+    i.e. when the directions from q to the points leave no angular gap wider than pi.
     """
-    qx, qy = float(q[0]), float(q[1])
-    pts = p.tolist() if isinstance(p, np.ndarray) else p
-    xs, ys = [x for x, _ in pts], [y for _, y in pts]
-    if qx < min(xs) - 1e-9 or qx > max(xs) + 1e-9 or qy < min(ys) - 1e-9 or qy > max(ys) + 1e-9:
+    xmin, xmax, ymin, ymax = px[0], px[0], py[0], py[0]
+    for j in range(1, k):
+        xmin, xmax = min(xmin, px[j]), max(xmax, px[j])
+        ymin, ymax = min(ymin, py[j]), max(ymax, py[j])
+    if qx < xmin - 1e-9 or qx > xmax + 1e-9 or qy < ymin - 1e-9 or qy > ymax + 1e-9:
         return False  # outside the bounding box (by more than the angle test's tolerance): the cheap exit
-    d = [(x - qx, y - qy) for x, y in pts]
-    if any(abs(dx) + abs(dy) < 1e-12 for dx, dy in d):
-        return True
-    a = sorted(math.atan2(dy, dx) for dx, dy in d)
-    widest = max(b - a_ for a_, b in zip(a, a[1:] + [a[0] + 2 * math.pi]))
+    a = np.empty(k)
+    for j in range(k):
+        dx, dy = px[j] - qx, py[j] - qy
+        if abs(dx) + abs(dy) < 1e-12:
+            return True
+        v = math.atan2(dy, dx)
+        i = j
+        while i > 0 and a[i - 1] > v:  # insertion sort (k <= 8; numba's np.sort costs seconds of compile)
+            a[i] = a[i - 1]
+            i -= 1
+        a[i] = v
+    widest = a[0] + 2 * math.pi - a[k - 1]
+    for j in range(k - 1):
+        widest = max(widest, a[j + 1] - a[j])
     return widest <= math.pi + 1e-12
 
 
-class _Level:
-    """One fallback level of one point count: its constant data and the buffers a tick fills."""
-
-    __slots__ = ("hard", "soft", "w", "n_eq", "A", "upper", "lower", "sense", "A_fixed", "EsW", "H", "we", "Ew", "c")
-
-    def __init__(self, alpha: int, cfg: QpCfg, level: int):
-        hard, soft = _LEVEL_ROWS[level]
-        A, upper, lower, sense = _template(alpha, cfg.cone_faces, cfg.mu, cfg.fz_min, level)
-        self.n_eq = len(hard)
-        self.hard = _as_slice(hard)  # rows of E in the hard block: a slice selects the same values as the index
-        self.soft = _as_slice(soft) if len(soft) else None
-        self.w = np.where(soft < 3, cfg.w_force, cfg.w_moment) if len(soft) else None
-        # the tick writes its hard rows and their targets into these in place and hands them to daqp
-        self.A, self.upper, self.lower, self.sense = A.copy(), upper.copy(), lower.copy(), sense
-        self.A_fixed = _A_FIXED[level]  # its hard rows are constant, already in the template's A
-        # buffers of the soft rows' cost terms, made on the level's first use (``_level_terms``): a cold call
-        # without a workspace builds every level's tables and uses one
-        self.EsW = self.H = self.we = self.Ew = self.c = None
-
-    def make_buffers(self, alpha: int) -> None:
-        """Allocate the buffers ``_level_terms`` fills in place each tick."""
-        n, k = 3 * alpha, self.w.shape[0]
-        self.EsW, self.H, self.we, self.Ew, self.c = np.zeros((n, k)), np.zeros((n, n)), np.zeros(k), np.zeros(n), np.zeros(n)
+def _cop_reachable(p, q) -> bool:
+    """``cop_reachable`` of the points p (alpha x 2, or (x, y) pairs) and the point q (2)."""
+    p = np.asarray(p, dtype=float)
+    return bool(cop_reachable(np.ascontiguousarray(p[:, 0]), np.ascontiguousarray(p[:, 1]), len(p), float(q[0]),
+                              float(q[1])))
 
 
-def _as_slice(rows: np.ndarray):
-    """``rows`` (increasing indices) as a slice when they are contiguous, else as they are."""
-    r = rows.tolist()
-    if not r:
-        return slice(0, 0)
-    return slice(r[0], r[-1] + 1) if r == list(range(r[0], r[-1] + 1)) else rows
+@njit
+def _layout(alpha, faces):
+    """A model's sizes and the offsets of its arrays in its float row (``_Models.fb``) for alpha points, K faces.
+
+    Returns (n, m_max, H, c, A, upper, lower, x, lam, row length): n = 3 alpha variables, m_max = n simple bounds +
+    alpha K pyramid rows + 6 wrench rows (level 0's count; a level with fewer hard rows uses the first ones).
+    """
+    n = 3 * alpha
+    m_max = n + alpha * faces + 6
+    o_c = n * n
+    o_A = o_c + n
+    o_up = o_A + (alpha * faces + 6) * n
+    o_lo = o_up + m_max
+    o_x = o_lo + m_max
+    o_lam = o_x + n
+    return n, m_max, 0, o_c, o_A, o_up, o_lo, o_x, o_lam, o_lam + m_max
 
 
-class _Tables:
-    """What one point count needs on every tick and that no tick changes: built once per workspace."""
+@njit
+def _hard(level, r):
+    """Whether wrench row r (0-5) is a hard (equality) row at a fallback level (HARD_ROWS_BY_LEVEL)."""
+    return level == 0 or (level == 1 and r < 3) or (level == 2 and r == 2)
 
-    __slots__ = ("G", "E", "E_slots", "eye", "G_xy", "mu_in", "levels", "n_min")
+
+@njit
+def _now():
+    ts = np.zeros(2, dtype=np.int64)
+    _clock_gettime(CLOCK_MONOTONIC, ts.ctypes.data)
+    return ts[0] + 1e-9 * ts[1]
+
+
+@njit
+def project(f, pts, alpha, shortcut, sh, fb, ib32, ctl):
+    """The QP of the module docstring on f (alpha x 3, N, the paper's forces on input, the QP's on output), in place.
+
+    ``pts`` (alpha x 3, m): the points; ``sh``, ``fb``, ``ib32``, ``ctl``: the point count's ``_Models`` (the
+    parameters and wrench rows, each level's float data, its daqp structs, the C addresses and warm flags). Returns
+    (level, daqp's exit flag, daqp iterations, daqp update + solve wall time [s], read from CLOCK_MONOTONIC).
+
+    With ``shortcut`` a feasible f is the optimum (zero cost) and is returned as it is. Otherwise the points are taken
+    about their centroid, the wrench targets e = E f_ref computed, and the first level that can hold found by exact
+    tests: the vertical GAF row needs n_z >= alpha fz_min; the horizontal GAF rows need f_P,xy inside the K-gon of
+    n_z (the Minkowski sum of the points' pyramids); the CoP rows need the CoP of the forces above fz_min,
+    q = (n_z CoP - fz_min sum p_j) / (n_z - alpha fz_min), inside the points' hull. From that level on, each level's
+    cost H = I + E_s' W E_s, c = -f_ref - E_s' W e_s (its soft rows s), its hard rows and targets are written into its
+    model's arrays and daqp updated (a warm model: the data that changed; a cold one: everything, the senses too, so
+    it starts from the template active set) and solved; the first optimal answer is returned. None: level 4, f clipped.
+    """
+    fz_min, mu_in, w_force, w_moment = sh[0], sh[1], sh[2], sh[3]
+    K = int(sh[4])
+    n, m_max, o_H, o_c, o_A, o_up, o_lo, o_x, o_lam, _ = _layout(alpha, K)
+    o_faces = 5
+    o_E = o_faces + 2 * K
+    o_e = o_E + 6 * n
+    if shortcut:
+        ok = True
+        for j in range(alpha):
+            if not f[j, 2] <= -fz_min:
+                ok = False
+            for k in range(K):
+                if sh[o_faces + 2 * k] * f[j, 0] + sh[o_faces + 2 * k + 1] * f[j, 1] + mu_in * f[j, 2] > 0.0:
+                    ok = False
+        if ok:
+            return 0, 1, 0, 0.0
+    E, e = sh[o_E:o_E + 6 * n], sh[o_e:o_e + 6]  # E row-major, 6 x n (flat indexing: no reshape to compile)
+    sx = sy = 0.0
+    for j in range(alpha):
+        sx += pts[j, 0]
+        sy += pts[j, 1]
+    sx, sy = sx / alpha, sy / alpha
+    for j in range(alpha):  # the point-dependent entries of E (``_fill_wrench``), about the centroid
+        x, y = pts[j, 0] - sx, pts[j, 1] - sy
+        E[3 * n + 3 * j + 2] = E[5 * n + 3 * j + 1] = x
+        E[4 * n + 3 * j + 2] = y
+        E[5 * n + 3 * j] = -y
+    for r in range(6):
+        s = 0.0
+        for a in range(n):
+            s += E[r * n + a] * f[a // 3, a % 3]
+        e[r] = s
+    ex, ey, n_z, mx, my = e[0], e[1], -e[2], e[3], e[4]  # n_z: the total normal force, N
+    n_min = alpha * fz_min
+    vertical_ok = n_z >= n_min
+    gaf_ok = False
+    if vertical_ok:
+        widest = -np.inf
+        for k in range(K):
+            widest = max(widest, sh[o_faces + 2 * k] * ex + sh[o_faces + 2 * k + 1] * ey)
+        gaf_ok = widest <= mu_in * n_z
+    spare = n_z - n_min
+    cop_ok = gaf_ok and spare > 0 and cop_reachable(E[3 * n + 2:4 * n:3], E[4 * n + 2:5 * n:3], alpha, -mx / spare,
+                                                    -my / spare)
+    first = 0 if cop_ok else 1 if gaf_ok else 2 if vertical_ok else 3
+    iterations, solver_s = 0, 0.0
+    n_base = n + alpha * K  # simple bounds and pyramid rows, before the hard rows
+    for level in range(first, N_LEVELS):
+        row = fb[level]
+        H, c = row[o_H:o_H + n * n], row[o_c:o_c + n]  # H row-major, n x n
+        soft = level > 0
+        for a in range(n):
+            c[a] = -f[a // 3, a % 3]
+        if soft:  # H = I + E_s' W E_s, c = -f_ref - E_s' W e_s
+            for a in range(n):
+                for b in range(n):
+                    acc = 0.0
+                    for r in range(6):
+                        if not _hard(level, r):
+                            acc += E[r * n + a] * (w_force if r < 3 else w_moment) * E[r * n + b]
+                    H[a * n + b] = acc + (1.0 if a == b else 0.0)
+                acc = 0.0
+                for r in range(6):
+                    if not _hard(level, r):
+                        acc += E[r * n + a] * ((w_force if r < 3 else w_moment) * e[r])
+                c[a] -= acc
+        i = 0
+        for r in range(6):  # the hard rows (level 0's point rows change; the GAF rows are written once) and targets
+            if _hard(level, r):
+                if level == 0:
+                    for a in range(n):
+                        row[o_A + (alpha * K + i) * n + a] = E[r * n + a]
+                row[o_up + n_base + i] = row[o_lo + n_base + i] = e[r]
+                i += 1
+        warm = ctl[level, 3] == 1
+        if warm:
+            mask = UPDATE_V | UPDATE_D | (UPDATE_RINV if soft else 0) | (UPDATE_M if level == 0 else 0)
+        else:
+            mask = UPDATE_RINV | UPDATE_M | UPDATE_V | UPDATE_D | UPDATE_SENSE
+        t0 = _now()
+        _daqp_update_ldp(mask, ctl[level, 0], ctl[level, 1])
+        _daqp_solve(ctl[level, 2], ctl[level, 0])
+        solver_s += _now() - t0
+        exitflag, its = ib32[level, I_EXITFLAG], ib32[level, I_ITER]
+        iterations += its
+        ctl[level, 3] = 1 if exitflag == 1 else 0
+        if exitflag == 1:
+            for a in range(n):
+                f[a // 3, a % 3] = row[o_x + a]
+            return level, 1, iterations, solver_s
+    _clip(f, alpha, fz_min, mu_in)
+    return N_LEVELS, 0, iterations, solver_s
+
+
+def _free_models(lib, ib, works) -> None:
+    """Free the C allocations of the workspaces at ``works`` (addresses into ``ib``, kept alive until then)."""
+    for w in works:
+        lib.free_daqp_workspace(w)
+        lib.free_daqp_ldp(w)
+
+
+class _Models:
+    """The four daqp models (levels 0-3) of one point count: C workspaces, problem data, buffers (``project``'s).
+
+    ``sh``: fz_min, mu cos(pi/K), w_force, w_moment, K, the K face directions (cos, sin), the wrench rows E (6 x n),
+    the targets e (6). ``fb[level]``: H, c, A, upper, lower, x, lam (``_layout``). ``ib[level]``: the DAQPWorkspace,
+    DAQPProblem and DAQPResult, the senses (``W_*``). ``ctl[level]``: the addresses of those three and the warm flag
+    (1: the last solve was optimal, the next starts from its active set). The C structs point into these arrays,
+    which live as long as this object; the workspaces' own allocations are freed with it.
+    """
 
     def __init__(self, alpha: int, cfg: QpCfg):
-        self.G, E0, self.eye, G_xy, self.mu_in = _constants(alpha, cfg.cone_faces, cfg.mu)
-        self.G_xy = [tuple(row) for row in G_xy.tolist()]
-        self.E = E0.copy()  # the wrench rows; the tick overwrites the point-dependent entries:
-        # flat indices of E[3, 2::3], E[5, 1::3] (x_j), E[4, 2::3] (y_j), E[5, 0::3] (-y_j)
-        n = 3 * alpha
-        j = np.arange(alpha)
-        self.E_slots = np.concatenate([3 * n + 3 * j + 2, 5 * n + 3 * j + 1, 4 * n + 3 * j + 2, 5 * n + 3 * j])
-        self.levels = [_Level(alpha, cfg, level) for level in range(len(_LEVEL_ROWS))]
-        self.n_min = alpha * cfg.fz_min  # N, least total normal force
+        K = cfg.cone_faces
+        n, m_max, o_H, o_c, o_A, o_up, o_lo, o_x, o_lam, row_f = _layout(alpha, K)
+        G = _cone_rows(alpha, K, cfg.mu)
+        self.alpha = alpha
+        self.sh = np.zeros(5 + 2 * K + 6 * n + 6)
+        mu_in = cfg.mu * np.cos(np.pi / K)
+        self.sh[:5] = cfg.fz_min, mu_in, cfg.w_force, cfg.w_moment, K
+        self.sh[5:5 + 2 * K] = G[:K, :2].ravel()
+        E = self.sh[5 + 2 * K:5 + 2 * K + 6 * n].reshape(6, n)
+        _fill_wrench(E, np.zeros(alpha), np.zeros(alpha), alpha)
+        self.fb = np.zeros((N_LEVELS, row_f))
+        self.ib = np.zeros((N_LEVELS, W_SENSE + (m_max + 1) // 2), dtype=np.int64)
+        self.ib32 = self.ib.view(np.int32)
+        self.ctl = np.zeros((N_LEVELS, 4), dtype=np.int64)
+        base_f, base_i = self.fb.ctypes.data, self.ib.ctypes.data
+        for level, hard in enumerate(HARD_ROWS_BY_LEVEL):
+            row, irow, irow32 = self.fb[level], self.ib[level], self.ib32[level]
+            m_A = len(G) + len(hard)
+            m = n + m_A
+            row[o_H:o_H + n * n] = np.eye(n).ravel()
+            A = row[o_A:o_A + m_A * n].reshape(m_A, n)
+            A[:len(G)] = G
+            A[len(G):] = E[list(hard)] if all(r < 3 for r in hard) else 0.0  # the GAF rows are constant
+            up, lo = row[o_up:o_up + m], row[o_lo:o_lo + m]
+            up[:n], lo[:n] = INF, -INF
+            up[2:n:3] = -cfg.fz_min
+            up[n:], lo[n:n + len(G)], lo[n + len(G):] = 0.0, -INF, 0.0
+            sense = irow32[2 * W_SENSE:2 * W_SENSE + m]
+            sense[:] = SOFT
+            sense[n + len(G):] = HARD
+            fa, ia = base_f + 8 * level * self.fb.shape[1], base_i + 8 * level * self.ib.shape[1]
+            qp32 = irow32[2 * W_QP:2 * W_QP + 20]
+            qp32[0], qp32[1], qp32[2] = n, m, n  # n, m, ms (the simple bounds)
+            irow[W_QP + 2:W_QP + 9] = [fa + 8 * o_H, fa + 8 * o_c, fa + 8 * o_A, fa + 8 * o_up, fa + 8 * o_lo,
+                                       ia + 8 * W_SENSE, 0]
+            irow[W_RES], irow[W_RES + 1] = fa + 8 * o_x, fa + 8 * o_lam
+            self.ctl[level, :3] = ia + 8 * W_WORK, ia + 8 * W_QP, ia + 8 * W_RES
+            _LIB.allocate_daqp_settings(int(self.ctl[level, 0]))
+            setup_time = ctypes.c_double(0.0)
+            flag = _LIB.setup_daqp_main(int(self.ctl[level, 1]), int(self.ctl[level, 0]),
+                                        ctypes.byref(setup_time), 0)
+            if flag < 0:
+                raise RuntimeError(f"daqp's setup of the level-{level} QP for {alpha} points failed (exit flag {flag})")
+        weakref.finalize(self, _free_models, _LIB, self.ib, [int(w) for w in self.ctl[:, 0]])
+
+    def cold(self) -> None:
+        """Every model's next solve starts from its template active set (the senses), as a new model's does."""
+        self.ctl[:, 3] = 0
 
 
 def _cfg_key(cfg: QpCfg) -> tuple:
@@ -242,119 +453,62 @@ def _warm_up_problems(alpha: int, cfg: QpCfg) -> list[tuple[np.ndarray, np.ndarr
 
 
 class QpWorkspace:
-    """The daqp models of one controller, kept between its ticks (one per point count and level).
+    """The daqp models of one controller, kept between its ticks (four per point count: levels 0-3).
 
-    Each (alpha, level) gets a ``daqp.Model`` set up once and updated in place after that: no
-    workspace allocation per tick, and every solve starts from the active set of the last solve of
-    that model (daqp's warm start), which cuts the iterations from about 4 to about 1
-    (docs/qp.md). A model whose solve failed starts its next solve cold. The workspace also keeps,
-    per point count, the constant matrices and the buffers the ticks fill in place (``_Tables``).
-    One workspace belongs to one run: a module-level cache would make a trace depend on the runs
-    before it in the process. The answers equal a cold ``daqp.solve`` of the same problem to
-    1e-12 N (test).
+    Each (alpha, level) model is set up once (``_Models``) and updated in place after that: no
+    allocation per tick, and every solve starts from the active set of the last solve of that
+    model (daqp's warm start), which cuts the iterations from about 4 to about 1 (docs/qp.md). A
+    model whose solve failed starts its next solve cold. One workspace belongs to one run: a
+    module-level cache would make a trace depend on the runs before it in the process.
     """
 
     def __init__(self):
-        self._models: dict[tuple[int, int], list] = {}  # (alpha, level) -> [model, start warm]
-        self._tables: dict[int, _Tables] = {}
-        self._key = None  # the QpCfg values the tables were built for
+        self._sets: dict[int, _Models] = {}  # alpha -> its four models
+        self._key = None  # the QpCfg values the models were built for
 
-    def tables(self, alpha: int, cfg: QpCfg) -> _Tables:
-        """The point count's ``_Tables`` (built on first use; a workspace serves one QpCfg, a new one rebuilds)."""
+    def models(self, alpha: int, cfg: QpCfg) -> _Models:
+        """The point count's ``_Models`` (built on first use; a workspace serves one QpCfg, a new one rebuilds)."""
         key = _cfg_key(cfg)
         if key != self._key:
-            self._models.clear()
-            self._tables.clear()
+            self._sets.clear()
             self._key = key
-        t = self._tables.get(alpha)
-        if t is None:
-            t = self._tables[alpha] = _Tables(alpha, cfg)
-        return t
+        md = self._sets.get(alpha)
+        if md is None:
+            md = self._sets[alpha] = _Models(alpha, cfg)
+        return md
 
     def prepare(self, alphas, cfg: QpCfg) -> None:
         """Set up every (alpha, level) model before the run, so that no tick pays daqp's setup.
 
         A model's first setup allocates its workspace and costs about 100 us more than an update;
         taken on the tick where a sole lifts off or a level is first used, it was the slowest
-        solving tick of the stand_push runs (docs/qp.md). The whole tick is then run on problems
+        solving tick of the stand_push runs (docs/qp.md). The whole step is then run on problems
         of each level (``_warm_up_problems``), since its first calls are slower than later ones.
-        Each prepared model still starts its first real solve cold (its sense, the active set, is
-        reset from the level's template then), as an unprepared one does: the traces are the same.
+        Each prepared model still starts its first real solve cold (from the level's template
+        active set), as an unprepared one does.
         """
         for alpha in alphas:
-            t = self.tables(alpha, cfg)
-            for level, lv in enumerate(t.levels):
-                if (alpha, level) in self._models:
-                    continue
-                model = daqp.Model()
-                model.setup(t.eye.copy(), np.zeros(3 * alpha), lv.A.copy(), lv.upper.copy(), lv.lower.copy(),
-                            lv.sense.copy())
-                self._models[(alpha, level)] = [model, False]
-            # Run the whole tick a few times per level before the run: the first calls of this code
-            # path cost 30-70 us more than later ones (daqp's first solve of a model, the
-            # interpreter's specialisation of the code, numpy's first calls), and the first solving
-            # tick of a run, often seconds after the start, would pay that on top of its own cost.
+            self.models(alpha, cfg)
             for _ in range(WARM_UP_CALLS):
                 for f_ref, points in _warm_up_problems(alpha, cfg):
                     project_contact_forces(f_ref, points, cfg, shortcut=False, workspace=self)
-        for entry in self._models.values():
-            entry[1] = False  # so every model's first real solve still starts cold, as before
-
-    def solve(self, key, H, c, A, upper, lower, sense, update_H: bool, update_A: bool = True):
-        """daqp on one level's data: (x, exitflag, iterations, daqp update + solve wall time [s]).
-
-        A warm model's update leaves out H unless ``update_H`` and A unless ``update_A`` (daqp then keeps the
-        values it has, which are the same: the level's cost without soft rows is I, its matrix without point
-        rows constant)."""
-        t0 = time.perf_counter()
-        entry = self._models.get(key)
-        if entry is None:
-            model = daqp.Model()
-            model.setup(H.copy(), c, A.copy(), upper.copy(), lower.copy(), sense.copy())
-            entry = self._models[key] = [model, True]
-        elif entry[1]:
-            entry[0].update(H=H if update_H else None, f=c, A=A if update_A else None, bupper=upper, blower=lower)
-        else:
-            entry[0].update(H=H.copy(), f=c, A=A, bupper=upper, blower=lower, sense=sense.copy())
-        x, _, exitflag, info = entry[0].solve()
-        entry[1] = exitflag == 1
-        return x, exitflag, int(info["iterations"]), time.perf_counter() - t0
+        for md in self._sets.values():
+            md.cold()
 
 
-def _level_terms(eye: np.ndarray, lv: _Level, E: np.ndarray, x_ref: np.ndarray, e: np.ndarray):
-    """One level's cost (H, c) of min 1/2 f'Hf + c'f, its hard rows and targets written into ``lv``'s buffers.
+def project_in_place(f_S: np.ndarray, points: np.ndarray, alpha: int, cfg: QpCfg, workspace: QpWorkspace,
+                     shortcut: bool = True) -> QpResult:
+    """``project_contact_forces`` of f_S[:alpha] at points[:alpha], the answer written into f_S[:alpha].
 
-    H = I + E_s' W E_s, c = -f_ref - E_s' W e_s over the level's soft rows s (none: H = I, c = -f_ref).
-    The soft terms are computed into the level's buffers (``out=``): the same ufuncs and matrix products on the
-    same operands as the expressions above, so the same bits (I + M and M + I are one IEEE sum), without the
-    five temporary arrays a tick would otherwise allocate.
+    f_S and points: C-contiguous float arrays of at least alpha rows of 3 (the compiled loop's buffers).
     """
-    if lv.soft is None:
-        H, c = eye, -x_ref
-    else:
-        Es = E[lv.soft]
-        if lv.H is None:
-            lv.make_buffers(len(x_ref) // 3)
-        H = np.matmul(np.multiply(Es.T, lv.w, out=lv.EsW), Es, out=lv.H)
-        H += eye
-        c = np.negative(x_ref, out=lv.c)
-        c -= np.matmul(Es.T, np.multiply(lv.w, e[lv.soft], out=lv.we), out=lv.Ew)
-    if lv.n_eq:
-        if not lv.A_fixed:
-            lv.A[-lv.n_eq:] = E[lv.hard]
-        lv.upper[-lv.n_eq:] = lv.lower[-lv.n_eq:] = e[lv.hard]
-    return H, c
-
-
-@lru_cache(maxsize=32)
-def _constants(alpha: int, faces: int, mu: float):
-    """Per point count: the pyramid G, the 6 x 3 alpha wrench rows' fixed entries, I, row weights' slots."""
-    G = _cone_rows(alpha, faces, mu)
-    E0 = wrench_rows(np.zeros((alpha, 2)))
-    eye = np.eye(3 * alpha)
-    for arr in (E0, eye):
-        arr.setflags(write=False)
-    return G, E0, eye, G[:faces, :2].copy(), mu * np.cos(np.pi / faces)
+    cpu_clock = time.thread_time if cfg.log_timing else _no_clock  # a system call (5 us here): only when logged
+    t0, c0 = time.perf_counter(), cpu_clock()
+    md = workspace.models(alpha, cfg)
+    level, exitflag, iterations, solver_s = project(f_S, points, alpha, shortcut, md.sh, md.fb, md.ib32,
+                                                    md.ctl)
+    return QpResult(f_S[:alpha].copy(), level, exitflag, iterations, solver_s, time.perf_counter() - t0,
+                    cpu_clock() - c0)
 
 
 def project_contact_forces(f_ref: np.ndarray, points: np.ndarray, cfg: QpCfg, shortcut: bool = True,
@@ -366,62 +520,21 @@ def project_contact_forces(f_ref: np.ndarray, points: np.ndarray, cfg: QpCfg, sh
     targets of the equality rows are the wrench of f_ref: its sum (the GAF), its CoP (the ZMP) and
     its yaw moment. With ``shortcut`` a feasible f_ref is returned without calling the solver (it
     is the optimum, cost zero); ``shortcut=False`` always solves (the tests compare both).
-    ``workspace``: the run's QpWorkspace (warm-started models); None solves cold in a new one.
-
-    Written for the control tick's time budget (docs/qp.md, "Solve time per tick"): constant
-    data and buffers come from the workspace, scalar tests run on Python floats, and every number
-    handed to daqp is computed by the same operations as in the plain formulation (the traces are
-    the same bytes).
+    ``workspace``: the run's QpWorkspace (warm-started models); None solves cold (``_COLD``).
+    The step is one compiled call (``project``), daqp's C functions included (docs/qp.md, "Solve time per tick").
     """
-    cpu_clock = time.thread_time if cfg.log_timing else _no_clock  # a system call (5 us here): only when logged
-    t0, c0 = time.perf_counter(), cpu_clock()
-    f_ref = np.asarray(f_ref, dtype=float)
-    points = np.asarray(points, dtype=float)
-    alpha = len(points)
+    f = np.array(f_ref, dtype=float, order="C")
+    points = np.ascontiguousarray(points, dtype=float)
     if workspace is None:
-        workspace = QpWorkspace()
-    tb = workspace.tables(alpha, cfg)
-    x_ref = f_ref.reshape(-1)
-    if shortcut and max(x_ref[2::3].tolist()) <= -cfg.fz_min and (tb.G @ x_ref).max() <= 0.0:
-        # f_ref meets every constraint: it is the optimum (zero cost), no solve needed
-        return QpResult(f_ref.copy(), 0, 1, 0, 0.0, time.perf_counter() - t0, cpu_clock() - c0)
-    # the points about their centroid (well-scaled moment rows), on Python floats: the same sums,
-    # in the same order, as points[:, :2] - points[:, :2].sum(axis=0) / alpha
-    pts = points.tolist()
-    sx = sy = 0.0
-    for x, y, _ in pts:
-        sx += x
-        sy += y
-    sx, sy = sx / alpha, sy / alpha
-    p = [(x - sx, y - sy) for x, y, _ in pts]
-    px, py = [x for x, _ in p], [y for _, y in p]
-    E = tb.E  # wrench_rows(p), its four point-dependent rows filled in place
-    E.flat[tb.E_slots] = px + px + py + [-y for y in py]  # rows 3, 5 (f_y) <- x; rows 4, 5 (f_x) <- y, -y
-    e = E @ x_ref
-    ex, ey, n_z, mx, my = e[:5].tolist()
-    n_z = -n_z  # total normal force, N
-    # Which levels can hold (exact tests, so no level that could hold is skipped):
-    # the vertical GAF row needs n_z >= alpha fz_min; the horizontal GAF rows need f_P,xy inside the
-    # K-gon of n_z (the Minkowski sum of the points' pyramids); the CoP rows need the CoP of the
-    # forces above fz_min, q = (n_z CoP - fz_min sum p_j) / (n_z - alpha fz_min), inside the hull.
-    vertical_ok = n_z >= tb.n_min
-    gaf_ok = vertical_ok and max(cx * ex + cy * ey for cx, cy in tb.G_xy) <= tb.mu_in * n_z
-    spare = n_z - tb.n_min
-    cop_ok = gaf_ok and spare > 0 and _cop_reachable(p, (-mx / spare, -my / spare))
-    first = 0 if cop_ok else 1 if gaf_ok else 2 if vertical_ok else 3
-    iterations, solver_s = 0, 0.0
-    for level in range(first, len(_LEVEL_ROWS)):
-        lv = tb.levels[level]
-        H, c = _level_terms(tb.eye, lv, E, x_ref, e)
-        x, exitflag, its, dt = workspace.solve((alpha, level), H, c, lv.A, lv.upper, lv.lower, lv.sense,
-                                               update_H=lv.soft is not None, update_A=not lv.A_fixed)
-        iterations += its
-        solver_s += dt
-        if exitflag == 1:
-            return QpResult(np.asarray(x).reshape(alpha, 3), level, exitflag, iterations, solver_s,
-                            time.perf_counter() - t0, cpu_clock() - c0)
-    f = clip_to_constraints(f_ref, cfg)
-    return QpResult(f, len(_LEVEL_ROWS), 0, iterations, solver_s, time.perf_counter() - t0, cpu_clock() - c0)
+        workspace = _COLD
+        workspace.models(len(points), cfg).cold()
+    return project_in_place(f, points, len(points), cfg, workspace, shortcut)
+
+
+_COLD = QpWorkspace()
+"""The workspace of the calls without one: every model is marked cold before each such call, so that it starts from
+its level's template active set and gives a new workspace's answer, bit for bit (tests/test_qp_compiled.py), without
+setting up four daqp models per call. No run uses it (each controller has its own)."""
 
 
 def distribute(cfg: ControllerCfg, f_S: np.ndarray, points: np.ndarray,

@@ -6,8 +6,8 @@ The controller's laws are written once, as numba kernels in their layers' module
 (``Controller.sense``), this package's loop (``repro.fast.loop``) with the state of its own compiled
 kinematics (``repro.fast.kinematics``) and either contact: the corner springs of ``repro.sim.contact``
 (compiled, in the step) or DART's constraint contact (``repro.sim.dart_contact``, read after each
-``world.step()``). Every scenario and both distributions run here (the QP in Python between the
-tick's two parts); the perturbations that give the controller its own model run in the Python loop
+``world.step()``). Every scenario and both distributions run here (the QP step, one compiled call,
+between the tick's two parts); the perturbations that give the controller its own model run in the Python loop
 only (``unsupported_reason``).
 
 numba's on-disk cache is keyed on the sources of every file with compiled code (``repro.jit``).

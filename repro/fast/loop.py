@@ -7,9 +7,9 @@ Python loop calls, here on the state of these kinematics), on a log tick the row
 entries, then the corner springs and the generalized forces of ``repro.sim.contact``, the energy book of
 ``repro.sim.energy``: the kernels the Python loop calls too), and hands the forces to DART (``setForces``, ``world.step()``). Per control
 tick the scenario's references come from Python, as in the reference loop (walking's read the last
-tick's Command, a ``snapshot`` of copies). With ``controller.distribution: qp`` a control step is two
-compiled calls with the QP in Python between them: ``step_forces`` up to f_S of eqs. 10-11 and 21,
-``distribute`` (daqp), ``step_torques`` with the QP's f_S for the rest. The trace has the reference
+tick's Command, a ``snapshot`` of copies). With ``controller.distribution: qp`` a control step is three
+compiled calls: ``step_forces`` up to f_S of eqs. 10-11 and 21, the QP step (``distribute_qp``: one compiled
+call, daqp's C functions included), ``step_torques`` with the QP's f_S for the rest. The trace has the reference
 loop's columns and meanings; its numbers agree with the reference loop's to rounding at first (the
 kinematics and the contact are computed by other code) and then as two runs of a dynamical system
 whose floating-point rounding differs (tests/test_compiled_loop.py, docs/performance.md).
@@ -470,7 +470,7 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
         q, dq = np.asarray(skel.getPositions()), np.asarray(skel.getVelocities())
         t_solve = 0.0
         try:
-            if control and with_qp:  # the QP in Python between the two compiled parts of the tick
+            if control and with_qp:  # the QP step (one compiled call) between the two compiled parts of the tick
                 alpha = step_forces(*blocks, q, dq)
                 t_solve = clock()
                 qp = distribute_qp(cfg.controller, fb.f_S, fb.points, alpha, ctrl.qp_workspace, fb.f_P)
@@ -535,6 +535,6 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
     ctrl_s = t_refs + t_qp + extra * (n_step[1] + n_step[2])
     timing.update(controller_s=ctrl_s, contact_s=sum(t_step) - extra * (n_step[1] + n_step[2]), physics_s=t_dart)
     if with_qp:
-        timing["qp_s"] = t_qp  # of controller_s: the QP step (``distribute``) in Python
+        timing["qp_s"] = t_qp  # of controller_s: the QP step (``distribute_qp``)
     return LoopResult(status, reason, t, columns, rows, timing, error)
 
