@@ -112,7 +112,14 @@ def _printed_falls_at() -> float | None:
 
 
 def _figure_map(curves: dict[str, pd.DataFrame], out: Path) -> Path:
-    """Polar plot of J_50 per direction for each controller (a lower bound drawn hollow)."""
+    """Polar plot of J_50 per direction for each controller (a lower bound drawn hollow); not drawn again from the
+    same curves (``repro.rendered.cached_figure``)."""
+    from repro.rendered import cached_figure
+
+    return cached_figure(out, {k: v.to_csv() for k, v in curves.items()}, lambda o: _draw_map(curves, o))
+
+
+def _draw_map(curves: dict[str, pd.DataFrame], out: Path) -> Path:
     from repro.plots.common import new_figure, save_png
 
     fig = new_figure(4.2, 3.6)
@@ -133,7 +140,18 @@ def _figure_map(curves: dict[str, pd.DataFrame], out: Path) -> Path:
 
 def _figure_line(x, ys: dict[str, np.ndarray], xlabel: str, ylabel: str, out: Path, ref=None,
                  fell: dict[str, np.ndarray] | None = None) -> Path:
-    """One line per ``ys`` entry against ``x``; ``fell`` marks the runs that fell (a cross over the point)."""
+    """One line per ``ys`` entry against ``x``; ``fell`` marks the runs that fell (a cross over the point); not drawn
+    again from the same numbers (``repro.rendered.cached_figure``)."""
+    from repro.rendered import cached_figure
+
+    inputs = {"x": np.asarray(x, dtype=float).tolist(), "ys": {k: np.asarray(v, dtype=float).tolist() for k, v in ys.items()},
+              "labels": [xlabel, ylabel], "ref": ref is not None,
+              "fell": None if fell is None else {k: np.asarray(v).tolist() for k, v in fell.items()}}
+    return cached_figure(out, inputs, lambda o: _draw_line(x, ys, xlabel, ylabel, o, ref, fell))
+
+
+def _draw_line(x, ys: dict[str, np.ndarray], xlabel: str, ylabel: str, out: Path, ref=None,
+               fell: dict[str, np.ndarray] | None = None) -> Path:
     from repro.plots.common import new_figure, save_png
 
     fig = new_figure(3.5, 2.3)

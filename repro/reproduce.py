@@ -27,19 +27,18 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import platform
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
-from functools import lru_cache
-from importlib import metadata
 from multiprocessing import get_context
 from pathlib import Path
 from typing import Callable
 
 from repro.config import Config, load_config
 from repro.errors import ConfigError
+from repro.rendered import RenderCache, dependency_versions, file_sha, sources_digest
+from repro.rendered import digest as _digest
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
 PACKAGE = REPO_ROOT / "repro"
@@ -71,21 +70,6 @@ def simulation_sources(package: Path = PACKAGE) -> list[Path]:
     return out
 
 
-def dependency_versions() -> dict[str, str]:
-    """Python's version and ``name: version`` of every installed distribution."""
-    return dict(_dependency_versions())
-
-
-@lru_cache(maxsize=1)
-def _dependency_versions() -> tuple:
-    out = {"python": platform.python_version()}
-    for d in metadata.distributions():
-        name = d.metadata["Name"]
-        if name:
-            out[name.lower()] = d.version
-    return tuple(sorted(out.items()))
-
-
 def model_file(cfg: Config) -> Path:
     from repro.model.robot import MODELS
 
@@ -100,10 +84,6 @@ def source_hashes(files, package: Path = PACKAGE) -> dict[str, str]:
         p = Path(package) / rel
         out[rel] = hashlib.sha256(p.read_bytes()).hexdigest() if p.is_file() else "missing"
     return out
-
-
-def _digest(obj) -> str:
-    return hashlib.sha256(json.dumps(obj, sort_keys=True).encode()).hexdigest()
 
 
 def model_hash(cfg: Config) -> str:
@@ -273,12 +253,7 @@ def _shown(p: Path) -> str:
 
 
 # --- figures ---------------------------------------------------------------------------------------
-RENDERED_FILE = "rendered.json"
 VOLATILE_META = ("wall_time_s", "timing_s", "git_commit")  # meta.json entries no figure draws
-
-
-def _file_sha(path: Path) -> str:
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
 def render_key(job: Job, jobs: list[Job], package: Path = PACKAGE) -> str | None:
@@ -291,50 +266,11 @@ def render_key(job: Job, jobs: list[Job], package: Path = PACKAGE) -> str | None
     for j in [job] + [v for v in jobs if v.parent == job.name]:
         try:
             meta = json.loads((j.run_dir / "meta.json").read_text())
-            runs[j.name] = {"trace": _file_sha(j.run_dir / "trace.csv"),
+            runs[j.name] = {"trace": file_sha(j.run_dir / "trace.csv"),
                             "meta": _digest({k: v for k, v in meta.items() if k not in VOLATILE_META})}
         except (OSError, ValueError):
             return None
-    sources = source_hashes(sorted(p.relative_to(package).as_posix() for p in Path(package).rglob("*.py")
-                                   if "__pycache__" not in p.parts), package)
-    return _digest({"runs": runs, "sources": sources, "dependencies": dependency_versions()})
-
-
-class RenderCache:
-    """``out_dir/rendered.json``: per config, the ``render_key`` its files in ``out_dir`` were drawn from, and the files
-    (path relative to ``out_dir``, SHA-256) in the order the figure function returned them (the report's order)."""
-
-    def __init__(self, out_dir: Path, force: bool = False):
-        self.out_dir, self.path, self.force = Path(out_dir), Path(out_dir) / RENDERED_FILE, force
-        try:
-            self.entries = json.loads(self.path.read_text())
-        except (OSError, ValueError):
-            self.entries = {}
-        self.changed = False
-
-    def reuse(self, name: str, key: str | None) -> list[Path] | None:
-        """The files drawn for ``name`` from ``key``, when each is there unchanged; else None (draw them)."""
-        entry = self.entries.get(name)
-        if self.force or key is None or not entry or entry.get("key") != key:
-            return None
-        paths = [self.out_dir / rel for rel, _ in entry["files"]]
-        if not all(p.is_file() and _file_sha(p) == sha for p, (_, sha) in zip(paths, entry["files"])):
-            return None
-        return paths
-
-    def record(self, name: str, key: str | None, paths: list[Path]) -> None:
-        if key is None:
-            self.entries.pop(name, None)
-        else:
-            self.entries[name] = {"key": key, "files": [[Path(p).resolve().relative_to(self.out_dir.resolve()).as_posix(),
-                                                         _file_sha(p)] for p in paths]}  # in the figure's order
-        self.changed = True
-
-    def save(self) -> None:
-        if self.changed:
-            from repro.traces import write_meta  # atomic, sorted JSON
-
-            write_meta(self.path, self.entries)
+    return _digest({"runs": runs, "sources": sources_digest(package), "dependencies": dependency_versions()})
 
 
 def make_figures(jobs: list[Job], figures_dir: Path = FIGURES_DIR, log: Callable[[str], None] = print,

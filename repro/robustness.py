@@ -90,7 +90,14 @@ def breaking_point(spec: dict, table: pd.DataFrame) -> str:
 
 
 def figure(spec: dict, table: pd.DataFrame, out: Path) -> Path:
-    """Survival rate against the study's x key with 95 % Wilson intervals, one line per other grid level."""
+    """Survival rate against the study's x key with 95 % Wilson intervals, one line per other grid level; not drawn
+    again from the same spec and table (``repro.rendered.cached_figure``)."""
+    from repro.rendered import cached_figure
+
+    return cached_figure(out, {"spec": spec, "table": table.to_csv()}, lambda o: _draw(spec, table, o))
+
+
+def _draw(spec: dict, table: pd.DataFrame, out: Path) -> Path:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

@@ -146,3 +146,27 @@ def test_a_bad_config_is_bad_input(tmp_path):
     (tmp_path / "configs" / "bad.yaml").write_text(SQUAT.read_text().replace("kp_z: 5000.0", "kp_z: -50"))
     res = CliRunner().invoke(app, ["reproduce-all", "--configs", str(tmp_path / "configs"), "--runs", str(tmp_path / "runs")])
     assert res.exit_code == 2 and "controller.com.kp_z" in res.output
+
+
+def test_a_study_figure_is_drawn_again_only_for_other_numbers_or_an_edited_file(tmp_path):
+    """``repro.rendered.cached_figure`` (the report's study figures): the same inputs draw once; other inputs, or the
+    file edited by hand, draw again; the key is kept in the figure's folder."""
+    from repro.rendered import RENDERED_FILE, cached_figure
+
+    drawn: list[Path] = []
+
+    def draw(out: Path) -> Path:
+        drawn.append(out)
+        out.write_bytes(f"figure {len(drawn)}".encode())
+        return out
+
+    out = tmp_path / "study.png"
+    assert cached_figure(out, {"rate": [0.5, 1.0]}, draw) == out and len(drawn) == 1
+    cached_figure(out, {"rate": [0.5, 1.0]}, draw)
+    assert len(drawn) == 1 and out.read_bytes() == b"figure 1"
+    cached_figure(out, {"rate": [0.5, 0.9]}, draw)
+    assert len(drawn) == 2
+    out.write_bytes(b"edited")
+    cached_figure(out, {"rate": [0.5, 0.9]}, draw)
+    assert len(drawn) == 3 and out.read_bytes() == b"figure 3"
+    assert "study.png" in json.loads((tmp_path / RENDERED_FILE).read_text())
