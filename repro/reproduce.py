@@ -48,7 +48,7 @@ FIGURES_DIR = REPO_ROOT / "figures"
 REPORT_PATH = REPO_ROOT / "REPORT.md"
 CACHE_FILE = "cache.json"
 # Files (relative to repro/) that only read traces or drive runs; they cannot change a trace.
-POSTPROCESSING = ("plots/", "metrics.py", "report.py", "reproduce.py", "regress.py", "cli.py")
+POSTPROCESSING = ("plots/", "metrics.py", "report.py", "reproduce.py", "rendered.py", "regress.py", "cli.py")
 
 
 # --- what to run -----------------------------------------------------------------------------------
