@@ -354,3 +354,141 @@ def test_dcm_prediction_on_floats_gives_the_array_formulation_bit_for_bit():
                 ref = ref + h * st.omega * (ref - z)
         got = st.predict_dcm(xi, foot, lo, hi, t, tau)
         assert got.tobytes() == ref.tobytes(), (i, got, ref)
+
+
+# --- the layer's tick on Python floats: each rewrite against its array formulation, bit for bit ---------------------
+# (the array forms below are the layer's code before the rewrite; numpy's element-wise operations, np.clip, np.where,
+# its sums of fewer than 8 terms and np.linalg.norm of a 2-vector give the same bits as the same operations on floats)
+
+def _same(got, want) -> bool:
+    return np.asarray(got, dtype=float).tobytes() == np.asarray(want, dtype=float).tobytes()
+
+
+def test_vertical_load_on_floats_gives_the_array_formulation_bit_for_bit():
+    """``Stepper.vertical_load``: the corner springs' k d - c d' summed over penetrating corners, as np.where, np.clip
+    and numpy's sum of the four, on 2000 random soles (some corners above the ground, some pulling, NaN included)."""
+    rng = np.random.default_rng(21)
+    st = dcm_stepper()
+    for i in range(2000):
+        corners = rng.normal(0.0, 0.003, (4, 3))
+        vel = rng.normal(0.0, 0.3, (4, 3))
+        if i % 101 == 0:
+            vel[i % 4, 2] = np.nan
+        d = -corners[:, 2]
+        f = np.where(d > 0, st.k_contact * d - st.c_contact * vel[:, 2], 0.0)
+        want = float(np.clip(f, 0.0, None).sum())
+        got = st.vertical_load(corners.tolist(), vel.tolist())
+        assert _same(got, want), (i, got, want)
+
+
+def test_sole_points_state_gives_points_world_and_points_velocity_bit_for_bit():
+    """``Robot.points_state`` (one transform read, the velocities v_o + w x (p - o) on floats) against ``points_world``
+    and ``points_velocity`` (numpy's products and ``cross_rows``), on both soles at 200 random states of model I."""
+    from repro.model.robot import load_robot
+    robot = load_robot("model_i")
+    rng = np.random.default_rng(22)
+    n = robot.skel.getNumDofs()
+    for i in range(200):
+        robot.skel.setPositions(rng.normal(0.0, 0.4, n))
+        robot.skel.setVelocities(rng.normal(0.0, 2.0, n))
+        for f in robot.feet.values():
+            pts = np.vstack([f.centre_local[None], f.corners_local])
+            p, v, T = robot.points_state(f.body, pts)
+            assert _same(p, robot.points_world(f.body, pts)) and _same(T, robot.world_transform(f.body))
+            assert _same(v, robot.points_velocity(f.body, pts)), i
+
+
+def test_cross3_gives_np_cross_bit_for_bit():
+    """``repro.model.robot.cross3`` on floats against np.cross, 2000 random pairs of 3-vectors."""
+    from repro.model.robot import cross3
+    rng = np.random.default_rng(23)
+    for i in range(2000):
+        a, b = rng.normal(0.0, 10.0 ** rng.integers(-3, 3), 3), rng.normal(0.0, 10.0 ** rng.integers(-3, 3), 3)
+        assert _same(cross3(a.tolist(), b.tolist()), np.cross(a, b)), i
+
+
+def test_quintic_on_floats_gives_the_array_formulation_bit_for_bit():
+    """``quintic`` (its right-hand side on floats, the solve through np.linalg.solve's gufunc) and ``quintic_eval``
+    (the sums on floats) against the array form (np.stack, np.linalg.solve, np.vstack, sums of numpy rows), 2000 random
+    paths of 2 axes."""
+    rng = np.random.default_rng(24)
+    for i in range(2000):
+        p0, v0, a0, p1 = rng.normal(0.0, 0.3, 2), rng.normal(0.0, 1.0, 2), rng.normal(0.0, 5.0, 2), rng.normal(0.0, 0.3, 2)
+        T = float(rng.uniform(0.005, 1.0)) if i % 50 else 1.0
+        d = p1 - p0 - v0 * T - 0.5 * a0 * T * T
+        A = np.array([[T ** 3, T ** 4, T ** 5], [3 * T ** 2, 4 * T ** 3, 5 * T ** 4], [6 * T, 12 * T ** 2, 20 * T ** 3]])
+        c_ref = np.vstack([p0, v0, 0.5 * a0, np.linalg.solve(A, np.stack([d, -v0 - a0 * T, -a0]))])
+        c = quintic(p0.tolist(), tuple(v0.tolist()), a0, p1.tolist(), T)
+        assert _same(c, c_ref), i
+        t = float(rng.uniform(0.0, T))
+        want = (sum(c_ref[k] * t ** k for k in range(6)), sum(k * c_ref[k] * t ** (k - 1) for k in range(1, 6)),
+                sum(k * (k - 1) * c_ref[k] * t ** (k - 2) for k in range(2, 6)))
+        got = quintic_eval(c, t)
+        assert all(_same(g, w) for g, w in zip(got, want)), (i, got, want)
+
+
+def test_placement_and_bounds_on_floats_give_the_array_formulation_bit_for_bit():
+    """``place_dcm``, ``clamp``, ``bound_pd_xy`` and ``dcm_zmp`` on floats against their array forms (numpy's
+    element-wise operations, np.clip, np.linalg.norm, ``convex_hull``/``shrink_polygon``/``project_to_polygon``), 2000
+    random states: both stances, speed references kept or not, landing points beyond the reach and the width band,
+    bounded and free swing forces, ZMPs inside and outside the sole."""
+    from repro.control.stepping import bound_pd_xy, other
+    from repro.control.support import convex_hull, project_to_polygon, shrink_polygon
+    rng = np.random.default_rng(25)
+    st = dcm_stepper(dcm_gain=2.0, speed_gain=1.0, lateral_gain=0.8, max_step=0.55, step_width=[0.10, 0.40],
+                     zmp_inset=0.02, speed_memory=0.1)
+    E = float(np.exp(st.omega * st.cfg.step_time))
+    for i in range(2000):
+        st.plan.stance = "left" if i % 2 else "right"
+        st.plan.b_start, st.plan.t_ref = rng.normal(0.0, 0.15, 2), float(rng.uniform(0.0, 5.0))
+        st.plan.bias, st.plan.v_given = rng.normal(0.0, 0.05, 2), float(rng.normal(0.5, 0.5))
+        foot = rng.normal(0.0, 0.5, 2)
+        lo, hi = foot - HALF + INSET, foot + HALF - INSET
+        xi = foot + rng.normal(0.0, 0.3, 2)
+        t, tau = st.plan.t_ref + float(rng.uniform(0.0, 0.3)), float(rng.uniform(-0.01, 0.3))
+        speed = [None, 1.0, float(rng.normal(0.8, 0.3))][i % 3]
+        # place_dcm, as written on arrays
+        xiT = st.predict_dcm(xi, foot, lo, hi, t, tau)
+        bT = xiT - foot
+        b0 = np.empty(2)
+        b0[0] = bT[0] / E
+        v_keep = speed if speed is not None else (st.plan.v_given if st.cfg.speed_memory > 0 else None)
+        if v_keep is not None and np.isfinite(v_keep) and st.cfg.speed_gain > 0:
+            b0[0] = b0[0] + st.cfg.speed_gain * (np.array(st.steady_start(v_keep, other(st.plan.stance)))[0] - b0[0])
+        dev = bT[1] - np.array(st.steady_start(0.0, st.plan.stance))[1] * E
+        b0[1] = np.array(st.steady_start(0.0, other(st.plan.stance)))[1] + (1.0 - st.cfg.lateral_gain) * (dev / E)
+        want = (xiT - b0 + st.plan.bias, bT, b0, b0 * E)
+        got = st.place_dcm(xi, foot, lo, hi, t, tau, speed)
+        assert all(_same(g, w) for g, w in zip(got + (st.plan.want,), want)), i
+        # clamp, as written on arrays
+        side = 1.0 if i % 4 < 2 else -1.0
+        p = want[0] + rng.normal(0.0, 0.3, 2)
+        q = np.array(p, dtype=float)
+        off = side * (q[1] - foot[1])
+        q[1] = foot[1] + side * float(np.clip(off, *st.cfg.step_width))
+        rel = q - foot
+        n = float(np.linalg.norm(rel))
+        if n > st.cfg.max_step:
+            q = foot + rel * (st.cfg.max_step / n)
+        gq, gn = st.clamp(p, foot, side)
+        assert _same(gq, q) and _same(gn, n), i
+        # bound_pd_xy, as written on arrays
+        target, vel = rng.normal(0.0, 0.1, 3), rng.normal(0.0, 1.0, 3)
+        sole, sole_v = target + rng.normal(0.0, 0.05, 3), vel + rng.normal(0.0, 0.5, 3)
+        kp, kd, fmax = 4000.0, float(rng.uniform(0.0, 300.0)), float(rng.uniform(50.0, 500.0))
+        tg, vl = np.array(target), np.array(vel)
+        e, de = tg[:2] - sole[:2], vl[:2] - sole_v[:2]
+        f = kp * e + kd * de
+        nf = float(np.linalg.norm(f))
+        if nf > fmax:
+            k = fmax / nf
+            tg[:2], vl[:2] = sole[:2] + k * e, sole_v[:2] + k * de
+        g_tg, g_vl = bound_pd_xy(tuple(target.tolist()), vel, sole.tolist(), sole_v, fmax, kp, kd)
+        assert _same(g_tg, tg) and _same(g_vl, vl), i
+        # dcm_zmp, as written on arrays (the sole's corners turned by a random yaw)
+        yaw = float(rng.uniform(-0.5, 0.5))
+        R = np.array([[np.cos(yaw), -np.sin(yaw)], [np.sin(yaw), np.cos(yaw)]])
+        corners = np.c_[(np.array([[1, 1], [1, -1], [-1, -1], [-1, 1]]) * HALF) @ R.T + foot, rng.normal(0.0, 0.002, 4)]
+        z = st.zmp_law(xi, st.xi_ref(foot, t), foot)
+        hull = shrink_polygon(convex_hull(corners), st.cfg.zmp_inset)
+        assert _same(st.dcm_zmp(xi, foot, corners, t), project_to_polygon(np.asarray(z, dtype=float), hull)), i

@@ -38,32 +38,53 @@ Beyond the paper (every part a departure, switched on by ``scenario.stepping``, 
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
+from numpy.linalg import _umath_linalg  # np.linalg.solve's gufunc (``_solve``)
 
-from repro.control.support import convex_hull, project_to_polygon, shrink_polygon
+from repro.control.support import hull_into, project, shrink_into
 
 G = 9.81  # m/s^2
 GRID = np.linspace(-1.6, 0.8, 97)  # m, candidate landing points about the predicted DCM (2.5 cm apart)
 
 
-def quintic(p0, v0, a0, p1, T: float):
-    """Coefficients (6 x n, lowest order first) of the quintic from (p0, v0, a0) to (p1, 0, 0) in T s."""
-    p0, v0, a0, p1 = (np.asarray(x, dtype=float) for x in (p0, v0, a0, p1))
-    d = p1 - p0 - v0 * T - 0.5 * a0 * T * T
+def quintic(p0, v0, a0, p1, T: float) -> list:
+    """Coefficients (6 rows of n floats, lowest order first) of the quintic from (p0, v0, a0) to (p1, 0, 0) in T s.
+
+    The end conditions' right-hand side is written on Python floats (numpy's element-wise operations in the same
+    order, the same bits); the 3 x 3 system goes to LAPACK (``np.linalg.solve``) as before.
+    """
+    p0, v0, a0, p1 = ([float(x) for x in y] for y in (p0, v0, a0, p1))
+    n = range(len(p0))
+    d = [p1[i] - p0[i] - v0[i] * T - 0.5 * a0[i] * T * T for i in n]
     # the 3 x 3 end conditions: position, velocity, acceleration at T equal p1, 0, 0
-    A = np.array([[T ** 3, T ** 4, T ** 5], [3 * T ** 2, 4 * T ** 3, 5 * T ** 4], [6 * T, 12 * T ** 2, 20 * T ** 3]])
-    rhs = np.stack([d, -v0 - a0 * T, -a0])
-    c345 = np.linalg.solve(A, rhs)
-    return np.vstack([p0, v0, 0.5 * a0, c345])
+    A = np.array([T ** 3, T ** 4, T ** 5, 3 * T ** 2, 4 * T ** 3, 5 * T ** 4, 6 * T, 12 * T ** 2, 20 * T ** 3]).reshape(3, 3)
+    rhs = np.array([*d, *[-v0[i] - a0[i] * T for i in n], *[-a0[i] for i in n]]).reshape(3, len(p0))
+    c345 = _solve(A, rhs)
+    return [p0, v0, [0.5 * a0[i] for i in n], *c345.tolist()]
 
 
-def quintic_eval(c, t: float):
-    """Position, velocity, acceleration of quintic coefficients ``c`` at time t."""
-    p = sum(c[k] * t ** k for k in range(6))
-    v = sum(k * c[k] * t ** (k - 1) for k in range(1, 6))
-    a = sum(k * (k - 1) * c[k] * t ** (k - 2) for k in range(2, 6))
+def _solve(A, B):
+    """np.linalg.solve(A, B) for a nonsingular A (n x n) and B (n x m): its LAPACK gufunc (dgesv) called directly, the
+    same call and bits without its checks and error state (a third of a quintic's cost; the quintic's A has
+    determinant 2 T^9 > 0). A singular A gives NaN here instead of LinAlgError."""
+    return _umath_linalg.solve(A, B, signature="dd->d")
+
+
+def quintic_eval(c, t: float) -> tuple[list, list, list]:
+    """Position, velocity, acceleration (lists of n floats) of quintic coefficients ``c`` (6 rows of n) at time t.
+
+    Per axis sum_k c_k t^k and its derivatives, summed from k = 0 up (k = 1, 2 for the derivatives) on Python
+    floats: the operations of the same sums over numpy rows, in the same order.
+    """
+    c0, c1, c2, c3, c4, c5 = c.tolist() if isinstance(c, np.ndarray) else c
+    t0, t1, t2, t3, t4, t5 = (t ** k for k in range(6))
+    # each sum as Python's sum() of the terms from 0 up: ((0 + term_0) + term_1) + ...
+    p = [0 + c0[i] * t0 + c1[i] * t1 + c2[i] * t2 + c3[i] * t3 + c4[i] * t4 + c5[i] * t5 for i in range(len(c0))]
+    v = [0 + 1 * c1[i] * t0 + 2 * c2[i] * t1 + 3 * c3[i] * t2 + 4 * c4[i] * t3 + 5 * c5[i] * t4 for i in range(len(c0))]
+    a = [0 + 2 * 1 * c2[i] * t0 + 3 * 2 * c3[i] * t1 + 4 * 3 * c4[i] * t2 + 5 * 4 * c5[i] * t3 for i in range(len(c0))]
     return p, v, a
 
 
@@ -117,13 +138,13 @@ class StepPlan:
     stance: str
     t0: float  # s, start of the phase
     t_land: float = np.nan  # s, planned landing time of the current swing
-    landing: np.ndarray = field(default_factory=lambda: np.full(2, np.nan))  # m, planned landing point (sole centre)
-    coeffs: np.ndarray | None = None  # quintic of the horizontal swing path, from t_plan
+    landing: tuple = (np.nan, np.nan)  # m, planned landing point (sole centre)
+    coeffs: list | None = None  # quintic of the horizontal swing path (``quintic``), from t_plan
     t_plan: float = 0.0
     old: str = ""  # in double support: the sole being released
     touchdowns: int = 0
     offset: np.ndarray = field(default_factory=lambda: np.full(2, np.nan))  # DCM offset predicted at this step's end
-    start_state: tuple | None = None  # swing sole centre position and velocity (xy) at lift-off
+    start_state: tuple | None = None  # swing sole centre position and velocity (xy, tuples of floats) at lift-off
     want: np.ndarray = field(default_factory=lambda: np.full(2, np.nan))  # m, DCM offset the planned step is to end with
     want_next: np.ndarray = field(default_factory=lambda: np.full(2, np.nan))  # m, the same, latched at touchdown
     bias: np.ndarray = field(default_factory=lambda: np.zeros(2))  # m, learnt DCM-offset error of the LIPM prediction
@@ -148,15 +169,20 @@ def bound_pd_xy(target, vel, sole, sole_vel, max_force: float, kp_total: float, 
     The force of eq. 14 summed over the sole's points, K_P (r_des - r) + K_D (r_des' - r'), from the
     sole centre's measured position ``sole`` and velocity ``sole_vel`` (m, m/s); both errors are scaled
     by the same factor, so the force keeps its direction. The vertical is left alone.
+
+    On Python floats (tuples in, tuples out; arrays are taken too): numpy's element-wise operations on the
+    2-vectors in the same order, |f| as np.linalg.norm's sqrt(f_x f_x + f_y f_y), the same bits
+    (tests/test_stepping.py).
     """
-    target, vel = np.array(target, dtype=float), np.array(vel, dtype=float)
-    e, de = target[:2] - sole[:2], vel[:2] - sole_vel[:2]
-    f = kp_total * e + kd_total * de
-    n = float(np.linalg.norm(f))
+    t0, t1, t2 = (float(x) for x in target)
+    u0, u1, u2 = (float(x) for x in vel)
+    e0, e1, de0, de1 = t0 - float(sole[0]), t1 - float(sole[1]), u0 - float(sole_vel[0]), u1 - float(sole_vel[1])
+    f0, f1 = kp_total * e0 + kd_total * de0, kp_total * e1 + kd_total * de1
+    n = math.sqrt(f0 * f0 + f1 * f1)
     if n > max_force:
         k = max_force / n
-        target[:2], vel[:2] = sole[:2] + k * e, sole_vel[:2] + k * de
-    return target, vel
+        t0, t1, u0, u1 = float(sole[0]) + k * e0, float(sole[1]) + k * e1, float(sole_vel[0]) + k * de0, float(sole_vel[1]) + k * de1
+    return (t0, t1, t2), (u0, u1, u2)
 
 
 def other(side: str) -> str:
@@ -177,21 +203,43 @@ class Stepper:
         self.half_width = 0.05  # m, half the sole width, set from the sole on the first tick
         self.half_length = 0.075  # m, half the sole length, the same
         self.zmp_ref = np.full(2, np.nan)  # m, balance: dcm, this tick's desired ZMP (world x, y)
+        self._E = float(np.exp(self.omega * cfg.step_time))  # e^{omega T} of the nominal step
+        self._points: dict = {}  # per side, the sole's centre and corners (5 x 3, body frame), stacked once
+        self.com = np.full(3, np.nan)  # m, the CoM of this tick (``update``)
+        self.transforms: dict = {}  # per side, the sole body's world transform (4 x 4) of this tick
+        self._hull = self._scratch = None  # clip_to_sole's buffers
+        self._steps: dict = {}  # _predict_dcm's step indices 0 .. n-1, per n
+        self.rows: dict = {}  # per side, this tick's sole centre and corners and their velocities (lists of [x, y, z])
 
     # --- measurements -------------------------------------------------------------------------------
     def sole(self, robot, side: str):
-        """Centre (3,), centre velocity (3,), corners (4 x 3) and corner velocities of a sole, world frame."""
+        """Centre (3,), centre velocity (3 floats), corners (4 x 3) and corner velocities (4 lists of 3) of a sole, world frame.
+
+        One read of the sole's transform (``Robot.points_state``), kept in ``transforms``; the positions and
+        velocities as lists of [x, y, z] floats (centre first) in ``rows``.
+        """
         f = robot.feet[side]
-        pts = np.vstack([f.centre_local[None], f.corners_local])
-        p = robot.points_world(f.body, pts)
-        v = robot.points_velocity(f.body, pts)
+        pts = self._points.get(side)
+        if pts is None:
+            pts = self._points[side] = np.vstack([f.centre_local[None], f.corners_local])
+        p, v, self.transforms[side] = robot.points_state(f.body, pts)
+        self.rows[side] = (p.tolist(), v)
         return p[0], v[0], p[1:], v[1:]
 
     def vertical_load(self, corners, corner_vel) -> float:
-        """Measured vertical ground force on a sole (N): the corner springs' k d - c d' over penetrating corners."""
-        d = -corners[:, 2]
-        f = np.where(d > 0, self.k_contact * d - self.c_contact * corner_vel[:, 2], 0.0)
-        return float(np.clip(f, 0.0, None).sum())
+        """Measured vertical ground force on a sole (N): the corner springs' k d - c d' over penetrating corners.
+
+        ``corners`` and ``corner_vel`` rows of (x, y, z) (m, m/s). On Python floats: numpy's np.where, np.clip
+        (a NaN stays NaN) and its sum of the four, which adds them in order (no pairwise sum below 8 terms),
+        the same bits (tests/test_stepping.py).
+        """
+        k, c = self.k_contact, self.c_contact
+        total = 0.0
+        for p, v in zip(corners, corner_vel):
+            d = -float(p[2])
+            f = k * d - c * float(v[2]) if d > 0 else 0.0
+            total += 0.0 if f < 0.0 else f
+        return total
 
     # --- placement ----------------------------------------------------------------------------------
     def nominal_lateral(self, stance: str) -> float:
@@ -285,13 +333,15 @@ class Stepper:
         Sagittally, steps of L = speed x step_time: b0 (e^{omega T} - 1) = L. Laterally, soles
         ``width`` apart alternating: b0 (e^{omega T} + 1) = -w (towards the other sole).
         """
-        E = float(np.exp(self.omega * self.cfg.step_time))
+        E = self._E
         s = 1.0 if stance == "left" else -1.0
-        return np.array([speed * self.cfg.step_time / (E - 1.0), -s * self.cfg.width / (E + 1.0)])
+        return (speed * self.cfg.step_time / (E - 1.0), -s * self.cfg.width / (E + 1.0))
 
-    def ref_growth(self, t: float) -> float:
-        """e^{omega (t - t_ref)}: the growth of the step's reference DCM offset since its touchdown."""
-        return float(np.exp(self.omega * (t - self.plan.t_ref)))
+    def ref_growth(self, t):
+        """e^{omega (t - t_ref)}: the growth of the step's reference DCM offset since its touchdown (a float; an array
+        for an array of t, element by element: numpy's exp loop gives each the scalar's bits, tests/test_stepping.py)."""
+        g = np.exp(self.omega * (t - self.plan.t_ref))
+        return float(g) if np.ndim(g) == 0 else g
 
     def xi_ref(self, stance_xy, t: float):
         """The step's reference DCM (m, 2) at t: xi_ref = p + b_start e^{omega (t - t_ref)}, the LIPM with its ZMP at the sole centre p
@@ -314,19 +364,24 @@ class Stepper:
         numpy's element-wise operations on these 2-vectors in the same order, so the same bits
         (tests/test_stepping.py), at a tenth of the cost (it runs every tick).
         """
-        xi = np.array(xi, dtype=float)
+        lo, hi = (np.broadcast_to(np.asarray(x, dtype=float), (2,)).tolist() for x in (lo, hi))
+        return np.array(self._predict_dcm(*np.asarray(xi, dtype=float).tolist(), *np.asarray(stance_xy, dtype=float).tolist(),
+                                          *lo, *hi, t, tau, n))
+
+    def _predict_dcm(self, x0, x1, s0, s1, lo0, lo1, hi0, hi1, t, tau, n: int = 20) -> tuple[float, float]:
+        """``predict_dcm`` on floats: (x, y) of the DCM from (x0, x1), the stance centre (s0, s1), the clip box."""
         if tau <= 0:
-            return xi
+            return x0, x1
         h = tau / n
-        x0, x1 = xi.tolist()
-        s0, s1 = np.asarray(stance_xy, dtype=float).tolist()
         b0, b1 = np.asarray(self.plan.b_start, dtype=float).tolist()
-        lo0, lo1 = np.broadcast_to(np.asarray(lo, dtype=float), (2,)).tolist()
-        hi0, hi1 = np.broadcast_to(np.asarray(hi, dtype=float), (2,)).tolist()
         g, ho = self.zmp_gain(), h * self.omega
-        for k in range(n):
-            e = self.ref_growth(t + k * h)  # xi_ref = p + b_start e
-            z0, z1 = s0 + g * (x0 - (s0 + b0 * e)), s1 + g * (x1 - (s1 + b1 * e))  # zmp_law
+        steps = self._steps.get(n)
+        if steps is None:
+            steps = self._steps[n] = np.arange(n)
+        e = self.ref_growth(t + steps * h)  # t + k h as Python's k * h, then the same exps
+        # xi_ref = p + b_start e of every step at once: the same element-wise operations
+        for r0, r1 in zip((s0 + b0 * e).tolist(), (s1 + b1 * e).tolist()):
+            z0, z1 = s0 + g * (x0 - r0), s1 + g * (x1 - r1)  # zmp_law
             if z0 < lo0:  # np.clip: max(lo), then min(hi); a NaN stays NaN
                 z0 = lo0
             if z0 > hi0:
@@ -336,7 +391,7 @@ class Stepper:
             if z1 > hi1:
                 z1 = hi1
             x0, x1 = x0 + ho * (x0 - z0), x1 + ho * (x1 - z1)
-        return np.array([x0, x1])
+        return x0, x1
 
     def place_dcm(self, xi, stance_xy, lo, hi, t: float, tau: float, speed_ref):
         """Landing point (2,), the DCM offset at touchdown from the stance centre, and the next step's start offset (balance: dcm).
@@ -345,21 +400,29 @@ class Stepper:
         sole). The new sole goes where the next step starts with offset b0: sagittally the neutral rule
         (the next nominal step ends with the offset this one ends with: b0 = b_T e^{-omega T}), pulled
         by ``speed_gain`` towards the steady gait at the kept speed; laterally the steady alternating
-        offset plus (1 - ``lateral_gain``) of this step's deviation from it.
+        offset plus (1 - ``lateral_gain``) of this step's deviation from it. ``_place_dcm`` on floats.
         """
+        lo, hi = (np.broadcast_to(np.asarray(x, dtype=float), (2,)).tolist() for x in (lo, hi))
+        p, bT, b0 = self._place_dcm(np.asarray(xi, dtype=float).tolist(), np.asarray(stance_xy, dtype=float).tolist(),
+                                    lo, hi, t, tau, speed_ref)
+        return np.array(p), np.array(bT), np.array(b0)
+
+    def _place_dcm(self, xi, st, lo, hi, t: float, tau: float, speed_ref):
+        """``place_dcm`` on Python floats (pairs in, pairs out): numpy's element-wise operations on the 2-vectors in
+        the same order, the same bits (tests/test_stepping.py)."""
         cfg, stance = self.cfg, self.plan.stance
-        E = float(np.exp(self.omega * cfg.step_time))
-        xiT = self.predict_dcm(xi, stance_xy, lo, hi, t, tau)
-        bT = xiT - stance_xy
-        b0 = np.empty(2)
-        b0[0] = bT[0] / E
+        E = self._E
+        xiT = self._predict_dcm(xi[0], xi[1], st[0], st[1], lo[0], lo[1], hi[0], hi[1], t, tau)
+        bT = (xiT[0] - st[0], xiT[1] - st[1])
+        b0 = [bT[0] / E, 0.0]
         v_keep = speed_ref if speed_ref is not None else (self.plan.v_given if cfg.speed_memory > 0 else None)
-        if v_keep is not None and np.isfinite(v_keep) and cfg.speed_gain > 0:
+        if v_keep is not None and math.isfinite(v_keep) and cfg.speed_gain > 0:
             b0[0] = b0[0] + cfg.speed_gain * (self.steady_start(v_keep, other(stance))[0] - b0[0])
         dev = bT[1] - self.steady_start(0.0, stance)[1] * E
         b0[1] = self.steady_start(0.0, other(stance))[1] + (1.0 - cfg.lateral_gain) * (dev / E)
-        self.plan.want = b0 * E
-        return xiT - b0 + self.plan.bias, bT, b0
+        self.plan.want = np.array([b0[0] * E, b0[1] * E])
+        bias = self.plan.bias.tolist()
+        return (xiT[0] - b0[0] + bias[0], xiT[1] - b0[1] + bias[1]), bT, (b0[0], b0[1])
 
     def learn_start(self, b_td) -> None:
         """balance: dcm, at a touchdown: the learnt bias moves by bias_gain x (the DCM offset from the new sole - the planned b0).
@@ -374,8 +437,18 @@ class Stepper:
             pl.bias = np.clip(cfg.bias_gain * err + pl.bias, -cfg.max_bias, cfg.max_bias)
 
     def dcm_zmp(self, xi, stance_xy, corners, t: float):
-        """The desired ZMP (m, 2) of the DCM tracking law at t, within the stance sole shrunk by ``zmp_inset``."""
-        return self.clip_to_sole(self.zmp_law(xi, self.xi_ref(stance_xy, t), stance_xy), corners)
+        """The desired ZMP (m, 2) of the DCM tracking law at t, within the stance sole shrunk by ``zmp_inset``.
+
+        ``zmp_law`` of ``xi_ref`` written on Python floats as in ``_predict_dcm`` (the same bits).
+        """
+        return self._dcm_zmp(np.asarray(xi, dtype=float).tolist(), np.asarray(stance_xy, dtype=float).tolist(), corners, t)
+
+    def _dcm_zmp(self, xi, st, corners, t: float):
+        """``dcm_zmp`` of the pairs ``xi`` and ``st`` (floats)."""
+        (x0, x1), (s0, s1) = xi, st
+        b0, b1 = np.asarray(self.plan.b_start, dtype=float).tolist()
+        g, e = self.zmp_gain(), self.ref_growth(t)
+        return self.clip_to_sole((s0 + g * (x0 - (s0 + b0 * e)), s1 + g * (x1 - (s1 + b1 * e))), corners)
 
     @staticmethod
     def sole_centre_xy(corners):
@@ -383,32 +456,49 @@ class Stepper:
         return 0.5 * (corners[:, :2].max(axis=0) + corners[:, :2].min(axis=0))
 
     def clip_to_sole(self, z, corners):
-        """``z`` (m, x y) projected into the sole's corners' hull shrunk by ``zmp_inset``."""
-        hull = convex_hull(corners)
+        """``z`` (m, x y) projected into the sole's corners' hull shrunk by ``zmp_inset``.
+
+        ``convex_hull``, ``shrink_polygon`` and ``project_to_polygon``'s kernels called on buffers kept for the run
+        (the same kernels on the same values: the same bits).
+        """
+        pts = np.ascontiguousarray(np.asarray(corners, dtype=float)[:, :2])
+        n = len(pts)
+        if self._hull is None or len(self._scratch) != n:
+            self._hull, self._scratch = np.zeros((2 * n, 2)), np.zeros((n, 2))
+        hull = self._hull
+        k = hull_into(pts, n, self._scratch, hull)
         if self.cfg.zmp_inset > 0:
-            hull = shrink_polygon(hull, self.cfg.zmp_inset)
-        return project_to_polygon(np.asarray(z, dtype=float), hull)
+            shrink_into(hull, k, float(self.cfg.zmp_inset))
+        return np.array(project(float(z[0]), float(z[1]), hull, k))
 
     def clamp(self, p, stance_xy, swing_side: float):
-        """The landing point within the leg's reach and the step-width band (m)."""
+        """The landing point (2,) within the leg's reach and the step-width band (m), and its distance from the stance
+        centre before the reach (``_clamp``)."""
+        q0, q1, n = self._clamp(float(p[0]), float(p[1]), float(stance_xy[0]), float(stance_xy[1]), swing_side)
+        return np.array([q0, q1]), n
+
+    def _clamp(self, q0: float, q1: float, s0: float, s1: float, swing_side: float) -> tuple[float, float, float]:
+        """``clamp`` on Python floats: np.clip of the lateral offset, |q - stance| as np.linalg.norm's
+        sqrt(x x + y y), the same bits (tests/test_stepping.py)."""
         cfg = self.cfg
-        q = np.array(p, dtype=float)
         w_lo, w_hi = cfg.step_width
-        off = swing_side * (q[1] - stance_xy[1])
-        q[1] = stance_xy[1] + swing_side * float(np.clip(off, w_lo, w_hi))
-        rel = q - stance_xy
-        n = float(np.linalg.norm(rel))
+        off = swing_side * (q1 - s1)
+        q1 = s1 + swing_side * (w_lo if off < w_lo else w_hi if off > w_hi else off)
+        r0, r1 = q0 - s0, q1 - s1
+        n = math.sqrt(r0 * r0 + r1 * r1)
         if n > cfg.max_step:
-            q = stance_xy + rel * (cfg.max_step / n)
-        return q, n
+            k = cfg.max_step / n
+            q0, q1 = s0 + r0 * k, s1 + r1 * k
+        return q0, q1, n
 
     # --- the tick -----------------------------------------------------------------------------------
     def update(self, t: float, robot, sensed, speed_ref):
         """Advance one control tick: (support tuple, swing side or None, swing target (3,), its velocity (3,))."""
         cfg, pl = self.cfg, self.plan
-        c, v = robot.com()[:2], robot.com_velocity()[:2]
+        self.com = robot.com()
+        c, v = self.com[:2], robot.com_velocity()[:2]
         soles = {s: self.sole(robot, s) for s in ("left", "right")}
-        self.load = {s: self.vertical_load(soles[s][2], soles[s][3]) for s in soles}
+        self.load = {s: self.vertical_load(self.rows[s][0][1:], self.rows[s][1][1:]) for s in soles}
         if pl.start_state is None:  # the first step, from the initial state
             f = robot.feet["left"]
             self.half_width = 0.5 * float(np.ptp(f.corners_local[:, 1]))
@@ -428,13 +518,14 @@ class Stepper:
                                                 soles[pl.stance][2], t)
                 return (pl.old, pl.stance), None, None, None
         swing = other(pl.stance)
-        corners = soles[pl.stance][2]
-        st_xy = 0.5 * (corners[:, :2].max(axis=0) + corners[:, :2].min(axis=0))  # the stance sole's centre
-        # touchdown: the swing sole in contact, late enough in the step (a scuff before does not count)
-        low = float(soles[swing][2][:, 2].min())
+        # touchdown: the swing sole in contact, late enough in the step (a scuff before does not count); the
+        # lowest corner by min of the list, not numpy's reduction: the same value (a NaN state makes every corner NaN)
+        low = min(r[2] for r in self.rows[swing][0][1:])
         down = bool(sensed and sensed.get(swing)) or low < self.cfg.touchdown_height
-        phase = (t - pl.t0) / max(pl.t_land - pl.t0, 1e-3) if np.isfinite(pl.t_land) else 0.0
+        phase = (t - pl.t0) / max(pl.t_land - pl.t0, 1e-3) if math.isfinite(pl.t_land) else 0.0
         if down and t - pl.t0 >= cfg.min_step_time and phase >= cfg.touchdown_phase:
+            corners = soles[pl.stance][2]
+            st_xy = 0.5 * (corners[:, :2].max(axis=0) + corners[:, :2].min(axis=0))  # the stance sole's centre
             pl.touchdowns += 1
             self.learn(c + v / self.omega - st_xy)
             if cfg.speed_memory > 0 and pl.td_state is not None and t > pl.td_state[0]:
@@ -465,60 +556,78 @@ class Stepper:
         pl.phase, pl.t0, pl.t_land = "single", t, t + self.cfg.step_time
         sw = soles[other(pl.stance)]
         pl.coeffs, pl.t_plan = None, t
-        pl.start_state = (sw[0][:2].copy(), np.zeros(2))
+        pl.start_state = (tuple(sw[0][:2].tolist()), (0.0, 0.0))
 
     def update_single(self, t, robot, soles, c, v, speed_ref):
+        """A single-support tick: (support tuple, swing side, swing target (3,), its velocity (3,)), tuples of floats.
+
+        On Python floats where it runs every tick (the soles' rows of ``sole``, the DCM placement, the reach and
+        width band, the quintic path, the PD bound): numpy's element-wise operations on the 2- and 3-vectors in
+        the same order, min and max over the corners (a NaN state makes every corner NaN), the same bits
+        (tests/test_stepping.py); the quintic's solve goes to LAPACK as before.
+        """
         cfg, pl = self.cfg, self.plan
         swing = other(pl.stance)
-        _, _, corners, _ = soles[pl.stance]
-        lo, hi = corners[:, :2].min(axis=0), corners[:, :2].max(axis=0)
-        st_xy, half = 0.5 * (lo + hi), 0.5 * (hi - lo)
+        corners = self.rows[pl.stance][0][1:]
+        xs, ys = [r[0] for r in corners], [r[1] for r in corners]
+        lo, hi = (min(xs), min(ys)), (max(xs), max(ys))
+        st_xy, half = (0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])), (0.5 * (hi[0] - lo[0]), 0.5 * (hi[1] - lo[1]))
         side = 1.0 if swing == "left" else -1.0
         # timing: the nominal landing time, or sooner when the step would exceed the reach
         t_min = pl.t0 + cfg.min_step_time
         tau_nom = max(pl.t0 + cfg.step_time - t, 0.0)
         dcm = cfg.balance == "dcm"
-        xi = c + v / self.omega
+        (c0, c1), (v0, v1) = c.tolist(), v.tolist()
+        xi = (c0 + v0 / self.omega, c1 + v1 / self.omega)
+        inset = cfg.zmp_inset
+        lo_z, hi_z = (lo[0] + inset, lo[1] + inset), (hi[0] - inset, hi[1] - inset)  # balance: dcm, the ZMP's box
 
         def place(tau):
             if dcm:
-                return self.place_dcm(xi, st_xy, lo + cfg.zmp_inset, hi - cfg.zmp_inset, t, tau, speed_ref)
-            p_, b_ = self.place(c, v, st_xy, half, tau, speed_ref)
-            return p_, b_, None
+                return self._place_dcm(xi, st_xy, lo_z, hi_z, t, tau, speed_ref)
+            p_, b_ = self.place(c, v, np.array(st_xy), np.array(half), tau, speed_ref)
+            return p_.tolist(), b_, None
 
-        p, b, b0 = place(tau_nom)
+        def reach(p_):  # |p - st_xy|, np.linalg.norm's sqrt(x x + y y)
+            dx, dy = p_[0] - st_xy[0], p_[1] - st_xy[1]
+            return math.sqrt(dx * dx + dy * dy)
+
+        p, b, b0 = self._place_dcm(xi, st_xy, lo_z, hi_z, t, tau_nom, speed_ref) if dcm else place(tau_nom)
         t_land = pl.t0 + cfg.step_time
-        if np.linalg.norm(p - st_xy) > cfg.max_step and t_land > t_min:
-            for tau in np.linspace(tau_nom, max(t_min - t, 0.0), 6)[1:]:
+        if reach(p) > cfg.max_step and t_land > t_min:
+            for tau in np.linspace(tau_nom, max(t_min - t, 0.0), 6)[1:].tolist():
                 p, b, b0 = place(tau)
                 t_land = t + tau
-                if np.linalg.norm(p - st_xy) <= cfg.max_step:
+                if reach(p) <= cfg.max_step:
                     break
-        t_land = min(t_land, pl.t_land) if np.isfinite(pl.t_land) else t_land  # a step only ever ends sooner
+        t_land = min(t_land, pl.t_land) if math.isfinite(pl.t_land) else t_land  # a step only ever ends sooner
         t_land = max(t_land, t_min)
-        p, _ = self.clamp(p, st_xy, side)
+        q0, q1, _ = self._clamp(p[0], p[1], st_xy[0], st_xy[1], side)
+        p = (q0, q1)
         phase = (t - pl.t0) / max(pl.t_land - pl.t0, 1e-3)
-        if phase >= cfg.freeze_phase and np.all(np.isfinite(pl.landing)):
+        if phase >= cfg.freeze_phase and math.isfinite(pl.landing[0]) and math.isfinite(pl.landing[1]):
             p, t_land = pl.landing, pl.t_land  # late in the step the landing point and time stay put
             b0 = pl.b0
         pl.landing, pl.t_land, pl.offset = p, t_land, b
         if dcm:
-            pl.b0 = b0
-            self.zmp_ref = self.dcm_zmp(xi, st_xy, corners, t)
+            pl.b0 = np.array(b0, dtype=float)
+            self.zmp_ref = self._dcm_zmp(xi, st_xy, soles[pl.stance][2], t)
         # the swing path: quintic from the current planned state (at lift-off: the measured one)
+        zero = (0.0, 0.0)
         if pl.coeffs is None:
             p0, v0 = pl.start_state
-            a0 = np.zeros(2)
+            a0 = zero
         else:
             p0, v0, a0 = quintic_eval(pl.coeffs, t - pl.t_plan)
         tau = t_land - t
         if cfg.path == "linear":
             # SWC's shape: the target moves at constant speed from the lift-off point to the landing
             # point, reached at ``landing_phase`` of the step, and a triangular clearance
+            p = np.array(p)
             T = max(t_land - pl.t0, 1e-3)
             s = (t - pl.t0) / T
             sl = cfg.landing_phase
-            p0 = pl.start_state[0]
+            p0 = np.array(pl.start_state[0])
             sig = min(1.0, s / sl)
             xy = p0 + (p - p0) * sig
             vxy = (p - p0) / (sl * T) if s < sl else np.zeros(2)
@@ -535,25 +644,25 @@ class Stepper:
             return (pl.stance,), swing, target, vel
         if t - pl.t0 < cfg.lift_time:  # lift first: the sole stays where it left the ground
             p0 = pl.start_state[0]
-            xy, vxy, axy = p0, np.zeros(2), np.zeros(2)
+            xy, vxy, axy = p0, zero, zero
         elif tau > cfg.replan_horizon:
             pl.coeffs, pl.t_plan = quintic(p0, v0, a0, p, tau), t
             xy, vxy, axy = p0, v0, a0
         else:  # the last moments: hold the landing point
-            xy, vxy, axy = p, np.zeros(2), np.zeros(2)
-            pl.coeffs, pl.t_plan = quintic(p, np.zeros(2), np.zeros(2), p, 1.0), t
+            xy, vxy, axy = p, zero, zero
+            pl.coeffs, pl.t_plan = quintic(p, zero, zero, p, 1.0), t
         T = max(t_land - pl.t0, 1e-3)
         s = (t - pl.t0) / T
         z, dz, ddz = lift_height(s, self.sc.clearance, cfg.sink)
-        target = np.array([xy[0], xy[1], z])
-        vel = np.array([vxy[0], vxy[1], dz / T])
         # feed-forward m a of the planned path, as a shift of eq. 14's target (the PD force then
         # gains exactly m a: -K_P (r - r_des - m a / K_P) = -K_P (r - r_des) + m a)
-        acc = np.array([axy[0], axy[1], ddz / (T * T)])
-        target = target + cfg.swing_mass * acc / self.kp_total
+        m, kp = cfg.swing_mass, self.kp_total
+        acc = (axy[0], axy[1], ddz / (T * T))
+        target = (xy[0] + m * acc[0] / kp, xy[1] + m * acc[1] / kp, z + m * acc[2] / kp)
+        vel = (vxy[0], vxy[1], dz / T)
         if cfg.max_swing_force and cfg.swing_bound == "pd_xy":
-            target, vel = bound_pd_xy(target, vel, soles[swing][0], soles[swing][1], cfg.max_swing_force,
-                                      self.kp_total, self.kd_total)
+            centre, centre_vel = self.rows[swing][0][0], self.rows[swing][1][0]
+            target, vel = bound_pd_xy(target, vel, centre, centre_vel, cfg.max_swing_force, self.kp_total, self.kd_total)
         elif cfg.max_swing_force:
-            target = bound_target(target, soles[swing][0], cfg.max_swing_force, self.kp_total)
+            target = bound_target(np.array(target), soles[swing][0], cfg.max_swing_force, self.kp_total)
         return (pl.stance,), swing, target, vel

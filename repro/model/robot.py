@@ -41,6 +41,14 @@ def cross_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return a.take(_CROSS_1, -1) * b.take(_CROSS_2, -1) - a.take(_CROSS_2, -1) * b.take(_CROSS_1, -1)
 
 
+def cross3(a, b) -> tuple[float, float, float]:
+    """a x b of two 3-sequences of floats, on Python floats: the products and differences of ``cross_rows`` and
+    np.cross in the same order, the same bits (tests/test_stepping.py)."""
+    a0, a1, a2 = a
+    b0, b1, b2 = b
+    return a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0
+
+
 @dataclass
 class Foot:
     """One sole: its body, its 4 corners and centre (bottom face) in the body frame, m."""
@@ -99,9 +107,11 @@ class Robot:
         """The body's 4 x 4 homogeneous transform in the world frame (m)."""
         return np.asarray(body.getTransform().matrix())  # same values as getWorldTransform(), half the cost
 
-    def points_world(self, body, points_local: np.ndarray) -> np.ndarray:
-        """World positions (k x 3) of points given in a body's frame (k x 3)."""
-        T = self.world_transform(body)
+    def points_world(self, body, points_local: np.ndarray, T: np.ndarray | None = None) -> np.ndarray:
+        """World positions (k x 3) of points given in a body's frame (k x 3); ``T`` the body's world transform when
+        already read this state (``world_transform``)."""
+        if T is None:
+            T = self.world_transform(body)
         return points_local @ T[:3, :3].T + T[:3, 3]
 
     def points_jacobian(self, body, points_local: np.ndarray, J_body=None) -> np.ndarray:
@@ -131,6 +141,22 @@ class Robot:
         o = T[:3, 3]
         r = (points_local @ T[:3, :3].T + o) - o
         return V[3:] + cross_rows(V[:3], r)
+
+    def points_state(self, body, points_local: np.ndarray) -> tuple[np.ndarray, list, np.ndarray]:
+        """World positions (k x 3, m) and velocities (k lists of 3 floats, m/s) of body points, and the body's world
+        transform (4 x 4), from one read of it: ``points_world``'s product, and ``points_velocity``'s v_o + w x (p - o)
+        written on Python floats (``cross3``, numpy's element-wise differences and sums: the same bits,
+        tests/test_stepping.py)."""
+        T = self.world_transform(body)
+        o = T[:3, 3]
+        p = points_local @ T[:3, :3].T + o
+        w0, w1, w2, u0, u1, u2 = np.asarray(body.getSpatialVelocity(_WORLD, _WORLD)).tolist()
+        o0, o1, o2 = o.tolist()
+        w, v = (w0, w1, w2), []
+        for x, y, z in p.tolist():
+            c0, c1, c2 = cross3(w, (x - o0, y - o1, z - o2))
+            v.append([u0 + c0, u1 + c1, u2 + c2])
+        return p, v, T
 
     def rotation(self, body) -> np.ndarray:
         """World orientation (3 x 3) of a body."""

@@ -37,6 +37,7 @@ from repro.control.support import convex_hull, project_to_polygon
 from repro.control.stepping import Stepper
 from repro.control.swc import SupportExchange, heading_of, limit_step_width, mirror_target
 from repro.control.swing import FloatingTarget
+from repro.model.robot import cross3
 from repro.metrics import walking_metrics
 from repro.plots.walking import (figures_push_walking, figures_push_walking_printed, figures_push_walking_stepping,
                                  figures_speed_walking, figures_speed_walking_printed, figures_speed_walking_stepping)
@@ -139,19 +140,24 @@ class Walking(Scenario):
         p, r = self.params, self.robot
         self._last = last
         v_ref = self._speed_reference(t)
-        support, swing, target, vel = self.stepper.update(t, r, sensed, None if np.isnan(v_ref) else v_ref)
+        support, swing, target, vel = self.stepper.update(t, r, sensed, None if math.isnan(v_ref) else v_ref)
         pl = self.stepper.plan
         self.exchange.stance = pl.stance
         self.exchange.touchdowns = pl.touchdowns
         floating = []
+        st = self.stepper
         if swing is not None:
             sw = r.feet[swing]
             local, offsets = self._points[swing]
-            floating = [FloatingTarget(f"{swing}_foot", local, target + offsets, np.tile(vel, (len(local), 1)), flat=True)]
-            c = r.points_world(sw.body, sw.centre_local[None])[0]
+            floating = [FloatingTarget(f"{swing}_foot", local, np.array(target) + offsets, np.array([vel] * len(local)),
+                                       flat=True)]
+            # the sole centres as one-point products (Robot.points_world) on the transforms the layer read this tick
+            c = r.points_world(sw.body, sw.centre_local[None], st.transforms[swing])[0]
             self._sole_xyz = c
-            st = r.feet[pl.stance]
-            self.d_xy = float(np.linalg.norm(c[:2] - r.points_world(st.body, st.centre_local[None])[0][:2]))
+            sf = r.feet[pl.stance]
+            (cx, cy, _), (sx, sy, _) = c.tolist(), r.points_world(sf.body, sf.centre_local[None], st.transforms[pl.stance])[0].tolist()
+            dx, dy = cx - sx, cy - sy
+            self.d_xy = math.sqrt(dx * dx + dy * dy)  # np.linalg.norm of the 2-vector, the same bits
             self._target = target
         else:
             self.d_xy, self._target = np.nan, np.full(3, np.nan)
@@ -159,16 +165,16 @@ class Walking(Scenario):
         if p.stepping.balance == "dcm":
             # departure: the horizontal GAF M omega^2 (r_C - ZMP) of the DCM law's ZMP (controller.com.feedforward
             # adds M r_C,des''; eq. 23 acts on the height only)
-            z = self.stepper.zmp_ref
-            w2 = self.stepper.omega ** 2
-            c = r.com()
+            z = st.zmp_ref.tolist()
+            w2 = st.omega ** 2
+            c = st.com.tolist()  # the CoM the layer read this tick
             acc = np.array([w2 * (c[0] - z[0]), w2 * (c[1] - z[1]), 0.0])
             rpy = np.zeros(3)
             k = p.stepping.torso_counter
             if k and swing is not None and last is not None and len(last.f_F):
                 # departure: the HAT counter-rotates against the swing force's moment about the CoM (eq. 24's
                 # reference shifted by -k M / K_PA), so that less of the swing leg's reaction reaches the stance sole
-                m = np.cross(self._sole_xyz - c, np.asarray(last.f_F).sum(axis=0))
+                m = np.array(cross3((self._sole_xyz - st.com).tolist(), np.asarray(last.f_F).sum(axis=0).tolist()))
                 rpy[:2] = -k * m[:2] / self.cfg.controller.attitude.kp
             return References(com=com, com_velocity=np.array([np.nan, np.nan, 0.0]), com_acceleration=acc,
                               torso_rpy=rpy, support=support, floating=floating)
