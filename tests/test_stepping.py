@@ -381,9 +381,10 @@ def test_vertical_load_on_floats_gives_the_array_formulation_bit_for_bit():
         assert _same(got, want), (i, got, want)
 
 
-def test_sole_points_state_gives_points_world_and_points_velocity_bit_for_bit():
-    """``Robot.points_state`` (one transform read, the velocities v_o + w x (p - o) on floats) against ``points_world``
-    and ``points_velocity`` (numpy's products and ``cross_rows``), on both soles at 200 random states of model I."""
+def test_sole_velocities_on_floats_give_points_velocity_bit_for_bit():
+    """``Robot.velocities_at`` (v_o + w x (p - o) on floats, from the points ``points_world`` gives on a transform read
+    once) against ``points_velocity`` (numpy's products and ``cross_rows``), both soles' centres and corners at 200
+    random states of model I."""
     from repro.model.robot import load_robot
     robot = load_robot("model_i")
     rng = np.random.default_rng(22)
@@ -393,9 +394,11 @@ def test_sole_points_state_gives_points_world_and_points_velocity_bit_for_bit():
         robot.skel.setVelocities(rng.normal(0.0, 2.0, n))
         for f in robot.feet.values():
             pts = np.vstack([f.centre_local[None], f.corners_local])
-            p, v, T = robot.points_state(f.body, pts)
-            assert _same(p, robot.points_world(f.body, pts)) and _same(T, robot.world_transform(f.body))
-            assert _same(v, robot.points_velocity(f.body, pts)), i
+            T = robot.world_transform(f.body)
+            p = robot.points_world(f.body, pts, T)
+            assert _same(p, robot.points_world(f.body, pts))
+            assert _same(robot.velocities_at(f.body, p, T), robot.points_velocity(f.body, pts)), i
+            assert _same(robot.velocities_at(f.body, p[:1], T), robot.points_velocity(f.body, pts)[:1]), i
 
 
 def test_cross3_gives_np_cross_bit_for_bit():

@@ -199,7 +199,7 @@ class Stepper:
         self.kp_total = kp_swing * n_points  # N/m: eq. 14's stiffness summed over the swing sole's points
         self.kd_total = kd_swing * n_points  # N s/m: its damping, the same
         self.plan = StepPlan("single", sc.first_stance, 0.0)
-        self.load = {"left": 0.0, "right": 0.0}
+        self.load = {"left": 0.0, "right": 0.0}  # N, the soles' vertical loads at the last double-support tick
         self.half_width = 0.05  # m, half the sole width, set from the sole on the first tick
         self.half_length = 0.075  # m, half the sole length, the same
         self.zmp_ref = np.full(2, np.nan)  # m, balance: dcm, this tick's desired ZMP (world x, y)
@@ -209,22 +209,29 @@ class Stepper:
         self.transforms: dict = {}  # per side, the sole body's world transform (4 x 4) of this tick
         self._hull = self._scratch = None  # clip_to_sole's buffers
         self._steps: dict = {}  # _predict_dcm's step indices 0 .. n-1, per n
-        self.rows: dict = {}  # per side, this tick's sole centre and corners and their velocities (lists of [x, y, z])
+        self._world: dict = {}  # per side, this tick's sole centre and corners (5 x 3, world, m)
+        self.rows: dict = {}  # per side, the same as lists of [x, y, z]
 
     # --- measurements -------------------------------------------------------------------------------
     def sole(self, robot, side: str):
-        """Centre (3,), centre velocity (3 floats), corners (4 x 3) and corner velocities (4 lists of 3) of a sole, world frame.
+        """Centre (3,) and corners (4 x 3) of a sole, world frame (m).
 
-        One read of the sole's transform (``Robot.points_state``), kept in ``transforms``; the positions and
-        velocities as lists of [x, y, z] floats (centre first) in ``rows``.
+        One read of the sole's transform per tick, kept in ``transforms``; the points (centre first) also as
+        lists of [x, y, z] floats in ``rows``.
         """
         f = robot.feet[side]
         pts = self._points.get(side)
         if pts is None:
             pts = self._points[side] = np.vstack([f.centre_local[None], f.corners_local])
-        p, v, self.transforms[side] = robot.points_state(f.body, pts)
-        self.rows[side] = (p.tolist(), v)
-        return p[0], v[0], p[1:], v[1:]
+        T = self.transforms[side] = robot.world_transform(f.body)
+        p = self._world[side] = robot.points_world(f.body, pts, T)
+        self.rows[side] = p.tolist()
+        return p[0], p[1:]
+
+    def sole_velocities(self, robot, side: str, k: int = 5) -> list:
+        """World velocities (lists of 3 floats, m/s) of the first k of a sole's centre and corners at this tick
+        (``Robot.velocities_at`` on the points and transform ``sole`` read)."""
+        return robot.velocities_at(robot.feet[side].body, self._world[side][:k], self.transforms[side])
 
     def vertical_load(self, corners, corner_vel) -> float:
         """Measured vertical ground force on a sole (N): the corner springs' k d - c d' over penetrating corners.
@@ -498,15 +505,15 @@ class Stepper:
         self.com = robot.com()
         c, v = self.com[:2], robot.com_velocity()[:2]
         soles = {s: self.sole(robot, s) for s in ("left", "right")}
-        self.load = {s: self.vertical_load(self.rows[s][0][1:], self.rows[s][1][1:]) for s in soles}
         if pl.start_state is None:  # the first step, from the initial state
             f = robot.feet["left"]
             self.half_width = 0.5 * float(np.ptp(f.corners_local[:, 1]))
             self.half_length = 0.5 * float(np.ptp(f.corners_local[:, 0]))
             pl.v_given, pl.td_state = float(v[0]), (t, float(c[0]))
-            pl.b_start, pl.t_ref = c + v / self.omega - self.sole_centre_xy(soles[pl.stance][2]), t
+            pl.b_start, pl.t_ref = c + v / self.omega - self.sole_centre_xy(soles[pl.stance][1]), t
             self._start_step(t, soles)
         if pl.phase == "double":
+            self.load = {s: self.vertical_load(self.rows[s][1:], self.sole_velocities(robot, s)[1:]) for s in soles}
             total = self.load["left"] + self.load["right"]
             carried = self.load[pl.stance] / total if total > 1e-6 else 0.0
             if (not cfg.double_support or carried >= cfg.release_load
@@ -514,17 +521,17 @@ class Stepper:
                 self._start_step(t, soles)
             else:
                 if cfg.balance == "dcm":  # the new sole's tracking law while the old one unloads
-                    self.zmp_ref = self.dcm_zmp(c + v / self.omega, self.sole_centre_xy(soles[pl.stance][2]),
-                                                soles[pl.stance][2], t)
+                    self.zmp_ref = self.dcm_zmp(c + v / self.omega, self.sole_centre_xy(soles[pl.stance][1]),
+                                                soles[pl.stance][1], t)
                 return (pl.old, pl.stance), None, None, None
         swing = other(pl.stance)
         # touchdown: the swing sole in contact, late enough in the step (a scuff before does not count); the
         # lowest corner by min of the list, not numpy's reduction: the same value (a NaN state makes every corner NaN)
-        low = min(r[2] for r in self.rows[swing][0][1:])
+        low = min(r[2] for r in self.rows[swing][1:])
         down = bool(sensed and sensed.get(swing)) or low < self.cfg.touchdown_height
         phase = (t - pl.t0) / max(pl.t_land - pl.t0, 1e-3) if math.isfinite(pl.t_land) else 0.0
         if down and t - pl.t0 >= cfg.min_step_time and phase >= cfg.touchdown_phase:
-            corners = soles[pl.stance][2]
+            corners = soles[pl.stance][1]
             st_xy = 0.5 * (corners[:, :2].max(axis=0) + corners[:, :2].min(axis=0))  # the stance sole's centre
             pl.touchdowns += 1
             self.learn(c + v / self.omega - st_xy)
@@ -534,7 +541,7 @@ class Stepper:
             pl.td_state = (t, float(c[0]))
             pl.old, pl.stance, pl.phase, pl.t0 = pl.stance, swing, "double", t
             if cfg.balance == "dcm":  # the new step's DCM reference: the offset planned for it, from now
-                new_st = self.sole_centre_xy(soles[swing][2])
+                new_st = self.sole_centre_xy(soles[swing][1])
                 b_td = c + v / self.omega - new_st
                 if np.all(np.isfinite(pl.b0)):
                     pl.b_start = pl.b0.copy()
@@ -544,8 +551,8 @@ class Stepper:
                 pl.t_ref = t
             if cfg.double_support:
                 if cfg.balance == "dcm":  # the new sole's tracking law while the old one unloads
-                    self.zmp_ref = self.dcm_zmp(c + v / self.omega, self.sole_centre_xy(soles[pl.stance][2]),
-                                                soles[pl.stance][2], t)
+                    self.zmp_ref = self.dcm_zmp(c + v / self.omega, self.sole_centre_xy(soles[pl.stance][1]),
+                                                soles[pl.stance][1], t)
                 return (pl.old, pl.stance), None, None, None
             self._start_step(t, soles)
             return self.update_single(t, robot, soles, c, v, speed_ref)
@@ -568,7 +575,7 @@ class Stepper:
         """
         cfg, pl = self.cfg, self.plan
         swing = other(pl.stance)
-        corners = self.rows[pl.stance][0][1:]
+        corners = self.rows[pl.stance][1:]
         xs, ys = [r[0] for r in corners], [r[1] for r in corners]
         lo, hi = (min(xs), min(ys)), (max(xs), max(ys))
         st_xy, half = (0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])), (0.5 * (hi[0] - lo[0]), 0.5 * (hi[1] - lo[1]))
@@ -611,7 +618,7 @@ class Stepper:
         pl.landing, pl.t_land, pl.offset = p, t_land, b
         if dcm:
             pl.b0 = np.array(b0, dtype=float)
-            self.zmp_ref = self._dcm_zmp(xi, st_xy, soles[pl.stance][2], t)
+            self.zmp_ref = self._dcm_zmp(xi, st_xy, soles[pl.stance][1], t)
         # the swing path: quintic from the current planned state (at lift-off: the measured one)
         zero = (0.0, 0.0)
         if pl.coeffs is None:
@@ -661,7 +668,7 @@ class Stepper:
         target = (xy[0] + m * acc[0] / kp, xy[1] + m * acc[1] / kp, z + m * acc[2] / kp)
         vel = (vxy[0], vxy[1], dz / T)
         if cfg.max_swing_force and cfg.swing_bound == "pd_xy":
-            centre, centre_vel = self.rows[swing][0][0], self.rows[swing][1][0]
+            centre, centre_vel = self.rows[swing][0], self.sole_velocities(robot, swing, 1)[0]
             target, vel = bound_pd_xy(target, vel, centre, centre_vel, cfg.max_swing_force, self.kp_total, self.kd_total)
         elif cfg.max_swing_force:
             target = bound_target(np.array(target), soles[swing][0], cfg.max_swing_force, self.kp_total)

@@ -142,21 +142,17 @@ class Robot:
         r = (points_local @ T[:3, :3].T + o) - o
         return V[3:] + cross_rows(V[:3], r)
 
-    def points_state(self, body, points_local: np.ndarray) -> tuple[np.ndarray, list, np.ndarray]:
-        """World positions (k x 3, m) and velocities (k lists of 3 floats, m/s) of body points, and the body's world
-        transform (4 x 4), from one read of it: ``points_world``'s product, and ``points_velocity``'s v_o + w x (p - o)
-        written on Python floats (``cross3``, numpy's element-wise differences and sums: the same bits,
-        tests/test_stepping.py)."""
-        T = self.world_transform(body)
-        o = T[:3, 3]
-        p = points_local @ T[:3, :3].T + o
+    def velocities_at(self, body, p: np.ndarray, T: np.ndarray) -> list:
+        """World velocities (k lists of 3 floats, m/s) of a body's points at world positions ``p`` (k x 3, m:
+        ``points_world`` on the body's transform ``T``, read this state): ``points_velocity``'s v_o + w x (p - o) on
+        Python floats (``cross3``, numpy's element-wise differences and sums: the same bits, tests/test_stepping.py)."""
         w0, w1, w2, u0, u1, u2 = np.asarray(body.getSpatialVelocity(_WORLD, _WORLD)).tolist()
-        o0, o1, o2 = o.tolist()
+        o0, o1, o2 = T[:3, 3].tolist()
         w, v = (w0, w1, w2), []
         for x, y, z in p.tolist():
             c0, c1, c2 = cross3(w, (x - o0, y - o1, z - o2))
             v.append([u0 + c0, u1 + c1, u2 + c2])
-        return p, v, T
+        return v
 
     def rotation(self, body) -> np.ndarray:
         """World orientation (3 x 3) of a body."""
