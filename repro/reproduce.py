@@ -181,11 +181,14 @@ def why_not_cached(job: Job) -> str:
 def imported_sources(package: Path = PACKAGE) -> list[str]:
     """The simulation source files (relative to repro/) this process has imported so far."""
     allowed = {p.relative_to(package).as_posix() for p in simulation_sources(package)}
+    names = {rel.rsplit("/", 1)[-1] for rel in allowed}
+    root = Path(package).resolve()
     out = set()
     for mod in list(sys.modules.values()):
         f = getattr(mod, "__file__", None)
-        if f and Path(f).resolve().is_relative_to(package.resolve()):
-            rel = Path(f).resolve().relative_to(package.resolve()).as_posix()
+        # resolve only the files named like a source (resolving all ~2000 modules' paths took 0.3-0.4 s a run)
+        if f and os.path.basename(f) in names and Path(f).resolve().is_relative_to(root):
+            rel = Path(f).resolve().relative_to(root).as_posix()
             if rel in allowed:
                 out.add(rel)
     return sorted(out)
