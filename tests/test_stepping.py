@@ -334,7 +334,7 @@ def test_dcm_balance_without_feedforward_is_refused_naming_the_file_and_field():
 
 def test_dcm_prediction_on_floats_gives_the_array_formulation_bit_for_bit():
     """``Stepper.predict_dcm`` runs its Euler steps on Python floats for speed; its numbers are those of the law
-    written on arrays (``xi_ref``, ``zmp_law``, ``np.clip``, xi + h omega (xi - z)) bit for bit, on 2000 random
+    written on arrays here (xi_ref, the law, ``np.clip``, xi + h omega (xi - z)) bit for bit, on 2000 random
     states, ZMPs clipped on either side and NaN included."""
     rng = np.random.default_rng(20)
     st = dcm_stepper(dcm_gain=4.0)
@@ -350,7 +350,8 @@ def test_dcm_prediction_on_floats_gives_the_array_formulation_bit_for_bit():
         if tau > 0:
             h = tau / 20
             for k in range(20):
-                z = np.clip(st.zmp_law(ref, st.xi_ref(foot, t + k * h), foot), lo, hi)
+                r = foot + st.plan.b_start * float(np.exp(st.omega * ((t + k * h) - st.plan.t_ref)))  # xi_ref
+                z = np.clip(foot + st.zmp_gain() * (ref - r), lo, hi)  # zmp_law, on arrays
                 ref = ref + h * st.omega * (ref - z)
         got = st.predict_dcm(xi, foot, lo, hi, t, tau)
         assert got.tobytes() == ref.tobytes(), (i, got, ref)
@@ -383,9 +384,19 @@ def test_vertical_load_on_floats_gives_the_array_formulation_bit_for_bit():
 
 def test_sole_velocities_on_floats_give_points_velocity_bit_for_bit():
     """``Robot.velocities_at`` (v_o + w x (p - o) on floats, from the points ``points_world`` gives on a transform read
-    once) against ``points_velocity`` (numpy's products and ``cross_rows``), both soles' centres and corners at 200
-    random states of model I."""
-    from repro.model.robot import load_robot
+    once) against the array form (numpy's products and ``cross_rows``), both soles' centres and corners at 200
+    random states of model I; ``points_velocity`` gives the same."""
+    import dartpy as dart
+
+    from repro.model.robot import cross_rows, load_robot
+    world = dart.dynamics.Frame.World()
+
+    def array_form(body, pts):
+        V = np.asarray(body.getSpatialVelocity(world, world))
+        T = robot.world_transform(body)
+        o = T[:3, 3]
+        return V[3:] + cross_rows(V[:3], (pts @ T[:3, :3].T + o) - o)
+
     robot = load_robot("model_i")
     rng = np.random.default_rng(22)
     n = robot.skel.getNumDofs()
@@ -397,8 +408,9 @@ def test_sole_velocities_on_floats_give_points_velocity_bit_for_bit():
             T = robot.world_transform(f.body)
             p = robot.points_world(f.body, pts, T)
             assert _same(p, robot.points_world(f.body, pts))
-            assert _same(robot.velocities_at(f.body, p, T), robot.points_velocity(f.body, pts)), i
-            assert _same(robot.velocities_at(f.body, p[:1], T), robot.points_velocity(f.body, pts)[:1]), i
+            assert _same(robot.velocities_at(f.body, p, T), array_form(f.body, pts)), i
+            assert _same(robot.velocities_at(f.body, p[:1], T), array_form(f.body, pts)[:1]), i
+            assert _same(robot.points_velocity(f.body, pts), array_form(f.body, pts)), i
 
 
 def test_cross3_gives_np_cross_bit_for_bit():

@@ -350,10 +350,22 @@ class Stepper:
         g = np.exp(self.omega * (t - self.plan.t_ref))
         return float(g) if np.ndim(g) == 0 else g
 
+    @staticmethod
+    def _ref(p: float, b: float, e: float) -> float:
+        """One axis of xi_ref = p + b_start e (``xi_ref``), on floats."""
+        return p + b * e
+
+    @staticmethod
+    def _zmp(x: float, r: float, p: float, g: float) -> float:
+        """One axis of the tracking law's ZMP p + g (xi - xi_ref) (``zmp_law``), on floats."""
+        return p + g * (x - r)
+
     def xi_ref(self, stance_xy, t: float):
         """The step's reference DCM (m, 2) at t: xi_ref = p + b_start e^{omega (t - t_ref)}, the LIPM with its ZMP at the sole centre p
-        from the offset b_start planned for this step (latched at its touchdown)."""
-        return stance_xy + self.plan.b_start * self.ref_growth(t)
+        from the offset b_start planned for this step (latched at its touchdown). Per axis ``_ref``, which the tick uses."""
+        (p0, p1), (b0, b1), e = (np.asarray(stance_xy, dtype=float).tolist(), np.asarray(self.plan.b_start, dtype=float).tolist(),
+                                 self.ref_growth(t))
+        return np.array([self._ref(p0, b0, e), self._ref(p1, b1, e)])
 
     def zmp_gain(self) -> float:
         """1 + k / omega, the DCM tracking law's gain on the DCM error (``zmp_law``)."""
@@ -361,8 +373,10 @@ class Stepper:
 
     def zmp_law(self, xi, xi_ref, stance_xy):
         """The DCM tracking law's ZMP before clipping: p + (1 + k / omega) (xi - xi_ref); with xi' = omega (xi - ZMP)
-        the error decays at rate k while the ZMP stays inside the sole."""
-        return stance_xy + self.zmp_gain() * (np.asarray(xi) - xi_ref)
+        the error decays at rate k while the ZMP stays inside the sole. Per axis ``_zmp``, which the tick uses."""
+        g = self.zmp_gain()
+        (x0, x1), (r0, r1), (p0, p1) = (np.asarray(a, dtype=float).tolist() for a in (xi, xi_ref, stance_xy))
+        return np.array([self._zmp(x0, r0, p0, g), self._zmp(x1, r1, p1, g)])
 
     def predict_dcm(self, xi, stance_xy, lo, hi, t: float, tau: float, n: int = 20):
         """The DCM (m, 2) tau s from t under the tracking law with its ZMP clipped to [lo, hi] per axis (Euler, n steps).
@@ -386,9 +400,9 @@ class Stepper:
         if steps is None:
             steps = self._steps[n] = np.arange(n)
         e = self.ref_growth(t + steps * h)  # t + k h as Python's k * h, then the same exps
-        # xi_ref = p + b_start e of every step at once: the same element-wise operations
-        for r0, r1 in zip((s0 + b0 * e).tolist(), (s1 + b1 * e).tolist()):
-            z0, z1 = s0 + g * (x0 - r0), s1 + g * (x1 - r1)  # zmp_law
+        ref, zmp = self._ref, self._zmp
+        for ek in e.tolist():
+            z0, z1 = zmp(x0, ref(s0, b0, ek), s0, g), zmp(x1, ref(s1, b1, ek), s1, g)  # zmp_law of xi_ref
             if z0 < lo0:  # np.clip: max(lo), then min(hi); a NaN stays NaN
                 z0 = lo0
             if z0 > hi0:
@@ -446,7 +460,7 @@ class Stepper:
     def dcm_zmp(self, xi, stance_xy, corners, t: float):
         """The desired ZMP (m, 2) of the DCM tracking law at t, within the stance sole shrunk by ``zmp_inset``.
 
-        ``zmp_law`` of ``xi_ref`` written on Python floats as in ``_predict_dcm`` (the same bits).
+        ``zmp_law`` of ``xi_ref`` per axis (``_zmp``, ``_ref``), as in ``_predict_dcm``.
         """
         return self._dcm_zmp(np.asarray(xi, dtype=float).tolist(), np.asarray(stance_xy, dtype=float).tolist(), corners, t)
 
@@ -455,7 +469,8 @@ class Stepper:
         (x0, x1), (s0, s1) = xi, st
         b0, b1 = np.asarray(self.plan.b_start, dtype=float).tolist()
         g, e = self.zmp_gain(), self.ref_growth(t)
-        return self.clip_to_sole((s0 + g * (x0 - (s0 + b0 * e)), s1 + g * (x1 - (s1 + b1 * e))), corners)
+        return self.clip_to_sole((self._zmp(x0, self._ref(s0, b0, e), s0, g), self._zmp(x1, self._ref(s1, b1, e), s1, g)),
+                                 corners)
 
     @staticmethod
     def sole_centre_xy(corners):

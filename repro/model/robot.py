@@ -135,17 +135,14 @@ class Robot:
         return ((Jv - SJw) - Jc).reshape(3 * k, -1)
 
     def points_velocity(self, body, points_local: np.ndarray) -> np.ndarray:
-        """World velocities (k x 3) of body points, m/s: v_o + w x (p - o)."""
-        V = np.asarray(body.getSpatialVelocity(_WORLD, _WORLD))
+        """World velocities (k x 3) of body points, m/s: v_o + w x (p - o) (``velocities_at``)."""
         T = self.world_transform(body)
-        o = T[:3, 3]
-        r = (points_local @ T[:3, :3].T + o) - o
-        return V[3:] + cross_rows(V[:3], r)
+        return np.array(self.velocities_at(body, self.points_world(body, points_local, T), T)).reshape(-1, 3)
 
     def velocities_at(self, body, p: np.ndarray, T: np.ndarray) -> list:
         """World velocities (k lists of 3 floats, m/s) of a body's points at world positions ``p`` (k x 3, m:
-        ``points_world`` on the body's transform ``T``, read this state): ``points_velocity``'s v_o + w x (p - o) on
-        Python floats (``cross3``, numpy's element-wise differences and sums: the same bits, tests/test_stepping.py)."""
+        ``points_world`` on the body's transform ``T``, read this state): v_o + w x (p - o) on Python floats
+        (``cross3``), the bits of numpy's ``V[3:] + cross_rows(V[:3], p - o)`` (tests/test_stepping.py)."""
         w0, w1, w2, u0, u1, u2 = np.asarray(body.getSpatialVelocity(_WORLD, _WORLD)).tolist()
         o0, o1, o2 = T[:3, 3].tolist()
         w, v = (w0, w1, w2), []
