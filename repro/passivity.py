@@ -63,6 +63,18 @@ work (``work_push``) is not used: ``push_book_check_J`` compares it with the tra
 contact work is not booked, so the first term is unknown: ``tol_note`` says so and tol has only
 the other two.
 
+A tolerance the size of the energies D compares admits any D: where tol(t_end) exceeds 5 % of the
+largest |S(t) - S(t_0)| or |supply(t)| from t_0 (``CONCLUSIVE_SHARE``), the energy book does not close well enough to decide, and the
+certificate says not passive, ``conclusive`` false, its cause "inconclusive", unless D + tol < 0
+somewhere already (tol(t) bounds the errors up to t, so that is a violation). Fixed from the runs
+that decide (the certified squat: tol(t_end) 0.25 J against 61 J supplied, 0.4 %; a passive drop
+closes the book to 1.2 % of the contact work, tests/test_energy.py) and from a run that does not:
+stand_push with eq. 12's damping negated 3 times injected 6.9 kJ (D = -6935 J at 1 s) while joint
+chatter left a book residual of 116 kJ, 17 times the storage's change, and the certificate said
+passive. Compared with |S| alone (the first form of this rule) the squat, whose storage stays
+within 2.5 J while 61 J flow through it, was called inconclusive: D compares the supply with the
+storage's change, so both are the scale.
+
 Differs from the paper: the paper states the passivity and shows no storage function; the
 attitude potentials 1/2 K |e|^2 are exact for rotations about one fixed axis and approximate
 otherwise (errors below 0.1 rad in every shipped run).
@@ -553,6 +565,8 @@ def _interval_contributions(series: dict[str, np.ndarray], a: int, b: int) -> di
     return {k: float(v[b] - v[a]) for k, v in series.items()}
 
 
+CONCLUSIVE_SHARE = 0.05  # tol(t_end) above this share of max |S|: the certificate cannot decide (module docstring)
+
 SETTLE_TIME_CONSTANTS = 5.0  # decay time constants of the ground's vertical mode the start is given to settle
 
 
@@ -625,7 +639,13 @@ def certify(trace: pd.DataFrame, meta: dict, window: float = WINDOW, t0: float |
     slack = D + tol  # >= 0 at every row from t_0: passive
     i_m = int(np.nanargmin(slack)) if len(D) else 0
     margin = float(slack[i_m]) if len(D) else 0.0
-    passive = bool(np.isfinite(margin) and margin >= 0.0)
+    # D + tol < 0 anywhere is a violation whatever tol does later (tol(t) bounds the errors up to t); no
+    # violation proves passivity only if the book closed: a tolerance the size of the energies D compares
+    # (the storage's change, the supply) admits any D
+    S_scale = float(max(np.nanmax(np.abs(S[i0:] - S[i0])), np.nanmax(np.abs(supply[i0:])))) if len(t) else 0.0
+    violated = bool(len(t) and np.isfinite(margin) and margin < 0.0)
+    conclusive = bool(not len(t) or violated or tol[-1] <= CONCLUSIVE_SHARE * S_scale)
+    passive = bool(np.isfinite(margin) and margin >= 0.0 and conclusive)
     i_a = int(np.nanargmax(D[: i_min + 1])) if len(D) else 0
     i_z = int(np.nanargmin(D_from_0)) if len(D) else 0
 
@@ -647,9 +667,12 @@ def certify(trace: pd.DataFrame, meta: dict, window: float = WINDOW, t0: float |
                                       f"{V_K[i_min] - V_K[i_a]:+.3g} J over the worst interval" if np.isfinite(V_K).any() else "not a corner-spring run"),
     }
     causes = []
+    if not conclusive:
+        causes.append({"term": f"inconclusive: tol(t_end) = {tol[-1]:.4g} J exceeds {CONCLUSIVE_SHARE:.0%} of the largest "
+                               f"storage change or supply, {S_scale:.4g} J (the energy book does not close)", "J": None})
     if not passive:
         neg = sorted(((v, k) for k, v in drop.items() if v < 0), key=lambda p: p[0])
-        causes = [{"term": k, "J": round(v, 6)} for v, k in neg]
+        causes += [{"term": k, "J": round(v, 6)} for v, k in neg]
         if flips:
             causes.append({"term": f"contact switching: {flips} contact-flag change(s) over the worst interval", "J": None})
     windows = []
@@ -668,6 +691,7 @@ def certify(trace: pd.DataFrame, meta: dict, window: float = WINDOW, t0: float |
     slack_b = D_between + tol
     summary = {
         "passive": passive,
+        "conclusive": conclusive,
         "between_exchanges": {"passive": bool(np.nanmin(slack_b) >= 0) if len(t) else True,
                               "min_D_J": float(np.nanmin(D_between)) if len(t) else 0.0,
                               "margin_J": float(np.nanmin(slack_b)) if len(t) else 0.0,
@@ -732,7 +756,9 @@ def passivity_metrics(trace: pd.DataFrame, meta: dict) -> list:
             f"dissipated {s['D_end_J']:.4g} J by t = {s['t_D_end_s']:.2f} s")
     if between["n_switches"] > 1:
         note += f"; between support exchanges: margin {between['margin_J']:.3g} J (the exchanges' jumps {between['exchange_jumps_J']:.4g} J)"
-    if s["cause"]:
+    if not s["conclusive"]:
+        note += f"; {s['cause']}"
+    elif s["cause"]:
         note += f"; cause: {s['cause']} ({s['causes'][0]['J']:.4g} J over t = {s['worst_interval']['t_from_s']:.2f}-{s['worst_interval']['t_to_s']:.2f} s)"
     if s["tolerance_note"]:
         note += f"; {s['tolerance_note']}"

@@ -62,6 +62,21 @@ def test_zeroed_push_columns_are_not_passive(pushed_run, zeroed_run):
     assert 0.5 <= bad["t_min_D_s"] <= 1.0
 
 
+def test_a_book_that_does_not_close_decides_nothing(pushed_run, tmp_path):
+    """The pushed run with 10 kJ/s of joint work that no energy change matches: tol grows past S, so no verdict."""
+    out = tmp_path / "open_book"
+    out.mkdir()
+    shutil.copy(pushed_run / "meta.json", out / "meta.json")
+    tr = read_trace(pushed_run / "trace.csv")
+    tr["work_joints"] = tr.work_joints + 1e4 * tr.t
+    write_trace(out / "trace.csv", list(tr.columns), tr.to_numpy())
+    good, bad = certify_run(pushed_run).summary, certify_run(out).summary
+    assert good["passive"] and good["conclusive"]
+    assert bad["margin_J"] >= 0  # D and its slack are untouched: only the tolerance grew ...
+    assert not bad["conclusive"] and not bad["passive"]  # ... past the storage, so it decides nothing
+    assert bad["cause"].startswith("inconclusive")
+
+
 def test_negative_joint_damping_is_not_passive(tmp_path, monkeypatch):
     """Eq. 12's -D q' with D < 0 injects energy: the certificate must see it (and the correct run not)."""
     real = controller_module.joint_damping
