@@ -1,14 +1,18 @@
 """repro: Hyon & Cheng (2006) on DART.
 
-numpy's AVX-512 kernels (its dispatch targets X86_V4, AVX512_ICL, AVX512_SPR) compute arccos, arcsin,
-arctan2, exp, log and powers to other last bits than its AVX2 kernels (X86_V3): on 200,000 random
-arguments 7-9 % of arccos, arcsin and arctan2 results differ by one ulp. The initial poses
-(``repro.model.pose``) and the references take such functions, and the closed loop amplifies one ulp,
-so 8 of the 19 shipped traces came out different on an AVX-512 machine, outside the stored
-references' tolerances where DART's contact or a fall amplifies it (docs/reproduction.md,
-"Across machines"). They are switched off here, before numpy is imported, so that every x86-64
-machine with AVX2 computes the same traces; the environment variable is numpy's own
-(``NPY_DISABLE_CPU_FEATURES``), and a value already set is kept.
+The same config gives the same trace, byte for byte, on every x86-64 machine with AVX2 and FMA, because
+two of numpy's CPU-dependent kernel choices are fixed here, before numpy is imported (a value already
+set in the environment is kept; docs/reproduction.md, "Across machines"):
+
+- numpy's AVX-512 kernels (its dispatch targets X86_V4, AVX512_ICL, AVX512_SPR) round arccos, arcsin,
+  arctan2, exp and powers differently from its AVX2 kernels (X86_V3), by one ulp in 5-9 % of random
+  arguments. The initial poses and the references call them and the closed loop amplifies one ulp:
+  8 of the 19 shipped traces differed on an AVX-512 machine. ``NPY_DISABLE_CPU_FEATURES`` switches
+  them off.
+- OpenBLAS picks its kernels by CPU: Haswell on AVX2 machines, AMD's included; SkylakeX on Intel's
+  AVX-512 ones, whose dot products and vector-matrix products round differently (a third of random
+  3-vector dot products). The walking references multiply small matrices through it: push_walking's
+  trace changed with the SkylakeX kernels. ``OPENBLAS_CORETYPE=Haswell`` where the CPU has AVX2 and FMA.
 """
 import os
 import sys
@@ -17,8 +21,25 @@ __version__ = "0.1.0"
 
 NUMPY_DISABLED_FEATURES = "X86_V4 AVX512_ICL AVX512_SPR"
 
+OPENBLAS_CORE = "Haswell"
+
+
+def cpu_flags() -> set[str]:
+    """The CPU's feature flags as Linux lists them (/proc/cpuinfo); empty elsewhere."""
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("flags"):
+                    return set(line.split(":", 1)[1].split())
+    except OSError:
+        pass
+    return set()
+
+
 if "numpy" not in sys.modules:
     os.environ.setdefault("NPY_DISABLE_CPU_FEATURES", NUMPY_DISABLED_FEATURES)
+    if {"avx2", "fma"} <= cpu_flags():  # OpenBLAS's Haswell kernels need both
+        os.environ.setdefault("OPENBLAS_CORETYPE", OPENBLAS_CORE)
 else:
     from numpy._core._multiarray_umath import __cpu_features__
 
@@ -27,4 +48,5 @@ else:
 
         warnings.warn("numpy was imported before repro with its AVX-512 kernels on: this process's traces may differ "
                       "in their last bits from those of other machines (import repro first, or set "
-                      f"NPY_DISABLE_CPU_FEATURES='{NUMPY_DISABLED_FEATURES}')", stacklevel=2)
+                      f"NPY_DISABLE_CPU_FEATURES='{NUMPY_DISABLED_FEATURES}' and OPENBLAS_CORETYPE={OPENBLAS_CORE})",
+                      stacklevel=2)
