@@ -393,7 +393,7 @@ def _write_readme(summary, report_path: Path, reference_dir: Optional[Path]) -> 
     """README.md's results block from the same runs and figures as the report (repro.report.write_readme)."""
     from repro.report import write_readme
 
-    path = write_readme(summary.jobs, summary.figures, REPO_ROOT / "README.md", report_path, reference_dir)
+    path = write_readme(summary.jobs, summary.figures, REPO_ROOT / "README.md", report_path, reference_dir, summary.entries)
     say(f"wrote the results block of {path.name}")
 
 

@@ -381,10 +381,12 @@ def report_meta(entries: list[Entry], report_path: Path) -> dict:
 
 
 def write_report(jobs, figures: dict[str, list[Path]], path: Path, reference_dir: Path | None = None,
-                 meta_path: Path | None = None) -> Path:
-    """Render and write the report atomically, and ``report_meta.json`` (default: beside the run folders); returns its path."""
+                 meta_path: Path | None = None, entries: list[Entry] | None = None) -> Path:
+    """Render and write the report atomically, and ``report_meta.json`` (default: beside the run folders); returns its path.
+
+    ``entries``: ``collect(jobs, figures, reference_dir)`` when the caller has it (the README block renders the same)."""
     path = Path(path)
-    entries = collect(jobs, figures, reference_dir)
+    entries = collect(jobs, figures, reference_dir) if entries is None else entries
     text = render(jobs, figures, path.parent, reference_dir, entries)
     _write_text(path, text)
     if meta_path is None and jobs:

@@ -234,7 +234,14 @@ def execute(jobs: list[Job], workers: int | None = None, overrides: list[str] | 
     # same simulation sources (the scenario registry imports every scenario), so a run's recorded sources are the
     # same in a reused process as in a fresh one; runs are deterministic across and within processes (cmp of all
     # of reproduce-all's traces, docs/performance.md)
-    with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
+    # each worker first compiles its share of the kernels (repro.precompile): with an empty cache the workers
+    # used to compile the same tree each
+    ctx = get_context("spawn")
+    from repro.precompile import end_session, init_worker
+
+    session = f"{os.getpid()}-{time.time_ns()}"
+    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=init_worker,
+                             initargs=(ctx.Value("i", 0), workers, session)) as pool:
         futures = {pool.submit(_run_one, str(j.config_path), str(j.run_dir), list(overrides or []) + j.overrides): j
                    for j in todo}
         for n, fut in enumerate(as_completed(futures), 1):
@@ -248,6 +255,7 @@ def execute(jobs: list[Job], workers: int | None = None, overrides: list[str] | 
             _write_cache(j)
             log(f"[{n}/{len(todo)}] {j.name}: {j.status} at t = {j.t_end:g} s of {j.duration:g} s, wall {j.wall_s:.1f} s "
                 f"(elapsed {time.perf_counter() - t0:.0f} s) -> {_shown(j.run_dir)}")
+    end_session(session)
 
 
 def _shown(p: Path) -> str:
@@ -369,6 +377,7 @@ class Summary:
     figures: dict[str, list[Path]]
     report: Path | None
     errors: list[str] = field(default_factory=list)
+    entries: list | None = None  # repro.report.collect's, which the report was rendered from
 
     @property
     def ok(self) -> bool:
@@ -384,7 +393,7 @@ def reproduce_all(config_dir: Path = CONFIG_DIR, runs_dir: Path = RUNS_DIR, figu
     ``run=False`` (``repro report``) never simulates: configs without a run folder are reported as
     not run. ``overrides`` (``--set``) apply to every config and are part of the cache key.
     """
-    from repro.report import write_report
+    from repro.report import collect, write_report
 
     t0 = time.perf_counter()
     configs = discover_configs(config_dir)
@@ -409,9 +418,10 @@ def reproduce_all(config_dir: Path = CONFIG_DIR, runs_dir: Path = RUNS_DIR, figu
         figures[name].append(path)  # the report shows it after the figures
     errors += movie_errors
     errors = [f"{j.name}: {j.error}" for j in jobs if j.error] + errors
-    report = write_report(jobs, figures, report_path, reference_dir)
+    entries = collect(jobs, figures, reference_dir)  # measured once, for the report and README's block
+    report = write_report(jobs, figures, report_path, reference_dir, entries=entries)
     log(f"wrote {_shown(report)} ({len(jobs)} config(s), {time.perf_counter() - t0:.1f} s)")
-    return Summary(jobs, figures, report, errors)
+    return Summary(jobs, figures, report, errors, entries)
 
 
 def _read_status(run_dir: Path) -> str | None:
