@@ -90,3 +90,41 @@ def test_every_tick_section_has_fields():
     """The list is not empty by accident (a renamed section would silently drop its fields)."""
     sections = {p.split(".")[0] for p in FIELDS}
     assert sections == set(TICK_SECTIONS)
+
+
+def test_pack_refs_puts_each_reference_in_its_named_field():
+    """pack_refs writes through the record's float view: each References field must land in the REFS field the
+    tick reads (a layout change of REFS would shift them)."""
+    from repro.control.controller import REFS, References, pack_refs
+
+    refs = References(com=np.array([1.0, 2.0, 3.0]), com_velocity=np.array([4.0, 5.0, 6.0]),
+                      com_acceleration=np.array([7.0, 8.0, 9.0]), torso_rpy=np.array([10.0, 11.0, 12.0]),
+                      torso_rate=np.array([13.0, 14.0, 15.0]), yaw=16.0)
+    out = np.full(1, np.nan, dtype=REFS)
+    pack_refs(refs, out)
+    r = out[0]
+    for name, want in (("com", refs.com), ("vel", refs.com_velocity), ("acc", refs.com_acceleration),
+                       ("rpy", refs.torso_rpy), ("rate", refs.torso_rate)):
+        assert r[name].tolist() == want.tolist(), name
+    assert r["yaw"] == 16.0
+
+
+def test_pack_floating_clears_the_slots_a_tick_does_not_use(robot):
+    """A tick with one floating body after one with two: the second slot is empty again (k = 0, no ankle joints)."""
+    from repro.control.controller import FLOATING, MAX_FLOATING, MAX_FLOATING_POINTS
+    from repro.control.swing import FloatingTarget
+
+    ctrl = Controller(robot, ControllerCfg())
+    fl = np.zeros(MAX_FLOATING, dtype=FLOATING)
+    flo = np.zeros((MAX_FLOATING, 3, MAX_FLOATING_POINTS, 3))
+    foot = robot.feet["left"]
+    pts = foot.corners_local
+
+    def target(side):
+        return FloatingTarget(f"{side}_foot", pts, pts + 1.0, np.zeros_like(pts), flat=True)
+
+    ctrl.pack_floating([target("left"), target("right")], fl, flo)
+    assert fl["k"].tolist()[:2] == [4, 4] and all(fl["joints"][1] >= 0)
+    ctrl.pack_floating([target("left")], fl, flo)
+    assert fl["k"].tolist() == [4, 0, 0, 0] and fl["flat"].tolist() == [True, False, False, False]
+    assert fl["joints"][1:].tolist() == [[-1] * 3] * 3 and all(fl["joints"][0] >= 0)

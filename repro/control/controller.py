@@ -153,6 +153,8 @@ PAR = np.dtype([
 FLOATING = np.dtype([("k", np.int64), ("flat", np.bool_), ("joints", np.int64, 3)], align=True)
 MAX_FLOATING = 4  # two soles and two hands (Fig. 4(b): one sole and both hands)
 MAX_FLOATING_POINTS = 4  # points per floating body (a sole's corners, a hand's four points)
+_NO_FLOATING = np.zeros(MAX_FLOATING, dtype=FLOATING)  # what pack_floating starts each tick's fl from
+_NO_FLOATING["joints"] = -1
 MAX_POINTS = 8  # supporting corners: two soles of 4
 WORLD = dartpy.dynamics.Frame.World()
 
@@ -354,8 +356,7 @@ class Controller:
         or a flat body that is not a foot (the sole attitude acts through the ankle joints).
         """
         check_floating_count(floating)
-        fl[:] = 0
-        fl["joints"] = -1
+        fl[:] = _NO_FLOATING[:len(fl)]  # one structured copy (zeroing and setting two fields: 1.9 us)
         bodies = []
         for b, ft in enumerate(floating):
             body = self.body(ft.body_name)
@@ -448,10 +449,10 @@ def check_floating_count(floating) -> None:
 
 def pack_refs(refs, out: np.ndarray) -> None:
     """A tick's ``References`` (CoM, its velocity and acceleration, torso rpy and rate, yaw) into ``out`` (a one-element
-    REFS array)."""
-    r = out[0]
-    r["com"], r["vel"], r["acc"] = refs.com, refs.com_velocity, refs.com_acceleration
-    r["rpy"], r["rate"], r["yaw"] = refs.torso_rpy, refs.torso_rate, refs.yaw
+    REFS array), through its float64 view (REFS is 16 floats in field order: 0.7 us, the record's fields 2.1 us)."""
+    flat = out.view(np.float64)
+    flat[0:3], flat[3:6], flat[6:9] = refs.com, refs.com_velocity, refs.com_acceleration
+    flat[9:12], flat[12:15], flat[15] = refs.torso_rpy, refs.torso_rate, refs.yaw
 
 
 def pack_joint_torque(refs, out: np.ndarray) -> None:

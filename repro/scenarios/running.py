@@ -65,10 +65,10 @@ class Running(Walking):
     def references(self, t: float, sensed=None, last=None) -> References:
         p, r = self.params, self.robot
         refs = super().references(t, sensed, last)  # eq. 22, the exchange, eq. 23 on the forward speed
-        r_C, v_C = r.com(), r.com_velocity()
+        r_C, v_C = self.com_state or (r.com(), r.com_velocity())  # the walking layer's read of this state
         vz, dz = float(v_C[2]), float(r_C[2]) - self.z0
         self.E = 0.5 * r.mass * vz * vz + 0.5 * self.K * dz * dz
-        s = float(np.clip((self.E - self.E_star) / (p.energy_band * self.E_star), -1.0, 1.0))
+        s = min(max((self.E - self.E_star) / (p.energy_band * self.E_star), -1.0), 1.0)  # np.clip's value, 2 us less
         push = r.mass * G - self.K * dz - self.kd * s * vz  # the vertical ground force eq. 23 asks (N)
         touching = bool(sensed and any(sensed.values()))
         if not self.flight and vz > 0.0 and push <= p.takeoff_force:

@@ -190,10 +190,12 @@ class Walking(Scenario):
         """
         p = self.params
         if self.stepper is not None:
+            self.com_state = None
             return self._stepping_references(t, sensed, last)
         r, ex = self.robot, self.exchange
         self._centres = {}
-        r_C, v_C = r.com().tolist(), r.com_velocity().tolist()
+        self.com_state = r.com(), r.com_velocity()  # this tick's CoM and its velocity (m, m/s), for a subclass
+        r_C, v_C = self.com_state[0].tolist(), self.com_state[1].tolist()
         vx, vy = v_C[0], v_C[1]
         # footnote 5: the switching stride may vary with the walking speed (0: fixed, as in Fig. 11)
         self.stride = max(p.stride, p.stride_per_speed * math.sqrt(vx * vx + vy * vy))
