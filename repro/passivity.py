@@ -644,7 +644,8 @@ def certify(trace: pd.DataFrame, meta: dict, window: float = WINDOW, t0: float |
     # (the storage's change, the supply) admits any D
     S_scale = float(max(np.nanmax(np.abs(S[i0:] - S[i0])), np.nanmax(np.abs(supply[i0:])))) if len(t) else 0.0
     violated = bool(len(t) and np.isfinite(margin) and margin < 0.0)
-    conclusive = bool(not len(t) or violated or tol[-1] <= CONCLUSIVE_SHARE * S_scale)
+    tol_small = bool(not len(t) or tol[-1] <= CONCLUSIVE_SHARE * S_scale)
+    conclusive = violated or tol_small
     passive = bool(np.isfinite(margin) and margin >= 0.0 and conclusive)
     i_a = int(np.nanargmax(D[: i_min + 1])) if len(D) else 0
     i_z = int(np.nanargmin(D_from_0)) if len(D) else 0
@@ -692,7 +693,8 @@ def certify(trace: pd.DataFrame, meta: dict, window: float = WINDOW, t0: float |
     summary = {
         "passive": passive,
         "conclusive": conclusive,
-        "between_exchanges": {"passive": bool(np.nanmin(slack_b) >= 0) if len(t) else True,
+        # the same rule: no violation decides only where the book closed
+        "between_exchanges": {"passive": bool(np.nanmin(slack_b) >= 0 and tol_small) if len(t) else True,
                               "min_D_J": float(np.nanmin(D_between)) if len(t) else 0.0,
                               "margin_J": float(np.nanmin(slack_b)) if len(t) else 0.0,
                               "exchange_jumps_J": float(jumps[-1]) if len(t) else 0.0,

@@ -74,6 +74,7 @@ def test_a_book_that_does_not_close_decides_nothing(pushed_run, tmp_path):
     assert good["passive"] and good["conclusive"]
     assert bad["margin_J"] >= 0  # D and its slack are untouched: only the tolerance grew ...
     assert not bad["conclusive"] and not bad["passive"]  # ... past the storage, so it decides nothing
+    assert good["between_exchanges"]["passive"] and not bad["between_exchanges"]["passive"]
     assert bad["cause"].startswith("inconclusive")
 
 
