@@ -36,6 +36,22 @@ def cpu_flags() -> set[str]:
     return set()
 
 
+def kernels() -> dict:
+    """Which CPU-dependent kernels this process runs: numpy's enabled dispatch targets, OpenBLAS's core type
+    (``auto``: OpenBLAS's own pick), and the CPU (``repro bench`` reports it beside its timings)."""
+    from numpy._core._multiarray_umath import __cpu_dispatch__, __cpu_features__
+
+    model = ""
+    try:
+        with open("/proc/cpuinfo") as f:
+            model = next((line.split(":", 1)[1].strip() for line in f if line.startswith("model name")), "")
+    except OSError:
+        pass
+    return {"numpy_dispatch": [d for d in __cpu_dispatch__ if __cpu_features__.get(d)],
+            "openblas_core": os.environ.get("OPENBLAS_CORETYPE", "auto"), "cpu": model,
+            "avx2_fma": {"avx2", "fma"} <= cpu_flags(), "avx512f": "avx512f" in cpu_flags()}
+
+
 if "numpy" not in sys.modules:
     os.environ.setdefault("NPY_DISABLE_CPU_FEATURES", NUMPY_DISABLED_FEATURES)
     if {"avx2", "fma"} <= cpu_flags():  # OpenBLAS's Haswell kernels need both

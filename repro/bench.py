@@ -44,6 +44,7 @@ from pathlib import Path
 
 import numpy as np
 
+import repro
 from repro.config import load_config
 from repro.run import REPO_ROOT, run_config
 
@@ -292,6 +293,7 @@ def run_bench(steps: int = 1000, repeats: int = 3, duration: float = 2.0, only: 
         "samples": {"bare_step_us": bare, "closed_loop_step_us": [r["closed_loop_step_us"] for r in loop]},
         "configs": per_config,
         "machine": {"cpus": os.cpu_count(), "python": platform.python_version(), "load_avg_1min_before": load0,
+                    "kernels": repro.kernels(),
                     "empty_interval_us": tail,
                     "load_avg_1min_after": os.getloadavg()[0] if hasattr(os, "getloadavg") else None},
     }
@@ -332,6 +334,10 @@ def format_table(result: dict) -> str:
     m = result["machine"]
     if m["load_avg_1min_before"] is not None:
         lines.append(f"machine: {m['cpus']} cpus, load average {m['load_avg_1min_before']:.2f} before, {m['load_avg_1min_after']:.2f} after")
+    k = m.get("kernels")
+    if k:
+        lines.append(f"  {k['cpu'] or 'cpu'}: numpy's kernels {', '.join(k['numpy_dispatch']) or 'baseline'}, "
+                     f"OpenBLAS {k['openblas_core']} (repro/__init__.py)")
     e = m["empty_interval_us"]
     for name in ("wall", "cpu"):
         lines.append(f"  empty timed interval, {name:4s} clock: median {e[name]['median']:.2f}, p99.9 {e[name]['p99_9']:.1f}, "

@@ -35,6 +35,9 @@ def test_bench_cli_writes_json_with_the_keys(tmp_path):
         e = data["machine"]["empty_interval_us"][clock]
         assert 0 <= e["median"] <= e["p99_9"] <= e["max"] and e["spikes_per_s"] >= 0
     assert "empty timed interval" in res.output
+    # the CPU-dependent kernels the timings ran (repro/__init__.py): numpy's AVX-512 ones never, once repro is imported
+    k = data["machine"]["kernels"]
+    assert not {"X86_V4", "AVX512_ICL", "AVX512_SPR"} & set(k["numpy_dispatch"]) and "OpenBLAS" in res.output
     assert set(data["qp_step_us"]["cases"]) == {c[0] for c in QP_CASES} and "QP step per control tick" in res.output
 
 
