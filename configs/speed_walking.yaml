@@ -25,6 +25,7 @@ sim:
     friction: 1.0
   ankle_damping: 20.0     # N m s/rad, departure: passive ankle damping (without it a sole rolled onto an edge
                           # spins into DART's 30 rad/s joint velocity limit: docs/walking.md)
+  torque_limits: true     # clamp to the URDF effort (realistic for 75 kg, docs/torque_limits.md; the paper had none): issue 20's walking results with the limits on
 initial:                  # the documented initial state: the symmetric exchange instant of SWC
   knee: 0.85              # rad: CoM near the walking height
   feet_y: 0.05            # m, sole centres 0.10 m apart

@@ -20,6 +20,7 @@ sim:
     tangential_damping: 300.0    # N s/m
     friction: 1.0
   ankle_damping: 20.0     # N m s/rad, departure: passive ankle damping (as push_walking, speed_walking)
+  torque_limits: true     # clamp to the URDF effort (realistic for 75 kg, docs/torque_limits.md; the paper had none): issue 20's walking results with the limits on
 initial:                  # the documented initial state of the walking configs
   knee: 0.85              # rad
   feet_y: 0.05            # m, sole centres 0.10 m apart

@@ -17,7 +17,7 @@ marks before the next phase, so no kernel is compiled twice; then it runs its jo
 cache every entry loads from it instead (the run would load it anyway). The plan only orders
 compiles: a stale entry (a kernel renamed, other argument types) is skipped, and a worker that
 waits longer than ``WAIT_S`` compiles what it needs itself. ``python -m repro.precompile`` records
-the plan anew from a cold compile of squat, push_walking and squat_full_body;
+the plan anew from a cold compile of every shipped config (``record_configs``);
 tests/test_jit_cache.py checks that the committed plan names the kernels and types the runs use.
 """
 from __future__ import annotations
@@ -37,7 +37,12 @@ PLAN = Path(__file__).resolve().parent / "fast" / "compile_plan.json"
 PLAN_DIR = "compile-plan"  # the marks, in the keyed cache folder (repro.jit.cache_dir)
 WAIT_S = 120.0  # s a worker waits for another's marks before it goes on
 START_WAIT_S = 10.0  # s after which a worker that has not started is not waited for
-RECORD_CONFIGS = ("squat", "push_walking", "squat_full_body")  # the paths the shipped configs take
+CONFIGS = Path(__file__).resolve().parent.parent / "configs"
+
+
+def record_configs() -> list[str]:
+    """Every shipped figure config (configs/*.yaml): together they take every path of the compiled loop."""
+    return sorted(p.stem for p in CONFIGS.glob("*.yaml"))
 
 
 def _kernel(name: str):
@@ -48,8 +53,9 @@ def _kernel(name: str):
     return obj
 
 
-def record(configs=RECORD_CONFIGS, duration: float = 0.01) -> dict:
-    """The plan, from numba's compile events of short runs of ``configs`` (call with an empty cache)."""
+def record(configs=None, duration: float = 0.01) -> dict:
+    """The plan, from numba's compile events of short runs of ``configs`` (default ``record_configs()``; call with an
+    empty cache)."""
     # not a ``from numba`` line: repro.jit keys the compiled-code cache on every file that has one, and this file
     # holds no kernel
     event = importlib.import_module("numba.core.event")
@@ -71,10 +77,11 @@ def record(configs=RECORD_CONFIGS, duration: float = 0.01) -> dict:
 
     listener = Listener()
     event.register("numba:compile", listener)
+    configs = record_configs() if configs is None else configs
     try:
         for name in configs:
             with tempfile.TemporaryDirectory() as out:
-                run_config(load_config(Path(__file__).resolve().parent.parent / "configs" / f"{name}.yaml", [f"duration={duration}"]), Path(out))
+                run_config(load_config(CONFIGS / f"{name}.yaml", [f"duration={duration}"]), Path(out))
     finally:
         event.unregister("numba:compile", listener)
 
@@ -197,7 +204,7 @@ def main(argv: list[str]) -> int:
     plan = record()
     if "--check" in argv:
         if _signature(plan["phases"]) != _signature(load_plan()):
-            print(f"{PLAN} is not what a cold compile of {', '.join(RECORD_CONFIGS)} records: "
+            print(f"{PLAN} is not what a cold compile of configs/*.yaml records: "
                   "write it again with python -m repro.precompile", file=sys.stderr)
             return 1
         print(f"{PLAN}: current")
