@@ -69,12 +69,13 @@ FLOATS = ("T_pj", "T_cj_inv", "axis", "mass", "com_local",  # the tree (repro.fa
           "tau", "f_P", "zmp_des", "zmp_raw", "zmp_bal", "f_S", "f_F", "r_F", "v_F", "points", "work",  # and outputs
           "row", "gen", "acc", "scalars",  # a row's kinematic entries, the generalized forces, the row's sums
           "tau_a",  # the tick's eq. 12 tau_a (References.joint_torque)
-          "peak")  # max |tau| over the ticks whose torque is applied as computed (Perturbation.record's, once at the end)
+          "peak",  # max |tau| over the ticks whose torque is applied as computed (Perturbation.record's, once at the end)
+          "limit")  # N m, the clamp of the applied torques (sim.torque_limits, perturb.torque_limit_scale); inf: none
 (F_T_PJ, F_T_CJ_INV, F_AXIS, F_MASS, F_COM_LOCAL, F_T, F_J, F_V, F_COM, F_COM_VEL, F_J_COM, F_CORNERS, F_CENTRES,
  F_P, F_VC, F_P_LAST, F_CONTACT, F_ANCHOR, F_F, F_BOOK, F_DAMPING, F_TAU0, F_DQ0, F_F0, F_PUSH0, F_R_C, F_V_C, F_JC,
  F_T_FEET, F_J_FEET, F_R_PEL, F_W_PEL, F_R_HAT, F_W_HAT, F_J_HAT, F_DQ_J, F_T_FLO, F_J_FLO, F_V_FLO, F_FLO,
  F_DAMPING_C, F_TAU, F_F_P, F_ZMP_DES, F_ZMP_RAW, F_ZMP_BAL, F_F_S, F_F_F, F_R_F, F_V_F, F_POINTS, F_WORK, F_ROW, F_GEN,
- F_ACC, F_SCALARS, F_TAU_A, F_PEAK) = range(len(FLOATS))
+ F_ACC, F_SCALARS, F_TAU_A, F_PEAK, F_LIMIT) = range(len(FLOATS))
 # the entries of ``scalars``; S_DART: 1.0 under DART's constraint contact (``sim.contact.model: dart``), whose forces
 # come from DART after each step into F, P_last and active
 S_DT, S_DAMPED, S_MU, S_ALPHA, S_TAU_Z, S_BETA, S_DART, N_SCALARS = range(8)
@@ -268,6 +269,19 @@ def _peak(fb, fo, dims):
 
 
 @njit(error_model="python")
+def _clamp(fb, fo, dims):
+    """tau clamped to [-limit, limit] entrywise, NaN kept: ``np.clip``'s values (``Perturbation.torques``' clamp, the
+    only torque shaping a run may have in compiled code; inf limits leave tau as it is)."""
+    n = dims[2]
+    tau, limit = _v1(fb, fo, F_TAU, n), _v1(fb, fo, F_LIMIT, n)
+    for i in range(n):
+        if tau[i] < -limit[i]:
+            tau[i] = -limit[i]
+        elif tau[i] > limit[i]:
+            tau[i] = limit[i]
+
+
+@njit(error_model="python")
 def step(fb, ib, fo, io, dims, refs, par, fl, q, dq, active, control, log, push):
     """One physics step's compiled work, before ``world.step()``: the kinematics of (q, dq), the
     controller on a control tick (its references already in the refs buffer; eq. 10's distribution),
@@ -281,6 +295,7 @@ def step(fb, ib, fo, io, dims, refs, par, fl, q, dq, active, control, log, push)
     if control:
         _forces(fb, ib, fo, io, dims, refs, par, fl)
         _torques(fb, ib, fo, io, dims, refs, par, fl)
+        _clamp(fb, fo, dims)
         _peak(fb, fo, dims)
     _finish(fb, ib, fo, io, dims, q, dq, active, log, push)
 
@@ -298,12 +313,14 @@ def step_torques(fb, ib, fo, io, dims, refs, par, fl, q, dq, active, log, push):
     """A control step with the QP, second part, the QP's f_S in the block: tau (eqs. 12, 24, the pelvis hold),
     then the rest of ``step``."""
     _torques(fb, ib, fo, io, dims, refs, par, fl)
+    _clamp(fb, fo, dims)
     _peak(fb, fo, dims)
     _finish(fb, ib, fo, io, dims, q, dq, active, log, push)
 
 
-# --- a control tick whose applied torque is not the computed one (perturb.delay, perturb.torque_limit_scale,
-# sim.torque_limits; repro.sim.perturb): the tick's compiled work split around the torques. ``step`` computes the
+# --- a control tick whose applied torque is not the computed one by a delay or noise (perturb.delay,
+# perturb.torque_noise, with or without a clamp; repro.sim.perturb; a clamp alone is ``_clamp`` in the step): the
+# tick's compiled work split around the torques. ``step`` computes the
 # torques and turns them into generalized forces in one call; here the tick is ``step_forces`` (kinematics, f_S),
 # ``torques_only`` (eqs. 12, 24, the pelvis hold), the perturbation in Python on the torque buffer, then
 # ``finish_only`` (the row, the corner springs, the energy book, the generalized forces with the applied torques).
@@ -391,7 +408,7 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
               "f_F": (NFP, 3), "r_F": (NFP, 3), "v_F": (NFP, 3), "points": (2 * ncf, 3), "work": (6 * ncf, 2),
               "row": ROW_FIXED + 3 * n, "gen": nd, "acc": ACC_SIZE, "scalars": N_SCALARS, "tau_a": n, "peak": n,
               "parent": nb, "dof": nb, "jtype": nb, "col_ptr": nb + 1, "cols": len(tree.cols), "jac": nb, "feet": nf, "support": 1 + nf,
-              "fl_body": MAX_FLOATING, "torso": len(torso), "hat": 1}
+              "fl_body": MAX_FLOATING, "torso": len(torso), "hat": 1, "limit": n}
     fb = Block(np.float64, [(name, shapes[name]) for name in FLOATS])
     ib = Block(np.int64, [(name, shapes[name]) for name in INTS])
     fb.T_pj[:], fb.T_cj_inv[:], fb.axis[:], fb.mass[:], fb.com_local[:] = (tree.T_pj, tree.T_cj_inv, tree.axis,
@@ -422,7 +439,10 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
     no_push = np.zeros(3)
     pushes = type(scenario).push is not Scenario.push  # the base class's push is zeros: no call per step
     with_qp, reads_last = cfg.controller.distribution == "qp", scenario.reads_last_command
-    shaped = perturbation is not None and perturbation.shapes_torques
+    # a clamp alone is done in the compiled step (``_clamp``); a delay or noise shapes the torques in Python
+    clamp_only = perturbation is not None and perturbation.clamps_only
+    fb.limit[:] = perturbation.limit if clamp_only else np.inf
+    shaped = perturbation is not None and perturbation.shapes_torques and not clamp_only
 
     blocks = fb.data, ib.data, fb.offsets, ib.offsets, dims, refs_buf, par, fl
     q, dq = np.asarray(skel.getPositions()), np.asarray(skel.getVelocities())

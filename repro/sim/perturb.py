@@ -173,6 +173,11 @@ class Perturbation:
         """True when the applied torque differs from the computed one (delay or clamp)."""
         return self.delay is not None or self.limit is not None or self.p.torque_noise > 0
 
+    @property
+    def clamps_only(self) -> bool:
+        """True when the clamp is the only torque shaping (no delay, no noise): the compiled step applies it."""
+        return self.limit is not None and self.delay is None and not self.p.torque_noise > 0
+
     def sense(self) -> None:
         """Copy the simulated state into the controller's view, through the sensors (a no-op without a view)."""
         if self.view is not None:
