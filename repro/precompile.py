@@ -178,7 +178,10 @@ def init_worker(counter, workers: int, session: str) -> None:
     from repro import jit
 
     if workers > 1 and jit.keyed() and index < workers:
-        run(index, workers, session=session)
+        try:
+            run(index, workers, session=session)
+        except OSError:  # marks that cannot be written (a read-only cache): the runs compile what they need
+            pass
 
 
 def end_session(session: str) -> None:
