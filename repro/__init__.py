@@ -47,9 +47,10 @@ def kernels() -> dict:
             model = next((line.split(":", 1)[1].strip() for line in f if line.startswith("model name")), "")
     except OSError:
         pass
+    flags = cpu_flags()
     return {"numpy_dispatch": [d for d in __cpu_dispatch__ if __cpu_features__.get(d)],
             "openblas_core": os.environ.get("OPENBLAS_CORETYPE", "auto"), "cpu": model,
-            "avx2_fma": {"avx2", "fma"} <= cpu_flags(), "avx512f": "avx512f" in cpu_flags()}
+            "avx2_fma": {"avx2", "fma"} <= flags, "avx512f": "avx512f" in flags}
 
 
 if "numpy" not in sys.modules:

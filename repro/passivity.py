@@ -565,7 +565,7 @@ def _interval_contributions(series: dict[str, np.ndarray], a: int, b: int) -> di
     return {k: float(v[b] - v[a]) for k, v in series.items()}
 
 
-CONCLUSIVE_SHARE = 0.05  # tol(t_end) above this share of max |S|: the certificate cannot decide (module docstring)
+CONCLUSIVE_SHARE = 0.05  # tol(t_end) above this share of the largest storage change or supply: no verdict (module docstring)
 
 SETTLE_TIME_CONSTANTS = 5.0  # decay time constants of the ground's vertical mode the start is given to settle
 

@@ -38,6 +38,7 @@ from repro.control.controller import (FLOATING, MAX_FLOATING, MAX_FLOATING_POINT
 from repro.fast.kinematics import jacobian_bodies, kinematics, tree_from_skeleton
 from repro.model.robot import SIDES
 from repro.sim import contact as cs, energy
+from repro.sim.perturb import clamp_torques
 from repro.scenarios.base import Scenario
 from repro.sim.ground import GROUND_Z
 from repro.trace_row import ACC_SIZE, ROW_FIXED, assemble, row_fill
@@ -270,15 +271,10 @@ def _peak(fb, fo, dims):
 
 @njit(error_model="python")
 def _clamp(fb, fo, dims):
-    """tau clamped to [-limit, limit] entrywise, NaN kept: ``np.clip``'s values (``Perturbation.torques``' clamp, the
-    only torque shaping a run may have in compiled code; inf limits leave tau as it is)."""
+    """The block's tau through ``repro.sim.perturb.clamp_torques`` with the block's limits (inf: none), when the clamp
+    is the only torque shaping of the run."""
     n = dims[2]
-    tau, limit = _v1(fb, fo, F_TAU, n), _v1(fb, fo, F_LIMIT, n)
-    for i in range(n):
-        if tau[i] < -limit[i]:
-            tau[i] = -limit[i]
-        elif tau[i] > limit[i]:
-            tau[i] = limit[i]
+    clamp_torques(_v1(fb, fo, F_TAU, n), _v1(fb, fo, F_LIMIT, n))
 
 
 @njit(error_model="python")

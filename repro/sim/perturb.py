@@ -26,6 +26,7 @@ from __future__ import annotations
 from collections import deque
 import numpy as np
 
+from repro.jit import njit
 from repro.schema import delay_ticks
 from repro.model.robot import N_BASE, Robot, load_robot
 
@@ -192,7 +193,8 @@ class Perturbation:
         if self.p.torque_noise > 0:
             tau = tau + self.torque_rng.normal(0.0, self.p.torque_noise, len(tau))
         if self.limit is not None:
-            tau = np.clip(tau, -self.limit, self.limit)
+            tau = np.array(tau, dtype=float)  # a copy: the caller's computed torque stays as computed
+            clamp_torques(tau, self.limit)
         self.record(tau)
         return tau
 
@@ -211,3 +213,15 @@ class Perturbation:
         if self.limit is not None:
             out["torque_limit"] = {n: float(v) for n, v in zip(self.robot.joint_names, self.limit)}
         return out
+
+
+@njit
+def clamp_torques(tau, limit):
+    """tau clamped in place to [-limit, limit] entrywise (N m), NaN kept: ``np.clip``'s values. The one clamp of the
+    applied torques: ``Perturbation.torques`` calls it, and the compiled step (``repro.fast.loop._clamp``) when the
+    clamp is the only torque shaping; inf limits leave tau as it is."""
+    for i in range(tau.shape[0]):
+        if tau[i] < -limit[i]:
+            tau[i] = -limit[i]
+        elif tau[i] > limit[i]:
+            tau[i] = limit[i]
