@@ -33,7 +33,7 @@ from typing import Literal
 import numpy as np
 
 from repro.control.controller import References
-from repro.control.support import convex_hull, project_to_polygon
+from repro.control.support import hull_into, project
 from repro.control.stepping import Stepper
 from repro.control.swc import SupportExchange, heading_of, limit_step_width, mirror_target
 from repro.control.swing import FloatingTarget
@@ -97,24 +97,42 @@ class Walking(Scenario):
             local = foot.corners_local if sw.points == "corners" else foot.centre_local[None]
             self._points[side] = (local, local - foot.centre_local)
         self._centres: dict = {}  # sole centres (world, m) of this tick, per side
+        self._transforms: dict = {}  # the sole bodies' world transforms (4 x 4) of this tick, per side
+        self._hull = self._hull_scratch = None  # _stance_zmp's buffers
 
-    def _centre(self, side: str) -> list[float]:
-        """The sole centre of ``side`` (world, m) at this tick's state (one transform per sole and tick)."""
+    def _transform(self, side: str) -> np.ndarray:
+        """The world transform of ``side``'s sole body at this tick's state, read from DART once per tick."""
+        T = self._transforms.get(side)
+        if T is None:
+            T = self._transforms[side] = self.robot.world_transform(self.robot.feet[side].body)
+        return T
+
+    def _centre_point(self, side: str) -> np.ndarray:
+        """The sole centre of ``side`` (1 x 3, world, m): ``Robot.points_world``'s one-point product on this tick's
+        transform, once per sole and tick."""
         c = self._centres.get(side)
         if c is None:
             foot = self.robot.feet[side]
-            c = self._centres[side] = self.robot.points_world(foot.body, foot.centre_local[None])[0].tolist()
+            c = self._centres[side] = self.robot.points_world(foot.body, foot.centre_local[None], self._transform(side))
         return c
+
+    def _centre(self, side: str) -> list[float]:
+        """The sole centre of ``side`` (world, m) at this tick's state, as a list."""
+        return self._centre_point(side)[0].tolist()
 
     def _stance_zmp(self, r_C, last_zmp):
         """r_P (x, y) for the mirror: the truncated ZMP of the last tick, or the stance sole's centre."""
         if self.params.mirror == "sole":
             return self._centre(self.exchange.stance)[:2]
         foot = self.robot.feet[self.exchange.stance]
-        hull = convex_hull(self.robot.points_world(foot.body, foot.corners_local))
-        if last_zmp is not None:
-            return project_to_polygon(last_zmp, hull).tolist()  # after an exchange: onto the new sole
-        return project_to_polygon(np.array(r_C[:2]), hull).tolist()
+        pts = self.robot.points_world(foot.body, foot.corners_local, self._transform(self.exchange.stance))
+        # convex_hull and project_to_polygon's kernels on buffers kept for the run (the same calls, the same bits)
+        n = len(pts)
+        if self._hull is None or len(self._hull_scratch) != n:
+            self._hull, self._hull_scratch = np.zeros((2 * n, 2)), np.zeros((n, 2))
+        k = hull_into(np.ascontiguousarray(pts[:, :2]), n, self._hull_scratch, self._hull)
+        z = r_C if last_zmp is None else last_zmp  # after an exchange: onto the new sole
+        return list(project(float(z[0]), float(z[1]), self._hull, k))
 
     def _target_of(self, swing: str, r_C, v_C, r_P):
         p = self.params
@@ -122,10 +140,9 @@ class Walking(Scenario):
         h = heading_of(v_C) if p.stride_axes == "heading" else None
         if p.distance == "target":
             return mirror_target(r_C, v_C, r_P, reach, p.clearance, heading=h)
-        foot = self.robot.feet[swing]
-        c = foot.centre_local[None]
-        return mirror_target(r_C, v_C, r_P, reach, p.clearance, self._centre(swing),
-                             self.robot.points_velocity(foot.body, c)[0], h)
+        # the swing sole centre's velocity (Robot.points_velocity's v_o + w x (p - o)) on this tick's transform
+        v_Q = self.robot.velocities_at(self.robot.feet[swing].body, self._centre_point(swing), self._transform(swing))[0]
+        return mirror_target(r_C, v_C, r_P, reach, p.clearance, self._centre(swing), v_Q, h)
 
     def _speed_reference(self, t: float) -> float:
         """m/s, eq. 23's forward velocity reference (NaN: f_xu = 0), ramped over speed_ramp s from the initial speed."""
@@ -193,7 +210,7 @@ class Walking(Scenario):
             self.com_state = None
             return self._stepping_references(t, sensed, last)
         r, ex = self.robot, self.exchange
-        self._centres = {}
+        self._centres, self._transforms = {}, {}
         self.com_state = r.com(), r.com_velocity()  # this tick's CoM and its velocity (m, m/s), for a subclass
         r_C, v_C = self.com_state[0].tolist(), self.com_state[1].tolist()
         vx, vy = v_C[0], v_C[1]
@@ -216,7 +233,7 @@ class Walking(Scenario):
         sw_foot = r.feet[ex.swing]
         # the lowest corner; min of the list, not numpy's reduction (3 us): the same value (a NaN state makes every
         # corner NaN, which both return)
-        low = min(r.points_world(sw_foot.body, sw_foot.corners_local)[:, 2].tolist())
+        low = min(r.points_world(sw_foot.body, sw_foot.corners_local, self._transform(ex.swing))[:, 2].tolist())
         down = bool(sensed and sensed[ex.swing]) or low < p.touchdown_height
         if ex.update(t, d, down):
             r_P = self._stance_zmp(r_C, None)
