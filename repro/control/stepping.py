@@ -40,51 +40,103 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from pathlib import Path
 
+import llvmlite.binding
 import numpy as np
-from numpy.linalg import _umath_linalg  # np.linalg.solve's gufunc (``_solve``)
+from numba import types
 
 from repro.control.support import hull_into, project, shrink_into
+from repro.jit import njit
 
 G = 9.81  # m/s^2
 GRID = np.linspace(-1.6, 0.8, 97)  # m, candidate landing points about the predicted DCM (2.5 cm apart)
 
 
-def quintic(p0, v0, a0, p1, T: float) -> list:
-    """Coefficients (6 rows of n floats, lowest order first) of the quintic from (p0, v0, a0) to (p1, 0, 0) in T s.
+def _openblas() -> str:
+    """The path of numpy's OpenBLAS (its wheel's ``numpy.libs/libscipy_openblas64_*``), the library whose dgesv
+    ``np.linalg.solve`` calls."""
+    root = Path(np.__file__).resolve().parent
+    for where in (root.parent / "numpy.libs", root / ".dylibs"):
+        found = sorted(where.glob("libscipy_openblas64_*"))
+        if found:
+            return str(found[0])
+    raise ImportError(f"repro.control.stepping: no libscipy_openblas64_ beside numpy {np.__version__} ({root}); "
+                      "the quintic solves with numpy's own LAPACK")
 
-    The end conditions' right-hand side is written on Python floats (numpy's element-wise operations in the same
-    order, the same bits); the 3 x 3 system goes to LAPACK (``np.linalg.solve``) as before.
+
+llvmlite.binding.load_library_permanently(_openblas())  # already loaded by numpy.linalg: the same library
+# LAPACK's dgesv, ILP64 (numpy's umath_linalg calls it so): n, nrhs, A, lda, ipiv, B, ldb, info, all by pointer
+_dgesv = types.ExternalFunction("scipy_dgesv_64_", types.void(types.intp, types.intp, types.intp, types.intp,
+                                                              types.intp, types.intp, types.intp, types.intp))
+
+
+@njit
+def quintic_c345(p0, v0, a0, p1, T, T2, T3, T4, T5):
+    """The quintic's coefficients of t^3, t^4, t^5 (3 x n) from (p0, v0, a0) to (p1, 0, 0) in T s (tuples of n);
+    T2 .. T5 the powers of T (Python's ``T ** k``, C's pow: compiled, pow(T, 2.0) would become T T, which differs
+    from glibc's pow in a last bit for about 1 T in 1,000).
+
+    The end conditions (position, velocity, acceleration at T equal p1, 0, 0) are a 3 x 3 system
+    A c = rhs, solved by LAPACK's dgesv: the routine, the library and the column-major copies of A and rhs
+    that ``np.linalg.solve`` hands it, so the same bits (tests/test_stepping.py). The quintic's A has determinant
+    2 T^9 > 0 (a singular A would give LAPACK's output, not an error).
     """
-    p0, v0, a0, p1 = ([float(x) for x in y] for y in (p0, v0, a0, p1))
-    n = range(len(p0))
-    d = [p1[i] - p0[i] - v0[i] * T - 0.5 * a0[i] * T * T for i in n]
-    # the 3 x 3 end conditions: position, velocity, acceleration at T equal p1, 0, 0
-    A = np.array([T ** 3, T ** 4, T ** 5, 3 * T ** 2, 4 * T ** 3, 5 * T ** 4, 6 * T, 12 * T ** 2, 20 * T ** 3]).reshape(3, 3)
-    rhs = np.array([*d, *[-v0[i] - a0[i] * T for i in n], *[-a0[i] for i in n]]).reshape(3, len(p0))
-    c345 = _solve(A, rhs)
-    return [p0, v0, [0.5 * a0[i] for i in n], *c345.tolist()]
+    n = len(p0)
+    a = np.empty(9)  # column-major
+    a[0], a[3], a[6] = T3, T4, T5
+    a[1], a[4], a[7] = 3.0 * T2, 4.0 * T3, 5.0 * T4
+    a[2], a[5], a[8] = 6.0 * T, 12.0 * T2, 20.0 * T3
+    b = np.empty(3 * n)  # column-major, one column per axis
+    for i in range(n):
+        b[3 * i] = p1[i] - p0[i] - v0[i] * T - 0.5 * a0[i] * T * T
+        b[3 * i + 1] = -v0[i] - a0[i] * T
+        b[3 * i + 2] = -a0[i]
+    iv = np.empty(8, dtype=np.int64)  # n, nrhs, lda, ldb, info, then ipiv (3)
+    iv[0], iv[1], iv[2], iv[3], iv[4] = 3, n, 3, 3, 0
+    base = iv.ctypes.data
+    _dgesv(base, base + 8, a.ctypes.data, base + 16, base + 40, b.ctypes.data, base + 24, base + 32)
+    out = np.empty((3, n))
+    for i in range(n):
+        for r in range(3):
+            out[r, i] = b[3 * i + r]
+    return out
 
 
-def _solve(A, B):
-    """np.linalg.solve(A, B) for a nonsingular A (n x n) and B (n x m): its LAPACK gufunc (dgesv) called directly, the
-    same call and bits without its checks and error state (a third of a quintic's cost; the quintic's A has
-    determinant 2 T^9 > 0). A singular A gives NaN here instead of LinAlgError."""
-    return _umath_linalg.solve(A, B, signature="dd->d")
+def quintic(p0, v0, a0, p1, T: float) -> list:
+    """Coefficients (6 rows of n floats, lowest order first) of the quintic from (p0, v0, a0) to (p1, 0, 0) in T s
+    (``quintic_c345`` for the top three)."""
+    p0, v0, a0, p1 = (tuple(float(x) for x in y) for y in (p0, v0, a0, p1))
+    T = float(T)
+    c345 = quintic_c345(p0, v0, a0, p1, T, T ** 2, T ** 3, T ** 4, T ** 5)
+    return [list(p0), list(v0), [0.5 * x for x in a0], *c345.tolist()]
+
+
+@njit
+def quintic_eval_axis(c0, c1, c2, c3, c4, c5, t0, t1, t2, t3, t4, t5):
+    """One axis of ``quintic_eval``: position, velocity, acceleration of sum_k c_k t^k at t, t0 .. t5 the powers
+    of t (Python's ``t ** k``, as for ``quintic_c345``).
+
+    Each sum from k = 0 up, ((0 + term_0) + term_1) + ...: the operations of the sums over numpy rows, in the
+    same order."""
+    p = 0.0 + c0 * t0 + c1 * t1 + c2 * t2 + c3 * t3 + c4 * t4 + c5 * t5
+    v = 0.0 + 1.0 * c1 * t0 + 2.0 * c2 * t1 + 3.0 * c3 * t2 + 4.0 * c4 * t3 + 5.0 * c5 * t4
+    a = 0.0 + 2.0 * c2 * t0 + 6.0 * c3 * t1 + 12.0 * c4 * t2 + 20.0 * c5 * t3
+    return p, v, a
 
 
 def quintic_eval(c, t: float) -> tuple[list, list, list]:
-    """Position, velocity, acceleration (lists of n floats) of quintic coefficients ``c`` (6 rows of n) at time t.
-
-    Per axis sum_k c_k t^k and its derivatives, summed from k = 0 up (k = 1, 2 for the derivatives) on Python
-    floats: the operations of the same sums over numpy rows, in the same order.
-    """
-    c0, c1, c2, c3, c4, c5 = c.tolist() if isinstance(c, np.ndarray) else c
-    t0, t1, t2, t3, t4, t5 = (t ** k for k in range(6))
-    # each sum as Python's sum() of the terms from 0 up: ((0 + term_0) + term_1) + ...
-    p = [0 + c0[i] * t0 + c1[i] * t1 + c2[i] * t2 + c3[i] * t3 + c4[i] * t4 + c5[i] * t5 for i in range(len(c0))]
-    v = [0 + 1 * c1[i] * t0 + 2 * c2[i] * t1 + 3 * c3[i] * t2 + 4 * c4[i] * t3 + 5 * c5[i] * t4 for i in range(len(c0))]
-    a = [0 + 2 * 1 * c2[i] * t0 + 3 * 2 * c3[i] * t1 + 4 * 3 * c4[i] * t2 + 5 * 4 * c5[i] * t3 for i in range(len(c0))]
+    """Position, velocity, acceleration (lists of n floats) of quintic coefficients ``c`` (6 rows of n) at time t
+    (``quintic_eval_axis`` per axis)."""
+    rows = c.tolist() if isinstance(c, np.ndarray) else c
+    t = float(t)
+    powers = (t ** 0, t ** 1, t ** 2, t ** 3, t ** 4, t ** 5)
+    p, v, a = [], [], []
+    for col in zip(*rows):
+        x, dx, ddx = quintic_eval_axis(*(float(y) for y in col), *powers)
+        p.append(x)
+        v.append(dx)
+        a.append(ddx)
     return p, v, a
 
 
@@ -128,6 +180,36 @@ def predict(c, v, lo, hi, omega: float, T: float, n: int = 20):
         v = v + h * w2 * (c - np.clip(c, lo, hi))
         c = c + h * v
     return c, v
+
+
+@njit
+def predict_dcm_kernel(x0, x1, s0, s1, lo0, lo1, hi0, hi1, t, tau, n, b0, b1, g, omega, t_ref):
+    """The DCM (x, y) tau s from t under the DCM tracking law, its ZMP clipped to [lo, hi] per axis (Euler, n steps).
+
+    Each step k: xi_ref = s + b_start e^{omega ((t + k h) - t_ref)} (``Stepper.xi_ref``), the law's ZMP
+    z = s + g (xi - xi_ref) (``Stepper.zmp_law``, g = 1 + k / omega) clipped as np.clip does (max with lo, then
+    min with hi; a NaN stays NaN), then xi + h omega (xi - z). Numpy's element-wise operations on the 2-vectors in
+    the same order, and C's exp (numpy's exp loop, repro/__init__.py), so the same bits as the array law
+    (tests/test_stepping.py).
+    """
+    if tau <= 0:
+        return x0, x1
+    h = tau / n
+    ho = h * omega
+    for k in range(n):
+        ek = math.exp(omega * ((t + k * h) - t_ref))
+        z0 = s0 + g * (x0 - (s0 + b0 * ek))
+        z1 = s1 + g * (x1 - (s1 + b1 * ek))
+        if z0 < lo0:
+            z0 = lo0
+        if z0 > hi0:
+            z0 = hi0
+        if z1 < lo1:
+            z1 = lo1
+        if z1 > hi1:
+            z1 = hi1
+        x0, x1 = x0 + ho * (x0 - z0), x1 + ho * (x1 - z1)
+    return x0, x1
 
 
 @dataclass
@@ -208,7 +290,6 @@ class Stepper:
         self.com = np.full(3, np.nan)  # m, the CoM of this tick (``update``)
         self.transforms: dict = {}  # per side, the sole body's world transform (4 x 4) of this tick
         self._hull = self._scratch = None  # clip_to_sole's buffers
-        self._steps: dict = {}  # _predict_dcm's step indices 0 .. n-1, per n
         self._world: dict = {}  # per side, this tick's sole centre and corners (5 x 3, world, m)
         self.rows: dict = {}  # per side, the same as lists of [x, y, z]
 
@@ -390,29 +471,12 @@ class Stepper:
                                           *lo, *hi, t, tau, n))
 
     def _predict_dcm(self, x0, x1, s0, s1, lo0, lo1, hi0, hi1, t, tau, n: int = 20) -> tuple[float, float]:
-        """``predict_dcm`` on floats: (x, y) of the DCM from (x0, x1), the stance centre (s0, s1), the clip box."""
-        if tau <= 0:
-            return x0, x1
-        h = tau / n
+        """``predict_dcm`` on floats: (x, y) of the DCM from (x0, x1), the stance centre (s0, s1), the clip box
+        (``predict_dcm_kernel`` with this step's b_start and t_ref)."""
         b0, b1 = np.asarray(self.plan.b_start, dtype=float).tolist()
-        g, ho = self.zmp_gain(), h * self.omega
-        steps = self._steps.get(n)
-        if steps is None:
-            steps = self._steps[n] = np.arange(n)
-        e = self.ref_growth(t + steps * h)  # t + k h as Python's k * h, then the same exps
-        ref, zmp = self._ref, self._zmp
-        for ek in e.tolist():
-            z0, z1 = zmp(x0, ref(s0, b0, ek), s0, g), zmp(x1, ref(s1, b1, ek), s1, g)  # zmp_law of xi_ref
-            if z0 < lo0:  # np.clip: max(lo), then min(hi); a NaN stays NaN
-                z0 = lo0
-            if z0 > hi0:
-                z0 = hi0
-            if z1 < lo1:
-                z1 = lo1
-            if z1 > hi1:
-                z1 = hi1
-            x0, x1 = x0 + ho * (x0 - z0), x1 + ho * (x1 - z1)
-        return x0, x1
+        return predict_dcm_kernel(float(x0), float(x1), float(s0), float(s1), float(lo0), float(lo1), float(hi0),
+                                  float(hi1), float(t), float(tau), int(n), b0, b1, self.zmp_gain(), self.omega,
+                                  float(self.plan.t_ref))
 
     def place_dcm(self, xi, stance_xy, lo, hi, t: float, tau: float, speed_ref):
         """Landing point (2,), the DCM offset at touchdown from the stance centre, and the next step's start offset (balance: dcm).
