@@ -82,7 +82,7 @@ MUTANTS: list[Mutant] = [
     _kernel("eq. 24 (torso attitude)", "eq24", "attitude.py", "tau[t] += J_hat[0, t] * M[0]", "tau[t] -= J_hat[0, t] * M[0]"),
     _kernel("pelvis hold (departure)", "pelvis", "attitude.py", "tau[i] = tau[i] - w * (J[0, i] * M[0]",
             "tau[i] = tau[i] + w * (J[0, i] * M[0]"),
-    # the stepping layer (issue 20, a departure) lives in Python only and serves both loops
+    # the stepping layer (issue 20, a departure) serves both loops (its tick in Python, its arithmetic kernels compiled)
     Mutant("stepping: lateral DCM deviation kept (departure)", "python", "repro/control/stepping.py",
            "+ (1 - cfg.lateral_gain) * dev", "- (1 - cfg.lateral_gain) * dev", "stepping_lateral", "tests/test_stepping.py"),
     Mutant("stepping: learnt bias, update (departure)", "python", "repro/control/stepping.py",
