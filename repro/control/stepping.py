@@ -46,7 +46,7 @@ import llvmlite.binding
 import numpy as np
 from numba import types
 
-from repro.control.support import hull_into, project, shrink_into
+from repro.control.support import HullBuffers, project, shrink_into
 from repro.jit import njit
 
 G = 9.81  # m/s^2
@@ -75,7 +75,7 @@ _dgesv = types.ExternalFunction("scipy_dgesv_64_", types.void(types.intp, types.
 def quintic_c345(p0, v0, a0, p1, T, T2, T3, T4, T5):
     """The quintic's coefficients of t^3, t^4, t^5 (3 x n) from (p0, v0, a0) to (p1, 0, 0) in T s (tuples of n);
     T2 .. T5 the powers of T (Python's ``T ** k``, C's pow: compiled, pow(T, 2.0) would become T T, which differs
-    from glibc's pow in a last bit for about 1 T in 1,000).
+    from glibc's pow in a last bit for 15 of 20,000 random T).
 
     The end conditions (position, velocity, acceleration at T equal p1, 0, 0) are a 3 x 3 system
     A c = rhs, solved by LAPACK's dgesv: the routine, the library and the column-major copies of A and rhs
@@ -183,11 +183,23 @@ def predict(c, v, lo, hi, omega: float, T: float, n: int = 20):
 
 
 @njit
+def xi_ref_axis(p, b, e):
+    """One axis of the step's reference DCM, xi_ref = p + b_start e (``Stepper.xi_ref``; e = e^{omega (t - t_ref)})."""
+    return p + b * e
+
+
+@njit
+def law_zmp_axis(x, r, p, g):
+    """One axis of the DCM tracking law's ZMP before clipping, p + g (xi - xi_ref) (``Stepper.zmp_law``)."""
+    return p + g * (x - r)
+
+
+@njit
 def predict_dcm_kernel(x0, x1, s0, s1, lo0, lo1, hi0, hi1, t, tau, n, b0, b1, g, omega, t_ref):
     """The DCM (x, y) tau s from t under the DCM tracking law, its ZMP clipped to [lo, hi] per axis (Euler, n steps).
 
-    Each step k: xi_ref = s + b_start e^{omega ((t + k h) - t_ref)} (``Stepper.xi_ref``), the law's ZMP
-    z = s + g (xi - xi_ref) (``Stepper.zmp_law``, g = 1 + k / omega) clipped as np.clip does (max with lo, then
+    Each step k: xi_ref = s + b_start e^{omega ((t + k h) - t_ref)} (``xi_ref_axis``), the law's ZMP
+    z = s + g (xi - xi_ref) (``law_zmp_axis``, g = 1 + k / omega) clipped as np.clip does (max with lo, then
     min with hi; a NaN stays NaN), then xi + h omega (xi - z). Numpy's element-wise operations on the 2-vectors in
     the same order, and C's exp (numpy's exp loop, repro/__init__.py), so the same bits as the array law
     (tests/test_stepping.py).
@@ -198,8 +210,7 @@ def predict_dcm_kernel(x0, x1, s0, s1, lo0, lo1, hi0, hi1, t, tau, n, b0, b1, g,
     ho = h * omega
     for k in range(n):
         ek = math.exp(omega * ((t + k * h) - t_ref))
-        z0 = s0 + g * (x0 - (s0 + b0 * ek))
-        z1 = s1 + g * (x1 - (s1 + b1 * ek))
+        z0, z1 = law_zmp_axis(x0, xi_ref_axis(s0, b0, ek), s0, g), law_zmp_axis(x1, xi_ref_axis(s1, b1, ek), s1, g)
         if z0 < lo0:
             z0 = lo0
         if z0 > hi0:
@@ -289,7 +300,7 @@ class Stepper:
         self._points: dict = {}  # per side, the sole's centre and corners (5 x 3, body frame), stacked once
         self.com = np.full(3, np.nan)  # m, the CoM of this tick (``update``)
         self.transforms: dict = {}  # per side, the sole body's world transform (4 x 4) of this tick
-        self._hull = self._scratch = None  # clip_to_sole's buffers
+        self._hulls = HullBuffers()  # clip_to_sole's
         self._world: dict = {}  # per side, this tick's sole centre and corners (5 x 3, world, m)
         self.rows: dict = {}  # per side, the same as lists of [x, y, z]
 
@@ -431,15 +442,8 @@ class Stepper:
         g = np.exp(self.omega * (t - self.plan.t_ref))
         return float(g) if np.ndim(g) == 0 else g
 
-    @staticmethod
-    def _ref(p: float, b: float, e: float) -> float:
-        """One axis of xi_ref = p + b_start e (``xi_ref``), on floats."""
-        return p + b * e
-
-    @staticmethod
-    def _zmp(x: float, r: float, p: float, g: float) -> float:
-        """One axis of the tracking law's ZMP p + g (xi - xi_ref) (``zmp_law``), on floats."""
-        return p + g * (x - r)
+    _ref = staticmethod(xi_ref_axis)
+    _zmp = staticmethod(law_zmp_axis)
 
     def xi_ref(self, stance_xy, t: float):
         """The step's reference DCM (m, 2) at t: xi_ref = p + b_start e^{omega (t - t_ref)}, the LIPM with its ZMP at the sole centre p
@@ -547,12 +551,8 @@ class Stepper:
         ``convex_hull``, ``shrink_polygon`` and ``project_to_polygon``'s kernels called on buffers kept for the run
         (the same kernels on the same values: the same bits).
         """
-        pts = np.ascontiguousarray(np.asarray(corners, dtype=float)[:, :2])
-        n = len(pts)
-        if self._hull is None or len(self._scratch) != n:
-            self._hull, self._scratch = np.zeros((2 * n, 2)), np.zeros((n, 2))
-        hull = self._hull
-        k = hull_into(pts, n, self._scratch, hull)
+        k = self._hulls.hull_of(corners)
+        hull = self._hulls.hull
         if self.cfg.zmp_inset > 0:
             shrink_into(hull, k, float(self.cfg.zmp_inset))
         return np.array(project(float(z[0]), float(z[1]), hull, k))

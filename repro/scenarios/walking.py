@@ -33,7 +33,7 @@ from typing import Literal
 import numpy as np
 
 from repro.control.controller import References
-from repro.control.support import hull_into, project
+from repro.control.support import HullBuffers, project
 from repro.control.stepping import Stepper
 from repro.control.swc import SupportExchange, heading_of, limit_step_width, mirror_target
 from repro.control.swing import FloatingTarget
@@ -98,7 +98,7 @@ class Walking(Scenario):
             self._points[side] = (local, local - foot.centre_local)
         self._centres: dict = {}  # sole centres (world, m) of this tick, per side
         self._transforms: dict = {}  # the sole bodies' world transforms (4 x 4) of this tick, per side
-        self._hull = self._hull_scratch = None  # _stance_zmp's buffers
+        self._hulls = HullBuffers()  # _stance_zmp's
 
     def _transform(self, side: str) -> np.ndarray:
         """The world transform of ``side``'s sole body at this tick's state, read from DART once per tick."""
@@ -125,14 +125,10 @@ class Walking(Scenario):
         if self.params.mirror == "sole":
             return self._centre(self.exchange.stance)[:2]
         foot = self.robot.feet[self.exchange.stance]
-        pts = self.robot.points_world(foot.body, foot.corners_local, self._transform(self.exchange.stance))
         # convex_hull and project_to_polygon's kernels on buffers kept for the run (the same calls, the same bits)
-        n = len(pts)
-        if self._hull is None or len(self._hull_scratch) != n:
-            self._hull, self._hull_scratch = np.zeros((2 * n, 2)), np.zeros((n, 2))
-        k = hull_into(np.ascontiguousarray(pts[:, :2]), n, self._hull_scratch, self._hull)
+        k = self._hulls.hull_of(self.robot.points_world(foot.body, foot.corners_local, self._transform(self.exchange.stance)))
         z = r_C if last_zmp is None else last_zmp  # after an exchange: onto the new sole
-        return list(project(float(z[0]), float(z[1]), self._hull, k))
+        return list(project(float(z[0]), float(z[1]), self._hulls.hull, k))
 
     def _target_of(self, swing: str, r_C, v_C, r_P):
         p = self.params
