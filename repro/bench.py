@@ -1,6 +1,6 @@
 """``repro bench``: how fast a run is, measured against DART's own step (issue 9).
 
-Four figures, each the median of ``repeats`` measurements made in this one process:
+Five figures, each the median of ``repeats`` measurements made in this one process:
 
 ``bare_step_us``
     one ``world.step()`` of the bench config's robot standing (its initial pose), its corner-spring
@@ -9,6 +9,12 @@ Four figures, each the median of ``repeats`` measurements made in this one proce
     is the same for each config's own world (its model, its contact model: DART's constraint
     contact for squat_full_body, whose step solves the contacts), beside that config's
     ``closed_loop_step_us`` and their ratio ``ratio_closed_to_bare``.
+``bare_contact_step_us``
+    the same standing step of the same world with its own contact model (issue 21's denominator,
+    "the bare DART step of the same world, with its own contact model"): for the corner springs,
+    which are computed outside DART, q and dq read, the compiled contact step (kinematics, springs,
+    J^T [M; F], energy book), ``setForces`` and ``world.step()``; for DART's constraint contact,
+    whose solve is inside its step, ``bare_step_us``. Beside it ``ratio_closed_to_bare_contact``.
 ``closed_loop_step_us``
     controller + contact + step per physics step, as ``repro run`` does them: from the
     ``timing_s`` of a real run of the bench config (controller time spread over the physics
@@ -85,6 +91,55 @@ def bare_step_us(config: Path = BENCH_CONFIG, steps: int = 1000, repeats: int = 
             sim.contact.apply(sim.contact.evaluate())  # as in a run, DART's kinematics is up to date
             skel.setForces(zero)
             t0 = clock()
+            world.step()
+            total += clock() - t0
+        out.append(total / steps * 1e6)
+    return out
+
+
+def bare_contact_step_us(config: Path = BENCH_CONFIG, steps: int = 1000, repeats: int = 5) -> list[float]:
+    """Per repeat, the mean time (us) of one physics step of ``config``'s world with its own contact model and
+    zero joint torques, as the compiled loop makes a plain (not control, not log) step: q and dq read from DART,
+    the compiled step (``repro.fast.loop.step``: the kinematics, the corner springs and their generalized forces
+    J^T [M; F], the energy book), ``setForces`` and ``world.step()``.
+
+    The robot stands in its initial pose, as in ``bare_step_us``; the state (DART's and the springs' anchors) is
+    restored before each step, untimed. Under DART's constraint contact the contact model is inside
+    ``world.step()``: that is ``bare_step_us`` (``run_bench`` uses its measurement for both).
+    """
+    cfg = load_config(config)
+    if cfg.sim.contact.model == "dart":
+        return bare_step_us(config, steps, repeats)
+    from repro.fast.loop import buffers, step
+    from repro.model.pose import stand
+    from repro.model.robot import load_robot
+    from repro.sim.world import Simulation
+
+    robot = load_robot(cfg.model)
+    sim = Simulation(robot, cfg.sim)
+    c = cfg.sim.contact
+    stand(robot, cfg.initial.knee, sink=robot.mass * 9.81 / (8 * c.stiffness), feet_y=cfg.initial.feet_y,
+          feet_x=tuple(cfg.initial.feet_x))
+    skel, world = robot.skel, sim.world
+    bufs = buffers(cfg, robot, sim)
+    bufs.fb.limit[:] = np.inf
+    blocks, active, gen, no_push = bufs.blocks, bufs.active, bufs.fb.gen, np.zeros(3)
+    q0, dq0 = np.asarray(skel.getPositions()).copy(), np.asarray(skel.getVelocities()).copy()
+    step(*blocks, q0.copy(), dq0.copy(), active, False, True, no_push)  # the contact state of the pose, as a run's first
+    data0, active0 = bufs.fb.data.copy(), active.copy()
+    clock = time.perf_counter
+    out = []
+    for _ in range(repeats):
+        total = 0.0
+        for _ in range(steps):
+            skel.setPositions(q0)
+            skel.setVelocities(dq0)
+            bufs.fb.data[:] = data0
+            active[:] = active0
+            t0 = clock()
+            q, dq = np.asarray(skel.getPositions()), np.asarray(skel.getVelocities())
+            step(*blocks, q, dq, active, False, False, no_push)
+            skel.setForces(gen)
             world.step()
             total += clock() - t0
         out.append(total / steps * 1e6)
@@ -264,6 +319,7 @@ def run_bench(steps: int = 1000, repeats: int = 3, duration: float = 2.0, only: 
     load0 = os.getloadavg()[0] if hasattr(os, "getloadavg") else None
     tail = empty_interval_us(tail_samples)
     bare = bare_step_us(config, steps, repeats)
+    bare_c = bare if load_config(config).sim.contact.model == "dart" else bare_contact_step_us(config, steps, repeats)
     warm = {path.stem: warm_up_s(path) for path in dict.fromkeys([Path(config), *paths])}
     loop = [timed_run(config, duration) for _ in range(repeats)]
     bench = _median_of(loop)
@@ -271,10 +327,14 @@ def run_bench(steps: int = 1000, repeats: int = 3, duration: float = 2.0, only: 
     for path in paths:
         runs = loop if path.resolve() == Path(config).resolve() else [timed_run(path, duration) for _ in range(repeats)]
         own = bare if path.resolve() == Path(config).resolve() else bare_step_us(path, steps, repeats)
+        own_c = (bare_c if path.resolve() == Path(config).resolve() else own
+                 if load_config(path).sim.contact.model == "dart" else bare_contact_step_us(path, steps, repeats))
         r = _median_of(runs)
         per_config[path.stem] = r | {"warm_up_s": warm[path.stem], "bare_step_us": statistics.median(own),
-                                     "ratio_closed_to_bare": r["closed_loop_step_us"] / statistics.median(own)}
-    b = statistics.median(bare)
+                                     "ratio_closed_to_bare": r["closed_loop_step_us"] / statistics.median(own),
+                                     "bare_contact_step_us": statistics.median(own_c),
+                                     "ratio_closed_to_bare_contact": r["closed_loop_step_us"] / statistics.median(own_c)}
+    b, b_c = statistics.median(bare), statistics.median(bare_c)
     qp = qp_step_us(qp_runs, duration=qp_duration) if qp_runs > 0 else None
     return {
         "qp_step_us": qp,
@@ -284,13 +344,15 @@ def run_bench(steps: int = 1000, repeats: int = 3, duration: float = 2.0, only: 
         "realtime_factor": {name: r["realtime_factor"] for name, r in per_config.items()},
         "realtime_factor_cpu": {name: r["realtime_factor_cpu"] for name, r in per_config.items()},
         "ratio_closed_to_bare": bench["closed_loop_step_us"] / b,
+        "bare_contact_step_us": b_c,
+        "ratio_closed_to_bare_contact": bench["closed_loop_step_us"] / b_c,
         "contact_step_us": bench["contact_step_us"],
         "physics_step_us": bench["physics_step_us"],
         "bench_loop": bench["loop"],  # the loop the bench config ran in (it may not be among ``only``)
         "bench_config": str(Path(config).resolve().relative_to(REPO_ROOT)) if Path(config).resolve().is_relative_to(REPO_ROOT) else str(config),
         "settings": {"steps": steps, "repeats": repeats, "duration_s": duration,
                      "physics_step_s": bench["physics_step"], "control_period_s": bench["control_period"]},
-        "samples": {"bare_step_us": bare, "closed_loop_step_us": [r["closed_loop_step_us"] for r in loop]},
+        "samples": {"bare_step_us": bare, "bare_contact_step_us": bare_c, "closed_loop_step_us": [r["closed_loop_step_us"] for r in loop]},
         "configs": per_config,
         "machine": {"cpus": os.cpu_count(), "python": platform.python_version(), "load_avg_1min_before": load0,
                     "kernels": repro.kernels(),
@@ -307,8 +369,10 @@ def format_table(result: dict) -> str:
         f"repro bench: {result['bench_config']} ({'compiled' if compiled else 'Python'} loop), physics step {s['physics_step_s'] * 1e3:g} ms, control period "
         f"{s['control_period_s'] * 1e3:g} ms; median of {s['repeats']}",
         f"  {'bare_step_us':22s} {result['bare_step_us']:9.1f}   world.step() alone, standing, forces applied",
+        f"  {'bare_contact_step_us':22s} {result['bare_contact_step_us']:9.1f}   the same with its own contact model "
+        "(q, dq, the compiled contact step, setForces, world.step())",
         f"  {'closed_loop_step_us':22s} {result['closed_loop_step_us']:9.1f}   controller (amortised) + contact + step "
-        f"= {result['ratio_closed_to_bare']:.1f} x bare",
+        f"= {result['ratio_closed_to_bare']:.1f} x bare, {result['ratio_closed_to_bare_contact']:.1f} x bare with contact",
         f"  {'  contact_step_us':22s} {result['contact_step_us']:9.1f}   "
         + ("compiled: kinematics, corner springs, energy book" if compiled else "corner springs: evaluate + apply"),
         f"  {'  physics_step_us':22s} {result['physics_step_us']:9.1f}   push, torques, world.step()",
@@ -319,7 +383,8 @@ def format_table(result: dict) -> str:
     for name, r in result["configs"].items():
         lines.append(f"  {name:22s} {r['realtime_factor']:9.2f}   ({r['realtime_factor_cpu']:.2f} per CPU s) {r['status']}, {r['loop']} loop, control {r['controller_tick_us']:.0f} us/tick, "
                      f"contact {r['contact_step_us']:.0f} + physics {r['physics_step_us']:.0f} + other {r['other_step_us']:.0f} us/step; "
-                     f"closed loop {r['closed_loop_step_us']:.0f} us = {r['ratio_closed_to_bare']:.1f} x its bare step {r['bare_step_us']:.0f} us")
+                     f"closed loop {r['closed_loop_step_us']:.0f} us = {r['ratio_closed_to_bare']:.1f} x its bare step {r['bare_step_us']:.0f} us, "
+                     f"{r['ratio_closed_to_bare_contact']:.1f} x with its contact model {r['bare_contact_step_us']:.0f} us")
     qp = result.get("qp_step_us")
     if qp:
         lines.append(f"QP step per control tick, wall (us), controller.distribution=qp; the minimum over "

@@ -27,6 +27,9 @@ def test_bench_cli_writes_json_with_the_keys(tmp_path):
     assert data["bare_step_us"] > 0 and data["controller_tick_us"] > 0 and data["realtime_factor"]["squat"] > 0
     # the closed loop does the bare step and more (contact, controller) every physics step
     assert data["closed_loop_step_us"] > data["bare_step_us"]
+    # a step with the world's own contact model (the corner springs, computed outside DART) is DART's step and more
+    assert data["bare_contact_step_us"] > data["bare_step_us"]
+    assert data["ratio_closed_to_bare_contact"] == pytest.approx(data["closed_loop_step_us"] / data["bare_contact_step_us"])
     assert data["configs"]["squat"]["t_end"] == pytest.approx(0.05)
     for key in ("bare_step_us", "closed_loop_step_us", "controller_tick_us"):
         assert key in res.output
@@ -75,6 +78,11 @@ def test_each_config_is_timed_against_the_bare_step_of_its_own_world():
     assert full["bare_step_us"] > 3 * squat["bare_step_us"]
     for r in (squat, full):
         assert r["ratio_closed_to_bare"] == pytest.approx(r["closed_loop_step_us"] / r["bare_step_us"])
+        assert r["ratio_closed_to_bare_contact"] == pytest.approx(r["closed_loop_step_us"] / r["bare_contact_step_us"])
+    # DART's constraint contact is solved inside its step: that world's step with its contact model is the bare step;
+    # the corner springs are computed outside DART's step, which their world's contact step adds
+    assert full["bare_contact_step_us"] == full["bare_step_us"]
+    assert squat["bare_contact_step_us"] > squat["bare_step_us"]
 
 
 def test_bench_header_names_the_bench_configs_loop_when_it_is_not_among_only(tmp_path):

@@ -376,15 +376,20 @@ def _dart_contact(state, F, P, active) -> None:
     F[:], P[:], active[:] = state.forces, state.points, state.active
 
 
-def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
-    """``repro.run.python_loop`` with the compiled kinematics, contact, energy book and controller (``step``).
+class Buffers:
+    """The arrays one compiled run works on (``blocks`` is the argument tuple of ``step``), set up by ``buffers``."""
 
-    ``perturbation`` (repro.sim.perturb): a delay or a torque clamp runs the control tick through
-    ``shaped_torques``; every tick's applied torque goes to its peaks.
-    """
-    from repro.traces import trace_columns
+    def __init__(self, ctrl, fb, ib, dims, refs, fl, active, torso, ncf):
+        self.ctrl, self.fb, self.ib, self.dims, self.refs, self.fl, self.active = ctrl, fb, ib, dims, refs, fl, active
+        self.torso, self.ncf = torso, ncf
+        self.blocks = fb.data, ib.data, fb.offsets, ib.offsets, dims, refs, ctrl.fixed[1], fl
 
-    skel, world = robot.skel, sim.world
+
+def buffers(cfg, robot, sim) -> Buffers:
+    """The float and int blocks of a compiled run of ``cfg`` on ``robot`` in ``sim``: the tree, the contact's
+    constants, the controller's fixed parameters, every buffer ``step`` reads and writes (zero torques, no
+    contact yet, no clamp: ``compiled_loop`` sets ``limit``)."""
+    skel = robot.skel
     tree = tree_from_skeleton(skel)
     ctrl = Controller(robot, cfg.controller)
     corners_, par, damping_c, torso = ctrl.fixed
@@ -424,10 +429,26 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
     ib.torso[:], ib.hat[:] = torso, skel.getBodyNode("hat").getIndexInSkeleton()
     dims = np.array([nb, nd, n, nf, ncf], dtype=np.int64)
     active = np.zeros(nc, dtype=np.bool_)
+    refs, fl = np.zeros(1, dtype=REFS), np.zeros(MAX_FLOATING, dtype=FLOATING)
+    return Buffers(ctrl, fb, ib, dims, refs, fl, active, torso, ncf)
+
+
+def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
+    """``repro.run.python_loop`` with the compiled kinematics, contact, energy book and controller (``step``).
+
+    ``perturbation`` (repro.sim.perturb): a delay or a torque clamp runs the control tick through
+    ``shaped_torques``; every tick's applied torque goes to its peaks.
+    """
+    from repro.traces import trace_columns
+
+    skel, world = robot.skel, sim.world
+    bufs = buffers(cfg, robot, sim)
+    ctrl, fb, ib, dims, active, ncf = bufs.ctrl, bufs.fb, bufs.ib, bufs.dims, bufs.active, bufs.ncf
+    n, dart = robot.n_joints, cfg.sim.contact.model == "dart"
     columns = trace_columns(robot.joint_names, list(QP_COLUMNS) + COMMAND_COLUMNS + energy.COLUMNS + list(scenario.extra_columns))
     fall = [(skel.getBodyNode(name).getIndexInSkeleton(), name) for name in FALL_BODIES if skel.getBodyNode(name) is not None]
     fall_idx = np.array([b for b, _ in fall], dtype=np.int64)
-    refs_buf, fl = np.zeros(1, dtype=REFS), np.zeros(MAX_FLOATING, dtype=FLOATING)
+    refs_buf, fl = bufs.refs, bufs.fl
     flo, row, book, gen = fb.flo, fb.row, fb.book, fb.gen
     support = ()
     packed_empty = False
@@ -440,7 +461,7 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
     fb.limit[:] = perturbation.limit if clamp_only else np.inf
     shaped = perturbation is not None and perturbation.shapes_torques and not clamp_only
 
-    blocks = fb.data, ib.data, fb.offsets, ib.offsets, dims, refs_buf, par, fl
+    blocks = bufs.blocks
     q, dq = np.asarray(skel.getPositions()), np.asarray(skel.getVelocities())
     step(*blocks, q, dq, active, False, True, no_push)  # the contact state before the first step (the
     # reference loop's first evaluate), and the CoM (a log step's kinematics) for e0

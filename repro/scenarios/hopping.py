@@ -94,7 +94,8 @@ class Hopping(Scenario):
         self.E = 0.5 * r.mass * vz * vz + 0.5 * self.K * dz * dz
         if t < p.start_time:
             return References(com=self.com0.copy(), com_velocity=np.zeros(3))
-        s = float(np.clip((self.E - self.E_star) / (p.energy_band * self.E_star), -1.0, 1.0)) if p.energy_rule else 1.0
+        # np.clip's min(max(x, -1), 1) on Python floats (the same value; a NaN energy stays NaN)
+        s = min(max((self.E - self.E_star) / (p.energy_band * self.E_star), -1.0), 1.0) if p.energy_rule else 1.0
         push = r.mass * G - self.K * dz - self.kd * s * vz  # the vertical ground force eq. 23 asks (N)
         touching = tuple(side for side in SIDES if sensed and sensed[side])
         if not self.flight and vz > 0.0 and push <= p.takeoff_force:
@@ -109,9 +110,10 @@ class Hopping(Scenario):
             torso = nan3 if p.flight_torso == "joints" else np.zeros(3)  # NaN: eq. 24 off
             return References(com=nan3, com_velocity=nan3.copy(), torso_rpy=torso, torso_rate=np.zeros(3),
                               support=(), joint_torque=tau_a)
-        centre = np.mean([self._centre(side) for side in SIDES], axis=0)
-        return References(com=np.array([centre[0], centre[1], self.z0]), com_velocity=np.array([0.0, 0.0, (1.0 - s) * vz]),
-                          support=touching)
+        # the soles' mean centre: np.mean's (a + b) / 2 per axis on Python floats, the same bits
+        (ax, ay, _), (bx, by, _) = (self._centre(side).tolist() for side in SIDES)
+        return References(com=np.array([(ax + bx) / 2, (ay + by) / 2, self.z0]),
+                          com_velocity=np.array([0.0, 0.0, (1.0 - s) * vz]), support=touching)
 
     def extra_values(self) -> list[float]:
         return [1.0 if self.flight else 0.0, float(self.hops), self.E, self.E_star]
