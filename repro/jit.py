@@ -36,6 +36,7 @@ import numpy as np
 from numba.core import caching
 from numba.core import types
 from numba.core.registry import CPUDispatcher
+from numba.extending import intrinsic
 
 PACKAGE = Path(__file__).resolve().parent
 _COMPILED = re.compile(rb"^\s*(import|from)\s+(numba|repro\.jit)\b", re.MULTILINE)  # a file that may hold kernels
@@ -152,3 +153,20 @@ def njit(fn=None, **options):
         return dispatcher
 
     return wrap if fn is None else wrap(fn)
+
+
+@intrinsic
+def fma(typingctx, a, b, c):
+    """a b + c with one rounding (LLVM's ``llvm.fma.f64``: the CPU's fused multiply-add, or libm's exact one),
+    for compiled code that must give the bits of a BLAS kernel that sums its products so
+    (``repro.control.rotations.body_points_into``)."""
+    from llvmlite import ir
+
+    sig = types.float64(types.float64, types.float64, types.float64)
+
+    def codegen(context, builder, signature, args):
+        d = ir.DoubleType()
+        fn = builder.module.declare_intrinsic("llvm.fma", [d], ir.FunctionType(d, [d, d, d]))
+        return builder.call(fn, [context.cast(builder, v, t, types.float64) for v, t in zip(args, signature.args)])
+
+    return sig, codegen

@@ -65,11 +65,12 @@ MUTANTS: list[Mutant] = [
             "return kp * wrap_angle(yaw - yaw_des)"),
     _kernel("eq. 20 (swing yaw compensation)", "eq20", "yaw.py", "s += (r_F[j, 0] - zmp[0])", "s -= (r_F[j, 0] - zmp[0])"),
     _kernel("eq. 21 (yaw couple B^# tau_z)", "eq21", "yaw.py", "add_yaw_forces(-tau_z, points", "add_yaw_forces(tau_z, points"),
-    # eq. 22 lives in Python only (repro/scenarios/walking.py and repro/control/swc.py serve both loops)
+    # eq. 22 is the scenario's (repro/control/swc.py's kernels, called by repro/scenarios/walking.py's references in
+    # both loops; numba recompiles a changed file's own kernels, and no other module's kernel calls them)
     Mutant("eq. 22 (mirror, horizontal)", "python", "repro/control/swc.py",
-           "target = (2 * cx - px, 2 * cy - py,", "target = (px, py,", "eq22_swing_sole_lands"),
+           "return 2.0 * cx - px, 2.0 * cy - py,", "return px, py,", "eq22_swing_sole_lands"),
     Mutant("eq. 22 (clearance, height)", "python", "repro/control/swc.py",
-           "return height * max(0.0, 1.0 - d_xy / stride)", "return -height * max(0.0, 1.0 - d_xy / stride)",
+           "return height * _max(0.0, 1.0 - d_xy / stride)", "return -height * _max(0.0, 1.0 - d_xy / stride)",
            "eq22_swing_sole_clears"),
     # hopping's energy rule and flight hold live in Python only (repro/scenarios/hopping.py and
     # repro/control/posture.py serve both loops through References)

@@ -6,7 +6,11 @@ import pandas as pd
 import pytest
 
 from repro.config import load_config
+from repro.control import swc
+from repro.control.rotations import body_point, body_points_into
 from repro.control.swc import SupportExchange, clearance, heading_of, limit_step_width, mirror_target
+from repro.model.pose import stand
+from repro.model.robot import SIDES, load_robot
 from repro.run import run_config
 
 CONFIGS = Path(__file__).resolve().parent.parent / "configs"
@@ -47,6 +51,81 @@ def test_exchange_needs_a_lift_off_the_stride_and_the_minimum_time():
 def test_step_width_band():
     out = limit_step_width(np.array([0.1, -0.30, 0.0]), np.array([0.0, 0.05, 0.0]), -1.0, 0.08, 0.11)
     assert out[1] == pytest.approx(0.05 - 0.11)
+
+
+def _random_transform(rng):
+    q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = q, rng.normal(size=3)
+    return T
+
+
+def test_compiled_sole_points_are_numpys_products_bit_for_bit():
+    """The walking tick's sole points (``body_points_into``, ``body_point``) give the bits of numpy's product
+    ``P @ T[:3, :3].T + T[:3, 3]`` (``Robot.points_world``; OpenBLAS's dgemm, and dgemv for one row): on random
+    rotations for 2-16 rows, row- and column-major T, and for one row on DART's column-major T (written as
+    three fused products, as dgemm sums them, it differs from numpy's one-row product in about 1 of 6 cases)."""
+    rng = np.random.default_rng(7)
+    for n in range(2, 17):
+        for _ in range(300):
+            T = _random_transform(rng)
+            P, out = rng.normal(size=(n, 3)) * 0.1, np.zeros((n, 3))
+            for layout in (T, np.asfortranarray(T)):
+                body_points_into(layout, P, n, out)
+                assert np.array_equal(out, P @ layout[:3, :3].T + layout[:3, 3])
+    for _ in range(3000):
+        T, c = np.asfortranarray(_random_transform(rng)), rng.normal(size=3) * 0.1
+        assert np.array(body_point(T, c)).tolist() == (c[None] @ T[:3, :3].T + T[:3, 3])[0].tolist()
+    # DART's own transforms (column-major) of the soles of a posed robot, and Robot.points_world, which calls them
+    cfg = load_config(CONFIGS / "push_walking.yaml")
+    robot = load_robot(cfg.model)
+    stand(robot, 0.4, sink=0.001, feet_y=0.06, feet_x=(0.05, -0.05))
+    for side in SIDES:
+        foot = robot.feet[side]
+        T = robot.world_transform(foot.body)
+        assert T.flags.f_contiguous
+        for P in (foot.corners_local, foot.centre_local[None], np.vstack([foot.centre_local[None], foot.corners_local])):
+            assert np.array_equal(robot.points_world(foot.body, P), P @ T[:3, :3].T + T[:3, 3])
+
+
+def _tick_inputs(zmp, *, d_stride=0.15, contact=False, airborne=1.0, t=1.0):
+    """swc_tick on two level soles 0.1 m apart (left stance at x = 0, right swing at x = -0.2), the CoM at x = 0.05."""
+    corners = np.array([[[-0.1, -0.05, 0.0], [0.1, -0.05, 0.0], [0.1, 0.05, 0.0], [-0.1, 0.05, 0.0]]] * 2)
+    centres = np.zeros((2, 3))
+    Tl, Tr = np.asfortranarray(np.eye(4)), np.asfortranarray(np.eye(4))
+    Tl[:3, 3], Tr[:3, 3] = (0.0, 0.05, 0.0), (-0.2, -0.05, 0.0)
+    par = np.zeros(swc.N_PAR)
+    par[swc.P_STRIDE], par[swc.P_LANDING], par[swc.P_CLEARANCE], par[swc.P_COM_HEIGHT] = d_stride, 1.0, 0.05, 0.74
+    state = np.array([0.0, airborne, 0.0, 0.0])
+    bufs = np.zeros((4, 3)), np.zeros((4, 2)), np.zeros((4, 2)), np.zeros((8, 2))
+    out = np.zeros(swc.N_OUT)
+    swc.swc_tick(np.array([0.05, 0.0, 0.74]), np.array([0.5, 0.0, 0.0]), Tl, Tr, np.zeros(6), np.zeros(6), corners, centres,
+                 np.asarray(zmp, dtype=float), True, contact, t, par, state, *bufs, out)
+    return out, state
+
+
+def test_walking_tick_mirrors_the_truncated_zmp_and_exchanges_at_touchdown():
+    """swc_tick (the walking scenario's tick): eq. 22's target is 2 r_C - r_P with r_P the last ZMP projected onto
+    the stance sole; its clearance follows d_xy on the swing sole; the support changes at a touchdown past the
+    stride, and a sole still down after the exchange does not change it back."""
+    out, state = _tick_inputs([0.02, 0.01])  # inside the stance sole: r_P is the ZMP itself
+    assert out[swc.O_TARGET:swc.O_TARGET + 2].tolist() == pytest.approx([2 * 0.05 - 0.02, 2 * 0.0 - 0.01])
+    d = np.hypot(-0.2 - 0.02, -0.05 - 0.01)  # the swing sole's centre from r_P
+    assert out[swc.O_D] == pytest.approx(d) and out[swc.O_TARGET + 2] == 0.0  # past the stride: no clearance
+    assert out[swc.O_VEL:swc.O_VEL + 2].tolist() == pytest.approx([1.0, 0.0]) and state[swc.S_STANCE] == 0.0
+    out, _ = _tick_inputs([0.3, 0.01])  # beyond the toe (x = 0.1): projected onto the sole's edge
+    assert out[swc.O_TARGET] == pytest.approx(2 * 0.05 - 0.1)
+    out, _ = _tick_inputs([0.02, 0.01], d_stride=0.5)  # short of the stride: the clearance of eq. 22's third row
+    assert out[swc.O_TARGET + 2] == pytest.approx(0.05 * (1 - d / 0.5))
+    out, state = _tick_inputs([0.02, 0.01], contact=True)  # down, airborne since the exchange, past the stride
+    assert out[swc.O_EXCHANGED] == 1.0 and state.tolist() == [1.0, 0.0, 1.0, 1.0]  # right stance, one touchdown at 1 s
+    # r_P is now the CoM projected onto the new stance sole (the last ZMP was the old sole's): (-0.1, 0.0), its toe
+    # and inner edge
+    assert out[swc.O_TARGET:swc.O_TARGET + 2].tolist() == pytest.approx([2 * 0.05 + 0.1, 0.0])
+    out, state = _tick_inputs([0.02, 0.01], contact=True, airborne=0.0)  # never lifted off: no exchange
+    assert out[swc.O_EXCHANGED] == 0.0 and state[swc.S_STANCE] == 0.0
+    out, state = _tick_inputs([0.02, 0.01], contact=False, airborne=0.0)  # lift-off
+    assert state[swc.S_AIRBORNE] == 1.0 and out[swc.O_EXCHANGED] == 0.0
 
 
 def _mirror_target_arrays(r_C, v_C, r_P, stride, height, r_Q=None, v_Q=None, heading=None):

@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 
-from repro.jit import njit
+from repro.jit import fma, njit
 
 
 @njit
@@ -55,9 +55,28 @@ def rotation_vector_error(R, D):
 
 @njit
 def body_point(T, c):
-    """World position (m, a 3-tuple) R c + o of the point c (body frame, m) of the body at T (4 x 4)."""
+    """World position (m, a 3-tuple) R c + o of the point c (body frame, m) of the body at T (4 x 4).
+
+    The sums left to right: numpy's one-row ``c[None] @ T[:3, :3].T + T[:3, 3]`` on DART's column-major T (its
+    dgemv), the same bits (tests/test_swc.py)."""
     return (c[0] * T[0, 0] + c[1] * T[0, 1] + c[2] * T[0, 2] + T[0, 3], c[0] * T[1, 0] + c[1] * T[1, 1] + c[2] * T[1, 2]
             + T[1, 3], c[0] * T[2, 0] + c[1] * T[2, 1] + c[2] * T[2, 2] + T[2, 3])
+
+
+@njit
+def body_points_into(T, P, n, out):
+    """out[:n] = the world positions of the body points P[:n] (body frame, m) of the body at T (4 x 4), 2 <= n:
+    numpy's ``P @ T[:3, :3].T + T[:3, 3]`` (``Robot.points_world``), the same bits.
+
+    numpy hands a product of two or more rows to OpenBLAS's dgemm, whose kernels (Haswell's, under the pin of
+    repro/__init__.py) sum each entry's three products as fma(p_2, R_j2, fma(p_1, R_j1, p_0 R_j0)); the translation
+    is numpy's add after it. Measured equal on 20,000 random rotations for 2-16 rows, row- and column-major T
+    (tests/test_swc.py). One row goes to dgemv instead, whose sums on DART's column-major T are ``body_point``'s.
+    """
+    for i in range(n):
+        p0, p1, p2 = P[i, 0], P[i, 1], P[i, 2]
+        for j in range(3):
+            out[i, j] = fma(p2, T[j, 2], fma(p1, T[j, 1], p0 * T[j, 0])) + T[j, 3]
 
 
 @njit

@@ -21,7 +21,26 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
 
+from repro.control.rotations import body_point, body_point_velocity, body_points_into
+from repro.control.support import hull_into, project
+from repro.jit import njit
+
+
+@njit
+def _max(a, b):
+    """Python's max(a, b): a unless b > a (a NaN first stays, a NaN second is passed over)."""
+    return b if b > a else a
+
+
+@njit
+def _min(a, b):
+    """Python's min(a, b): a unless b < a."""
+    return b if b < a else a
+
+
+@njit
 def clearance(d_xy: float, stride: float, height: float) -> float:
     """zbar_Q (m): the linear ground clearance of eq. 22's third row, zero once d_xy >= ``stride``.
 
@@ -34,7 +53,27 @@ def clearance(d_xy: float, stride: float, height: float) -> float:
     ``stride`` here is where the clearance reaches zero: the switching stride as printed, or a
     fraction of it (``WalkingScenario.landing``) so that a lagging swing sole lands in time.
     """
-    return height * max(0.0, 1.0 - d_xy / stride)
+    return height * _max(0.0, 1.0 - d_xy / stride)
+
+
+@njit
+def mirror_kernel(cx, cy, vx, vy, px, py, stride, height, on_sole, qx, qy, wx, wy, on_heading, hx, hy):
+    """Eq. 22 on floats: the swing-sole centre target (x, y, z, m), its velocity (m/s) and d_xy (m), ``mirror_target``'s.
+
+    (cx, cy), (vx, vy) the CoM and its velocity, (px, py) r_P; ``on_sole``: d_xy on the actual swing-sole centre
+    (qx, qy) moving at (wx, wy), else on the target; ``on_heading``: only the component along (hx, hy) counts.
+    """
+    if on_sole:
+        rx, ry, ux, uy = qx - px, qy - py, wx, wy
+    else:
+        rx, ry, ux, uy = 2.0 * (cx - px), 2.0 * (cy - py), 2.0 * vx, 2.0 * vy
+    if on_heading:
+        s, u = rx * hx + ry * hy, ux * hx + uy * hy
+        rx, ry, ux, uy = hx * s, hy * s, hx * u, hy * u
+    d = math.sqrt(rx * rx + ry * ry)
+    dd = (rx * ux + ry * uy) / d if d > 1e-9 else 0.0
+    dz = -height / stride * dd if d < stride else 0.0
+    return 2.0 * cx - px, 2.0 * cy - py, clearance(d, stride, height), 2.0 * vx, 2.0 * vy, dz, d
 
 
 def mirror_target(r_C, v_C, r_P, stride: float, height: float, r_Q=None, v_Q=None, heading=None):
@@ -48,32 +87,34 @@ def mirror_target(r_C, v_C, r_P, stride: float, height: float, r_Q=None, v_Q=Non
     Fig. 5). The clearance follows d_xy.
 
     Inputs are any sequences of at least 2 (r_P, heading) or 3 entries; the target and its
-    velocity are returned as 3-tuples of floats. Python floats, not numpy 3-vectors: a control
-    tick's cost (docs/performance.md); the operations are numpy's elementwise ones and 2-term dot
-    products, in the same order, so the values are the same bits as the array formulation's.
+    velocity are returned as 3-tuples of floats (``mirror_kernel``, which the walking tick calls): the
+    operations are numpy's elementwise ones and 2-term dot products, in the same order, so the values
+    are the same bits as the array formulation's (tests/test_swc.py).
     """
-    cx, cy, vx, vy = float(r_C[0]), float(r_C[1]), float(v_C[0]), float(v_C[1])
-    px, py = float(r_P[0]), float(r_P[1])
-    if r_Q is None:
-        rx, ry, wx, wy = 2.0 * (cx - px), 2.0 * (cy - py), 2.0 * vx, 2.0 * vy
-    else:
-        rx, ry, wx, wy = float(r_Q[0]) - px, float(r_Q[1]) - py, float(v_Q[0]), float(v_Q[1])
-    if heading is not None:
-        hx, hy = float(heading[0]), float(heading[1])
-        s, u = rx * hx + ry * hy, wx * hx + wy * hy
-        rx, ry, wx, wy = hx * s, hy * s, hx * u, hy * u
-    d = math.sqrt(rx * rx + ry * ry)
-    target = (2 * cx - px, 2 * cy - py, clearance(d, stride, height))
-    dd = (rx * wx + ry * wy) / d if d > 1e-9 else 0.0
-    dz = -height / stride * dd if d < stride else 0.0
-    return target, (2 * vx, 2 * vy, dz), d
+    on_sole, on_heading = r_Q is not None, heading is not None
+    q = (float(r_Q[0]), float(r_Q[1]), float(v_Q[0]), float(v_Q[1])) if on_sole else (0.0, 0.0, 0.0, 0.0)
+    h = (float(heading[0]), float(heading[1])) if on_heading else (0.0, 0.0)
+    tx, ty, tz, ux, uy, uz, d = mirror_kernel(float(r_C[0]), float(r_C[1]), float(v_C[0]), float(v_C[1]), float(r_P[0]),
+                                              float(r_P[1]), float(stride), float(height), on_sole, *q, on_heading, *h)
+    return (tx, ty, tz), (ux, uy, uz), d
+
+
+@njit
+def heading_kernel(vx, vy, fx, fy, min_speed):
+    """Unit horizontal direction (x, y) of the CoM velocity (vx, vy), or (fx, fy) below ``min_speed`` (m/s)."""
+    n = math.sqrt(vx * vx + vy * vy)
+    return (vx / n, vy / n) if n > min_speed else (fx, fy)
 
 
 def heading_of(v_C, fallback=(1.0, 0.0), min_speed: float = 0.05) -> tuple[float, float]:
-    """Unit horizontal direction (x, y) of the CoM velocity (the walking heading), or ``fallback``."""
-    vx, vy = float(v_C[0]), float(v_C[1])
-    n = math.sqrt(vx * vx + vy * vy)
-    return (vx / n, vy / n) if n > min_speed else (float(fallback[0]), float(fallback[1]))
+    """Unit horizontal direction (x, y) of the CoM velocity (the walking heading), or ``fallback`` (``heading_kernel``)."""
+    return heading_kernel(float(v_C[0]), float(v_C[1]), float(fallback[0]), float(fallback[1]), float(min_speed))
+
+
+@njit
+def step_width_kernel(y, y_st, swing_side, w_min, w_max):
+    """The swing target's y (m) with its lateral offset from the stance sole's y_st kept in [w_min, w_max]."""
+    return y_st + swing_side * _min(_max(swing_side * (y - y_st), w_min), w_max)
 
 
 def limit_step_width(target, stance_centre, swing_side: float, w_min: float, w_max: float) -> tuple[float, float, float]:
@@ -83,11 +124,134 @@ def limit_step_width(target, stance_centre, swing_side: float, w_min: float, w_m
     step width neutral: lagging steps land a little wide, the spread accumulates and, since d_xy
     counts the lateral distance too, d_xy >= dbar from the lateral spread alone stops the gait
     (measured: feet 0.1 m apart drifted to 0.155 m in 2 s). ``swing_side`` is +1 when the swing
-    sole is to the left (+y) of the stance sole, -1 to the right.
+    sole is to the left (+y) of the stance sole, -1 to the right (``step_width_kernel``).
     """
-    y_st = float(stance_centre[1])
-    off = swing_side * (float(target[1]) - y_st)
-    return float(target[0]), y_st + swing_side * min(max(off, w_min), w_max), float(target[2])
+    y = step_width_kernel(float(target[1]), float(stance_centre[1]), float(swing_side), float(w_min), float(w_max))
+    return float(target[0]), y, float(target[2])
+
+
+@njit
+def exchange_rule(airborne, d_xy, stride, since, min_swing_time, swing_in_contact):
+    """The exchange of the support (eq. 22's switching, module docstring): (exchange now, airborne after).
+
+    ``airborne``: the swing sole has left the ground since the last exchange, ``since`` (s) ago; an exchange
+    is its touchdown once d_xy >= ``stride`` (m) and the step has lasted ``min_swing_time`` (s).
+    """
+    if not swing_in_contact:
+        return False, True
+    if airborne and d_xy >= stride and since >= min_swing_time:
+        return True, False
+    return False, airborne
+
+
+# ``swc_tick``'s parameters (``par``, floats) and state (``state``): the ``WalkingScenario`` fields it reads
+(P_STRIDE, P_STRIDE_PER_SPEED, P_LANDING, P_CLEARANCE, P_MIRROR_SOLE, P_ON_TARGET, P_HEADING, P_LEAD_TIME, P_LEAD_FADE,
+ P_TOUCHDOWN_HEIGHT, P_LATERAL_GAIN, P_COM_HEIGHT, P_LAND_ON_STRIDE, P_STEP_WIDTH, P_WIDTH_MIN, P_WIDTH_MAX,
+ P_MIN_SWING_TIME, N_PAR) = range(18)
+S_STANCE, S_AIRBORNE, S_TOUCHDOWNS, S_LAST_EXCHANGE = range(4)  # stance 0 left / 1 right, as repro.model.robot.SIDES
+# ``swc_tick``'s outputs (``out``): the swing-sole centre's target and its velocity, d_xy, the switching stride, exchanged
+O_TARGET, O_VEL, O_D, O_STRIDE, O_EXCHANGED, N_OUT = 0, 3, 6, 7, 8, 9
+
+
+@njit
+def _stance_zmp(T, corners, centre, mirror_sole, zx, zy, pts, xy, scratch, hull):
+    """r_P (x, y) for the mirror: (zx, zy) projected onto the stance sole at T (its corners' hull), or the sole's centre."""
+    if mirror_sole:
+        c = body_point(T, centre)
+        return c[0], c[1]
+    n = corners.shape[0]
+    body_points_into(T, corners, n, pts)
+    for i in range(n):
+        xy[i, 0], xy[i, 1] = pts[i, 0], pts[i, 1]
+    k = hull_into(xy, n, scratch, hull)
+    return project(zx, zy, hull, k)
+
+
+@njit
+def _target(par, stride, cx, cy, cz, vx, vy, px, py, T, V, centre):
+    """Eq. 22's target of the swing sole at T (centre ``centre`` in its frame, spatial velocity V) for the CoM
+    (cx, cy, cz) moving at (vx, vy) and r_P (px, py): ``mirror_kernel`` on the sole (or the target)."""
+    on_heading = par[P_HEADING] > 0.0
+    hx, hy = heading_kernel(vx, vy, 1.0, 0.0, 0.05) if on_heading else (0.0, 0.0)
+    reach = par[P_LANDING] * stride  # d_xy where the clearance reaches zero
+    if par[P_ON_TARGET] > 0.0:
+        return mirror_kernel(cx, cy, vx, vy, px, py, reach, par[P_CLEARANCE], False, 0.0, 0.0, 0.0, 0.0, on_heading, hx, hy)
+    q = body_point(T, centre)
+    w = body_point_velocity(T, V, q)
+    return mirror_kernel(cx, cy, vx, vy, px, py, reach, par[P_CLEARANCE], True, q[0], q[1], w[0], w[1], on_heading, hx, hy)
+
+
+@njit
+def swc_tick(c, v, T_left, T_right, V_left, V_right, corners, centres, zmp, has_zmp, swing_contact, t, par, state,
+             pts, xy, scratch, hull, out):
+    """One control tick of symmetric walking (eq. 22 and the exchange; ``repro.scenarios.walking.Walking.references``).
+
+    c, v: the CoM and its velocity (m, m/s); T_*, V_*: the soles' world transforms (DART's, column-major 4 x 4) and
+    spatial velocities [w; v_o]; corners (2 x 4 x 3) and centres (2 x 3) the soles' points in their frames; zmp
+    (x, y) the last tick's truncated balance ZMP when ``has_zmp``; ``swing_contact`` the swing sole's sensed
+    contact; ``par`` (P_*) the scenario's fields; ``state`` (S_*) the exchange, updated; ``pts``, ``xy``,
+    ``scratch``, ``hull`` the hull's buffers. Writes ``out`` (O_*).
+
+    The operations of the Python floats formulation it replaced, in the same order (the sole points as numpy's
+    products: ``body_points_into``, ``body_point``), so the same bits.
+    """
+    cx, cy, cz, vx, vy = c[0], c[1], c[2], v[0], v[1]
+    # footnote 5: the switching stride may vary with the walking speed (0: fixed, as in Fig. 11)
+    stride = _max(par[P_STRIDE], par[P_STRIDE_PER_SPEED] * math.sqrt(vx * vx + vy * vy))
+    stance = int(state[S_STANCE])
+    mirror_sole = par[P_MIRROR_SOLE] > 0.0
+    T_st = T_left if stance == 0 else T_right
+    zx, zy = (zmp[0], zmp[1]) if has_zmp else (cx, cy)  # after an exchange: onto the new sole
+    px, py = _stance_zmp(T_st, corners[stance], centres[stance], mirror_sole, zx, zy, pts, xy, scratch, hull)
+    lead = par[P_LEAD_TIME]
+    if lead:
+        # departure: mirror through the CoM predicted lead_time ahead, to offset the swing sole's lag at
+        # landing; faded in over lead_fade x stride of the CoM's way past the stance sole, so that the swing
+        # target does not jump at lift-off
+        hx, hy = heading_kernel(vx, vy, 1.0, 0.0, 0.05)
+        fade = par[P_LEAD_FADE] * stride
+        w = 1.0 if fade <= 0 else _min(_max(((cx - px) * hx + (cy - py) * hy) / fade, 0.0), 1.0)
+        s = w * lead
+        cx, cy, cz = cx + s * vx, cy + s * vy, cz + s * 0.0
+    swing = 1 - stance
+    T_sw, V_sw = (T_left, V_left) if swing == 0 else (T_right, V_right)
+    tx, ty, tz, ux, uy, uz, d = _target(par, stride, cx, cy, cz, vx, vy, px, py, T_sw, V_sw, centres[swing])
+    # the lowest corner of the swing sole; min over the corners as Python's (a NaN state makes every corner NaN)
+    n = corners.shape[1]
+    body_points_into(T_sw, corners[swing], n, pts)
+    low = pts[0, 2]
+    for i in range(1, n):
+        low = _min(low, pts[i, 2])
+    down = swing_contact or low < par[P_TOUCHDOWN_HEIGHT]
+    exchanged, airborne = exchange_rule(state[S_AIRBORNE] > 0.0, d, stride, t - state[S_LAST_EXCHANGE],
+                                        par[P_MIN_SWING_TIME], down)
+    state[S_AIRBORNE] = 1.0 if airborne else 0.0
+    if exchanged:
+        stance, swing = swing, stance
+        state[S_STANCE], state[S_TOUCHDOWNS], state[S_LAST_EXCHANGE] = stance, state[S_TOUCHDOWNS] + 1.0, t
+        T_st, T_sw, V_sw = T_sw, T_st, (V_left if swing == 0 else V_right)
+        px, py = _stance_zmp(T_st, corners[stance], centres[stance], mirror_sole, cx, cy, pts, xy, scratch, hull)
+        tx, ty, tz, ux, uy, uz, d = _target(par, stride, cx, cy, cz, vx, vy, px, py, T_sw, V_sw, centres[swing])
+    gain = par[P_LATERAL_GAIN]
+    if gain:
+        # departure: lateral capture-point feedback, the swing target moves by k v_y / omega
+        ty += gain * vy / math.sqrt(9.81 / par[P_COM_HEIGHT])
+    if par[P_LAND_ON_STRIDE] > 0.0:
+        # departure: the target stays within dbar of r_P (horizontal distance), so past the stride the sole comes
+        # to rest and lands without impact; this also bounds the lateral placement (with stride_axes: heading,
+        # d_xy itself ignores the lateral distance)
+        rx, ry = tx - px, ty - py
+        r = math.sqrt(rx * rx + ry * ry)
+        if r > stride:
+            k = stride / r
+            tx, ty = px + rx * k, py + ry * k
+            ux, uy = 0.0, 0.0
+    if par[P_STEP_WIDTH] > 0.0:
+        y_st = body_point(T_st, centres[stance])[1]
+        ty = step_width_kernel(ty, y_st, 1.0 if swing == 0 else -1.0, par[P_WIDTH_MIN], par[P_WIDTH_MAX])
+    out[O_TARGET], out[O_TARGET + 1], out[O_TARGET + 2] = tx, ty, tz
+    out[O_VEL], out[O_VEL + 1], out[O_VEL + 2] = ux, uy, uz
+    out[O_D], out[O_STRIDE], out[O_EXCHANGED] = d, stride, 1.0 if exchanged else 0.0
 
 
 @dataclass
@@ -106,13 +270,11 @@ class SupportExchange:
         return "right" if self.stance == "left" else "left"
 
     def update(self, t: float, d_xy: float, swing_in_contact: bool) -> bool:
-        """Advance with this tick's time (s), d_xy (m) and swing contact; True on an exchange."""
-        if not swing_in_contact:
-            self.airborne = True
-        elif self.airborne and d_xy >= self.stride and t - self.last_exchange >= self.min_swing_time:
+        """Advance with this tick's time (s), d_xy (m) and swing contact; True on an exchange (``exchange_rule``)."""
+        exchanged, self.airborne = exchange_rule(self.airborne, float(d_xy), float(self.stride), t - self.last_exchange,
+                                                 float(self.min_swing_time), bool(swing_in_contact))
+        if exchanged:
             self.stance = self.swing
-            self.airborne = False
             self.touchdowns += 1
             self.last_exchange = t
-            return True
-        return False
+        return exchanged

@@ -12,6 +12,7 @@ from pathlib import Path
 import dartpy as dart
 import numpy as np
 
+from repro.control.rotations import body_point, body_points_into
 from repro.errors import ModelError
 
 MODEL_DIR = Path(__file__).parent
@@ -109,9 +110,23 @@ class Robot:
 
     def points_world(self, body, points_local: np.ndarray, T: np.ndarray | None = None) -> np.ndarray:
         """World positions (k x 3) of points given in a body's frame (k x 3); ``T`` the body's world transform when
-        already read this state (``world_transform``)."""
+        already read this state (``world_transform``).
+
+        numpy's ``points_local @ T[:3, :3].T + T[:3, 3]``, computed by the kernels that give its bits
+        (``body_points_into`` for two or more rows, ``body_point`` for one on DART's column-major T; a quarter of the
+        time, tests/test_swc.py), or by numpy itself for other layouts."""
         if T is None:
             T = self.world_transform(body)
+        n = len(points_local)
+        if points_local.dtype == np.float64 and points_local.flags.c_contiguous:
+            if n >= 2:
+                out = np.empty((n, 3))
+                body_points_into(T, points_local, n, out)
+                return out
+            if n == 1 and T.flags.f_contiguous:
+                out = np.empty((1, 3))
+                out[0] = body_point(T, points_local[0])
+                return out
         return points_local @ T[:3, :3].T + T[:3, 3]
 
     def points_jacobian(self, body, points_local: np.ndarray, J_body=None) -> np.ndarray:
@@ -143,13 +158,17 @@ class Robot:
         """World velocities (k lists of 3 floats, m/s) of a body's points at world positions ``p`` (k x 3, m:
         ``points_world`` on the body's transform ``T``, read this state): v_o + w x (p - o) on Python floats
         (``cross3``), the bits of numpy's ``V[3:] + cross_rows(V[:3], p - o)`` (tests/test_stepping.py)."""
-        w0, w1, w2, u0, u1, u2 = np.asarray(body.getSpatialVelocity(_WORLD, _WORLD)).tolist()
+        w0, w1, w2, u0, u1, u2 = self.spatial_velocity(body).tolist()
         o0, o1, o2 = T[:3, 3].tolist()
         w, v = (w0, w1, w2), []
         for x, y, z in p.tolist():
             c0, c1, c2 = cross3(w, (x - o0, y - o1, z - o2))
             v.append([u0 + c0, u1 + c1, u2 + c2])
         return v
+
+    def spatial_velocity(self, body) -> np.ndarray:
+        """The body's spatial velocity [w; v_o] (rad/s, m/s) in the world frame, v_o its origin's velocity."""
+        return np.asarray(body.getSpatialVelocity(_WORLD, _WORLD))
 
     def rotation(self, body) -> np.ndarray:
         """World orientation (3 x 3) of a body."""

@@ -32,12 +32,12 @@ from typing import Literal
 
 import numpy as np
 
+from repro.control import swc
 from repro.control.controller import References
-from repro.control.support import HullBuffers, project
 from repro.control.stepping import Stepper
-from repro.control.swc import SupportExchange, heading_of, limit_step_width, mirror_target
+from repro.control.swc import SupportExchange
 from repro.control.swing import FloatingTarget
-from repro.model.robot import cross3
+from repro.model.robot import SIDES, cross3
 from repro.metrics import walking_metrics
 from repro.plots.walking import (figures_push_walking, figures_push_walking_printed, figures_push_walking_stepping,
                                  figures_speed_walking, figures_speed_walking_printed, figures_speed_walking_stepping)
@@ -96,49 +96,22 @@ class Walking(Scenario):
         for side, foot in self.robot.feet.items():
             local = foot.corners_local if sw.points == "corners" else foot.centre_local[None]
             self._points[side] = (local, local - foot.centre_local)
-        self._centres: dict = {}  # sole centres (world, m) of this tick, per side
-        self._transforms: dict = {}  # the sole bodies' world transforms (4 x 4) of this tick, per side
-        self._hulls = HullBuffers()  # _stance_zmp's
-
-    def _transform(self, side: str) -> np.ndarray:
-        """The world transform of ``side``'s sole body at this tick's state, read from DART once per tick."""
-        T = self._transforms.get(side)
-        if T is None:
-            T = self._transforms[side] = self.robot.world_transform(self.robot.feet[side].body)
-        return T
-
-    def _centre_point(self, side: str) -> np.ndarray:
-        """The sole centre of ``side`` (1 x 3, world, m): ``Robot.points_world``'s one-point product on this tick's
-        transform, once per sole and tick."""
-        c = self._centres.get(side)
-        if c is None:
-            foot = self.robot.feet[side]
-            c = self._centres[side] = self.robot.points_world(foot.body, foot.centre_local[None], self._transform(side))
-        return c
-
-    def _centre(self, side: str) -> list[float]:
-        """The sole centre of ``side`` (world, m) at this tick's state, as a list."""
-        return self._centre_point(side)[0].tolist()
-
-    def _stance_zmp(self, r_C, last_zmp):
-        """r_P (x, y) for the mirror: the truncated ZMP of the last tick, or the stance sole's centre."""
-        if self.params.mirror == "sole":
-            return self._centre(self.exchange.stance)[:2]
-        foot = self.robot.feet[self.exchange.stance]
-        # convex_hull and project_to_polygon's kernels on buffers kept for the run (the same calls, the same bits)
-        k = self._hulls.hull_of(self.robot.points_world(foot.body, foot.corners_local, self._transform(self.exchange.stance)))
-        z = r_C if last_zmp is None else last_zmp  # after an exchange: onto the new sole
-        return list(project(float(z[0]), float(z[1]), self._hulls.hull, k))
-
-    def _target_of(self, swing: str, r_C, v_C, r_P):
-        p = self.params
-        reach = p.landing * self.stride  # d_xy where the clearance reaches zero
-        h = heading_of(v_C) if p.stride_axes == "heading" else None
-        if p.distance == "target":
-            return mirror_target(r_C, v_C, r_P, reach, p.clearance, heading=h)
-        # the swing sole centre's velocity (Robot.points_velocity's v_o + w x (p - o)) on this tick's transform
-        v_Q = self.robot.velocities_at(self.robot.feet[swing].body, self._centre_point(swing), self._transform(swing))[0]
-        return mirror_target(r_C, v_C, r_P, reach, p.clearance, self._centre(swing), v_Q, h)
+        # swc.swc_tick's fixed inputs and buffers: the soles (left, right) in their frames, the fields it reads,
+        # the exchange's state, the hull's buffers, its outputs
+        feet = [self.robot.feet[s] for s in SIDES]
+        self._bodies = [f.body for f in feet]
+        self._corners = np.array([f.corners_local for f in feet])
+        self._sole_centres = np.array([f.centre_local for f in feet])
+        self._par = np.zeros(swc.N_PAR)
+        w = p.step_width or (0.0, 0.0)
+        self._par[:] = (p.stride, p.stride_per_speed, p.landing, p.clearance, p.mirror == "sole", p.distance == "target",
+                        p.stride_axes == "heading", p.lead_time, p.lead_fade, p.touchdown_height, p.lateral_velocity_gain,
+                        p.com_height, p.land_on_stride, p.step_width is not None, w[0], w[1], p.min_swing_time)
+        self._state = np.array([SIDES.index(p.first_stance), 0.0, 0.0, 0.0])
+        nc = self._corners.shape[1]
+        self._buffers = np.zeros((nc, 3)), np.zeros((nc, 2)), np.zeros((nc, 2)), np.zeros((2 * nc, 2))
+        self._out = np.zeros(swc.N_OUT)
+        self._no_zmp, self._no_velocity = np.zeros(2), np.zeros(6)
 
     def _speed_reference(self, t: float) -> float:
         """m/s, eq. 23's forward velocity reference (NaN: f_xu = 0), ramped over speed_ramp s from the initial speed."""
@@ -196,68 +169,35 @@ class Walking(Scenario):
     def references(self, t: float, sensed=None, last=None) -> References:
         """This tick's references: eq. 22's swing target, the exchange, eq. 23's speed (module docstring).
 
-        On Python floats (a control tick's budget, docs/performance.md): every value is computed by
-        the operations of the numpy formulation, in the same order (elementwise arithmetic and 2-term
-        dot products, the same bits); the sole points keep their matrix products (OpenBLAS rounds
-        those differently from a sum written out).
+        The tick's arithmetic is one compiled call (``swc.swc_tick``) on what is read here from DART: the CoM and
+        its velocity, the soles' transforms and spatial velocities. Its operations are those of the numpy
+        formulation in the same order, the sole points numpy's products included (``body_points_into``), so the
+        same bits (docs/performance.md).
         """
         p = self.params
         if self.stepper is not None:
             self.com_state = None
             return self._stepping_references(t, sensed, last)
         r, ex = self.robot, self.exchange
-        self._centres, self._transforms = {}, {}
-        self.com_state = r.com(), r.com_velocity()  # this tick's CoM and its velocity (m, m/s), for a subclass
-        r_C, v_C = self.com_state[0].tolist(), self.com_state[1].tolist()
-        vx, vy = v_C[0], v_C[1]
-        # footnote 5: the switching stride may vary with the walking speed (0: fixed, as in Fig. 11)
-        self.stride = max(p.stride, p.stride_per_speed * math.sqrt(vx * vx + vy * vy))
-        ex.stride = self.stride
-        last_zmp = None if last is None else last.zmp_balance
+        self.com_state = c, v = r.com(), r.com_velocity()  # this tick's CoM and its velocity (m, m/s), for a subclass
+        (bl, br), out, st = self._bodies, self._out, self._state
+        Tl, Tr = r.world_transform(bl), r.world_transform(br)
+        on_sole = p.distance == "foot"  # eq. 22's d_xy on the swing sole: its velocity too
+        Vl, Vr = (r.spatial_velocity(bl), r.spatial_velocity(br)) if on_sole else (self._no_velocity, self._no_velocity)
         self._last = last
-        r_P = self._stance_zmp(r_C, last_zmp)
-        if p.lead_time:
-            # departure: mirror through the CoM predicted lead_time ahead, to offset the swing sole's
-            # lag at landing; faded in over lead_fade x stride of the CoM's way past the stance
-            # sole, so that the swing target does not jump at lift-off
-            hx, hy = heading_of(v_C)
-            fade = p.lead_fade * self.stride
-            w = 1.0 if fade <= 0 else min(max(((r_C[0] - r_P[0]) * hx + (r_C[1] - r_P[1]) * hy) / fade, 0.0), 1.0)
-            s = w * p.lead_time
-            r_C = [r_C[0] + s * vx, r_C[1] + s * vy, r_C[2] + s * 0.0]
-        target, vel, d = self._target_of(ex.swing, r_C, v_C, r_P)
-        sw_foot = r.feet[ex.swing]
-        # the lowest corner; min of the list, not numpy's reduction (3 us): the same value (a NaN state makes every
-        # corner NaN, which both return)
-        low = min(r.points_world(sw_foot.body, sw_foot.corners_local, self._transform(ex.swing))[:, 2].tolist())
-        down = bool(sensed and sensed[ex.swing]) or low < p.touchdown_height
-        if ex.update(t, d, down):
-            r_P = self._stance_zmp(r_C, None)
-            target, vel, d = self._target_of(ex.swing, r_C, v_C, r_P)
-        tx, ty, tz = target
-        if p.lateral_velocity_gain:
-            # departure: lateral capture-point feedback, the swing target moves by k v_y / omega
-            omega = math.sqrt(9.81 / p.com_height)
-            ty += p.lateral_velocity_gain * vy / omega
-        if p.land_on_stride:
-            # departure: the target stays within dbar of r_P (horizontal distance), so past the
-            # stride the sole comes to rest and lands without impact; this also bounds the lateral
-            # placement (with stride_axes: heading, d_xy itself ignores the lateral distance)
-            rx, ry = tx - r_P[0], ty - r_P[1]
-            n = math.sqrt(rx * rx + ry * ry)
-            if n > self.stride:
-                k = self.stride / n
-                tx, ty = r_P[0] + rx * k, r_P[1] + ry * k
-                vel = (0.0, 0.0, vel[2])
-        target = (tx, ty, tz)
-        if p.step_width is not None:
-            target = limit_step_width(target, self._centre(ex.stance), 1.0 if ex.swing == "left" else -1.0,
-                                      *p.step_width)
-        self.d_xy = d
-        self._target = target
+        zmp = self._no_zmp if last is None else last.zmp_balance  # eq. 22's r_P: the last tick's truncated ZMP
+        swc.swc_tick(c, v, Tl, Tr, Vl, Vr, self._corners, self._sole_centres, zmp, last is not None,
+                     bool(sensed and sensed[ex.swing]), t, self._par, st, *self._buffers, out)
+        ex.stance, ex.airborne = SIDES[int(st[swc.S_STANCE])], bool(st[swc.S_AIRBORNE])
+        ex.touchdowns, ex.last_exchange = int(st[swc.S_TOUCHDOWNS]), float(st[swc.S_LAST_EXCHANGE])
+        self.stride = ex.stride = float(out[swc.O_STRIDE])
+        self.d_xy = float(out[swc.O_D])
+        target = out[swc.O_TARGET:swc.O_TARGET + 3]
+        self._target = tuple(target.tolist())
         local, offsets = self._points[ex.swing]
-        ft = FloatingTarget(f"{ex.swing}_foot", local, np.array(target) + offsets, np.array([vel] * len(local)),
-                            flat=True)
+        vel = np.empty((len(local), 3))
+        vel[:] = out[swc.O_VEL:swc.O_VEL + 3]
+        ft = FloatingTarget(f"{ex.swing}_foot", local, target + offsets, vel, flat=True)
         com = np.array([np.nan, np.nan, p.com_height])
         v_ref = self._speed_reference(t)  # ramps from the initial speed over speed_ramp s (0: a step, as printed)
         vdes = np.array([v_ref, np.nan, 0.0])
