@@ -83,7 +83,7 @@ MUTANTS: list[Mutant] = [
     _kernel("eq. 24 (torso attitude)", "eq24", "attitude.py", "tau[t] += J_hat[0, t] * M[0]", "tau[t] -= J_hat[0, t] * M[0]"),
     _kernel("pelvis hold (departure)", "pelvis", "attitude.py", "tau[i] = tau[i] - w * (J[0, i] * M[0]",
             "tau[i] = tau[i] + w * (J[0, i] * M[0]"),
-    # the stepping layer (issue 20, a departure) serves both loops (its tick in Python, its arithmetic kernels compiled)
+    # the stepping layer (issue 20, a departure) serves both loops (its single-support tick compiled, the rest in Python)
     Mutant("stepping: lateral DCM deviation kept (departure)", "python", "repro/control/stepping.py",
            "+ (1 - cfg.lateral_gain) * dev", "- (1 - cfg.lateral_gain) * dev", "stepping_lateral", "tests/test_stepping.py"),
     Mutant("stepping: learnt bias, update (departure)", "python", "repro/control/stepping.py",
@@ -99,7 +99,7 @@ MUTANTS: list[Mutant] = [
            "w2 * (c[0] - z[0]), w2 * (c[1] - z[1])", "w2 * (z[0] - c[0]), w2 * (z[1] - c[1])",
            "dcm_balance_on_the_robot", "tests/test_stepping.py"),
     Mutant("stepping: DCM speed reference (departure)", "python", "repro/control/stepping.py",
-           "b0[0] = b0[0] + cfg.speed_gain * (self.steady_start(", "b0[0] = b0[0] - cfg.speed_gain * (self.steady_start(",
+           "b00 = b00 + cfg.speed_gain * (steady_start_xy(", "b00 = b00 - cfg.speed_gain * (steady_start_xy(",
            "dcm_speed", "tests/test_stepping.py"),
     Mutant("stepping: DCM lateral deviation kept (departure)", "python", "repro/control/stepping.py",
            "+ (1.0 - cfg.lateral_gain) * (dev / E)", "- (1.0 - cfg.lateral_gain) * (dev / E)", "dcm_placement",

@@ -38,15 +38,16 @@ Beyond the paper (every part a departure, switched on by ``scenario.stepping``, 
 """
 from __future__ import annotations
 
+import ctypes
+import ctypes.util
 import math
-from dataclasses import dataclass, field
 from pathlib import Path
 
 import llvmlite.binding
 import numpy as np
 from numba import types
 
-from repro.control.support import HullBuffers, project, shrink_into
+from repro.control.support import hull_into, project, shrink_into
 from repro.jit import njit
 
 G = 9.81  # m/s^2
@@ -69,6 +70,34 @@ llvmlite.binding.load_library_permanently(_openblas())  # already loaded by nump
 # LAPACK's dgesv, ILP64 (numpy's umath_linalg calls it so): n, nrhs, A, lda, ipiv, B, ldb, info, all by pointer
 _dgesv = types.ExternalFunction("scipy_dgesv_64_", types.void(types.intp, types.intp, types.intp, types.intp,
                                                               types.intp, types.intp, types.intp, types.intp))
+
+
+def _libm() -> str:
+    """glibc's libm, whose ``pow`` Python's ``**`` on floats calls; ImportError when it has no ``powf64``."""
+    name = ctypes.util.find_library("m")
+    if name is None or not hasattr(ctypes.CDLL(name), "powf64"):
+        raise ImportError(f"repro.control.stepping: no powf64 in the C library's libm ({name}); the compiled tick takes "
+                          "its powers from glibc's pow under that name")
+    return name
+
+
+llvmlite.binding.load_library_permanently(_libm())
+# glibc's pow under its _Float64 name (the same function as pow@@GLIBC_2.29, which Python's ``**`` calls): LLVM does not
+# know the name, so it leaves pow(x, 2.0) a call; as ``math.pow`` it would become x x, 1 ulp off glibc's pow for about
+# 1 x in 1000
+_pow = types.ExternalFunction("powf64", types.float64(types.float64, types.float64))
+
+
+@njit
+def _py_max(a, b):
+    """Python's max(a, b) on floats: b only when b > a (a NaN a is kept, a NaN b is not taken)."""
+    return b if b > a else a
+
+
+@njit
+def _py_min(a, b):
+    """Python's min(a, b) on floats: b only when b < a."""
+    return b if b < a else a
 
 
 @njit
@@ -140,14 +169,18 @@ def quintic_eval(c, t: float) -> tuple[list, list, list]:
     return p, v, a
 
 
-def _minjerk(u: float) -> tuple[float, float, float]:
-    """10 u^3 - 15 u^4 + 6 u^5 on [0, 1] (clamped) and its first two derivatives."""
-    u = min(max(u, 0.0), 1.0)
-    return (10 * u ** 3 - 15 * u ** 4 + 6 * u ** 5, 30 * u * u - 60 * u ** 3 + 30 * u ** 4,
-            60 * u - 180 * u * u + 120 * u ** 3)
+@njit
+def minjerk(u):
+    """10 u^3 - 15 u^4 + 6 u^5 on [0, 1] (clamped) and its first two derivatives; the powers glibc's pow (``_pow``), as
+    Python's ``**``."""
+    u = _py_min(_py_max(u, 0.0), 1.0)
+    return (10.0 * _pow(u, 3.0) - 15.0 * _pow(u, 4.0) + 6.0 * _pow(u, 5.0),
+            30.0 * u * u - 60.0 * _pow(u, 3.0) + 30.0 * _pow(u, 4.0),
+            60.0 * u - 180.0 * u * u + 120.0 * _pow(u, 3.0))
 
 
-def lift_height(s: float, height: float, sink: float, rise: float = 0.35, fall: float = 0.55) -> tuple[float, float, float]:
+@njit
+def lift_height(s, height, sink, rise=0.35, fall=0.55):
     """Swing-sole height above the ground (m) at step phase s in [0, 1], and its first two phase derivatives.
 
     Minimum-jerk rise to ``height`` over s in [0, rise], held, minimum-jerk descent over
@@ -155,13 +188,13 @@ def lift_height(s: float, height: float, sink: float, rise: float = 0.35, fall: 
     and acceleration are continuous and zero at both ends of each piece.
     """
     if s < rise:
-        m, dm, ddm = _minjerk(s / rise)
-        return height * m, height * dm / rise, height * ddm / rise ** 2
+        m, dm, ddm = minjerk(s / rise)
+        return height * m, height * dm / rise, height * ddm / _pow(rise, 2.0)
     if s < fall:
         return height, 0.0, 0.0
-    m, dm, ddm = _minjerk((s - fall) / (1 - fall))
+    m, dm, ddm = minjerk((s - fall) / (1.0 - fall))
     span = height + sink
-    return height - span * m, -span * dm / (1 - fall), -span * ddm / (1 - fall) ** 2
+    return height - span * m, -span * dm / (1.0 - fall), -span * ddm / _pow(1.0 - fall, 2.0)
 
 
 def predict(c, v, lo, hi, omega: float, T: float, n: int = 20):
@@ -223,29 +256,94 @@ def predict_dcm_kernel(x0, x1, s0, s1, lo0, lo1, hi0, hi1, t, tau, n, b0, b1, g,
     return x0, x1
 
 
-@dataclass
-class StepPlan:
-    """The stepping layer's state (world frame, m, s)."""
+# The numbers of the stepping layer's state that the compiled tick (``single_support_tick``) reads and writes: one
+# record per Stepper (world frame, m, s, m/s)
+PLAN = np.dtype([
+    ("t0", "f8"),  # s, start of the phase
+    ("t_land", "f8"),  # s, planned landing time of the current swing
+    ("landing", "f8", 2),  # m, planned landing point (sole centre)
+    ("planned", "?"),  # the swing path's quintic is set (``coeffs``, from t_plan)
+    ("coeffs", "f8", (6, 2)),  # the quintic of the horizontal swing path (``quintic``: rows t^0 .. t^5, columns x y)
+    ("t_plan", "f8"),  # s
+    ("offset", "f8", 2),  # m, DCM offset predicted at this step's end
+    ("started", "?"),  # the first step has started (``start_state`` set)
+    ("start_p", "f8", 2),  # m, swing sole centre at lift-off
+    ("start_v", "f8", 2),  # m/s, its velocity
+    ("want", "f8", 2),  # m, DCM offset the planned step is to end with
+    ("bias", "f8", 2),  # m, learnt DCM-offset error of the LIPM prediction
+    ("v_given", "f8"),  # m/s, the forward speed the gait keeps (speed_memory)
+    ("b0", "f8", 2),  # m, balance: dcm, DCM offset the next step is to start with
+    ("b_start", "f8", 2),  # m, balance: dcm, this step's planned start offset
+    ("t_ref", "f8"),  # s, balance: dcm, when this step's DCM reference starts (its touchdown)
+    ("zmp_ref", "f8", 2),  # m, balance: dcm, this tick's desired ZMP (world x, y)
+], align=True)
 
-    phase: str  # "single" or "double"
-    stance: str
-    t0: float  # s, start of the phase
-    t_land: float = np.nan  # s, planned landing time of the current swing
-    landing: tuple = (np.nan, np.nan)  # m, planned landing point (sole centre)
-    coeffs: list | None = None  # quintic of the horizontal swing path (``quintic``), from t_plan
-    t_plan: float = 0.0
-    old: str = ""  # in double support: the sole being released
-    touchdowns: int = 0
-    offset: np.ndarray = field(default_factory=lambda: np.full(2, np.nan))  # DCM offset predicted at this step's end
-    start_state: tuple | None = None  # swing sole centre position and velocity (xy, tuples of floats) at lift-off
-    want: np.ndarray = field(default_factory=lambda: np.full(2, np.nan))  # m, DCM offset the planned step is to end with
-    want_next: np.ndarray = field(default_factory=lambda: np.full(2, np.nan))  # m, the same, latched at touchdown
-    bias: np.ndarray = field(default_factory=lambda: np.zeros(2))  # m, learnt DCM-offset error of the LIPM prediction
-    v_given: float = np.nan  # m/s, the forward speed the gait keeps (speed_memory)
-    td_state: tuple | None = None  # (t, CoM x) at the last touchdown
-    b0: np.ndarray = field(default_factory=lambda: np.full(2, np.nan))  # m, balance: dcm, DCM offset the next step is to start with
-    b_start: np.ndarray = field(default_factory=lambda: np.zeros(2))  # m, balance: dcm, this step's planned start offset
-    t_ref: float = 0.0  # s, balance: dcm, when this step's DCM reference starts (its touchdown)
+
+def _number(name: str) -> property:
+    """A PLAN field of one float as an attribute of ``StepPlan`` (a Python float)."""
+    return property(lambda self: float(self.record[name][0]),
+                    lambda self, x: self.record[name].__setitem__(0, x), doc=f"PLAN's {name}")
+
+
+def _pair(name: str) -> property:
+    """A PLAN field of two floats as an attribute of ``StepPlan`` (a copy, np.ndarray (2,); set from any pair)."""
+    return property(lambda self: self.record[name][0].copy(),
+                    lambda self, x: self.record[name].__setitem__(0, x), doc=f"PLAN's {name}")
+
+
+class StepPlan:
+    """The stepping layer's state (world frame, m, s): the phase, the sides, the counts and the touchdown's memory as
+    attributes; the numbers the compiled tick reads and writes in ``record`` (one PLAN record), each also an
+    attribute of its name."""
+
+    t0, t_land, t_plan, v_given, t_ref = (_number(n) for n in ("t0", "t_land", "t_plan", "v_given", "t_ref"))
+    offset, want, bias, b0, b_start = (_pair(n) for n in ("offset", "want", "bias", "b0", "b_start"))
+
+    def __init__(self, phase: str, stance: str, t0: float):
+        self.record = np.zeros(1, dtype=PLAN)
+        for name in ("t_land", "landing", "offset", "want", "v_given", "b0", "zmp_ref"):
+            self.record[name] = np.nan
+        self.phase = phase  # "single" or "double"
+        self.stance = stance
+        self.t0 = t0
+        self.old = ""  # in double support: the sole being released
+        self.touchdowns = 0
+        self.want_next = np.full(2, np.nan)  # m, the DCM offset the planned step is to end with, latched at touchdown
+        self.td_state = None  # (t, CoM x) at the last touchdown
+
+    @property
+    def landing(self) -> tuple:
+        """m, planned landing point (sole centre), a pair of floats."""
+        return tuple(self.record["landing"][0].tolist())
+
+    @landing.setter
+    def landing(self, p) -> None:
+        self.record["landing"][0] = p
+
+    @property
+    def coeffs(self) -> list | None:
+        """The quintic of the horizontal swing path (``quintic``: 6 rows of x y, lowest order first), None before it is
+        planned."""
+        return self.record["coeffs"][0].tolist() if self.record["planned"][0] else None
+
+    @coeffs.setter
+    def coeffs(self, c) -> None:
+        self.record["planned"][0] = c is not None
+        if c is not None:
+            self.record["coeffs"][0] = c
+
+    @property
+    def start_state(self) -> tuple | None:
+        """The swing sole centre's position and velocity (x y pairs of floats, m, m/s) at lift-off; None before the first
+        step."""
+        r = self.record[0]
+        return (tuple(r["start_p"].tolist()), tuple(r["start_v"].tolist())) if r["started"] else None
+
+    @start_state.setter
+    def start_state(self, state) -> None:
+        self.record["started"][0] = state is not None
+        if state is not None:
+            self.record["start_p"][0], self.record["start_v"][0] = state
 
 
 def bound_target(target, sole, max_force: float, kp_total: float):
@@ -256,6 +354,20 @@ def bound_target(target, sole, max_force: float, kp_total: float):
     return np.asarray(target) if n <= lim else sole + err * (lim / n)
 
 
+@njit
+def pd_xy_bound(t0, t1, u0, u1, s0, s1, w0, w1, max_force, kp_total, kd_total):
+    """The horizontal target (t0, t1) and its velocity (u0, u1) with both errors from the sole centre (s0, s1) and its
+    velocity (w0, w1) scaled so that eq. 14's horizontal force K_P e + K_D e' is at most ``max_force`` (N)
+    (``bound_pd_xy``): |f| as np.linalg.norm's sqrt(f_x f_x + f_y f_y)."""
+    e0, e1, de0, de1 = t0 - s0, t1 - s1, u0 - w0, u1 - w1
+    f0, f1 = kp_total * e0 + kd_total * de0, kp_total * e1 + kd_total * de1
+    n = math.sqrt(f0 * f0 + f1 * f1)
+    if n > max_force:
+        k = max_force / n
+        t0, t1, u0, u1 = s0 + k * e0, s1 + k * e1, w0 + k * de0, w1 + k * de1
+    return t0, t1, u0, u1
+
+
 def bound_pd_xy(target, vel, sole, sole_vel, max_force: float, kp_total: float, kd_total: float):
     """The swing target's horizontal position and velocity errors scaled so that eq. 14's horizontal force is at most ``max_force`` (N).
 
@@ -263,19 +375,226 @@ def bound_pd_xy(target, vel, sole, sole_vel, max_force: float, kp_total: float, 
     sole centre's measured position ``sole`` and velocity ``sole_vel`` (m, m/s); both errors are scaled
     by the same factor, so the force keeps its direction. The vertical is left alone.
 
-    On Python floats (tuples in, tuples out; arrays are taken too): numpy's element-wise operations on the
-    2-vectors in the same order, |f| as np.linalg.norm's sqrt(f_x f_x + f_y f_y), the same bits
-    (tests/test_stepping.py).
+    ``pd_xy_bound`` on the horizontal (tuples in, tuples out; arrays are taken too): numpy's element-wise operations
+    on the 2-vectors in the same order, the same bits (tests/test_stepping.py).
     """
     t0, t1, t2 = (float(x) for x in target)
     u0, u1, u2 = (float(x) for x in vel)
-    e0, e1, de0, de1 = t0 - float(sole[0]), t1 - float(sole[1]), u0 - float(sole_vel[0]), u1 - float(sole_vel[1])
-    f0, f1 = kp_total * e0 + kd_total * de0, kp_total * e1 + kd_total * de1
-    n = math.sqrt(f0 * f0 + f1 * f1)
-    if n > max_force:
-        k = max_force / n
-        t0, t1, u0, u1 = float(sole[0]) + k * e0, float(sole[1]) + k * e1, float(sole_vel[0]) + k * de0, float(sole_vel[1]) + k * de1
+    t0, t1, u0, u1 = pd_xy_bound(t0, t1, u0, u1, float(sole[0]), float(sole[1]), float(sole_vel[0]), float(sole_vel[1]),
+                                 float(max_force), float(kp_total), float(kd_total))
     return (t0, t1, t2), (u0, u1, u2)
+
+
+@njit
+def clamp_landing(q0, q1, s0, s1, swing_side, w_lo, w_hi, max_step):
+    """The landing point (q0, q1) within the step-width band [w_lo, w_hi] (lateral, from the stance centre (s0, s1),
+    on the swing side's sign) and the reach ``max_step`` (m), and its distance from the stance centre before the reach:
+    np.clip of the lateral offset, |q - stance| as np.linalg.norm's sqrt(x x + y y) (``Stepper.clamp``)."""
+    off = swing_side * (q1 - s1)
+    q1 = s1 + swing_side * (w_lo if off < w_lo else w_hi if off > w_hi else off)
+    r0, r1 = q0 - s0, q1 - s1
+    n = math.sqrt(r0 * r0 + r1 * r1)
+    if n > max_step:
+        k = max_step / n
+        q0, q1 = s0 + r0 * k, s1 + r1 * k
+    return q0, q1, n
+
+
+@njit
+def steady_start_xy(speed, s, step_time, width, E):
+    """The steady LIPM gait's DCM offset (m, x y) from the stance sole centre at a step's start, its ZMP at the centre
+    (``Stepper.steady_start``): speed T / (e^{omega T} - 1) sagittally, -s w / (e^{omega T} + 1) laterally (s = 1 on a
+    left stance, -1 on a right one; E = e^{omega T})."""
+    return speed * step_time / (E - 1.0), -s * width / (E + 1.0)
+
+
+# The stepping layer's constants that the compiled tick reads (``Stepper.__init__``): SteppingCfg's, the walking
+# scenario's clearance, the DCM law's, eq. 14's summed gains
+TICK = np.dtype([(name, "f8") for name in (
+    "step_time", "min_step_time", "max_step", "w_lo", "w_hi", "lateral_gain", "speed_gain", "freeze_phase", "lift_time",
+    "replan_horizon", "sink", "swing_mass", "max_swing_force", "zmp_inset", "width", "clearance", "omega", "E",
+    "zmp_gain", "kp_total", "kd_total")] + [("dcm", "?"), ("quintic", "?"), ("pd_xy", "?")], align=True)
+
+
+@njit
+def place_dcm_kernel(plan, par, xi0, xi1, st0, st1, lo0, lo1, hi0, hi1, t, tau, v_keep, s):
+    """``Stepper.place_dcm`` on floats: the landing point, the DCM offset bT at touchdown from the stance centre
+    (st0, st1) and the next step's start offset b0 (pairs, m); the plan's ``want`` set to b0 e^{omega T}.
+
+    ``plan`` a one-record PLAN array (its b_start, t_ref, bias), ``par`` a one-record TICK array; (xi0, xi1) the DCM
+    now, [lo, hi] the ZMP's box, tau the time to touchdown, v_keep the kept speed (NaN: none), s = 1 on a left stance,
+    -1 on a right one. Numpy's element-wise operations on the 2-vectors in the same order, the same bits
+    (tests/test_stepping.py).
+    """
+    pl, cfg = plan[0], par[0]
+    E = cfg.E
+    xiT = predict_dcm_kernel(xi0, xi1, st0, st1, lo0, lo1, hi0, hi1, t, tau, 20, pl.b_start[0], pl.b_start[1],
+                             cfg.zmp_gain, cfg.omega, pl.t_ref)
+    bT = (xiT[0] - st0, xiT[1] - st1)
+    b00 = bT[0] / E
+    if math.isfinite(v_keep) and cfg.speed_gain > 0:
+        b00 = b00 + cfg.speed_gain * (steady_start_xy(v_keep, -s, cfg.step_time, cfg.width, E)[0] - b00)
+    dev = bT[1] - steady_start_xy(0.0, s, cfg.step_time, cfg.width, E)[1] * E
+    b0 = (b00, steady_start_xy(0.0, -s, cfg.step_time, cfg.width, E)[1] + (1.0 - cfg.lateral_gain) * (dev / E))
+    pl.want[0], pl.want[1] = b0[0] * E, b0[1] * E
+    bias = pl.bias
+    return (xiT[0] - b0[0] + bias[0], xiT[1] - b0[1] + bias[1]), bT, b0
+
+
+@njit
+def dcm_zmp_kernel(plan, par, x0, x1, s0, s1, corners, t, pts, hull, scratch):
+    """``Stepper.dcm_zmp`` on floats: the DCM law's ZMP (x, y, m) for the DCM (x0, x1) on the stance centre (s0, s1) at
+    t, projected into the hull of ``corners`` (k x 3, world, m) shrunk by ``zmp_inset``.
+
+    Per axis ``law_zmp_axis`` of ``xi_ref_axis`` with e^{omega (t - t_ref)} (C's exp, numpy's exp loop under the kernel
+    pin of repro/__init__.py), then ``hull_into``, ``shrink_into`` and ``project`` on the buffers ``pts`` (k x 2, the
+    corners' x y), ``hull`` (2 k x 2) and ``scratch`` (k x 2): the calls of ``convex_hull``, ``shrink_polygon`` and
+    ``project_to_polygon``, the same bits.
+    """
+    pl, cfg = plan[0], par[0]
+    g, e = cfg.zmp_gain, math.exp(cfg.omega * (t - pl.t_ref))
+    z0 = law_zmp_axis(x0, xi_ref_axis(s0, pl.b_start[0], e), s0, g)
+    z1 = law_zmp_axis(x1, xi_ref_axis(s1, pl.b_start[1], e), s1, g)
+    n = corners.shape[0]
+    for j in range(n):
+        pts[j, 0], pts[j, 1] = corners[j, 0], corners[j, 1]
+    k = hull_into(pts, n, scratch, hull)
+    if cfg.zmp_inset > 0:
+        shrink_into(hull, k, cfg.zmp_inset)
+    return project(z0, z1, hull, k)
+
+
+@njit
+def linspace_at(start, stop, i, num):
+    """The i-th of np.linspace(start, stop, num): i (stop - start) / (num - 1) + start, stop itself last (numpy's
+    arithmetic: the step, or for a zero step i / (num - 1) times the difference)."""
+    if i == num - 1:
+        return stop
+    delta = stop - start
+    step = delta / (num - 1)
+    if step == 0:
+        return (i / (num - 1)) * delta + start
+    return i * step + start
+
+
+@njit
+def quintic_into(c, p0, p1, v0, v1, a0, a1, q0, q1, T):
+    """``quintic`` of 2 axes into c (6 x 2): from (p, v, a) to (q, 0, 0) in T s, the powers glibc's pow (``_pow``, as
+    Python's ``**``)."""
+    c345 = quintic_c345((p0, p1), (v0, v1), (a0, a1), (q0, q1), T, _pow(T, 2.0), _pow(T, 3.0), _pow(T, 4.0),
+                        _pow(T, 5.0))
+    c[0, 0], c[0, 1], c[1, 0], c[1, 1], c[2, 0], c[2, 1] = p0, p1, v0, v1, 0.5 * a0, 0.5 * a1
+    for r in range(3):
+        c[3 + r, 0], c[3 + r, 1] = c345[r, 0], c345[r, 1]
+
+
+@njit
+def quintic_at(c, i, t):
+    """``quintic_eval`` of axis i of c (6 x 2) at t: position, velocity, acceleration (the powers glibc's pow)."""
+    return quintic_eval_axis(c[0, i], c[1, i], c[2, i], c[3, i], c[4, i], c[5, i], _pow(t, 0.0), _pow(t, 1.0),
+                             _pow(t, 2.0), _pow(t, 3.0), _pow(t, 4.0), _pow(t, 5.0))
+
+
+@njit
+def single_support_tick(plan, par, t, c0, c1, v0, v1, v_keep, side, stance, swing, placed, pts, hull, scratch, out):
+    """A single-support tick of the stepping layer (``Stepper.update_single``), compiled: the plan updated in place,
+    the swing target and its velocity (m, m/s, world) into out[0:3], out[3:6].
+
+    ``plan`` a one-record PLAN array, ``par`` a one-record TICK array; (c0, c1) and (v0, v1) the CoM's horizontal
+    position and velocity, v_keep the kept speed (NaN: none), ``side`` the swing side (1 left, -1 right), ``stance``
+    the stance sole's centre and corners (5 x 3, world, ``Stepper.sole``), ``swing`` the swing sole centre's
+    horizontal position and velocity (x, y, x', y'; read when ``pd_xy``), ``placed`` the printed balancing's landing point, landing time and
+    offset (p0, p1, t_land, b0, b1: that placement stays in Python, ``Stepper.place``); ``pts``, ``hull``, ``scratch``
+    ``dcm_zmp_kernel``'s buffers. Returns 1 when the swing path is the quintic (out set), 0 for ``path: linear``
+    (the plan updated, the path left to Python).
+
+    In order: the stance sole's box (Python's min and max over the corners), the timing and placement (the DCM's, on
+    the nominal time to landing, then on the np.linspace of earlier ones while the landing point is beyond the reach),
+    a step only ever ending sooner, the width band and reach (``clamp_landing``), the freeze late in the step, the DCM
+    law's ZMP (``dcm_zmp_kernel``), the swing path (the quintic re-planned from its own state, ``quintic_into``,
+    ``quintic_at``), the lift (``lift_height``), the swing mass's feed-forward, and the PD bound (``pd_xy_bound``):
+    the operations of the Python tick in the same order, the same bits (every walking trace byte-identical).
+    """
+    pl, cfg = plan[0], par[0]
+    lo0, lo1 = stance[1, 0], stance[1, 1]
+    hi0, hi1 = lo0, lo1
+    for j in range(2, stance.shape[0]):
+        x, y = stance[j, 0], stance[j, 1]
+        if x < lo0:
+            lo0 = x
+        if y < lo1:
+            lo1 = y
+        if x > hi0:
+            hi0 = x
+        if y > hi1:
+            hi1 = y
+    st0, st1 = 0.5 * (lo0 + hi0), 0.5 * (lo1 + hi1)
+    # timing: the nominal landing time, or sooner when the step would exceed the reach
+    t_min = pl.t0 + cfg.min_step_time
+    tau_nom = _py_max(pl.t0 + cfg.step_time - t, 0.0)
+    xi0, xi1 = c0 + v0 / cfg.omega, c1 + v1 / cfg.omega
+    inset = cfg.zmp_inset
+    lz0, lz1, hz0, hz1 = lo0 + inset, lo1 + inset, hi0 - inset, hi1 - inset  # balance: dcm, the ZMP's box
+    t_land = pl.t0 + cfg.step_time
+    if cfg.dcm:
+        p, b, b0 = place_dcm_kernel(plan, par, xi0, xi1, st0, st1, lz0, lz1, hz0, hz1, t, tau_nom, v_keep, -side)
+        dx, dy = p[0] - st0, p[1] - st1
+        if math.sqrt(dx * dx + dy * dy) > cfg.max_step and t_land > t_min:
+            end = _py_max(t_min - t, 0.0)
+            for i in range(1, 6):
+                tau = linspace_at(tau_nom, end, i, 6)
+                p, b, b0 = place_dcm_kernel(plan, par, xi0, xi1, st0, st1, lz0, lz1, hz0, hz1, t, tau, v_keep, -side)
+                t_land = t + tau
+                dx, dy = p[0] - st0, p[1] - st1
+                if math.sqrt(dx * dx + dy * dy) <= cfg.max_step:
+                    break
+    else:
+        p, b, b0, t_land = (placed[0], placed[1]), (placed[3], placed[4]), (math.nan, math.nan), placed[2]
+    if math.isfinite(pl.t_land):
+        t_land = _py_min(t_land, pl.t_land)  # a step only ever ends sooner
+    t_land = _py_max(t_land, t_min)
+    q0, q1, _ = clamp_landing(p[0], p[1], st0, st1, side, cfg.w_lo, cfg.w_hi, cfg.max_step)
+    phase = (t - pl.t0) / _py_max(pl.t_land - pl.t0, 1e-3)
+    if phase >= cfg.freeze_phase and math.isfinite(pl.landing[0]) and math.isfinite(pl.landing[1]):
+        q0, q1, t_land = pl.landing[0], pl.landing[1], pl.t_land  # late in the step the landing point and time stay put
+        b0 = (pl.b0[0], pl.b0[1])
+    pl.landing[0], pl.landing[1], pl.t_land = q0, q1, t_land
+    pl.offset[0], pl.offset[1] = b
+    if cfg.dcm:
+        pl.b0[0], pl.b0[1] = b0
+        pl.zmp_ref[0], pl.zmp_ref[1] = dcm_zmp_kernel(plan, par, xi0, xi1, st0, st1, stance[1:], t, pts, hull, scratch)
+    if not cfg.quintic:
+        return 0
+    # the swing path: quintic from the current planned state (at lift-off: the measured one)
+    if pl.planned:
+        dt = t - pl.t_plan
+        x0, dx0, ddx0 = quintic_at(pl.coeffs, 0, dt)
+        x1, dx1, ddx1 = quintic_at(pl.coeffs, 1, dt)
+    else:
+        x0, x1, dx0, dx1, ddx0, ddx1 = pl.start_p[0], pl.start_p[1], pl.start_v[0], pl.start_v[1], 0.0, 0.0
+    tau = t_land - t
+    if t - pl.t0 < cfg.lift_time:  # lift first: the sole stays where it left the ground
+        x0, x1, dx0, dx1, ddx0, ddx1 = pl.start_p[0], pl.start_p[1], 0.0, 0.0, 0.0, 0.0
+    elif tau > cfg.replan_horizon:
+        quintic_into(pl.coeffs, x0, x1, dx0, dx1, ddx0, ddx1, q0, q1, tau)
+        pl.planned, pl.t_plan = True, t
+    else:  # the last moments: hold the landing point
+        x0, x1, dx0, dx1, ddx0, ddx1 = q0, q1, 0.0, 0.0, 0.0, 0.0
+        quintic_into(pl.coeffs, q0, q1, 0.0, 0.0, 0.0, 0.0, q0, q1, 1.0)
+        pl.planned, pl.t_plan = True, t
+    T = _py_max(t_land - pl.t0, 1e-3)
+    s = (t - pl.t0) / T
+    z, dz, ddz = lift_height(s, cfg.clearance, cfg.sink, 0.35, 0.55)
+    # feed-forward m a of the planned path, as a shift of eq. 14's target (the PD force then
+    # gains exactly m a: -K_P (r - r_des - m a / K_P) = -K_P (r - r_des) + m a)
+    m, kp = cfg.swing_mass, cfg.kp_total
+    tg0, tg1, tg2 = x0 + m * ddx0 / kp, x1 + m * ddx1 / kp, z + m * (ddz / (T * T)) / kp
+    vl0, vl1, vl2 = dx0, dx1, dz / T
+    if cfg.max_swing_force > 0 and cfg.pd_xy:
+        tg0, tg1, vl0, vl1 = pd_xy_bound(tg0, tg1, vl0, vl1, swing[0], swing[1], swing[2], swing[3],
+                                         cfg.max_swing_force, cfg.kp_total, cfg.kd_total)
+    out[0], out[1], out[2], out[3], out[4], out[5] = tg0, tg1, tg2, vl0, vl1, vl2
+    return 1
 
 
 def other(side: str) -> str:
@@ -300,9 +619,23 @@ class Stepper:
         self._points: dict = {}  # per side, the sole's centre and corners (5 x 3, body frame), stacked once
         self.com = np.full(3, np.nan)  # m, the CoM of this tick (``update``)
         self.transforms: dict = {}  # per side, the sole body's world transform (4 x 4) of this tick
-        self._hulls = HullBuffers()  # clip_to_sole's
         self._world: dict = {}  # per side, this tick's sole centre and corners (5 x 3, world, m)
         self.rows: dict = {}  # per side, the same as lists of [x, y, z]
+        self.par = np.zeros(1, dtype=TICK)  # the compiled tick's constants
+        par = self.par[0]
+        for name in ("step_time", "min_step_time", "max_step", "lateral_gain", "speed_gain", "freeze_phase", "lift_time",
+                     "replan_horizon", "sink", "swing_mass", "zmp_inset", "width"):
+            par[name] = getattr(cfg, name)
+        par["w_lo"], par["w_hi"] = cfg.step_width
+        par["max_swing_force"] = cfg.max_swing_force or 0.0  # 0: unbounded
+        par["clearance"], par["omega"], par["E"], par["zmp_gain"] = sc.clearance, self.omega, self._E, self.zmp_gain()
+        par["kp_total"], par["kd_total"] = self.kp_total, self.kd_total
+        par["dcm"], par["quintic"], par["pd_xy"] = cfg.balance == "dcm", cfg.path == "quintic", cfg.swing_bound == "pd_xy"
+        self._placed = np.full(5, np.nan)  # the printed balancing's landing point, time and offset (``_place_printed``)
+        self._swing = np.full(4, np.nan)  # the swing sole centre's x, y and their velocities (``pd_xy``)
+        self._out = np.zeros(6)  # the compiled tick's swing target and its velocity
+        self._zmp_view = self.plan.record["zmp_ref"][0]  # the plan's desired ZMP (a view)
+        self._buffers: dict = {}  # dcm_zmp_kernel's, per corner count
 
     # --- measurements -------------------------------------------------------------------------------
     def sole(self, robot, side: str):
@@ -432,9 +765,8 @@ class Stepper:
         Sagittally, steps of L = speed x step_time: b0 (e^{omega T} - 1) = L. Laterally, soles
         ``width`` apart alternating: b0 (e^{omega T} + 1) = -w (towards the other sole).
         """
-        E = self._E
         s = 1.0 if stance == "left" else -1.0
-        return (speed * self.cfg.step_time / (E - 1.0), -s * self.cfg.width / (E + 1.0))
+        return steady_start_xy(float(speed), s, float(self.cfg.step_time), float(self.cfg.width), self._E)
 
     def ref_growth(self, t):
         """e^{omega (t - t_ref)}: the growth of the step's reference DCM offset since its touchdown (a float; an array
@@ -497,21 +829,15 @@ class Stepper:
         return np.array(p), np.array(bT), np.array(b0)
 
     def _place_dcm(self, xi, st, lo, hi, t: float, tau: float, speed_ref):
-        """``place_dcm`` on Python floats (pairs in, pairs out): numpy's element-wise operations on the 2-vectors in
-        the same order, the same bits (tests/test_stepping.py)."""
-        cfg, stance = self.cfg, self.plan.stance
-        E = self._E
-        xiT = self._predict_dcm(xi[0], xi[1], st[0], st[1], lo[0], lo[1], hi[0], hi[1], t, tau)
-        bT = (xiT[0] - st[0], xiT[1] - st[1])
-        b0 = [bT[0] / E, 0.0]
-        v_keep = speed_ref if speed_ref is not None else (self.plan.v_given if cfg.speed_memory > 0 else None)
-        if v_keep is not None and math.isfinite(v_keep) and cfg.speed_gain > 0:
-            b0[0] = b0[0] + cfg.speed_gain * (self.steady_start(v_keep, other(stance))[0] - b0[0])
-        dev = bT[1] - self.steady_start(0.0, stance)[1] * E
-        b0[1] = self.steady_start(0.0, other(stance))[1] + (1.0 - cfg.lateral_gain) * (dev / E)
-        self.plan.want = np.array([b0[0] * E, b0[1] * E])
-        bias = self.plan.bias.tolist()
-        return (xiT[0] - b0[0] + bias[0], xiT[1] - b0[1] + bias[1]), bT, (b0[0], b0[1])
+        """``place_dcm`` on Python floats (pairs in, pairs out): ``place_dcm_kernel`` on this plan."""
+        v_keep = self.kept_speed(speed_ref)
+        return place_dcm_kernel(self.plan.record, self.par, float(xi[0]), float(xi[1]), float(st[0]), float(st[1]),
+                                float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1]), float(t), float(tau),
+                                np.nan if v_keep is None else float(v_keep), 1.0 if self.plan.stance == "left" else -1.0)
+
+    def kept_speed(self, speed_ref):
+        """The forward speed (m/s) the placement keeps: the speed reference, else the speed memory's (None: neither)."""
+        return speed_ref if speed_ref is not None else (self.plan.v_given if self.cfg.speed_memory > 0 else None)
 
     def learn_start(self, b_td) -> None:
         """balance: dcm, at a touchdown: the learnt bias moves by bias_gain x (the DCM offset from the new sole - the planned b0).
@@ -533,29 +859,23 @@ class Stepper:
         return self._dcm_zmp(np.asarray(xi, dtype=float).tolist(), np.asarray(stance_xy, dtype=float).tolist(), corners, t)
 
     def _dcm_zmp(self, xi, st, corners, t: float):
-        """``dcm_zmp`` of the pairs ``xi`` and ``st`` (floats)."""
-        (x0, x1), (s0, s1) = xi, st
-        b0, b1 = np.asarray(self.plan.b_start, dtype=float).tolist()
-        g, e = self.zmp_gain(), self.ref_growth(t)
-        return self.clip_to_sole((self._zmp(x0, self._ref(s0, b0, e), s0, g), self._zmp(x1, self._ref(s1, b1, e), s1, g)),
-                                 corners)
+        """``dcm_zmp`` of the pairs ``xi`` and ``st`` (floats): ``dcm_zmp_kernel`` on this plan."""
+        corners = np.ascontiguousarray(corners, dtype=float)
+        pts, hull, scratch = self._hull_buffers(len(corners))
+        return np.array(dcm_zmp_kernel(self.plan.record, self.par, float(xi[0]), float(xi[1]), float(st[0]), float(st[1]),
+                                       corners, float(t), pts, hull, scratch))
+
+    def _hull_buffers(self, n: int) -> tuple:
+        """``dcm_zmp_kernel``'s buffers for n corners, kept for the run."""
+        b = self._buffers.get(n)
+        if b is None:
+            b = self._buffers[n] = (np.zeros((n, 2)), np.zeros((2 * n, 2)), np.zeros((n, 2)))
+        return b
 
     @staticmethod
     def sole_centre_xy(corners):
         """The centre (x, y) of a sole's corners (4 x 3, m)."""
         return 0.5 * (corners[:, :2].max(axis=0) + corners[:, :2].min(axis=0))
-
-    def clip_to_sole(self, z, corners):
-        """``z`` (m, x y) projected into the sole's corners' hull shrunk by ``zmp_inset``.
-
-        ``convex_hull``, ``shrink_polygon`` and ``project_to_polygon``'s kernels called on buffers kept for the run
-        (the same kernels on the same values: the same bits).
-        """
-        k = self._hulls.hull_of(corners)
-        hull = self._hulls.hull
-        if self.cfg.zmp_inset > 0:
-            shrink_into(hull, k, float(self.cfg.zmp_inset))
-        return np.array(project(float(z[0]), float(z[1]), hull, k))
 
     def clamp(self, p, stance_xy, swing_side: float):
         """The landing point (2,) within the leg's reach and the step-width band (m), and its distance from the stance
@@ -564,18 +884,10 @@ class Stepper:
         return np.array([q0, q1]), n
 
     def _clamp(self, q0: float, q1: float, s0: float, s1: float, swing_side: float) -> tuple[float, float, float]:
-        """``clamp`` on Python floats: np.clip of the lateral offset, |q - stance| as np.linalg.norm's
-        sqrt(x x + y y), the same bits (tests/test_stepping.py)."""
-        cfg = self.cfg
-        w_lo, w_hi = cfg.step_width
-        off = swing_side * (q1 - s1)
-        q1 = s1 + swing_side * (w_lo if off < w_lo else w_hi if off > w_hi else off)
-        r0, r1 = q0 - s0, q1 - s1
-        n = math.sqrt(r0 * r0 + r1 * r1)
-        if n > cfg.max_step:
-            k = cfg.max_step / n
-            q0, q1 = s0 + r0 * k, s1 + r1 * k
-        return q0, q1, n
+        """``clamp`` on Python floats: ``clamp_landing``, the same bits as the array form (tests/test_stepping.py)."""
+        w_lo, w_hi = self.cfg.step_width
+        return clamp_landing(float(q0), float(q1), float(s0), float(s1), float(swing_side), float(w_lo), float(w_hi),
+                             float(self.cfg.max_step))
 
     # --- the tick -----------------------------------------------------------------------------------
     def update(self, t: float, robot, sensed, speed_ref):
@@ -584,7 +896,7 @@ class Stepper:
         self.com = robot.com()
         c, v = self.com[:2], robot.com_velocity()[:2]
         soles = {s: self.sole(robot, s) for s in ("left", "right")}
-        if pl.start_state is None:  # the first step, from the initial state
+        if not pl.record["started"][0]:  # the first step, from the initial state
             f = robot.feet["left"]
             self.half_width = 0.5 * float(np.ptp(f.corners_local[:, 1]))
             self.half_length = 0.5 * float(np.ptp(f.corners_local[:, 0]))
@@ -608,8 +920,10 @@ class Stepper:
         # lowest corner by min of the list, not numpy's reduction: the same value (a NaN state makes every corner NaN)
         low = min(r[2] for r in self.rows[swing][1:])
         down = bool(sensed and sensed.get(swing)) or low < self.cfg.touchdown_height
-        phase = (t - pl.t0) / max(pl.t_land - pl.t0, 1e-3) if math.isfinite(pl.t_land) else 0.0
-        if down and t - pl.t0 >= cfg.min_step_time and phase >= cfg.touchdown_phase:
+        r = pl.record[0]
+        t0, t_land = float(r["t0"]), float(r["t_land"])
+        phase = (t - t0) / max(t_land - t0, 1e-3) if math.isfinite(t_land) else 0.0
+        if down and t - t0 >= cfg.min_step_time and phase >= cfg.touchdown_phase:
             corners = soles[pl.stance][1]
             st_xy = 0.5 * (corners[:, :2].max(axis=0) + corners[:, :2].min(axis=0))  # the stance sole's centre
             pl.touchdowns += 1
@@ -647,108 +961,84 @@ class Stepper:
     def update_single(self, t, robot, soles, c, v, speed_ref):
         """A single-support tick: (support tuple, swing side, swing target (3,), its velocity (3,)), tuples of floats.
 
-        On Python floats where it runs every tick (the soles' rows of ``sole``, the DCM placement, the reach and
-        width band, the quintic path, the PD bound): numpy's element-wise operations on the 2- and 3-vectors in
-        the same order, min and max over the corners (a NaN state makes every corner NaN), the same bits
-        (tests/test_stepping.py); the quintic's solve goes to LAPACK as before.
+        ``single_support_tick`` on this plan (the placement, timing, width band and reach, the freeze, the DCM law's
+        ZMP, the quintic path, the lift, the PD bound), on the soles' points ``sole`` read; in Python around it the
+        printed balancing's placement (``_place_printed``), the linear path and the stiffness bound (numpy's norm of a
+        3-vector, OpenBLAS's dot product).
         """
         cfg, pl = self.cfg, self.plan
         swing = other(pl.stance)
+        side = 1.0 if swing == "left" else -1.0
+        (c0, c1), (v0, v1) = c.tolist(), v.tolist()
+        dcm = cfg.balance == "dcm"
+        if not dcm:
+            self._place_printed(t, c, v, speed_ref, side)
+        pd_xy = cfg.max_swing_force and cfg.swing_bound == "pd_xy" and cfg.path == "quintic"
+        if pd_xy:  # the swing sole centre and its velocity (``Robot.velocities_at`` on this tick's transform)
+            w = self.sole_velocities(robot, swing, 1)[0]
+            r = self.rows[swing][0]
+            self._swing[:] = r[0], r[1], w[0], w[1]
+        v_keep = self.kept_speed(speed_ref)
+        quintic = single_support_tick(pl.record, self.par, t, c0, c1, v0, v1, np.nan if v_keep is None else float(v_keep),
+                                      side, self._world[pl.stance], self._swing, self._placed, *self._hull_buffers(4),
+                                      self._out)
+        if dcm:
+            self.zmp_ref = self._zmp_view
+        if quintic:
+            o = self._out.tolist()
+            target, vel = (o[0], o[1], o[2]), (o[3], o[4], o[5])
+            if cfg.max_swing_force and not pd_xy:
+                target = bound_target(np.array(target), soles[swing][0], cfg.max_swing_force, self.kp_total)
+            return (pl.stance,), swing, target, vel
+        # SWC's shape: the target moves at constant speed from the lift-off point to the landing
+        # point, reached at ``landing_phase`` of the step, and a triangular clearance
+        p, t_land = np.array(pl.landing), pl.t_land
+        T = max(t_land - pl.t0, 1e-3)
+        s = (t - pl.t0) / T
+        sl = cfg.landing_phase
+        p0 = np.array(pl.start_state[0])
+        sig = min(1.0, s / sl)
+        xy = p0 + (p - p0) * sig
+        vxy = (p - p0) / (sl * T) if s < sl else np.zeros(2)
+        h = self.sc.clearance
+        if s < 0.5 * sl:
+            z, dz = h * s / (0.5 * sl), h / (0.5 * sl * T)
+        elif s < sl:
+            z, dz = h * (sl - s) / (0.5 * sl), -h / (0.5 * sl * T)
+        else:
+            z, dz = -cfg.sink, 0.0
+        target, vel = np.array([xy[0], xy[1], z]), np.array([vxy[0], vxy[1], dz])
+        if cfg.max_swing_force:
+            target = bound_target(target, soles[swing][0], cfg.max_swing_force, self.kp_total)
+        return (pl.stance,), swing, target, vel
+
+    def _place_printed(self, t: float, c, v, speed_ref, side: float) -> None:
+        """The printed balancing's landing point, landing time and DCM offset (``place``, in Python: numpy's np.interp
+        on the LIPM's grid) into ``_placed``: on the nominal time to landing, then on earlier ones while the landing
+        point is beyond the reach."""
+        cfg, pl = self.cfg, self.plan
         corners = self.rows[pl.stance][1:]
         xs, ys = [r[0] for r in corners], [r[1] for r in corners]
         lo, hi = (min(xs), min(ys)), (max(xs), max(ys))
         st_xy, half = (0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])), (0.5 * (hi[0] - lo[0]), 0.5 * (hi[1] - lo[1]))
-        side = 1.0 if swing == "left" else -1.0
-        # timing: the nominal landing time, or sooner when the step would exceed the reach
-        t_min = pl.t0 + cfg.min_step_time
-        tau_nom = max(pl.t0 + cfg.step_time - t, 0.0)
-        dcm = cfg.balance == "dcm"
-        (c0, c1), (v0, v1) = c.tolist(), v.tolist()
-        xi = (c0 + v0 / self.omega, c1 + v1 / self.omega)
-        inset = cfg.zmp_inset
-        lo_z, hi_z = (lo[0] + inset, lo[1] + inset), (hi[0] - inset, hi[1] - inset)  # balance: dcm, the ZMP's box
+        t0 = pl.t0
+        t_min = t0 + cfg.min_step_time
+        tau_nom = max(t0 + cfg.step_time - t, 0.0)
 
         def place(tau):
-            if dcm:
-                return self._place_dcm(xi, st_xy, lo_z, hi_z, t, tau, speed_ref)
             p_, b_ = self.place(c, v, np.array(st_xy), np.array(half), tau, speed_ref)
-            return p_.tolist(), b_, None
+            return p_.tolist(), b_
 
         def reach(p_):  # |p - st_xy|, np.linalg.norm's sqrt(x x + y y)
             dx, dy = p_[0] - st_xy[0], p_[1] - st_xy[1]
             return math.sqrt(dx * dx + dy * dy)
 
-        p, b, b0 = self._place_dcm(xi, st_xy, lo_z, hi_z, t, tau_nom, speed_ref) if dcm else place(tau_nom)
-        t_land = pl.t0 + cfg.step_time
+        p, b = place(tau_nom)
+        t_land = t0 + cfg.step_time
         if reach(p) > cfg.max_step and t_land > t_min:
             for tau in np.linspace(tau_nom, max(t_min - t, 0.0), 6)[1:].tolist():
-                p, b, b0 = place(tau)
+                p, b = place(tau)
                 t_land = t + tau
                 if reach(p) <= cfg.max_step:
                     break
-        t_land = min(t_land, pl.t_land) if math.isfinite(pl.t_land) else t_land  # a step only ever ends sooner
-        t_land = max(t_land, t_min)
-        q0, q1, _ = self._clamp(p[0], p[1], st_xy[0], st_xy[1], side)
-        p = (q0, q1)
-        phase = (t - pl.t0) / max(pl.t_land - pl.t0, 1e-3)
-        if phase >= cfg.freeze_phase and math.isfinite(pl.landing[0]) and math.isfinite(pl.landing[1]):
-            p, t_land = pl.landing, pl.t_land  # late in the step the landing point and time stay put
-            b0 = pl.b0
-        pl.landing, pl.t_land, pl.offset = p, t_land, b
-        if dcm:
-            pl.b0 = np.array(b0, dtype=float)
-            self.zmp_ref = self._dcm_zmp(xi, st_xy, soles[pl.stance][1], t)
-        # the swing path: quintic from the current planned state (at lift-off: the measured one)
-        zero = (0.0, 0.0)
-        if pl.coeffs is None:
-            p0, v0 = pl.start_state
-            a0 = zero
-        else:
-            p0, v0, a0 = quintic_eval(pl.coeffs, t - pl.t_plan)
-        tau = t_land - t
-        if cfg.path == "linear":
-            # SWC's shape: the target moves at constant speed from the lift-off point to the landing
-            # point, reached at ``landing_phase`` of the step, and a triangular clearance
-            p = np.array(p)
-            T = max(t_land - pl.t0, 1e-3)
-            s = (t - pl.t0) / T
-            sl = cfg.landing_phase
-            p0 = np.array(pl.start_state[0])
-            sig = min(1.0, s / sl)
-            xy = p0 + (p - p0) * sig
-            vxy = (p - p0) / (sl * T) if s < sl else np.zeros(2)
-            h = self.sc.clearance
-            if s < 0.5 * sl:
-                z, dz = h * s / (0.5 * sl), h / (0.5 * sl * T)
-            elif s < sl:
-                z, dz = h * (sl - s) / (0.5 * sl), -h / (0.5 * sl * T)
-            else:
-                z, dz = -cfg.sink, 0.0
-            target, vel = np.array([xy[0], xy[1], z]), np.array([vxy[0], vxy[1], dz])
-            if cfg.max_swing_force:
-                target = bound_target(target, soles[swing][0], cfg.max_swing_force, self.kp_total)
-            return (pl.stance,), swing, target, vel
-        if t - pl.t0 < cfg.lift_time:  # lift first: the sole stays where it left the ground
-            p0 = pl.start_state[0]
-            xy, vxy, axy = p0, zero, zero
-        elif tau > cfg.replan_horizon:
-            pl.coeffs, pl.t_plan = quintic(p0, v0, a0, p, tau), t
-            xy, vxy, axy = p0, v0, a0
-        else:  # the last moments: hold the landing point
-            xy, vxy, axy = p, zero, zero
-            pl.coeffs, pl.t_plan = quintic(p, zero, zero, p, 1.0), t
-        T = max(t_land - pl.t0, 1e-3)
-        s = (t - pl.t0) / T
-        z, dz, ddz = lift_height(s, self.sc.clearance, cfg.sink)
-        # feed-forward m a of the planned path, as a shift of eq. 14's target (the PD force then
-        # gains exactly m a: -K_P (r - r_des - m a / K_P) = -K_P (r - r_des) + m a)
-        m, kp = cfg.swing_mass, self.kp_total
-        acc = (axy[0], axy[1], ddz / (T * T))
-        target = (xy[0] + m * acc[0] / kp, xy[1] + m * acc[1] / kp, z + m * acc[2] / kp)
-        vel = (vxy[0], vxy[1], dz / T)
-        if cfg.max_swing_force and cfg.swing_bound == "pd_xy":
-            centre, centre_vel = self.rows[swing][0], self.sole_velocities(robot, swing, 1)[0]
-            target, vel = bound_pd_xy(target, vel, centre, centre_vel, cfg.max_swing_force, self.kp_total, self.kd_total)
-        elif cfg.max_swing_force:
-            target = bound_target(np.array(target), soles[swing][0], cfg.max_swing_force, self.kp_total)
-        return (pl.stance,), swing, target, vel
+        self._placed[:] = p[0], p[1], t_land, b[0], b[1]
