@@ -113,7 +113,8 @@ MUTANTS: list[Mutant] = [
     Mutant("stepping: swing PD bound (departure)", "python", "repro/control/stepping.py",
            "k = max_force / n", "k = n / max_force", "pd_bound", "tests/test_stepping.py"),
     Mutant("stepping: torso counter-rotation (departure)", "python", "repro/scenarios/walking.py",
-           "rpy[:2] = -k * m[:2]", "rpy[:2] = k * m[:2]", "torso_counter", "tests/test_stepping.py"),
+           "rpy[0], rpy[1] = -k * m[0] / kp, -k * m[1] / kp", "rpy[0], rpy[1] = k * m[0] / kp, k * m[1] / kp",
+           "torso_counter", "tests/test_stepping.py"),
 ]
 
 # the unmutated tests each slot runs first (they must pass; the compiled ones warm the slot's numba cache)

@@ -507,3 +507,79 @@ def test_placement_and_bounds_on_floats_give_the_array_formulation_bit_for_bit()
         z = st.zmp_law(xi, st.xi_ref(foot, t), foot)
         hull = shrink_polygon(convex_hull(corners), st.cfg.zmp_inset)
         assert _same(st.dcm_zmp(xi, foot, corners, t), project_to_polygon(np.asarray(z, dtype=float), hull)), i
+
+
+def test_sole_points_kernel_gives_points_world_bit_for_bit():
+    """``sole_points_into`` (OpenBLAS's dgemm and dgemv called from compiled code) against ``Robot.points_world``'s numpy
+    products, the sole's five points and its centre alone, both soles at 200 random states of model I; a transform
+    that is not DART's column-major array is refused."""
+    from repro.control.stepping import sole_points_into
+    from repro.model.robot import load_robot
+    robot = load_robot("model_i")
+    rng = np.random.default_rng(26)
+    n = robot.skel.getNumDofs()
+    out, centre = np.zeros((5, 3)), np.zeros(3)
+    for i in range(200):
+        robot.skel.setPositions(rng.normal(0.0, 0.4, n))
+        for f in robot.feet.values():
+            pts = np.vstack([f.centre_local[None], f.corners_local])
+            T = robot.world_transform(f.body)
+            sole_points_into(T, pts, out, centre)
+            assert _same(out, robot.points_world(f.body, pts, T)), i
+            assert _same(centre, robot.points_world(f.body, f.centre_local[None], T)[0]), i
+    with pytest.raises(ValueError, match="column-major"):
+        sole_points_into(np.ascontiguousarray(T), pts, out, centre)
+
+
+def test_compiled_powers_and_linspace_give_pythons_bit_for_bit():
+    """The compiled tick's powers (glibc's pow as ``powf64``) and its np.linspace: ``lift_height`` against its formula
+    on Python floats (``**``), ``quintic_into``/``quintic_at`` against ``quintic``/``quintic_eval`` (Python's powers),
+    ``linspace_at`` against np.linspace, 2000 random cases each (zero and tiny spans of the linspace included)."""
+    from repro.control.stepping import linspace_at, quintic_at, quintic_into
+
+    def minjerk(u):
+        u = min(max(u, 0.0), 1.0)
+        return (10 * u ** 3 - 15 * u ** 4 + 6 * u ** 5, 30 * u * u - 60 * u ** 3 + 30 * u ** 4,
+                60 * u - 180 * u * u + 120 * u ** 3)
+
+    def lift(s, height, sink, rise=0.35, fall=0.55):
+        if s < rise:
+            m, dm, ddm = minjerk(s / rise)
+            return height * m, height * dm / rise, height * ddm / rise ** 2
+        if s < fall:
+            return height, 0.0, 0.0
+        m, dm, ddm = minjerk((s - fall) / (1 - fall))
+        span = height + sink
+        return height - span * m, -span * dm / (1 - fall), -span * ddm / (1 - fall) ** 2
+
+    rng = np.random.default_rng(27)
+    c = np.zeros((6, 2))
+    for i in range(2000):
+        s, h, sink = float(rng.uniform(-0.1, 1.1)), float(rng.uniform(0.0, 0.1)), float(rng.uniform(0.0, 0.02))
+        assert _same(lift_height(s, h, sink), lift(s, h, sink)), i
+        p0, v0, a0, p1 = (rng.normal(0.0, 0.5, 2) for _ in range(4))
+        T = float(rng.uniform(0.001, 1.0))
+        quintic_into(c, *p0, *v0, *a0, *p1, T)
+        want = quintic(p0, v0, a0, p1, T)
+        assert _same(c, want), i
+        t = float(rng.uniform(0.0, T))
+        got = [quintic_at(c, k, t) for k in range(2)]
+        assert all(_same([g[j] for g in got], w) for j, w in enumerate(quintic_eval(want, t))), i
+        start = float(rng.uniform(0.0, 0.3)) if i % 4 != 2 else 0.0
+        stop = [float(rng.uniform(0.0, 0.3)), start, 5e-324, np.nextafter(start, 1.0)][i % 4]  # 5e-324 / 5: a zero step
+        assert _same([linspace_at(start, stop, k, 6) for k in range(6)], np.linspace(start, stop, 6)), i
+
+
+def test_sum_over_points_on_floats_gives_numpys_bit_for_bit():
+    """The torso counter-rotation's swing force, sum_j f_Fj on floats from 0.0 in order (repro/scenarios/walking.py),
+    against numpy's sum over axis 0: the same bits on 6000 random force sets of 1-8 points, signed zeros included
+    (numpy's sum starts from 0.0: a lone -0.0 sums to 0.0) and NaN."""
+    rng = np.random.default_rng(28)
+    for i in range(6000):
+        f = rng.normal(0.0, 10.0 ** rng.integers(-3, 4), (1 + i % 8, 3)) * rng.choice([1.0, -1.0, 0.0, -0.0], (1 + i % 8, 3))
+        if i % 500 == 0:
+            f[0, 0] = np.nan
+        s0 = s1 = s2 = 0.0
+        for x, y, z in f.tolist():
+            s0, s1, s2 = s0 + x, s1 + y, s2 + z
+        assert _same([s0, s1, s2], f.sum(axis=0)), i

@@ -71,6 +71,14 @@ llvmlite.binding.load_library_permanently(_openblas())  # already loaded by nump
 _dgesv = types.ExternalFunction("scipy_dgesv_64_", types.void(types.intp, types.intp, types.intp, types.intp,
                                                               types.intp, types.intp, types.intp, types.intp))
 
+# cblas_dgemm and cblas_dgemv, ILP64, of the same library: the calls numpy's matmul makes for ``Robot.points_world``
+_i32, _i64, _f8, _ptr = types.int32, types.int64, types.float64, types.intp
+_gemm = types.ExternalFunction("scipy_cblas_dgemm64_", types.void(_i32, _i32, _i32, _i64, _i64, _i64, _f8, _ptr, _i64, _ptr,
+                                                                  _i64, _f8, _ptr, _i64))
+_gemv = types.ExternalFunction("scipy_cblas_dgemv64_", types.void(_i32, _i32, _i64, _i64, _f8, _ptr, _i64, _ptr, _i64, _f8,
+                                                                  _ptr, _i64))
+_ROW_MAJOR, _COL_MAJOR, _NO_TRANS = 101, 102, 111  # CBLAS's enums
+
 
 def _libm() -> str:
     """glibc's libm, whose ``pow`` Python's ``**`` on floats calls; ImportError when it has no ``powf64``."""
@@ -86,6 +94,29 @@ llvmlite.binding.load_library_permanently(_libm())
 # know the name, so it leaves pow(x, 2.0) a call; as ``math.pow`` it would become x x, 1 ulp off glibc's pow for about
 # 1 x in 1000
 _pow = types.ExternalFunction("powf64", types.float64(types.float64, types.float64))
+
+
+@njit
+def sole_points_into(T, local, out, centre):
+    """A sole's points in the world frame (m) from its body's transform T (4 x 4, DART's column-major array) and the
+    points in the body frame ``local`` (k x 3, C order, the centre first): out (k x 3) = local T_R^T + T_p, and the
+    centre alone, centre (3,) = local[0] T_R^T + T_p; ValueError unless T is column-major.
+
+    ``Robot.points_world``'s products through the calls numpy's matmul makes for them, so the same bits
+    (tests/test_stepping.py): the k-point product is OpenBLAS's cblas_dgemm (row-major, T_R^T read as the row-major
+    3 x 3 block of the column-major T, leading dimension 4), the one-point product its cblas_dgemv (numpy's
+    vector-matrix case; it rounds differently from the first row of the k-point one), each followed by the addition
+    of T_p.
+    """
+    if T.strides[0] != 8 or T.strides[1] != 32:
+        raise ValueError("sole_points_into: the transform is not a column-major 4 x 4 array of float64")
+    k = local.shape[0]
+    _gemm(_ROW_MAJOR, _NO_TRANS, _NO_TRANS, k, 3, 3, 1.0, local.ctypes.data, 3, T.ctypes.data, 4, 0.0, out.ctypes.data, 3)
+    _gemv(_COL_MAJOR, _NO_TRANS, 3, 3, 1.0, T.ctypes.data, 4, local.ctypes.data, 1, 0.0, centre.ctypes.data, 1)
+    for a in range(3):
+        for j in range(k):
+            out[j, a] = out[j, a] + T[a, 3]
+        centre[a] = centre[a] + T[a, 3]
 
 
 @njit
@@ -620,6 +651,7 @@ class Stepper:
         self.com = np.full(3, np.nan)  # m, the CoM of this tick (``update``)
         self.transforms: dict = {}  # per side, the sole body's world transform (4 x 4) of this tick
         self._world: dict = {}  # per side, this tick's sole centre and corners (5 x 3, world, m)
+        self.centres: dict = {}  # per side, this tick's sole centre as Robot.points_world's one-point product (3,)
         self.rows: dict = {}  # per side, the same as lists of [x, y, z]
         self.par = np.zeros(1, dtype=TICK)  # the compiled tick's constants
         par = self.par[0]
@@ -641,15 +673,19 @@ class Stepper:
     def sole(self, robot, side: str):
         """Centre (3,) and corners (4 x 3) of a sole, world frame (m).
 
-        One read of the sole's transform per tick, kept in ``transforms``; the points (centre first) also as
-        lists of [x, y, z] floats in ``rows``.
+        One read of the sole's transform per tick, kept in ``transforms``; the points (centre first) by
+        ``sole_points_into`` (``Robot.points_world``'s products, the same bits) into ``_world``, also as lists of
+        [x, y, z] floats in ``rows``, and the centre's one-point product in ``centres`` (this tick's: the arrays are
+        kept for the run).
         """
         f = robot.feet[side]
         pts = self._points.get(side)
         if pts is None:
-            pts = self._points[side] = np.vstack([f.centre_local[None], f.corners_local])
+            pts = self._points[side] = np.ascontiguousarray(np.vstack([f.centre_local[None], f.corners_local]), dtype=float)
+            self._world[side], self.centres[side] = np.zeros((len(pts), 3)), np.zeros(3)
         T = self.transforms[side] = robot.world_transform(f.body)
-        p = self._world[side] = robot.points_world(f.body, pts, T)
+        p = self._world[side]
+        sole_points_into(T, pts, p, self.centres[side])
         self.rows[side] = p.tolist()
         return p[0], p[1:]
 

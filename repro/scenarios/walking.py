@@ -72,6 +72,7 @@ class WalkingScenario(Section):
 
 
 NAN3 = (np.nan, np.nan, np.nan)  # no swing target
+FOOT_BODIES = {"left": "left_foot", "right": "right_foot"}  # the swing sole's body, the floating target's
 
 
 class Walking(Scenario):
@@ -133,15 +134,14 @@ class Walking(Scenario):
         floating = []
         st = self.stepper
         if swing is not None:
-            sw = r.feet[swing]
             local, offsets = self._points[swing]
-            floating = [FloatingTarget(f"{swing}_foot", local, np.array(target) + offsets, np.array([vel] * len(local)),
-                                       flat=True)]
-            # the sole centres as one-point products (Robot.points_world) on the transforms the layer read this tick
-            c = r.points_world(sw.body, sw.centre_local[None], st.transforms[swing])[0]
+            v_des = np.empty((len(local), 3))
+            v_des[:] = vel  # the target's velocity at every floating point
+            floating = [FloatingTarget(FOOT_BODIES[swing], local, np.add(offsets, target), v_des, flat=True)]
+            # the sole centres as one-point products (Robot.points_world's) on the transforms the layer read this tick
+            c = st.centres[swing]
             self._sole_xyz = c
-            sf = r.feet[pl.stance]
-            (cx, cy, _), (sx, sy, _) = c.tolist(), r.points_world(sf.body, sf.centre_local[None], st.transforms[pl.stance])[0].tolist()
+            (cx, cy, _), (sx, sy, _) = c.tolist(), st.centres[pl.stance].tolist()
             dx, dy = cx - sx, cy - sy
             self.d_xy = math.sqrt(dx * dx + dy * dy)  # np.linalg.norm of the 2-vector, the same bits
             self._target = target
@@ -159,9 +159,16 @@ class Walking(Scenario):
             k = p.stepping.torso_counter
             if k and swing is not None and last is not None and len(last.f_F):
                 # departure: the HAT counter-rotates against the swing force's moment about the CoM (eq. 24's
-                # reference shifted by -k M / K_PA), so that less of the swing leg's reaction reaches the stance sole
-                m = np.array(cross3((self._sole_xyz - st.com).tolist(), np.asarray(last.f_F).sum(axis=0).tolist()))
-                rpy[:2] = -k * m[:2] / self.cfg.controller.attitude.kp
+                # reference shifted by -k M / K_PA), so that less of the swing leg's reaction reaches the stance sole;
+                # on floats: the swing force summed from 0.0 in order (np.sum over the points, the same bits: a signed
+                # zero too, tests/test_stepping.py), the CoM the layer read
+                f0 = f1 = f2 = 0.0
+                for x, y, z in np.asarray(last.f_F).tolist():
+                    f0, f1, f2 = f0 + x, f1 + y, f2 + z
+                a0, a1, a2 = self._sole_xyz.tolist()
+                m = cross3((a0 - c[0], a1 - c[1], a2 - c[2]), (f0, f1, f2))
+                kp = self.cfg.controller.attitude.kp
+                rpy[0], rpy[1] = -k * m[0] / kp, -k * m[1] / kp
             return References(com=com, com_velocity=np.array([np.nan, np.nan, 0.0]), com_acceleration=acc,
                               torso_rpy=rpy, support=support, floating=floating)
         return References(com=com, com_velocity=np.array([v_ref, np.nan, 0.0]), support=support, floating=floating)
