@@ -444,7 +444,8 @@ def steady_start_xy(speed, s, step_time, width, E):
 TICK = np.dtype([(name, "f8") for name in (
     "step_time", "min_step_time", "max_step", "w_lo", "w_hi", "lateral_gain", "speed_gain", "freeze_phase", "lift_time",
     "replan_horizon", "sink", "swing_mass", "max_swing_force", "zmp_inset", "width", "clearance", "omega", "E",
-    "zmp_gain", "kp_total", "kd_total")] + [("dcm", "?"), ("quintic", "?"), ("pd_xy", "?")], align=True)
+    "zmp_gain", "kp_total", "kd_total", "touchdown_height", "touchdown_phase")] + [("dcm", "?"), ("quintic", "?"),
+                                                                                  ("pd_xy", "?")], align=True)
 
 
 @njit
@@ -533,7 +534,7 @@ def single_support_tick(plan, par, t, c0, c1, v0, v1, v_keep, side, stance, swin
 
     ``plan`` a one-record PLAN array, ``par`` a one-record TICK array; (c0, c1) and (v0, v1) the CoM's horizontal
     position and velocity, v_keep the kept speed (NaN: none), ``side`` the swing side (1 left, -1 right), ``stance``
-    the stance sole's centre and corners (5 x 3, world, ``Stepper.sole``), ``swing`` the swing sole centre's
+    the stance sole's centre and corners (5 x 3, world, ``sole_points_into``), ``swing`` the swing sole centre's
     horizontal position and velocity (x, y, x', y'; read when ``pd_xy``), ``placed`` the printed balancing's landing point, landing time and
     offset (p0, p1, t_land, b0, b1: that placement stays in Python, ``Stepper.place``); ``pts``, ``hull``, ``scratch``
     ``dcm_zmp_kernel``'s buffers. Returns 1 when the swing path is the quintic (out set), 0 for ``path: linear``
@@ -628,6 +629,48 @@ def single_support_tick(plan, par, t, c0, c1, v0, v1, v_keep, side, stance, swin
     return 1
 
 
+@njit
+def stepping_tick(plan, par, t, com, com_vel, T_left, T_right, local, world, centres, twist, v_keep, sensed, left_stance,
+                  fast, placed, pts, hull, scratch, out):
+    """A control tick of the stepping layer as far as compiled code takes it (``Stepper.update``): the soles' points
+    (``sole_points_into`` on each sole's transform T_left, T_right; ``local``, ``world`` 2 x k x 3, left first,
+    ``centres`` 2 x 3), then, when ``fast`` (single support, balance: dcm, the quintic path) and the swing sole has
+    not touched down, ``single_support_tick``. Returns 1 when the tick is done (the swing target and its velocity in
+    out), 2 when Python is to go on (the first step, double support, a touchdown, or not ``fast``).
+
+    ``com``, ``com_vel`` the CoM and its velocity (3,), ``twist`` the swing sole body's spatial velocity (6,:
+    angular, linear; read when ``pd_xy``), ``sensed`` the swing sole's contact, ``left_stance`` the stance side.
+    Touchdown: the swing sole in contact or its lowest corner (Python's min) below ``touchdown_height``, at least
+    min_step_time into the step and at ``touchdown_phase`` of the planned one. The swing sole centre's velocity is
+    ``Robot.velocities_at``'s v_o + w x (p - o) on floats (``cross3``), the same bits.
+    """
+    pl, cfg = plan[0], par[0]
+    sole_points_into(T_left, local[0], world[0], centres[0])
+    sole_points_into(T_right, local[1], world[1], centres[1])
+    if not (fast and pl.started):
+        return 2
+    st, sw = (0, 1) if left_stance else (1, 0)
+    low = world[sw, 1, 2]
+    for j in range(2, world.shape[1]):
+        if world[sw, j, 2] < low:
+            low = world[sw, j, 2]
+    down = sensed or low < cfg.touchdown_height
+    t0, t_land = pl.t0, pl.t_land
+    phase = (t - t0) / _py_max(t_land - t0, 1e-3) if math.isfinite(t_land) else 0.0
+    if down and t - t0 >= cfg.min_step_time and phase >= cfg.touchdown_phase:
+        return 2
+    swing = np.empty(4)
+    if cfg.max_swing_force > 0 and cfg.pd_xy:
+        p, T = world[sw, 0], T_right if left_stance else T_left
+        r0, r1, r2 = p[0] - T[0, 3], p[1] - T[1, 3], p[2] - T[2, 3]
+        w0, w1, w2 = twist[0], twist[1], twist[2]
+        swing[0], swing[1] = p[0], p[1]
+        swing[2], swing[3] = twist[3] + (w1 * r2 - w2 * r1), twist[4] + (w2 * r0 - w0 * r2)
+    single_support_tick(plan, par, t, com[0], com[1], com_vel[0], com_vel[1], v_keep, -1.0 if left_stance else 1.0,
+                        world[st], swing, placed, pts, hull, scratch, out)
+    return 1
+
+
 def other(side: str) -> str:
     return "right" if side == "left" else "left"
 
@@ -647,12 +690,15 @@ class Stepper:
         self.half_length = 0.075  # m, half the sole length, the same
         self.zmp_ref = np.full(2, np.nan)  # m, balance: dcm, this tick's desired ZMP (world x, y)
         self._E = float(np.exp(self.omega * cfg.step_time))  # e^{omega T} of the nominal step
-        self._points: dict = {}  # per side, the sole's centre and corners (5 x 3, body frame), stacked once
         self.com = np.full(3, np.nan)  # m, the CoM of this tick (``update``)
         self.transforms: dict = {}  # per side, the sole body's world transform (4 x 4) of this tick
-        self._world: dict = {}  # per side, this tick's sole centre and corners (5 x 3, world, m)
+        self._world: dict = {}  # per side, this tick's sole centre and corners (5 x 3, world, m: sole_points_into)
         self.centres: dict = {}  # per side, this tick's sole centre as Robot.points_world's one-point product (3,)
-        self.rows: dict = {}  # per side, the same as lists of [x, y, z]
+        self.rows: dict = {}  # per side, the same as lists of [x, y, z] (on the ticks Python goes on: ``update``)
+        self._local = None  # the soles' points in their body frames (``_stack_points``)
+        self._fast = cfg.balance == "dcm" and cfg.path == "quintic"  # single support compiled whole (``stepping_tick``)
+        self._pd_xy = bool(cfg.max_swing_force) and cfg.swing_bound == "pd_xy"
+        self._no_twist = np.zeros(6)
         self.par = np.zeros(1, dtype=TICK)  # the compiled tick's constants
         par = self.par[0]
         for name in ("step_time", "min_step_time", "max_step", "lateral_gain", "speed_gain", "freeze_phase", "lift_time",
@@ -663,6 +709,7 @@ class Stepper:
         par["clearance"], par["omega"], par["E"], par["zmp_gain"] = sc.clearance, self.omega, self._E, self.zmp_gain()
         par["kp_total"], par["kd_total"] = self.kp_total, self.kd_total
         par["dcm"], par["quintic"], par["pd_xy"] = cfg.balance == "dcm", cfg.path == "quintic", cfg.swing_bound == "pd_xy"
+        par["touchdown_height"], par["touchdown_phase"] = cfg.touchdown_height, cfg.touchdown_phase
         self._placed = np.full(5, np.nan)  # the printed balancing's landing point, time and offset (``_place_printed``)
         self._swing = np.full(4, np.nan)  # the swing sole centre's x, y and their velocities (``pd_xy``)
         self._out = np.zeros(6)  # the compiled tick's swing target and its velocity
@@ -670,28 +717,18 @@ class Stepper:
         self._buffers: dict = {}  # dcm_zmp_kernel's, per corner count
 
     # --- measurements -------------------------------------------------------------------------------
-    def sole(self, robot, side: str):
-        """Centre (3,) and corners (4 x 3) of a sole, world frame (m).
-
-        One read of the sole's transform per tick, kept in ``transforms``; the points (centre first) by
-        ``sole_points_into`` (``Robot.points_world``'s products, the same bits) into ``_world``, also as lists of
-        [x, y, z] floats in ``rows``, and the centre's one-point product in ``centres`` (this tick's: the arrays are
-        kept for the run).
-        """
-        f = robot.feet[side]
-        pts = self._points.get(side)
-        if pts is None:
-            pts = self._points[side] = np.ascontiguousarray(np.vstack([f.centre_local[None], f.corners_local]), dtype=float)
-            self._world[side], self.centres[side] = np.zeros((len(pts), 3)), np.zeros(3)
-        T = self.transforms[side] = robot.world_transform(f.body)
-        p = self._world[side]
-        sole_points_into(T, pts, p, self.centres[side])
-        self.rows[side] = p.tolist()
-        return p[0], p[1:]
+    def _stack_points(self, feet) -> None:
+        """The soles' centre and corners (body frame), left then right, stacked once (``local``, 2 x 5 x 3), and this
+        tick's world points' buffers (``_world``, ``centres``: views of them, kept for the run)."""
+        self._local = np.ascontiguousarray([np.vstack([feet[s].centre_local[None], feet[s].corners_local])
+                                            for s in ("left", "right")], dtype=float)
+        self._world_pts, self._centre_pts = np.zeros(self._local.shape), np.zeros((2, 3))
+        for i, side in enumerate(("left", "right")):
+            self._world[side], self.centres[side] = self._world_pts[i], self._centre_pts[i]
 
     def sole_velocities(self, robot, side: str, k: int = 5) -> list:
         """World velocities (lists of 3 floats, m/s) of the first k of a sole's centre and corners at this tick
-        (``Robot.velocities_at`` on the points and transform ``sole`` read)."""
+        (``Robot.velocities_at`` on the points and transform ``update`` read)."""
         return robot.velocities_at(robot.feet[side].body, self._world[side][:k], self.transforms[side])
 
     def vertical_load(self, corners, corner_vel) -> float:
@@ -927,11 +964,37 @@ class Stepper:
 
     # --- the tick -----------------------------------------------------------------------------------
     def update(self, t: float, robot, sensed, speed_ref):
-        """Advance one control tick: (support tuple, swing side or None, swing target (3,), its velocity (3,))."""
+        """Advance one control tick: (support tuple, swing side or None, swing target (3,), its velocity (3,)).
+
+        One read of each sole's transform (kept in ``transforms``), of the CoM and its velocity, and with ``pd_xy`` of
+        the swing sole's spatial velocity; ``stepping_tick`` computes the soles' points and, on a single-support tick
+        without a touchdown (balance: dcm, the quintic path), the whole tick. On the same points Python does the rest:
+        the first step, double support, the touchdown, the printed placement and the linear path (``update_single``).
+        """
         cfg, pl = self.cfg, self.plan
         self.com = robot.com()
-        c, v = self.com[:2], robot.com_velocity()[:2]
-        soles = {s: self.sole(robot, s) for s in ("left", "right")}
+        com_vel = robot.com_velocity()
+        swing = other(pl.stance)
+        feet = robot.feet
+        if self._local is None:
+            self._stack_points(feet)
+        T_l = self.transforms["left"] = robot.world_transform(feet["left"].body)
+        T_r = self.transforms["right"] = robot.world_transform(feet["right"].body)
+        fast = self._fast and pl.phase == "single"
+        twist = robot.spatial_velocity(feet[swing].body) if fast and self._pd_xy else self._no_twist
+        v_keep = self.kept_speed(speed_ref)
+        if stepping_tick(pl.record, self.par, t, self.com, com_vel, T_l, T_r, self._local, self._world_pts, self._centre_pts,
+                         twist, np.nan if v_keep is None else float(v_keep), bool(sensed and sensed.get(swing)),
+                         pl.stance == "left", fast, self._placed, *self._hull_buffers(4), self._out) == 1:
+            self.zmp_ref = self._zmp_view
+            o = self._out.tolist()
+            target, vel = (o[0], o[1], o[2]), (o[3], o[4], o[5])
+            if cfg.max_swing_force and not self._pd_xy:
+                target = bound_target(np.array(target), self._world[swing][0], cfg.max_swing_force, self.kp_total)
+            return (pl.stance,), swing, target, vel
+        self.rows = {s: self._world[s].tolist() for s in ("left", "right")}
+        c, v = self.com[:2], com_vel[:2]
+        soles = {s: (self._world[s][0], self._world[s][1:]) for s in ("left", "right")}
         if not pl.record["started"][0]:  # the first step, from the initial state
             f = robot.feet["left"]
             self.half_width = 0.5 * float(np.ptp(f.corners_local[:, 1]))
@@ -951,7 +1014,6 @@ class Stepper:
                     self.zmp_ref = self.dcm_zmp(c + v / self.omega, self.sole_centre_xy(soles[pl.stance][1]),
                                                 soles[pl.stance][1], t)
                 return (pl.old, pl.stance), None, None, None
-        swing = other(pl.stance)
         # touchdown: the swing sole in contact, late enough in the step (a scuff before does not count); the
         # lowest corner by min of the list, not numpy's reduction: the same value (a NaN state makes every corner NaN)
         low = min(r[2] for r in self.rows[swing][1:])
@@ -998,7 +1060,7 @@ class Stepper:
         """A single-support tick: (support tuple, swing side, swing target (3,), its velocity (3,)), tuples of floats.
 
         ``single_support_tick`` on this plan (the placement, timing, width band and reach, the freeze, the DCM law's
-        ZMP, the quintic path, the lift, the PD bound), on the soles' points ``sole`` read; in Python around it the
+        ZMP, the quintic path, the lift, the PD bound), on the soles' points ``update`` read; in Python around it the
         printed balancing's placement (``_place_printed``), the linear path and the stiffness bound (numpy's norm of a
         3-vector, OpenBLAS's dot product).
         """
