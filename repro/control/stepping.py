@@ -35,6 +35,13 @@ Beyond the paper (every part a departure, switched on by ``scenario.stepping``, 
   error at each touchdown (``learn_start``), which the placement adds.
 - **swing_bound: pd_xy**: ``max_swing_force`` bounds eq. 14's whole horizontal force (stiffness and
   damping), the vertical left alone (``bound_pd_xy``).
+
+The tick (``Stepper.update``) is one compiled call when it can be (``stepping_tick``: the soles' points, the touchdown
+test and a whole single-support tick with balance: dcm and the quintic path, on the plan's numbers in one PLAN
+record); Python does the first step, double support, the touchdown, the printed placement and the linear path. Every
+compiled form does the operations of the numpy formulation in the same order, with the same libraries for what is
+not elementwise (OpenBLAS's dgemm, dgemv and dgesv, glibc's pow and exp), so the traces are the same bytes as the
+Python tick's (tests/test_stepping.py, "bit_for_bit").
 """
 from __future__ import annotations
 
@@ -56,7 +63,7 @@ GRID = np.linspace(-1.6, 0.8, 97)  # m, candidate landing points about the predi
 
 def _openblas() -> str:
     """The path of numpy's OpenBLAS (its wheel's ``numpy.libs/libscipy_openblas64_*``), the library whose dgesv
-    ``np.linalg.solve`` calls."""
+    ``np.linalg.solve`` calls and whose dgemm and dgemv numpy's matmul calls."""
     root = Path(np.__file__).resolve().parent
     for where in (root.parent / "numpy.libs", root / ".dylibs"):
         found = sorted(where.glob("libscipy_openblas64_*"))
@@ -81,11 +88,14 @@ _ROW_MAJOR, _COL_MAJOR, _NO_TRANS = 101, 102, 111  # CBLAS's enums
 
 
 def _libm() -> str:
-    """glibc's libm, whose ``pow`` Python's ``**`` on floats calls; ImportError when it has no ``powf64``."""
+    """glibc's libm, whose ``pow`` Python's ``**`` on floats calls; ImportError unless its ``powf64`` is that same
+    function (one address)."""
     name = ctypes.util.find_library("m")
-    if name is None or not hasattr(ctypes.CDLL(name), "powf64"):
-        raise ImportError(f"repro.control.stepping: no powf64 in the C library's libm ({name}); the compiled tick takes "
-                          "its powers from glibc's pow under that name")
+    lib = ctypes.CDLL(name) if name else None
+    address = (lambda f: ctypes.cast(f, ctypes.c_void_p).value)
+    if lib is None or not hasattr(lib, "powf64") or address(lib.powf64) != address(lib.pow):
+        raise ImportError(f"repro.control.stepping: no powf64 that is pow in the C library's libm ({name}); the compiled "
+                          "tick takes its powers from glibc's pow under that name")
     return name
 
 
