@@ -509,10 +509,10 @@ def test_placement_and_bounds_on_floats_give_the_array_formulation_bit_for_bit()
         assert _same(st.dcm_zmp(xi, foot, corners, t), project_to_polygon(np.asarray(z, dtype=float), hull)), i
 
 
-def test_sole_points_kernel_gives_points_world_bit_for_bit():
-    """``sole_points_into`` (OpenBLAS's dgemm and dgemv called from compiled code) against ``Robot.points_world``'s numpy
-    products, the sole's five points and its centre alone, both soles at 200 random states of model I; a transform
-    that is not DART's column-major array is refused."""
+def test_sole_points_kernel_gives_numpys_products_bit_for_bit():
+    """``sole_points_into`` (the compiled tick's soles: ``body_points_into`` and ``body_point``) against numpy's products
+    of ``Robot.points_world``'s array form, the sole's five points and its centre alone, both soles at 200 random
+    states of model I; a transform that is not DART's column-major array is refused."""
     from repro.control.stepping import sole_points_into
     from repro.model.robot import load_robot
     robot = load_robot("model_i")
@@ -525,8 +525,8 @@ def test_sole_points_kernel_gives_points_world_bit_for_bit():
             pts = np.vstack([f.centre_local[None], f.corners_local])
             T = robot.world_transform(f.body)
             sole_points_into(T, pts, out, centre)
-            assert _same(out, robot.points_world(f.body, pts, T)), i
-            assert _same(centre, robot.points_world(f.body, f.centre_local[None], T)[0]), i
+            assert _same(out, pts @ T[:3, :3].T + T[:3, 3]), i
+            assert _same(centre, (f.centre_local[None] @ T[:3, :3].T + T[:3, 3])[0]), i
     with pytest.raises(ValueError, match="column-major"):
         sole_points_into(np.ascontiguousarray(T), pts, out, centre)
 

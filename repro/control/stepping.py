@@ -54,6 +54,7 @@ import llvmlite.binding
 import numpy as np
 from numba import types
 
+from repro.control.rotations import body_point, body_point_velocity, body_points_into
 from repro.control.support import hull_into, project, shrink_into
 from repro.jit import njit
 
@@ -63,7 +64,7 @@ GRID = np.linspace(-1.6, 0.8, 97)  # m, candidate landing points about the predi
 
 def _openblas() -> str:
     """The path of numpy's OpenBLAS (its wheel's ``numpy.libs/libscipy_openblas64_*``), the library whose dgesv
-    ``np.linalg.solve`` calls and whose dgemm and dgemv numpy's matmul calls."""
+    ``np.linalg.solve`` calls."""
     root = Path(np.__file__).resolve().parent
     for where in (root.parent / "numpy.libs", root / ".dylibs"):
         found = sorted(where.glob("libscipy_openblas64_*"))
@@ -77,15 +78,6 @@ llvmlite.binding.load_library_permanently(_openblas())  # already loaded by nump
 # LAPACK's dgesv, ILP64 (numpy's umath_linalg calls it so): n, nrhs, A, lda, ipiv, B, ldb, info, all by pointer
 _dgesv = types.ExternalFunction("scipy_dgesv_64_", types.void(types.intp, types.intp, types.intp, types.intp,
                                                               types.intp, types.intp, types.intp, types.intp))
-
-# cblas_dgemm and cblas_dgemv, ILP64, of the same library: the calls numpy's matmul makes for ``Robot.points_world``
-_i32, _i64, _f8, _ptr = types.int32, types.int64, types.float64, types.intp
-_gemm = types.ExternalFunction("scipy_cblas_dgemm64_", types.void(_i32, _i32, _i32, _i64, _i64, _i64, _f8, _ptr, _i64, _ptr,
-                                                                  _i64, _f8, _ptr, _i64))
-_gemv = types.ExternalFunction("scipy_cblas_dgemv64_", types.void(_i32, _i32, _i64, _i64, _f8, _ptr, _i64, _ptr, _i64, _f8,
-                                                                  _ptr, _i64))
-_ROW_MAJOR, _COL_MAJOR, _NO_TRANS = 101, 102, 111  # CBLAS's enums
-
 
 def _libm() -> str:
     """glibc's libm, whose ``pow`` Python's ``**`` on floats calls; ImportError unless its ``powf64`` is that same
@@ -109,24 +101,16 @@ _pow = types.ExternalFunction("powf64", types.float64(types.float64, types.float
 @njit
 def sole_points_into(T, local, out, centre):
     """A sole's points in the world frame (m) from its body's transform T (4 x 4, DART's column-major array) and the
-    points in the body frame ``local`` (k x 3, C order, the centre first): out (k x 3) = local T_R^T + T_p, and the
-    centre alone, centre (3,) = local[0] T_R^T + T_p; ValueError unless T is column-major.
+    points in the body frame ``local`` (k x 3, the centre first): out (k x 3) = local T_R^T + T_p, and the centre
+    alone, centre (3,) = local[0] T_R^T + T_p; ValueError unless T is column-major.
 
-    ``Robot.points_world``'s products through the calls numpy's matmul makes for them, so the same bits
-    (tests/test_stepping.py): the k-point product is OpenBLAS's cblas_dgemm (row-major, T_R^T read as the row-major
-    3 x 3 block of the column-major T, leading dimension 4), the one-point product its cblas_dgemv (numpy's
-    vector-matrix case; it rounds differently from the first row of the k-point one), each followed by the addition
-    of T_p.
+    ``Robot.points_world``'s numpy products, bit for bit: ``body_points_into`` for the k rows (OpenBLAS's dgemm),
+    ``body_point`` for the one-row product (its dgemv, which rounds differently from the first of the k rows).
     """
     if T.strides[0] != 8 or T.strides[1] != 32:
         raise ValueError("sole_points_into: the transform is not a column-major 4 x 4 array of float64")
-    k = local.shape[0]
-    _gemm(_ROW_MAJOR, _NO_TRANS, _NO_TRANS, k, 3, 3, 1.0, local.ctypes.data, 3, T.ctypes.data, 4, 0.0, out.ctypes.data, 3)
-    _gemv(_COL_MAJOR, _NO_TRANS, 3, 3, 1.0, T.ctypes.data, 4, local.ctypes.data, 1, 0.0, centre.ctypes.data, 1)
-    for a in range(3):
-        for j in range(k):
-            out[j, a] = out[j, a] + T[a, 3]
-        centre[a] = centre[a] + T[a, 3]
+    body_points_into(T, local, local.shape[0], out)
+    centre[0], centre[1], centre[2] = body_point(T, local[0])
 
 
 @njit
@@ -652,7 +636,7 @@ def stepping_tick(plan, par, t, com, com_vel, T_left, T_right, local, world, cen
     angular, linear; read when ``pd_xy``), ``sensed`` the swing sole's contact, ``left_stance`` the stance side.
     Touchdown: the swing sole in contact or its lowest corner (Python's min) below ``touchdown_height``, at least
     min_step_time into the step and at ``touchdown_phase`` of the planned one. The swing sole centre's velocity is
-    ``Robot.velocities_at``'s v_o + w x (p - o) on floats (``cross3``), the same bits.
+    ``body_point_velocity``'s v_o + w x (p - o), the operations of ``Robot.velocities_at`` (``cross3``), the same bits.
     """
     pl, cfg = plan[0], par[0]
     sole_points_into(T_left, local[0], world[0], centres[0])
@@ -671,11 +655,9 @@ def stepping_tick(plan, par, t, com, com_vel, T_left, T_right, local, world, cen
         return 2
     swing = np.empty(4)
     if cfg.max_swing_force > 0 and cfg.pd_xy:
-        p, T = world[sw, 0], T_right if left_stance else T_left
-        r0, r1, r2 = p[0] - T[0, 3], p[1] - T[1, 3], p[2] - T[2, 3]
-        w0, w1, w2 = twist[0], twist[1], twist[2]
-        swing[0], swing[1] = p[0], p[1]
-        swing[2], swing[3] = twist[3] + (w1 * r2 - w2 * r1), twist[4] + (w2 * r0 - w0 * r2)
+        p = world[sw, 0]
+        u = body_point_velocity(T_right if left_stance else T_left, twist, p)
+        swing[0], swing[1], swing[2], swing[3] = p[0], p[1], u[0], u[1]
     single_support_tick(plan, par, t, com[0], com[1], com_vel[0], com_vel[1], v_keep, -1.0 if left_stance else 1.0,
                         world[st], swing, placed, pts, hull, scratch, out)
     return 1
