@@ -155,6 +155,19 @@ def njit(fn=None, **options):
     return wrap if fn is None else wrap(fn)
 
 
+@njit
+def py_max(a, b):
+    """Python's max(a, b) of two floats in compiled code: b only when b > a (a NaN a is kept, a NaN b is not taken);
+    numba's max differs on NaNs and signed zeros."""
+    return b if b > a else a
+
+
+@njit
+def py_min(a, b):
+    """Python's min(a, b) of two floats in compiled code: b only when b < a."""
+    return b if b < a else a
+
+
 @intrinsic
 def fma(typingctx, a, b, c):
     """a b + c with one rounding (LLVM's ``llvm.fma.f64``: the CPU's fused multiply-add, or libm's exact one),

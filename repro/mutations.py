@@ -70,7 +70,7 @@ MUTANTS: list[Mutant] = [
     Mutant("eq. 22 (mirror, horizontal)", "python", "repro/control/swc.py",
            "return 2.0 * cx - px, 2.0 * cy - py,", "return px, py,", "eq22_swing_sole_lands"),
     Mutant("eq. 22 (clearance, height)", "python", "repro/control/swc.py",
-           "return height * _max(0.0, 1.0 - d_xy / stride)", "return -height * _max(0.0, 1.0 - d_xy / stride)",
+           "return height * py_max(0.0, 1.0 - d_xy / stride)", "return -height * py_max(0.0, 1.0 - d_xy / stride)",
            "eq22_swing_sole_clears"),
     # hopping's energy rule and flight hold live in Python only (repro/scenarios/hopping.py and
     # repro/control/posture.py serve both loops through References)

@@ -56,7 +56,7 @@ from numba import types
 
 from repro.control.rotations import body_point, body_point_velocity, body_points_into
 from repro.control.support import hull_into, project, shrink_into
-from repro.jit import njit
+from repro.jit import njit, py_max, py_min
 
 G = 9.81  # m/s^2
 GRID = np.linspace(-1.6, 0.8, 97)  # m, candidate landing points about the predicted DCM (2.5 cm apart)
@@ -111,18 +111,6 @@ def sole_points_into(T, local, out, centre):
         raise ValueError("sole_points_into: the transform is not a column-major 4 x 4 array of float64")
     body_points_into(T, local, local.shape[0], out)
     centre[0], centre[1], centre[2] = body_point(T, local[0])
-
-
-@njit
-def _py_max(a, b):
-    """Python's max(a, b) on floats: b only when b > a (a NaN a is kept, a NaN b is not taken)."""
-    return b if b > a else a
-
-
-@njit
-def _py_min(a, b):
-    """Python's min(a, b) on floats: b only when b < a."""
-    return b if b < a else a
 
 
 @njit
@@ -198,7 +186,7 @@ def quintic_eval(c, t: float) -> tuple[list, list, list]:
 def minjerk(u):
     """10 u^3 - 15 u^4 + 6 u^5 on [0, 1] (clamped) and its first two derivatives; the powers glibc's pow (``_pow``), as
     Python's ``**``."""
-    u = _py_min(_py_max(u, 0.0), 1.0)
+    u = py_min(py_max(u, 0.0), 1.0)
     return (10.0 * _pow(u, 3.0) - 15.0 * _pow(u, 4.0) + 6.0 * _pow(u, 5.0),
             30.0 * u * u - 60.0 * _pow(u, 3.0) + 30.0 * _pow(u, 4.0),
             60.0 * u - 180.0 * u * u + 120.0 * _pow(u, 3.0))
@@ -557,7 +545,7 @@ def single_support_tick(plan, par, t, c0, c1, v0, v1, v_keep, side, stance, swin
     st0, st1 = 0.5 * (lo0 + hi0), 0.5 * (lo1 + hi1)
     # timing: the nominal landing time, or sooner when the step would exceed the reach
     t_min = pl.t0 + cfg.min_step_time
-    tau_nom = _py_max(pl.t0 + cfg.step_time - t, 0.0)
+    tau_nom = py_max(pl.t0 + cfg.step_time - t, 0.0)
     xi0, xi1 = c0 + v0 / cfg.omega, c1 + v1 / cfg.omega
     inset = cfg.zmp_inset
     lz0, lz1, hz0, hz1 = lo0 + inset, lo1 + inset, hi0 - inset, hi1 - inset  # balance: dcm, the ZMP's box
@@ -566,7 +554,7 @@ def single_support_tick(plan, par, t, c0, c1, v0, v1, v_keep, side, stance, swin
         p, b, b0 = place_dcm_kernel(plan, par, xi0, xi1, st0, st1, lz0, lz1, hz0, hz1, t, tau_nom, v_keep, -side)
         dx, dy = p[0] - st0, p[1] - st1
         if math.sqrt(dx * dx + dy * dy) > cfg.max_step and t_land > t_min:
-            end = _py_max(t_min - t, 0.0)
+            end = py_max(t_min - t, 0.0)
             for i in range(1, 6):
                 tau = linspace_at(tau_nom, end, i, 6)
                 p, b, b0 = place_dcm_kernel(plan, par, xi0, xi1, st0, st1, lz0, lz1, hz0, hz1, t, tau, v_keep, -side)
@@ -577,10 +565,10 @@ def single_support_tick(plan, par, t, c0, c1, v0, v1, v_keep, side, stance, swin
     else:
         p, b, b0, t_land = (placed[0], placed[1]), (placed[3], placed[4]), (math.nan, math.nan), placed[2]
     if math.isfinite(pl.t_land):
-        t_land = _py_min(t_land, pl.t_land)  # a step only ever ends sooner
-    t_land = _py_max(t_land, t_min)
+        t_land = py_min(t_land, pl.t_land)  # a step only ever ends sooner
+    t_land = py_max(t_land, t_min)
     q0, q1, _ = clamp_landing(p[0], p[1], st0, st1, side, cfg.w_lo, cfg.w_hi, cfg.max_step)
-    phase = (t - pl.t0) / _py_max(pl.t_land - pl.t0, 1e-3)
+    phase = (t - pl.t0) / py_max(pl.t_land - pl.t0, 1e-3)
     if phase >= cfg.freeze_phase and math.isfinite(pl.landing[0]) and math.isfinite(pl.landing[1]):
         q0, q1, t_land = pl.landing[0], pl.landing[1], pl.t_land  # late in the step the landing point and time stay put
         b0 = (pl.b0[0], pl.b0[1])
@@ -608,7 +596,7 @@ def single_support_tick(plan, par, t, c0, c1, v0, v1, v_keep, side, stance, swin
         x0, x1, dx0, dx1, ddx0, ddx1 = q0, q1, 0.0, 0.0, 0.0, 0.0
         quintic_into(pl.coeffs, q0, q1, 0.0, 0.0, 0.0, 0.0, q0, q1, 1.0)
         pl.planned, pl.t_plan = True, t
-    T = _py_max(t_land - pl.t0, 1e-3)
+    T = py_max(t_land - pl.t0, 1e-3)
     s = (t - pl.t0) / T
     z, dz, ddz = lift_height(s, cfg.clearance, cfg.sink, 0.35, 0.55)
     # feed-forward m a of the planned path, as a shift of eq. 14's target (the PD force then
@@ -650,7 +638,7 @@ def stepping_tick(plan, par, t, com, com_vel, T_left, T_right, local, world, cen
             low = world[sw, j, 2]
     down = sensed or low < cfg.touchdown_height
     t0, t_land = pl.t0, pl.t_land
-    phase = (t - t0) / _py_max(t_land - t0, 1e-3) if math.isfinite(t_land) else 0.0
+    phase = (t - t0) / py_max(t_land - t0, 1e-3) if math.isfinite(t_land) else 0.0
     if down and t - t0 >= cfg.min_step_time and phase >= cfg.touchdown_phase:
         return 2
     swing = np.empty(4)

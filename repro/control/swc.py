@@ -25,19 +25,7 @@ import numpy as np
 
 from repro.control.rotations import body_point, body_point_velocity, body_points_into
 from repro.control.support import hull_into, project
-from repro.jit import njit
-
-
-@njit
-def _max(a, b):
-    """Python's max(a, b): a unless b > a (a NaN first stays, a NaN second is passed over)."""
-    return b if b > a else a
-
-
-@njit
-def _min(a, b):
-    """Python's min(a, b): a unless b < a."""
-    return b if b < a else a
+from repro.jit import njit, py_max, py_min
 
 
 @njit
@@ -53,7 +41,7 @@ def clearance(d_xy: float, stride: float, height: float) -> float:
     ``stride`` here is where the clearance reaches zero: the switching stride as printed, or a
     fraction of it (``WalkingScenario.landing``) so that a lagging swing sole lands in time.
     """
-    return height * _max(0.0, 1.0 - d_xy / stride)
+    return height * py_max(0.0, 1.0 - d_xy / stride)
 
 
 @njit
@@ -114,7 +102,7 @@ def heading_of(v_C, fallback=(1.0, 0.0), min_speed: float = 0.05) -> tuple[float
 @njit
 def step_width_kernel(y, y_st, swing_side, w_min, w_max):
     """The swing target's y (m) with its lateral offset from the stance sole's y_st kept in [w_min, w_max]."""
-    return y_st + swing_side * _min(_max(swing_side * (y - y_st), w_min), w_max)
+    return y_st + swing_side * py_min(py_max(swing_side * (y - y_st), w_min), w_max)
 
 
 def limit_step_width(target, stance_centre, swing_side: float, w_min: float, w_max: float) -> tuple[float, float, float]:
@@ -197,7 +185,7 @@ def swc_tick(c, v, T_left, T_right, V_left, V_right, corners, centres, zmp, has_
     """
     cx, cy, cz, vx, vy = c[0], c[1], c[2], v[0], v[1]
     # footnote 5: the switching stride may vary with the walking speed (0: fixed, as in Fig. 11)
-    stride = _max(par[P_STRIDE], par[P_STRIDE_PER_SPEED] * math.sqrt(vx * vx + vy * vy))
+    stride = py_max(par[P_STRIDE], par[P_STRIDE_PER_SPEED] * math.sqrt(vx * vx + vy * vy))
     stance = int(state[S_STANCE])
     mirror_sole = par[P_MIRROR_SOLE] > 0.0
     T_st = T_left if stance == 0 else T_right
@@ -210,7 +198,7 @@ def swc_tick(c, v, T_left, T_right, V_left, V_right, corners, centres, zmp, has_
         # target does not jump at lift-off
         hx, hy = heading_kernel(vx, vy, 1.0, 0.0, 0.05)
         fade = par[P_LEAD_FADE] * stride
-        w = 1.0 if fade <= 0 else _min(_max(((cx - px) * hx + (cy - py) * hy) / fade, 0.0), 1.0)
+        w = 1.0 if fade <= 0 else py_min(py_max(((cx - px) * hx + (cy - py) * hy) / fade, 0.0), 1.0)
         s = w * lead
         cx, cy, cz = cx + s * vx, cy + s * vy, cz + s * 0.0
     swing = 1 - stance
@@ -221,7 +209,7 @@ def swc_tick(c, v, T_left, T_right, V_left, V_right, corners, centres, zmp, has_
     body_points_into(T_sw, corners[swing], n, pts)
     low = pts[0, 2]
     for i in range(1, n):
-        low = _min(low, pts[i, 2])
+        low = py_min(low, pts[i, 2])
     down = swing_contact or low < par[P_TOUCHDOWN_HEIGHT]
     exchanged, airborne = exchange_rule(state[S_AIRBORNE] > 0.0, d, stride, t - state[S_LAST_EXCHANGE],
                                         par[P_MIN_SWING_TIME], down)
