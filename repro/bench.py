@@ -59,14 +59,9 @@ BENCH_CONFIG = CONFIG_DIR / "squat.yaml"
 KEYS = ("bare_step_us", "closed_loop_step_us", "controller_tick_us", "realtime_factor")
 
 
-def bare_step_us(config: Path = BENCH_CONFIG, steps: int = 1000, repeats: int = 5) -> list[float]:
-    """Per repeat, the mean time (us) of ``steps`` calls of ``world.step()`` alone.
-
-    Model and contact model from ``config``; the robot stands in its initial pose (``repro.run``'s
-    ``stand``, its sink and sole offsets) with the contact forces of that pose applied (evaluated
-    before each step, untimed, as in a run; DART's contact solves them inside the step) and zero
-    joint torques.
-    """
+def _standing(config: Path):
+    """(cfg, robot, sim) of ``config``: its model in its world, standing in its initial pose as ``repro.run`` puts it
+    (``stand`` with its sink and sole offsets)."""
     from repro.model.pose import stand
     from repro.model.robot import load_robot
     from repro.sim.dart_contact import REST_PENETRATION
@@ -78,23 +73,43 @@ def bare_step_us(config: Path = BENCH_CONFIG, steps: int = 1000, repeats: int = 
     c = cfg.sim.contact
     sink = REST_PENETRATION if c.model == "dart" else robot.mass * 9.81 / (8 * c.stiffness)  # as repro.run
     stand(robot, cfg.initial.knee, sink=sink, feet_y=cfg.initial.feet_y, feet_x=tuple(cfg.initial.feet_x))
-    skel, world = robot.skel, sim.world
-    q0, dq0 = np.asarray(skel.getPositions()).copy(), np.asarray(skel.getVelocities()).copy()
-    zero = np.zeros(skel.getNumDofs())
+    return cfg, robot, sim
+
+
+def _mean_us(restore, step, steps: int, repeats: int) -> list[float]:
+    """Per repeat, the mean wall time (us) of ``steps`` calls of ``step()``, each after an untimed ``restore()``."""
     clock = time.perf_counter
     out = []
     for _ in range(repeats):
         total = 0.0
         for _ in range(steps):
-            skel.setPositions(q0)
-            skel.setVelocities(dq0)
-            sim.contact.apply(sim.contact.evaluate())  # as in a run, DART's kinematics is up to date
-            skel.setForces(zero)
+            restore()
             t0 = clock()
-            world.step()
+            step()
             total += clock() - t0
         out.append(total / steps * 1e6)
     return out
+
+
+def bare_step_us(config: Path = BENCH_CONFIG, steps: int = 1000, repeats: int = 5) -> list[float]:
+    """Per repeat, the mean time (us) of ``steps`` calls of ``world.step()`` alone.
+
+    Model and contact model from ``config``; the robot stands in its initial pose (``_standing``) with the contact
+    forces of that pose applied (evaluated before each step, untimed, as in a run; DART's contact solves them inside
+    the step) and zero joint torques.
+    """
+    _, robot, sim = _standing(config)
+    skel = robot.skel
+    q0, dq0 = np.asarray(skel.getPositions()).copy(), np.asarray(skel.getVelocities()).copy()
+    zero = np.zeros(skel.getNumDofs())
+
+    def restore():
+        skel.setPositions(q0)
+        skel.setVelocities(dq0)
+        sim.contact.apply(sim.contact.evaluate())  # as in a run, DART's kinematics is up to date
+        skel.setForces(zero)
+
+    return _mean_us(restore, sim.world.step, steps, repeats)
 
 
 def bare_contact_step_us(config: Path = BENCH_CONFIG, steps: int = 1000, repeats: int = 5) -> list[float]:
@@ -107,19 +122,11 @@ def bare_contact_step_us(config: Path = BENCH_CONFIG, steps: int = 1000, repeats
     restored before each step, untimed. Under DART's constraint contact the contact model is inside
     ``world.step()``: that is ``bare_step_us`` (``run_bench`` uses its measurement for both).
     """
-    cfg = load_config(config)
-    if cfg.sim.contact.model == "dart":
+    if load_config(config).sim.contact.model == "dart":
         return bare_step_us(config, steps, repeats)
     from repro.fast.loop import buffers, step
-    from repro.model.pose import stand
-    from repro.model.robot import load_robot
-    from repro.sim.world import Simulation
 
-    robot = load_robot(cfg.model)
-    sim = Simulation(robot, cfg.sim)
-    c = cfg.sim.contact
-    stand(robot, cfg.initial.knee, sink=robot.mass * 9.81 / (8 * c.stiffness), feet_y=cfg.initial.feet_y,
-          feet_x=tuple(cfg.initial.feet_x))
+    cfg, robot, sim = _standing(config)
     skel, world = robot.skel, sim.world
     bufs = buffers(cfg, robot, sim)
     bufs.fb.limit[:] = np.inf
@@ -127,23 +134,20 @@ def bare_contact_step_us(config: Path = BENCH_CONFIG, steps: int = 1000, repeats
     q0, dq0 = np.asarray(skel.getPositions()).copy(), np.asarray(skel.getVelocities()).copy()
     step(*blocks, q0.copy(), dq0.copy(), active, False, True, no_push)  # the contact state of the pose, as a run's first
     data0, active0 = bufs.fb.data.copy(), active.copy()
-    clock = time.perf_counter
-    out = []
-    for _ in range(repeats):
-        total = 0.0
-        for _ in range(steps):
-            skel.setPositions(q0)
-            skel.setVelocities(dq0)
-            bufs.fb.data[:] = data0
-            active[:] = active0
-            t0 = clock()
-            q, dq = np.asarray(skel.getPositions()), np.asarray(skel.getVelocities())
-            step(*blocks, q, dq, active, False, False, no_push)
-            skel.setForces(gen)
-            world.step()
-            total += clock() - t0
-        out.append(total / steps * 1e6)
-    return out
+
+    def restore():
+        skel.setPositions(q0)
+        skel.setVelocities(dq0)
+        bufs.fb.data[:] = data0
+        active[:] = active0
+
+    def contact_step():
+        q, dq = np.asarray(skel.getPositions()), np.asarray(skel.getVelocities())
+        step(*blocks, q, dq, active, False, False, no_push)
+        skel.setForces(gen)
+        world.step()
+
+    return _mean_us(restore, contact_step, steps, repeats)
 
 
 def empty_interval_us(samples: int = 200_000, spike_us: float = 50.0) -> dict:
