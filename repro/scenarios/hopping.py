@@ -30,6 +30,7 @@ from typing import Literal
 import numpy as np
 
 from repro.control.controller import References
+from repro.control.rotations import body_point
 from repro.control.posture import posture_torques
 from repro.metrics import hopping_metrics
 from repro.model.robot import SIDES
@@ -82,10 +83,10 @@ class Hopping(Scenario):
         self.hold_kp, self.hold_kd = np.full(r.n_joints, p.flight_kp), np.full(r.n_joints, p.flight_kd)
         self.hold_kp[g["ankles"]], self.hold_kd[g["ankles"]] = p.flight_ankle_kp, p.flight_ankle_kd
 
-    def _centre(self, side: str) -> np.ndarray:
-        """A sole's centre (world, m)."""
+    def _centre(self, side: str) -> tuple[float, float, float]:
+        """A sole's centre (world, m): numpy's one-row product of ``Robot.points_world`` (``body_point``'s bits)."""
         foot = self.robot.feet[side]
-        return self.robot.points_world(foot.body, foot.centre_local[None])[0]
+        return body_point(self.robot.world_transform(foot.body), foot.centre_local)
 
     def references(self, t: float, sensed=None, last=None) -> References:
         p, r = self.params, self.robot
@@ -111,7 +112,7 @@ class Hopping(Scenario):
             return References(com=nan3, com_velocity=nan3.copy(), torso_rpy=torso, torso_rate=np.zeros(3),
                               support=(), joint_torque=tau_a)
         # the soles' mean centre: np.mean's (a + b) / 2 per axis on Python floats, the same bits
-        (ax, ay, _), (bx, by, _) = (self._centre(side).tolist() for side in SIDES)
+        (ax, ay, _), (bx, by, _) = (self._centre(side) for side in SIDES)
         return References(com=np.array([(ax + bx) / 2, (ay + by) / 2, self.z0]),
                           com_velocity=np.array([0.0, 0.0, (1.0 - s) * vz]), support=touching)
 
