@@ -39,9 +39,9 @@ Beyond the paper (every part a departure, switched on by ``scenario.stepping``, 
 The tick (``Stepper.update``) is one compiled call when it can be (``stepping_tick``: the soles' points, the touchdown
 test and a whole single-support tick with balance: dcm and the quintic path, on the plan's numbers in one PLAN
 record); Python does the first step, double support, the touchdown, the printed placement and the linear path. Every
-compiled form does the operations of the numpy formulation in the same order, with the same libraries for what is
-not elementwise (OpenBLAS's dgemm, dgemv and dgesv, glibc's pow and exp), so the traces are the same bytes as the
-Python tick's (tests/test_stepping.py, "bit_for_bit").
+compiled form does the operations of the numpy formulation in the same order: the sole products summed as OpenBLAS's
+dgemm and dgemv sum them (``rotations.body_points_into``, ``body_point``), LAPACK's dgesv and glibc's pow and exp
+called, so the traces are the same bytes as the Python tick's (tests/test_stepping.py, "bit_for_bit").
 """
 from __future__ import annotations
 
