@@ -8,7 +8,7 @@ import pytest
 from repro.config import load_config
 from repro.control import swc
 from repro.control.rotations import body_point, body_points_into
-from repro.control.swc import SupportExchange, clearance, heading_of, limit_step_width, mirror_target
+from repro.control.swc import clearance, exchange_rule, heading_of, limit_step_width, mirror_target
 from repro.model.pose import stand
 from repro.model.robot import SIDES, load_robot
 from repro.run import run_config
@@ -39,13 +39,13 @@ def test_heading_distance_ignores_the_lateral_spacing():
 
 
 def test_exchange_needs_a_lift_off_the_stride_and_the_minimum_time():
-    ex = SupportExchange("left", stride=0.15, min_swing_time=0.1)
-    assert not ex.update(0.01, 0.2, True)  # still on the ground since the start: not a touchdown
-    assert not ex.update(0.02, 0.05, False)  # lift-off
-    assert not ex.update(0.05, 0.2, True)  # too soon after the last exchange
-    assert not ex.update(0.12, 0.1, True)  # down but short of the stride
-    assert ex.update(0.13, 0.15, True) and ex.stance == "right" and ex.touchdowns == 1
-    assert not ex.update(0.14, 0.16, True)  # the new swing foot is still down: no exchange back
+    # exchange_rule(airborne, d_xy, stride, time since the last exchange, min_swing_time, swing in contact)
+    assert exchange_rule(False, 0.2, 0.15, 0.01, 0.1, True) == (False, False)  # on the ground since the start: no touchdown
+    assert exchange_rule(False, 0.05, 0.15, 0.02, 0.1, False) == (False, True)  # lift-off
+    assert exchange_rule(True, 0.2, 0.15, 0.05, 0.1, True) == (False, True)  # too soon after the last exchange
+    assert exchange_rule(True, 0.1, 0.15, 0.12, 0.1, True) == (False, True)  # down but short of the stride
+    assert exchange_rule(True, 0.15, 0.15, 0.13, 0.1, True) == (True, False)  # touchdown: the exchange
+    assert exchange_rule(False, 0.16, 0.15, 0.01, 0.1, True) == (False, False)  # the new swing foot still down: no exchange back
 
 
 def test_step_width_band():
@@ -88,44 +88,43 @@ def test_compiled_sole_points_are_numpys_products_bit_for_bit():
             assert np.array_equal(robot.points_world(foot.body, P), P @ T[:3, :3].T + T[:3, 3])
 
 
-def _tick_inputs(zmp, *, d_stride=0.15, contact=False, airborne=1.0, t=1.0):
+def _tick_inputs(zmp, *, d_stride=0.15, contact=False, airborne=True, t=1.0):
     """swc_tick on two level soles 0.1 m apart (left stance at x = 0, right swing at x = -0.2), the CoM at x = 0.05."""
     corners = np.array([[[-0.1, -0.05, 0.0], [0.1, -0.05, 0.0], [0.1, 0.05, 0.0], [-0.1, 0.05, 0.0]]] * 2)
     centres = np.zeros((2, 3))
     Tl, Tr = np.asfortranarray(np.eye(4)), np.asfortranarray(np.eye(4))
     Tl[:3, 3], Tr[:3, 3] = (0.0, 0.05, 0.0), (-0.2, -0.05, 0.0)
-    par = np.zeros(swc.N_PAR)
-    par[swc.P_STRIDE], par[swc.P_LANDING], par[swc.P_CLEARANCE], par[swc.P_COM_HEIGHT] = d_stride, 1.0, 0.05, 0.74
-    state = np.array([0.0, airborne, 0.0, 0.0])
+    par = np.zeros(1, dtype=swc.SWC_PAR)
+    par["stride"], par["landing"], par["clearance"], par["com_height"] = d_stride, 1.0, 0.05, 0.74
+    state = np.array([(0, airborne, 0, 0.0)], dtype=swc.SWC_STATE)
     bufs = np.zeros((4, 3)), np.zeros((4, 2)), np.zeros((4, 2)), np.zeros((8, 2))
-    out = np.zeros(swc.N_OUT)
-    swc.swc_tick(np.array([0.05, 0.0, 0.74]), np.array([0.5, 0.0, 0.0]), Tl, Tr, np.zeros(6), np.zeros(6), corners, centres,
-                 np.asarray(zmp, dtype=float), True, contact, t, par, state, *bufs, out)
-    return out, state
+    out = swc.swc_tick(np.array([0.05, 0.0, 0.74]), np.array([0.5, 0.0, 0.0]), Tl, Tr, np.zeros(6), np.zeros(6), corners,
+                       centres, np.asarray(zmp, dtype=float), True, contact, t, par, state, *bufs)
+    return out, state[0]
 
 
 def test_walking_tick_mirrors_the_truncated_zmp_and_exchanges_at_touchdown():
     """swc_tick (the walking scenario's tick): eq. 22's target is 2 r_C - r_P with r_P the last ZMP projected onto
     the stance sole; its clearance follows d_xy on the swing sole; the support changes at a touchdown past the
     stride, and a sole still down after the exchange does not change it back."""
-    out, state = _tick_inputs([0.02, 0.01])  # inside the stance sole: r_P is the ZMP itself
-    assert out[swc.O_TARGET:swc.O_TARGET + 2].tolist() == pytest.approx([2 * 0.05 - 0.02, 2 * 0.0 - 0.01])
+    (tx, ty, tz, ux, uy, uz, d_xy, stance, n), state = _tick_inputs([0.02, 0.01])  # inside the sole: r_P is the ZMP
+    assert [tx, ty] == pytest.approx([2 * 0.05 - 0.02, 2 * 0.0 - 0.01])
     d = np.hypot(-0.2 - 0.02, -0.05 - 0.01)  # the swing sole's centre from r_P
-    assert out[swc.O_D] == pytest.approx(d) and out[swc.O_TARGET + 2] == 0.0  # past the stride: no clearance
-    assert out[swc.O_VEL:swc.O_VEL + 2].tolist() == pytest.approx([1.0, 0.0]) and state[swc.S_STANCE] == 0.0
+    assert d_xy == pytest.approx(d) and tz == 0.0  # past the stride: no clearance
+    assert [ux, uy] == pytest.approx([1.0, 0.0]) and stance == 0 and n == 0
     out, _ = _tick_inputs([0.3, 0.01])  # beyond the toe (x = 0.1): projected onto the sole's edge
-    assert out[swc.O_TARGET] == pytest.approx(2 * 0.05 - 0.1)
+    assert out[0] == pytest.approx(2 * 0.05 - 0.1)
     out, _ = _tick_inputs([0.02, 0.01], d_stride=0.5)  # short of the stride: the clearance of eq. 22's third row
-    assert out[swc.O_TARGET + 2] == pytest.approx(0.05 * (1 - d / 0.5))
+    assert out[2] == pytest.approx(0.05 * (1 - d / 0.5))
     out, state = _tick_inputs([0.02, 0.01], contact=True)  # down, airborne since the exchange, past the stride
-    assert out[swc.O_EXCHANGED] == 1.0 and state.tolist() == [1.0, 0.0, 1.0, 1.0]  # right stance, one touchdown at 1 s
+    assert out[7:] == (1, 1) and state.tolist() == (1, False, 1, 1.0)  # right stance, one touchdown, at 1 s
     # r_P is now the CoM projected onto the new stance sole (the last ZMP was the old sole's): (-0.1, 0.0), its toe
     # and inner edge
-    assert out[swc.O_TARGET:swc.O_TARGET + 2].tolist() == pytest.approx([2 * 0.05 + 0.1, 0.0])
-    out, state = _tick_inputs([0.02, 0.01], contact=True, airborne=0.0)  # never lifted off: no exchange
-    assert out[swc.O_EXCHANGED] == 0.0 and state[swc.S_STANCE] == 0.0
-    out, state = _tick_inputs([0.02, 0.01], contact=False, airborne=0.0)  # lift-off
-    assert state[swc.S_AIRBORNE] == 1.0 and out[swc.O_EXCHANGED] == 0.0
+    assert out[:2] == pytest.approx((2 * 0.05 + 0.1, 0.0))
+    out, state = _tick_inputs([0.02, 0.01], contact=True, airborne=False)  # never lifted off: no exchange
+    assert out[7:] == (0, 0) and state.tolist() == (0, False, 0, 0.0)
+    out, state = _tick_inputs([0.02, 0.01], contact=False, airborne=False)  # lift-off
+    assert state["airborne"] and out[7:] == (0, 0)
 
 
 def _mirror_target_arrays(r_C, v_C, r_P, stride, height, r_Q=None, v_Q=None, heading=None):

@@ -79,6 +79,7 @@ llvmlite.binding.load_library_permanently(_openblas())  # already loaded by nump
 _dgesv = types.ExternalFunction("scipy_dgesv_64_", types.void(types.intp, types.intp, types.intp, types.intp,
                                                               types.intp, types.intp, types.intp, types.intp))
 
+
 def _libm() -> str:
     """glibc's libm, whose ``pow`` Python's ``**`` on floats calls; ImportError unless its ``powf64`` is that same
     function (one address)."""
@@ -612,6 +613,23 @@ def single_support_tick(plan, par, t, c0, c1, v0, v1, v_keep, side, stance, swin
 
 
 @njit
+def touchdown(plan, par, t, sole, sensed):
+    """The swing sole's touchdown: in contact (``sensed``) or its lowest corner (Python's min over ``sole``'s corners,
+    the world points of ``sole_points_into``, the centre first) below ``touchdown_height``, at least min_step_time into
+    the step and at ``touchdown_phase`` of the planned one (a scuff before does not count); ``plan`` a one-record PLAN
+    array, ``par`` a one-record TICK array."""
+    pl, cfg = plan[0], par[0]
+    low = sole[1, 2]
+    for j in range(2, sole.shape[0]):
+        if sole[j, 2] < low:
+            low = sole[j, 2]
+    down = sensed or low < cfg.touchdown_height
+    t0, t_land = pl.t0, pl.t_land
+    phase = (t - t0) / py_max(t_land - t0, 1e-3) if math.isfinite(t_land) else 0.0
+    return down and t - t0 >= cfg.min_step_time and phase >= cfg.touchdown_phase
+
+
+@njit
 def stepping_tick(plan, par, t, com, com_vel, T_left, T_right, local, world, centres, twist, v_keep, sensed, left_stance,
                   fast, placed, pts, hull, scratch, out):
     """A control tick of the stepping layer as far as compiled code takes it (``Stepper.update``): the soles' points
@@ -622,9 +640,8 @@ def stepping_tick(plan, par, t, com, com_vel, T_left, T_right, local, world, cen
 
     ``com``, ``com_vel`` the CoM and its velocity (3,), ``twist`` the swing sole body's spatial velocity (6,:
     angular, linear; read when ``pd_xy``), ``sensed`` the swing sole's contact, ``left_stance`` the stance side.
-    Touchdown: the swing sole in contact or its lowest corner (Python's min) below ``touchdown_height``, at least
-    min_step_time into the step and at ``touchdown_phase`` of the planned one. The swing sole centre's velocity is
-    ``body_point_velocity``'s v_o + w x (p - o), the operations of ``Robot.velocities_at`` (``cross3``), the same bits.
+    Touchdown: ``touchdown``, which ``Stepper.update`` calls too when Python goes on. The swing sole centre's velocity is
+    ``body_point_velocity``'s v_o + w x (p - o), as ``Robot.velocities_at``'s.
     """
     pl, cfg = plan[0], par[0]
     sole_points_into(T_left, local[0], world[0], centres[0])
@@ -632,14 +649,7 @@ def stepping_tick(plan, par, t, com, com_vel, T_left, T_right, local, world, cen
     if not (fast and pl.started):
         return 2
     st, sw = (0, 1) if left_stance else (1, 0)
-    low = world[sw, 1, 2]
-    for j in range(2, world.shape[1]):
-        if world[sw, j, 2] < low:
-            low = world[sw, j, 2]
-    down = sensed or low < cfg.touchdown_height
-    t0, t_land = pl.t0, pl.t_land
-    phase = (t - t0) / py_max(t_land - t0, 1e-3) if math.isfinite(t_land) else 0.0
-    if down and t - t0 >= cfg.min_step_time and phase >= cfg.touchdown_phase:
+    if touchdown(plan, par, t, world[sw], sensed):
         return 2
     swing = np.empty(4)
     if cfg.max_swing_force > 0 and cfg.pd_xy:
@@ -994,14 +1004,7 @@ class Stepper:
                     self.zmp_ref = self.dcm_zmp(c + v / self.omega, self.sole_centre_xy(soles[pl.stance][1]),
                                                 soles[pl.stance][1], t)
                 return (pl.old, pl.stance), None, None, None
-        # touchdown: the swing sole in contact, late enough in the step (a scuff before does not count); the
-        # lowest corner by min of the list, not numpy's reduction: the same value (a NaN state makes every corner NaN)
-        low = min(r[2] for r in self.rows[swing][1:])
-        down = bool(sensed and sensed.get(swing)) or low < self.cfg.touchdown_height
-        r = pl.record[0]
-        t0, t_land = float(r["t0"]), float(r["t_land"])
-        phase = (t - t0) / max(t_land - t0, 1e-3) if math.isfinite(t_land) else 0.0
-        if down and t - t0 >= cfg.min_step_time and phase >= cfg.touchdown_phase:
+        if touchdown(pl.record, self.par, t, self._world[swing], bool(sensed and sensed.get(swing))):
             corners = soles[pl.stance][1]
             st_xy = 0.5 * (corners[:, :2].max(axis=0) + corners[:, :2].min(axis=0))  # the stance sole's centre
             pl.touchdowns += 1

@@ -19,8 +19,6 @@ Differs from the paper (readings of what it leaves open, each a config switch):
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-
 import numpy as np
 
 from repro.control.rotations import body_point, body_point_velocity, body_points_into
@@ -132,13 +130,13 @@ def exchange_rule(airborne, d_xy, stride, since, min_swing_time, swing_in_contac
     return False, airborne
 
 
-# ``swc_tick``'s parameters (``par``, floats) and state (``state``): the ``WalkingScenario`` fields it reads
-(P_STRIDE, P_STRIDE_PER_SPEED, P_LANDING, P_CLEARANCE, P_MIRROR_SOLE, P_ON_TARGET, P_HEADING, P_LEAD_TIME, P_LEAD_FADE,
- P_TOUCHDOWN_HEIGHT, P_LATERAL_GAIN, P_COM_HEIGHT, P_LAND_ON_STRIDE, P_STEP_WIDTH, P_WIDTH_MIN, P_WIDTH_MAX,
- P_MIN_SWING_TIME, N_PAR) = range(18)
-S_STANCE, S_AIRBORNE, S_TOUCHDOWNS, S_LAST_EXCHANGE = range(4)  # stance 0 left / 1 right, as repro.model.robot.SIDES
-# ``swc_tick``'s outputs (``out``): the swing-sole centre's target and its velocity, d_xy, the switching stride, exchanged
-O_TARGET, O_VEL, O_D, O_STRIDE, O_EXCHANGED, N_OUT = 0, 3, 6, 7, 8, 9
+# ``swc_tick``'s parameters: the ``WalkingScenario`` fields it reads (``Walking.start`` fills the one record), and the
+# exchange's state, which it updates (stance 0 left / 1 right, as repro.model.robot.SIDES)
+SWC_PAR = np.dtype([(name, "f8") for name in ("stride", "stride_per_speed", "landing", "clearance", "lead_time",
+                                               "lead_fade", "touchdown_height", "lateral_gain", "com_height",
+                                               "width_min", "width_max", "min_swing_time")]
+                   + [(name, "?") for name in ("mirror_sole", "on_target", "on_heading", "land_on_stride", "step_width")])
+SWC_STATE = np.dtype([("stance", "i8"), ("airborne", "?"), ("touchdowns", "i8"), ("last_exchange", "f8")])
 
 
 @njit
@@ -156,75 +154,75 @@ def _stance_zmp(T, corners, centre, mirror_sole, zx, zy, pts, xy, scratch, hull)
 
 
 @njit
-def _target(par, stride, cx, cy, cz, vx, vy, px, py, T, V, centre):
+def _target(cfg, stride, cx, cy, vx, vy, px, py, T, V, centre):
     """Eq. 22's target of the swing sole at T (centre ``centre`` in its frame, spatial velocity V) for the CoM
-    (cx, cy, cz) moving at (vx, vy) and r_P (px, py): ``mirror_kernel`` on the sole (or the target)."""
-    on_heading = par[P_HEADING] > 0.0
+    (cx, cy) moving at (vx, vy) and r_P (px, py): ``mirror_kernel`` on the sole (or the target); ``cfg`` a SWC_PAR."""
+    on_heading = cfg.on_heading
     hx, hy = heading_kernel(vx, vy, 1.0, 0.0, 0.05) if on_heading else (0.0, 0.0)
-    reach = par[P_LANDING] * stride  # d_xy where the clearance reaches zero
-    if par[P_ON_TARGET] > 0.0:
-        return mirror_kernel(cx, cy, vx, vy, px, py, reach, par[P_CLEARANCE], False, 0.0, 0.0, 0.0, 0.0, on_heading, hx, hy)
+    reach = cfg.landing * stride  # d_xy where the clearance reaches zero
+    if cfg.on_target:
+        return mirror_kernel(cx, cy, vx, vy, px, py, reach, cfg.clearance, False, 0.0, 0.0, 0.0, 0.0, on_heading, hx, hy)
     q = body_point(T, centre)
     w = body_point_velocity(T, V, q)
-    return mirror_kernel(cx, cy, vx, vy, px, py, reach, par[P_CLEARANCE], True, q[0], q[1], w[0], w[1], on_heading, hx, hy)
+    return mirror_kernel(cx, cy, vx, vy, px, py, reach, cfg.clearance, True, q[0], q[1], w[0], w[1], on_heading, hx, hy)
 
 
 @njit
 def swc_tick(c, v, T_left, T_right, V_left, V_right, corners, centres, zmp, has_zmp, swing_contact, t, par, state,
-             pts, xy, scratch, hull, out):
-    """One control tick of symmetric walking (eq. 22 and the exchange; ``repro.scenarios.walking.Walking.references``).
+             pts, xy, scratch, hull):
+    """One control tick of symmetric walking (eq. 22 and the exchange; ``repro.scenarios.walking.Walking.references``):
+    (the swing-sole centre's target x, y, z (m), its velocity (m/s), d_xy (m), the stance (0 left, 1 right), the
+    touchdowns so far).
 
     c, v: the CoM and its velocity (m, m/s); T_*, V_*: the soles' world transforms (DART's, column-major 4 x 4) and
     spatial velocities [w; v_o]; corners (2 x 4 x 3) and centres (2 x 3) the soles' points in their frames; zmp
     (x, y) the last tick's truncated balance ZMP when ``has_zmp``; ``swing_contact`` the swing sole's sensed
-    contact; ``par`` (P_*) the scenario's fields; ``state`` (S_*) the exchange, updated; ``pts``, ``xy``,
-    ``scratch``, ``hull`` the hull's buffers. Writes ``out`` (O_*).
+    contact; ``par`` a one-record SWC_PAR array, ``state`` a one-record SWC_STATE array (the exchange, updated);
+    ``pts``, ``xy``, ``scratch``, ``hull`` the hull's buffers.
 
     The operations of the Python floats formulation it replaced, in the same order (the sole points as numpy's
     products: ``body_points_into``, ``body_point``), so the same bits.
     """
-    cx, cy, cz, vx, vy = c[0], c[1], c[2], v[0], v[1]
+    cfg, st = par[0], state[0]
+    cx, cy, vx, vy = c[0], c[1], v[0], v[1]
     # footnote 5: the switching stride may vary with the walking speed (0: fixed, as in Fig. 11)
-    stride = py_max(par[P_STRIDE], par[P_STRIDE_PER_SPEED] * math.sqrt(vx * vx + vy * vy))
-    stance = int(state[S_STANCE])
-    mirror_sole = par[P_MIRROR_SOLE] > 0.0
+    stride = py_max(cfg.stride, cfg.stride_per_speed * math.sqrt(vx * vx + vy * vy))
+    stance = st.stance
     T_st = T_left if stance == 0 else T_right
     zx, zy = (zmp[0], zmp[1]) if has_zmp else (cx, cy)  # after an exchange: onto the new sole
-    px, py = _stance_zmp(T_st, corners[stance], centres[stance], mirror_sole, zx, zy, pts, xy, scratch, hull)
-    lead = par[P_LEAD_TIME]
+    px, py = _stance_zmp(T_st, corners[stance], centres[stance], cfg.mirror_sole, zx, zy, pts, xy, scratch, hull)
+    lead = cfg.lead_time
     if lead:
         # departure: mirror through the CoM predicted lead_time ahead, to offset the swing sole's lag at
         # landing; faded in over lead_fade x stride of the CoM's way past the stance sole, so that the swing
         # target does not jump at lift-off
         hx, hy = heading_kernel(vx, vy, 1.0, 0.0, 0.05)
-        fade = par[P_LEAD_FADE] * stride
+        fade = cfg.lead_fade * stride
         w = 1.0 if fade <= 0 else py_min(py_max(((cx - px) * hx + (cy - py) * hy) / fade, 0.0), 1.0)
         s = w * lead
-        cx, cy, cz = cx + s * vx, cy + s * vy, cz + s * 0.0
+        cx, cy = cx + s * vx, cy + s * vy
     swing = 1 - stance
     T_sw, V_sw = (T_left, V_left) if swing == 0 else (T_right, V_right)
-    tx, ty, tz, ux, uy, uz, d = _target(par, stride, cx, cy, cz, vx, vy, px, py, T_sw, V_sw, centres[swing])
+    tx, ty, tz, ux, uy, uz, d = _target(cfg, stride, cx, cy, vx, vy, px, py, T_sw, V_sw, centres[swing])
     # the lowest corner of the swing sole; min over the corners as Python's (a NaN state makes every corner NaN)
     n = corners.shape[1]
     body_points_into(T_sw, corners[swing], n, pts)
     low = pts[0, 2]
     for i in range(1, n):
         low = py_min(low, pts[i, 2])
-    down = swing_contact or low < par[P_TOUCHDOWN_HEIGHT]
-    exchanged, airborne = exchange_rule(state[S_AIRBORNE] > 0.0, d, stride, t - state[S_LAST_EXCHANGE],
-                                        par[P_MIN_SWING_TIME], down)
-    state[S_AIRBORNE] = 1.0 if airborne else 0.0
+    down = swing_contact or low < cfg.touchdown_height
+    exchanged, st.airborne = exchange_rule(st.airborne, d, stride, t - st.last_exchange, cfg.min_swing_time, down)
     if exchanged:
         stance, swing = swing, stance
-        state[S_STANCE], state[S_TOUCHDOWNS], state[S_LAST_EXCHANGE] = stance, state[S_TOUCHDOWNS] + 1.0, t
+        st.stance, st.touchdowns, st.last_exchange = stance, st.touchdowns + 1, t
         T_st, T_sw, V_sw = T_sw, T_st, (V_left if swing == 0 else V_right)
-        px, py = _stance_zmp(T_st, corners[stance], centres[stance], mirror_sole, cx, cy, pts, xy, scratch, hull)
-        tx, ty, tz, ux, uy, uz, d = _target(par, stride, cx, cy, cz, vx, vy, px, py, T_sw, V_sw, centres[swing])
-    gain = par[P_LATERAL_GAIN]
+        px, py = _stance_zmp(T_st, corners[stance], centres[stance], cfg.mirror_sole, cx, cy, pts, xy, scratch, hull)
+        tx, ty, tz, ux, uy, uz, d = _target(cfg, stride, cx, cy, vx, vy, px, py, T_sw, V_sw, centres[swing])
+    gain = cfg.lateral_gain
     if gain:
         # departure: lateral capture-point feedback, the swing target moves by k v_y / omega
-        ty += gain * vy / math.sqrt(9.81 / par[P_COM_HEIGHT])
-    if par[P_LAND_ON_STRIDE] > 0.0:
+        ty += gain * vy / math.sqrt(9.81 / cfg.com_height)
+    if cfg.land_on_stride:
         # departure: the target stays within dbar of r_P (horizontal distance), so past the stride the sole comes
         # to rest and lands without impact; this also bounds the lateral placement (with stride_axes: heading,
         # d_xy itself ignores the lateral distance)
@@ -234,35 +232,7 @@ def swc_tick(c, v, T_left, T_right, V_left, V_right, corners, centres, zmp, has_
             k = stride / r
             tx, ty = px + rx * k, py + ry * k
             ux, uy = 0.0, 0.0
-    if par[P_STEP_WIDTH] > 0.0:
+    if cfg.step_width:
         y_st = body_point(T_st, centres[stance])[1]
-        ty = step_width_kernel(ty, y_st, 1.0 if swing == 0 else -1.0, par[P_WIDTH_MIN], par[P_WIDTH_MAX])
-    out[O_TARGET], out[O_TARGET + 1], out[O_TARGET + 2] = tx, ty, tz
-    out[O_VEL], out[O_VEL + 1], out[O_VEL + 2] = ux, uy, uz
-    out[O_D], out[O_STRIDE], out[O_EXCHANGED] = d, stride, 1.0 if exchanged else 0.0
-
-
-@dataclass
-class SupportExchange:
-    """Which foot supports; exchanges at the swing sole's touchdown once d_xy >= stride (eq. 22)."""
-
-    stance: str
-    stride: float
-    min_swing_time: float = 0.0  # s
-    airborne: bool = False  # the swing sole has left the ground since the last exchange
-    touchdowns: int = 0
-    last_exchange: float = 0.0  # s
-
-    @property
-    def swing(self) -> str:
-        return "right" if self.stance == "left" else "left"
-
-    def update(self, t: float, d_xy: float, swing_in_contact: bool) -> bool:
-        """Advance with this tick's time (s), d_xy (m) and swing contact; True on an exchange (``exchange_rule``)."""
-        exchanged, self.airborne = exchange_rule(self.airborne, float(d_xy), float(self.stride), t - self.last_exchange,
-                                                 float(self.min_swing_time), bool(swing_in_contact))
-        if exchanged:
-            self.stance = self.swing
-            self.touchdowns += 1
-            self.last_exchange = t
-        return exchanged
+        ty = step_width_kernel(ty, y_st, 1.0 if swing == 0 else -1.0, cfg.width_min, cfg.width_max)
+    return tx, ty, tz, ux, uy, uz, d, stance, st.touchdowns

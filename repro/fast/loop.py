@@ -379,9 +379,9 @@ def _dart_contact(state, F, P, active) -> None:
 class Buffers:
     """The arrays one compiled run works on (``blocks`` is the argument tuple of ``step``), set up by ``buffers``."""
 
-    def __init__(self, ctrl, fb, ib, dims, refs, fl, active, torso, ncf):
+    def __init__(self, ctrl, fb, ib, dims, refs, fl, active, ncf):
         self.ctrl, self.fb, self.ib, self.dims, self.refs, self.fl, self.active = ctrl, fb, ib, dims, refs, fl, active
-        self.torso, self.ncf = torso, ncf
+        self.ncf = ncf  # corners per sole
         self.blocks = fb.data, ib.data, fb.offsets, ib.offsets, dims, refs, ctrl.fixed[1], fl
 
 
@@ -430,7 +430,7 @@ def buffers(cfg, robot, sim) -> Buffers:
     dims = np.array([nb, nd, n, nf, ncf], dtype=np.int64)
     active = np.zeros(nc, dtype=np.bool_)
     refs, fl = np.zeros(1, dtype=REFS), np.zeros(MAX_FLOATING, dtype=FLOATING)
-    return Buffers(ctrl, fb, ib, dims, refs, fl, active, torso, ncf)
+    return Buffers(ctrl, fb, ib, dims, refs, fl, active, ncf)
 
 
 def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):

@@ -12,7 +12,7 @@ from pathlib import Path
 import dartpy as dart
 import numpy as np
 
-from repro.control.rotations import body_point, body_points_into
+from repro.control.rotations import body_point, body_point_velocity, body_points_into
 from repro.errors import ModelError
 
 MODEL_DIR = Path(__file__).parent
@@ -156,15 +156,10 @@ class Robot:
 
     def velocities_at(self, body, p: np.ndarray, T: np.ndarray) -> list:
         """World velocities (k lists of 3 floats, m/s) of a body's points at world positions ``p`` (k x 3, m:
-        ``points_world`` on the body's transform ``T``, read this state): v_o + w x (p - o) on Python floats
-        (``cross3``), the bits of numpy's ``V[3:] + cross_rows(V[:3], p - o)`` (tests/test_stepping.py)."""
-        w0, w1, w2, u0, u1, u2 = self.spatial_velocity(body).tolist()
-        o0, o1, o2 = T[:3, 3].tolist()
-        w, v = (w0, w1, w2), []
-        for x, y, z in p.tolist():
-            c0, c1, c2 = cross3(w, (x - o0, y - o1, z - o2))
-            v.append([u0 + c0, u1 + c1, u2 + c2])
-        return v
+        ``points_world`` on the body's transform ``T``, read this state): v_o + w x (p - o) (``body_point_velocity``),
+        the bits of numpy's ``V[3:] + cross_rows(V[:3], p - o)`` (tests/test_stepping.py)."""
+        V = self.spatial_velocity(body)
+        return [list(body_point_velocity(T, V, row)) for row in p]
 
     def spatial_velocity(self, body) -> np.ndarray:
         """The body's spatial velocity [w; v_o] (rad/s, m/s) in the world frame, v_o its origin's velocity."""

@@ -73,7 +73,7 @@ class Running(Walking):
         touching = bool(sensed and any(sensed.values()))
         if not self.flight and vz > 0.0 and push <= p.takeoff_force:
             self.flight, self.hops = True, self.hops + 1
-            held = np.r_[r.groups[self.exchange.stance], r.groups["torso"]]  # the stance leg and the torso
+            held = np.r_[r.groups[self.stance], r.groups["torso"]]  # the stance leg and the torso
             self.q_hold[:] = np.nan
             self.q_hold[held] = r.positions()[6:][held]
         elif self.flight and touching and vz < 0.0 and push > p.takeoff_force:

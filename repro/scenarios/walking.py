@@ -35,7 +35,6 @@ import numpy as np
 from repro.control import swc
 from repro.control.controller import References
 from repro.control.stepping import Stepper
-from repro.control.swc import SupportExchange
 from repro.control.swing import FloatingTarget
 from repro.model.robot import SIDES, cross3
 from repro.metrics import walking_metrics
@@ -84,7 +83,7 @@ class Walking(Scenario):
     def start(self) -> None:
         super().start()
         p = self.params
-        self.exchange = SupportExchange(p.first_stance, p.stride, p.min_swing_time)
+        self.stance, self.touchdowns = p.first_stance, 0  # the supporting sole, the exchanges so far
         self._target = NAN3
         self.d_xy = np.nan
         self.last_zmp = None
@@ -103,15 +102,14 @@ class Walking(Scenario):
         self._bodies = [f.body for f in feet]
         self._corners = np.array([f.corners_local for f in feet])
         self._sole_centres = np.array([f.centre_local for f in feet])
-        self._par = np.zeros(swc.N_PAR)
-        w = p.step_width or (0.0, 0.0)
-        self._par[:] = (p.stride, p.stride_per_speed, p.landing, p.clearance, p.mirror == "sole", p.distance == "target",
-                        p.stride_axes == "heading", p.lead_time, p.lead_fade, p.touchdown_height, p.lateral_velocity_gain,
-                        p.com_height, p.land_on_stride, p.step_width is not None, w[0], w[1], p.min_swing_time)
-        self._state = np.array([SIDES.index(p.first_stance), 0.0, 0.0, 0.0])
+        w_min, w_max = p.step_width or (0.0, 0.0)
+        self._par = np.array([(p.stride, p.stride_per_speed, p.landing, p.clearance, p.lead_time, p.lead_fade,
+                               p.touchdown_height, p.lateral_velocity_gain, p.com_height, w_min, w_max, p.min_swing_time,
+                               p.mirror == "sole", p.distance == "target", p.stride_axes == "heading", p.land_on_stride,
+                               p.step_width is not None)], dtype=swc.SWC_PAR)
+        self._state = np.array([(SIDES.index(p.first_stance), False, 0, 0.0)], dtype=swc.SWC_STATE)
         nc = self._corners.shape[1]
         self._buffers = np.zeros((nc, 3)), np.zeros((nc, 2)), np.zeros((nc, 2)), np.zeros((2 * nc, 2))
-        self._out = np.zeros(swc.N_OUT)
         self._no_zmp, self._no_velocity = np.zeros(2), np.zeros(6)
 
     def _speed_reference(self, t: float) -> float:
@@ -129,8 +127,7 @@ class Walking(Scenario):
         v_ref = self._speed_reference(t)
         support, swing, target, vel = self.stepper.update(t, r, sensed, None if math.isnan(v_ref) else v_ref)
         pl = self.stepper.plan
-        self.exchange.stance = pl.stance
-        self.exchange.touchdowns = pl.touchdowns
+        self.stance, self.touchdowns = pl.stance, pl.touchdowns
         floating = []
         st = self.stepper
         if swing is not None:
@@ -185,30 +182,28 @@ class Walking(Scenario):
         if self.stepper is not None:
             self.com_state = None
             return self._stepping_references(t, sensed, last)
-        r, ex = self.robot, self.exchange
+        r = self.robot
         self.com_state = c, v = r.com(), r.com_velocity()  # this tick's CoM and its velocity (m, m/s), for a subclass
-        (bl, br), out, st = self._bodies, self._out, self._state
+        bl, br = self._bodies
         Tl, Tr = r.world_transform(bl), r.world_transform(br)
         on_sole = p.distance == "foot"  # eq. 22's d_xy on the swing sole: its velocity too
         Vl, Vr = (r.spatial_velocity(bl), r.spatial_velocity(br)) if on_sole else (self._no_velocity, self._no_velocity)
         self._last = last
         zmp = self._no_zmp if last is None else last.zmp_balance  # eq. 22's r_P: the last tick's truncated ZMP
-        swc.swc_tick(c, v, Tl, Tr, Vl, Vr, self._corners, self._sole_centres, zmp, last is not None,
-                     bool(sensed and sensed[ex.swing]), t, self._par, st, *self._buffers, out)
-        ex.stance, ex.airborne = SIDES[int(st[swc.S_STANCE])], bool(st[swc.S_AIRBORNE])
-        ex.touchdowns, ex.last_exchange = int(st[swc.S_TOUCHDOWNS]), float(st[swc.S_LAST_EXCHANGE])
-        self.stride = ex.stride = float(out[swc.O_STRIDE])
-        self.d_xy = float(out[swc.O_D])
-        target = out[swc.O_TARGET:swc.O_TARGET + 3]
-        self._target = tuple(target.tolist())
-        local, offsets = self._points[ex.swing]
+        swing = "right" if self.stance == "left" else "left"
+        tx, ty, tz, ux, uy, uz, self.d_xy, stance, self.touchdowns = swc.swc_tick(
+            c, v, Tl, Tr, Vl, Vr, self._corners, self._sole_centres, zmp, last is not None,
+            bool(sensed and sensed[swing]), t, self._par, self._state, *self._buffers)
+        self.stance, swing = SIDES[stance], SIDES[1 - stance]
+        self._target = target = (tx, ty, tz)
+        local, offsets = self._points[swing]
         vel = np.empty((len(local), 3))
-        vel[:] = out[swc.O_VEL:swc.O_VEL + 3]
-        ft = FloatingTarget(f"{ex.swing}_foot", local, target + offsets, vel, flat=True)
+        vel[:] = ux, uy, uz
+        ft = FloatingTarget(FOOT_BODIES[swing], local, np.add(offsets, target), vel, flat=True)
         com = np.array([np.nan, np.nan, p.com_height])
         v_ref = self._speed_reference(t)  # ramps from the initial speed over speed_ramp s (0: a step, as printed)
         vdes = np.array([v_ref, np.nan, 0.0])
-        return References(com=com, com_velocity=vdes, support=(ex.stance,), floating=[ft])
+        return References(com=com, com_velocity=vdes, support=(self.stance,), floating=[ft])
 
     def push(self, t: float) -> np.ndarray:
         f = np.zeros(3)
@@ -223,7 +218,7 @@ class Walking(Scenario):
     def extra_values(self) -> list[float]:
         last = getattr(self, "_last", None)
         diag = [np.nan] * 6 if last is None else [*last.f_F.sum(axis=0), *last.zmp_balance, last.tau_z]
-        return [0.0 if self.exchange.stance == "left" else 1.0, float(self.exchange.touchdowns), self.d_xy, *diag]
+        return [0.0 if self.stance == "left" else 1.0, float(self.touchdowns), self.d_xy, *diag]
 
 
 def check(cfg) -> str | None:
