@@ -11,7 +11,7 @@ from repro.control.distribution import centre_of_pressure
 from repro.model.pose import stand
 from repro.model.robot import N_BASE, load_robot
 from repro.run import run_config
-from repro.sim.dart_contact import REST_PENETRATION, bilinear_weights
+from repro.sim.dart_contact import CONTACT_HOLD, FORCE_EPS, REST_PENETRATION, bilinear_weights, corner_view, hold_flags
 from repro.sim.world import Simulation
 
 CONFIGS = Path(__file__).resolve().parent.parent / "configs"
@@ -121,3 +121,72 @@ def test_dart_contact_run_is_deterministic(tmp_path):
     run_config(cfg, tmp_path / "a")
     run_config(cfg, tmp_path / "b")
     assert (tmp_path / "a" / "trace.csv").read_bytes() == (tmp_path / "b" / "trace.csv").read_bytes()
+
+
+def _numpy_corner_view(raw, T, corners_local, sizes):
+    """The per-corner view as numpy computes it (the form ``corner_view`` replaced): the products' bits are numpy's."""
+    nf = len(T)
+    F, Fp, touch = np.zeros((nf, 3)), np.zeros((nf, 2)), [[] for _ in range(nf)]
+    for k, sign, fx, fy, fz, px, py, pz in raw:
+        k = int(k)
+        f = (-np.array([fx, fy, fz])).tolist() if sign < 0 else [fx, fy, fz]
+        F[k] += f
+        Fp[k] += (f[2] * px, f[2] * py)
+        touch[k].append(np.array([px, py, pz]))
+    corners = corners_local @ T[:, :3, :3].transpose(0, 2, 1) + T[:, None, :3, 3]
+    forces, active = np.zeros((nf, 4, 3)), np.zeros((nf, 4), dtype=bool)
+    for k in range(nf):
+        if not touch[k]:
+            continue
+        if F[k, 2] > FORCE_EPS:
+            cop = Fp[k] / F[k, 2]
+            local = T[k, :3, :3].T @ (np.array([cop[0], cop[1], 0.0]) - T[k, :3, 3])
+            u = min(max(float((local[0] - corners_local[k, 0, 0]) / sizes[k, 0]), 0.0), 1.0)
+            v = min(max(float((local[1] - corners_local[k, 0, 1]) / sizes[k, 1]), 0.0), 1.0)
+            for j, w in enumerate(bilinear_weights(u, v)):
+                forces[k, j] = (w * F[k, 0], w * F[k, 1], w * F[k, 2])
+                active[k, j] = w > 0.0
+        else:
+            for p in touch[k]:
+                active[k, int(np.argmin(np.linalg.norm(corners[k] - p, axis=1)))] = True
+    return corners.reshape(-1, 3), forces.reshape(-1, 3), active.reshape(-1)
+
+
+def test_corner_view_gives_numpys_bits():
+    """The compiled per-corner view equals numpy's form of it bit for bit on 3000 random steps: DART-like transforms
+    (column-major, rotated soles), 0-6 contacts per foot on either side of DART's pair, loaded, unloaded (touching
+    without force: the nearest corners) and untouched feet, centres of pressure inside and outside the sole."""
+    rng = np.random.default_rng(7)
+    corners_local = np.array([[[-0.08, -0.05, -0.05], [-0.08, 0.05, -0.05], [0.14, 0.05, -0.05], [0.14, -0.05, -0.05]]] * 2)
+    sizes = np.array([[0.22, 0.10]] * 2)
+    points, forces, active = np.empty((8, 3)), np.empty((8, 3)), np.empty(8, dtype=np.bool_)
+    for _ in range(3000):
+        T = []
+        for _ in range(2):
+            Q, _r = np.linalg.qr(rng.normal(size=(3, 3)))
+            M = np.eye(4)
+            M[:3, :3], M[:3, 3] = Q, rng.normal(size=3) * [1.0, 0.3, 0.05]
+            T.append(np.asfortranarray(M))
+        T = np.array(T)
+        raw = []
+        for k in range(2):
+            load = rng.choice([0.0, 1e-12, 1.0])
+            for _ in range(rng.integers(0, 7)):
+                f = rng.normal(size=3) * [50, 50, 200] + [0, 0, 300]
+                raw.append((k, rng.choice([-1.0, 1.0]), *(f * load), *(T[k, :3, 3] + rng.normal(size=3) * [0.15, 0.08, 0.01])))
+        raw = np.array(raw, dtype=np.float64).reshape(-1, 8)
+        corner_view(raw, T, corners_local, sizes, points, forces, active)
+        P, Fc, A = _numpy_corner_view(raw, T, corners_local, sizes)
+        assert np.array_equal(points, P) and np.array_equal(forces, Fc) and np.array_equal(active, A)
+
+
+def test_contact_hold_keeps_a_feet_flags_for_two_ms_only():
+    """CONTACT_HOLD: a foot that loses its contacts keeps its last flags up to 2 ms, then has none; a touching foot
+    records its own."""
+    last_touch, last_mask = np.full(2, -np.inf), np.zeros((2, 4), dtype=bool)
+    flags = np.array([True, True, False, False, False, False, True, True])
+    assert hold_flags(flags.copy(), 0.010, last_touch, last_mask, CONTACT_HOLD) == 0
+    for t, kept in ((0.011, True), (0.012, True), (0.0121, False)):
+        lost = np.zeros(8, dtype=bool)
+        assert hold_flags(lost, t, last_touch, last_mask, CONTACT_HOLD) == (2 if kept else 0)
+        assert np.array_equal(lost, flags if kept else np.zeros(8, dtype=bool))

@@ -371,9 +371,24 @@ def shaped_torques(blocks, tau, perturbation, q, dq, active, log, push, forces_d
     finish_only(*blocks, q, dq, active, log, push)
 
 
-def _dart_contact(state, F, P, active) -> None:
-    """DART's contact (``repro.sim.dart_contact``'s per-corner ``ContactState``) into the corner buffers."""
-    F[:], P[:], active[:] = state.forces, state.points, state.active
+@njit(error_model="python")
+def dart_contact_into(points, forces, flags, F, P, active, acc, push, book) -> None:
+    """DART's contact (``repro.sim.dart_contact``'s per-corner ``ContactState``: its points, forces and flags) into
+    the corner buffers P, F and ``active``; with ``book`` (after a step) the row's sums too: acc[:3] += the forces'
+    total, each column summed from 0.0 in row order (numpy's ``F.sum(axis=0)``, whose all -0.0 column gives +0.0),
+    acc[3:6] += push, acc[6] += 1."""
+    for r in range(F.shape[0]):
+        for a in range(3):
+            F[r, a], P[r, a] = forces[r, a], points[r, a]
+        active[r] = flags[r]
+    if book:
+        for a in range(3):
+            total = 0.0
+            for r in range(F.shape[0]):
+                total += F[r, a]
+            acc[a] += total
+            acc[3 + a] += push[a]
+        acc[6] += 1.0
 
 
 class Buffers:
@@ -467,7 +482,8 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
     # reference loop's first evaluate), and the CoM (a log step's kinematics) for e0
     book[:] = 0.0  # ... which books no work
     if dart:  # DART's contacts of the initial configuration (no forces yet), as the reference loop's first evaluate
-        _dart_contact(sim.contact.evaluate(), fb.F, fb.P_last, active)
+        s0 = sim.contact.evaluate()
+        dart_contact_into(s0.points, s0.forces, s0.active, fb.F, fb.P_last, active, fb.acc, no_push, False)
     e0 = float(skel.computeKineticEnergy()) + mass * g * float(fb.com[2])
     fb.acc[:] = 0.0
     n_steps, ctrl_every, log_every, prog_every = step_counts(cfg)
@@ -553,10 +569,8 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
         world.step()
         if dart:  # the contact DART solved in this step, into the row's buffers and sums
             sim.contact.after_step()
-            _dart_contact(sim.contact.latest, fb.F, fb.P_last, active)
-            fb.acc[:3] += fb.F.sum(axis=0)
-            fb.acc[3:6] += push
-            fb.acc[6] += 1.0
+            s1 = sim.contact.latest
+            dart_contact_into(s1.points, s1.forces, s1.active, fb.F, fb.P_last, active, fb.acc, push, True)
         t4 = clock()
         t_refs += t1 - t0
         t_qp += t_solve

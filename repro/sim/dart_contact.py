@@ -34,9 +34,13 @@ its own) is not available; DART's LCP contact is its stand-in.
 """
 from __future__ import annotations
 
+import math
+
 import dartpy as dart
 import numpy as np
 
+from repro.control.rotations import body_points_into
+from repro.jit import njit, py_max, py_min
 from repro.schema import ContactCfg
 from repro.model.robot import SIDES, Robot
 from repro.sim.contact import ContactState
@@ -69,9 +73,85 @@ def ground_skeleton(friction: float, ground_z: float = GROUND_Z):
     return ground
 
 
+@njit
 def bilinear_weights(u: float, v: float) -> tuple[float, float, float, float]:
     """Weights of the corners heel-right, heel-left, toe-left, toe-right at (u, v) in [0, 1]^2."""
     return (1 - u) * (1 - v), (1 - u) * v, u * v, u * (1 - v)
+
+
+@njit
+def corner_view(raw, T, corners_local, sizes, points, forces, active) -> None:
+    """The per-corner view of one step's DART contacts (module docstring), into ``points``, ``forces``, ``active``
+    ((n_feet 4) x 3, and one flag per corner).
+
+    ``raw`` one row per contact on a sole, in DART's order: the foot index, the sign of DART's force on the robot
+    (-1 when the ground is object 1), the force (N) and the point (m); ``T`` the feet's transforms (n_feet x 4 x 4),
+    ``corners_local`` their sole corners (n_feet x 4 x 3, m), ``sizes`` their soles' length and width (m).
+
+    The bits of the numpy form this replaced: F and sum f_z p summed contact by contact in DART's order; the
+    corners as numpy's ``corners_local @ T[:, :3, :3].transpose(0, 2, 1) + T[:, None, :3, 3]`` (OpenBLAS's dgemm:
+    ``body_points_into``); the centre of pressure in the foot frame as numpy's ``T[k, :3, :3].T @ d``, whose sums
+    run left to right (dgemv; measured equal on 20,000 random transforms, tests/test_dart_contact.py); u and v as
+    Python's min(max(x, 0), 1); a touching foot without load flags the corner nearest each contact point (the
+    first of equal distances, np.argmin's)."""
+    nf, nr = T.shape[0], raw.shape[0]
+    F, Fp, touched = np.zeros((nf, 3)), np.zeros((nf, 2)), np.zeros(nf, dtype=np.int64)
+    for i in range(nr):
+        k = int(raw[i, 0])
+        s = raw[i, 1]
+        fx, fy, fz = s * raw[i, 2], s * raw[i, 3], s * raw[i, 4]
+        F[k, 0], F[k, 1], F[k, 2] = F[k, 0] + fx, F[k, 1] + fy, F[k, 2] + fz
+        Fp[k, 0], Fp[k, 1] = Fp[k, 0] + fz * raw[i, 5], Fp[k, 1] + fz * raw[i, 6]
+        touched[k] += 1
+    for k in range(nf):
+        body_points_into(T[k], corners_local[k], 4, points[4 * k:4 * k + 4])
+        for j in range(4):
+            forces[4 * k + j, 0] = forces[4 * k + j, 1] = forces[4 * k + j, 2] = 0.0
+            active[4 * k + j] = False
+        if touched[k] == 0:
+            continue
+        if F[k, 2] > FORCE_EPS:
+            d0, d1, d2 = Fp[k, 0] / F[k, 2] - T[k, 0, 3], Fp[k, 1] / F[k, 2] - T[k, 1, 3], 0.0 - T[k, 2, 3]
+            local0 = (T[k, 0, 0] * d0 + T[k, 1, 0] * d1) + T[k, 2, 0] * d2
+            local1 = (T[k, 0, 1] * d0 + T[k, 1, 1] * d1) + T[k, 2, 1] * d2
+            u = py_min(py_max((local0 - corners_local[k, 0, 0]) / sizes[k, 0], 0.0), 1.0)
+            v = py_min(py_max((local1 - corners_local[k, 0, 1]) / sizes[k, 1], 0.0), 1.0)
+            w = bilinear_weights(u, v)
+            for j in range(4):
+                forces[4 * k + j, 0], forces[4 * k + j, 1], forces[4 * k + j, 2] = w[j] * F[k, 0], w[j] * F[k, 1], w[j] * F[k, 2]
+                active[4 * k + j] = w[j] > 0.0
+        else:  # touching without load: the corners nearest the contact points, no force
+            for i in range(nr):
+                if int(raw[i, 0]) != k:
+                    continue
+                best, nearest = np.inf, 0
+                for j in range(4):
+                    dx, dy, dz = points[4 * k + j, 0] - raw[i, 5], points[4 * k + j, 1] - raw[i, 6], points[4 * k + j, 2] - raw[i, 7]
+                    dist = math.sqrt((dx * dx + dy * dy) + dz * dz)
+                    if dist < best:
+                        best, nearest = dist, j
+                active[4 * k + nearest] = True
+
+
+@njit
+def hold_flags(active, t, last_touch, last_mask, hold) -> int:
+    """CONTACT_HOLD on one step's flags (one per corner, 4 per foot), in place: a foot with contacts records the time
+    and its flags; a foot without any, less than ``hold`` s (+ 1e-12) after its last, takes its last flags. Returns
+    the number of feet whose flags were kept so."""
+    held = 0
+    for k in range(last_touch.shape[0]):
+        any_ = False
+        for j in range(4):
+            any_ = any_ or active[4 * k + j]
+        if any_:
+            last_touch[k] = t
+            for j in range(4):
+                last_mask[k, j] = active[4 * k + j]
+        elif t - last_touch[k] <= hold + 1e-12:
+            for j in range(4):
+                active[4 * k + j] = last_mask[k, j]
+            held += 1
+    return held
 
 
 class DartContact:
@@ -92,6 +172,7 @@ class DartContact:
         self.feet = [robot.feet[s] for s in SIDES]
         self._foot_index = {f.body.getName(): k for k, f in enumerate(self.feet)}
         self._corners_local = np.array([f.corners_local for f in self.feet])  # n_feet x 4 x 3, m
+        self._sizes = np.array([(f.length, f.width) for f in self.feet])  # n_feet x 2: sole length, width, m
         self.foreign_contacts: list[str] = []  # robot bodies other than the soles that touched the ground
         self.n_contacts = 0  # DART contacts in the last step
         self._state: ContactState | None = None
@@ -135,55 +216,31 @@ class DartContact:
     def _from_collisions(self, result) -> ContactState:
         """Per-corner state from a collision result (module docstring); records foreign contacts.
 
-        The sums run over the contacts in DART's order on Python floats, the same additions as numpy's
-        elementwise ones."""
-        n_feet = len(self.feet)
-        F = [[0.0, 0.0, 0.0] for _ in range(n_feet)]  # total force on each foot, N
-        Fp = [[0.0, 0.0] for _ in range(n_feet)]  # sum f_z p_xy, N m
-        touch_points = [[] for _ in range(n_feet)]
+        Python reads each contact (its sole, the side DART's force acts on, the force and the point: dartpy hands
+        over one object per contact), ``corner_view`` does the rest."""
         owner = self._owner
         contacts = result.getContacts()
+        raw = []  # per sole contact: foot index, sign of DART's force on the robot, force (N), point (m)
         for c in contacts:
             # DART's contact force acts on object 1; the robot's side gets it or its reaction
             k, name, ground = owner(c.collisionObject1.getShapeFrame())
+            sign = 1.0
             if ground:
                 k, name, ground = owner(c.collisionObject2.getShapeFrame())
-                fx, fy, fz = (-c.force).tolist()
-            else:
-                fx, fy, fz = c.force.tolist()
+                sign = -1.0
             if k is None:
                 if not ground and name not in self.foreign_contacts:  # a robot body other than a sole
                     self.foreign_contacts.append(name)
                 continue
-            p = c.point
-            px, py = float(p[0]), float(p[1])
-            Fk, Fpk = F[k], Fp[k]
-            Fk[0], Fk[1], Fk[2] = Fk[0] + fx, Fk[1] + fy, Fk[2] + fz
-            Fpk[0], Fpk[1] = Fpk[0] + fz * px, Fpk[1] + fz * py
-            touch_points[k].append(p)
-        F, Fp = np.array(F), np.array(Fp)
+            raw.append((k, sign, *c.force.tolist(), *c.point.tolist()))
         self.n_contacts = len(contacts)
         T = np.array([f.body.getTransform().matrix() for f in self.feet])  # n_feet x 4 x 4
-        corners = self._corners_local @ T[:, :3, :3].transpose(0, 2, 1) + T[:, None, :3, 3]  # world, m
-        forces = np.zeros((n_feet, 4, 3))
-        active = np.zeros((n_feet, 4), dtype=bool)
-        for k, foot in enumerate(self.feet):
-            if not touch_points[k]:
-                continue
-            if F[k, 2] > FORCE_EPS:
-                cop = Fp[k] / F[k, 2]
-                local = T[k, :3, :3].T @ (np.array([cop[0], cop[1], 0.0]) - T[k, :3, 3])
-                heel_right = self._corners_local[k, 0]
-                u = min(max(float((local[0] - heel_right[0]) / foot.length), 0.0), 1.0)
-                v = min(max(float((local[1] - heel_right[1]) / foot.width), 0.0), 1.0)
-                fk = F[k].tolist()
-                for j, w in enumerate(bilinear_weights(u, v)):
-                    forces[k, j] = (w * fk[0], w * fk[1], w * fk[2])
-                    active[k, j] = w > 0.0
-            else:  # touching without load: the corners nearest the contact points, no force
-                for p in touch_points[k]:
-                    active[k, int(np.argmin(np.linalg.norm(corners[k] - p, axis=1)))] = True
-        return ContactState(corners.reshape(-1, 3), forces.reshape(-1, 3), active.reshape(-1))
+        n_feet = len(self.feet)
+        points, forces = np.empty((n_feet * 4, 3)), np.empty((n_feet * 4, 3))
+        active = np.empty(n_feet * 4, dtype=np.bool_)
+        corner_view(np.array(raw, dtype=np.float64).reshape(-1, 8), T, self._corners_local, self._sizes, points,
+                    forces, active)
+        return ContactState(points, forces, active)
 
     def evaluate(self) -> ContactState:
         """The contacts of the last step (before the first step: which soles touch, no forces).
@@ -204,14 +261,8 @@ class DartContact:
         (with the step's forces, zero for it): see CONTACT_HOLD.
         """
         latest = self._from_collisions(self.world.getLastCollisionResult())
-        t = float(self.world.getTime())
-        active = latest.active.reshape(len(self.feet), 4)
-        for k in range(len(self.feet)):
-            if active[k].any():
-                self._last_touch[k], self._last_mask[k] = t, active[k]
-            elif t - self._last_touch[k] <= CONTACT_HOLD + 1e-12:
-                active[k] = self._last_mask[k]
-                self.held_steps += 1
+        self.held_steps += hold_flags(latest.active, float(self.world.getTime()), self._last_touch, self._last_mask,
+                                      CONTACT_HOLD)
         self._latest = latest
         if self._state is not None:
             self._state.points[:] = self._latest.points
