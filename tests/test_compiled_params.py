@@ -101,7 +101,7 @@ def test_pack_refs_puts_each_reference_in_its_named_field():
                       com_acceleration=np.array([7.0, 8.0, 9.0]), torso_rpy=np.array([10.0, 11.0, 12.0]),
                       torso_rate=np.array([13.0, 14.0, 15.0]), yaw=16.0)
     out = np.full(1, np.nan, dtype=REFS)
-    pack_refs(refs, out)
+    pack_refs(refs, out.view(np.float64))
     r = out[0]
     for name, want in (("com", refs.com), ("vel", refs.com_velocity), ("acc", refs.com_acceleration),
                        ("rpy", refs.torso_rpy), ("rate", refs.torso_rate)):

@@ -448,10 +448,11 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
     columns = trace_columns(robot.joint_names, list(QP_COLUMNS) + COMMAND_COLUMNS + energy.COLUMNS + list(scenario.extra_columns))
     fall = [(skel.getBodyNode(name).getIndexInSkeleton(), name) for name in FALL_BODIES if skel.getBodyNode(name) is not None]
     fall_idx = np.array([b for b, _ in fall], dtype=np.int64)
-    refs_buf, fl = bufs.refs, bufs.fl
+    refs_flat, fl = bufs.refs.view(np.float64), bufs.fl  # pack_refs' view of the tick's REFS record
     flo, row, book, gen = fb.flo, fb.row, fb.book, fb.gen
     support = ()
     packed_empty = False
+    tau_a_zero = False  # fb.tau_a holds zeros (a tick without References.joint_torque): the next such tick leaves it
     mass, g = robot.mass, energy.G
     no_push = np.zeros(3)
     pushes = type(scenario).push is not Scenario.push  # the base class's push is zeros: no call per step
@@ -497,8 +498,10 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
                 except ValueError as exc:
                     raise ConfigError(f"{cfg.name}: sim.loop = compiled at t = {t:.3f} s: {exc}") from None
                 packed_empty = not refs.floating
-            pack_refs(refs, refs_buf)
-            pack_joint_torque(refs, fb.tau_a)
+            pack_refs(refs, refs_flat)
+            if refs.joint_torque is not None or not tau_a_zero:  # 0.3 us less a tick without tau_a (zeroing it)
+                pack_joint_torque(refs, fb.tau_a)
+                tau_a_zero = refs.joint_torque is None
             if refs.support != support:
                 support = refs.support
                 ib.support[:1 + len(support)] = [len(support)] + [SIDES.index(x) for x in support]

@@ -47,6 +47,29 @@ def hop_energy_target(mass: float, k: float, flight_time: float) -> float:
     return 0.5 * mass * (G * flight_time / 2) ** 2 + (mass * G) ** 2 / (2 * k)
 
 
+def _frozen(a) -> np.ndarray:
+    """A read-only copy of ``a``: a tick's ``References`` may share it with the next ticks' (a write raises)."""
+    a = np.array(a, dtype=float)
+    a.flags.writeable = False
+    return a
+
+
+_ZERO3, _NAN3 = _frozen(np.zeros(3)), _frozen(np.full(3, np.nan))
+
+
+# the soles in contact (refs.support's order) by whether the left and the right one touch (the loops' sensed bools)
+_TOUCHING = {(left, right): tuple(side for side, on in zip(SIDES, (left, right)) if on)
+             for left in (False, True) for right in (False, True)}
+
+
+def _references(com, com_velocity, support=SIDES, torso_rpy=_ZERO3, joint_torque=None) -> References:
+    """A hopping tick's ``References``: zero CoM acceleration, torso rate and yaw, no floating targets. The constant
+    vectors are shared and read-only (``_frozen``) instead of made anew by the dataclass's factories and the branches:
+    0.4 us a tick instead of 0.7 (stance), 1.0 (before ``start_time``) and 1.5 us (flight)."""
+    return References(com=com, com_velocity=com_velocity, com_acceleration=_ZERO3, torso_rpy=torso_rpy,
+                      torso_rate=_ZERO3, support=support, floating=[], joint_torque=joint_torque)
+
+
 class HoppingScenario(Section):
     """Continuous hopping in place on both feet (Sec. V-C's text claim), model I (repro.scenarios.hopping):
     eq. 23's height spring with an energy rule on its reference velocity in stance, a joint hold (eq. 12's tau_a) in flight."""
@@ -82,23 +105,27 @@ class Hopping(Scenario):
         # the ankles carry only the ~1.5 kg soles: their own, softer pair keeps the hold stable at the control period
         self.hold_kp, self.hold_kd = np.full(r.n_joints, p.flight_kp), np.full(r.n_joints, p.flight_kd)
         self.hold_kp[g["ankles"]], self.hold_kd[g["ankles"]] = p.flight_ankle_kp, p.flight_ankle_kd
-
-    def _centre(self, side: str) -> tuple[float, float, float]:
-        """A sole's centre (world, m): numpy's one-row product of ``Robot.points_world`` (``body_point``'s bits)."""
-        foot = self.robot.feet[side]
-        return body_point(self.robot.world_transform(foot.body), foot.centre_local)
+        self.soles = [(r.feet[side].body, r.feet[side].centre_local) for side in SIDES]  # (body, centre) per sole
+        self.com_hold = _frozen(self.com0)  # the CoM reference before start_time
+        self.flight_rpy = _NAN3 if p.flight_torso == "joints" else _ZERO3  # NaN: eq. 24 off
 
     def references(self, t: float, sensed=None, last=None) -> References:
+        """This tick's phase (stance or flight, the module's docstring) and its references.
+
+        Every tick of a run (2 physics steps at configs/hopping.yaml's 0.5 ms step): in the compiled loop 3.9 us
+        before ``start_time``, 9.6 us in stance, 8.2 us in flight (2 s runs; 4.8, 10.9 and 17 us with a fresh
+        References per tick and the boolean-indexed hold). DART's reads are 7.6 of stance's 9.6 us: the CoM, its
+        velocity and the soles' two transforms."""
         p, r = self.params, self.robot
         r_C, v_C = r.com(), r.com_velocity()
         vz, dz = float(v_C[2]), float(r_C[2]) - self.z0
         self.E = 0.5 * r.mass * vz * vz + 0.5 * self.K * dz * dz
         if t < p.start_time:
-            return References(com=self.com0.copy(), com_velocity=np.zeros(3))
+            return _references(self.com_hold, _ZERO3)
         # np.clip's min(max(x, -1), 1) on Python floats (the same value; a NaN energy stays NaN)
         s = min(max((self.E - self.E_star) / (p.energy_band * self.E_star), -1.0), 1.0) if p.energy_rule else 1.0
         push = r.mass * G - self.K * dz - self.kd * s * vz  # the vertical ground force eq. 23 asks (N)
-        touching = tuple(side for side in SIDES if sensed and sensed[side])
+        touching = _TOUCHING[sensed["left"], sensed["right"]] if sensed else ()
         if not self.flight and vz > 0.0 and push <= p.takeoff_force:
             self.flight, self.hops = True, self.hops + 1  # take-off: hold the joints as they are
             self.q_hold[:] = np.nan
@@ -107,14 +134,13 @@ class Hopping(Scenario):
             self.flight = False  # touchdown
         if self.flight:
             tau_a = posture_torques(r.positions()[6:], r.velocities()[6:], self.q_hold, self.hold_kp, self.hold_kd)
-            nan3 = np.full(3, np.nan)
-            torso = nan3 if p.flight_torso == "joints" else np.zeros(3)  # NaN: eq. 24 off
-            return References(com=nan3, com_velocity=nan3.copy(), torso_rpy=torso, torso_rate=np.zeros(3),
-                              support=(), joint_torque=tau_a)
-        # the soles' mean centre: np.mean's (a + b) / 2 per axis on Python floats, the same bits
-        (ax, ay, _), (bx, by, _) = (self._centre(side) for side in SIDES)
-        return References(com=np.array([(ax + bx) / 2, (ay + by) / 2, self.z0]),
-                          com_velocity=np.array([0.0, 0.0, (1.0 - s) * vz]), support=touching)
+            return _references(_NAN3, _NAN3, (), self.flight_rpy, tau_a)
+        # the soles' mean centre: np.mean's (a + b) / 2 per axis on Python floats, the same bits; each centre numpy's
+        # one-row product of ``Robot.points_world`` (``body_point``'s bits)
+        (left, c_left), (right, c_right) = self.soles
+        (ax, ay, _), (bx, by, _) = body_point(r.world_transform(left), c_left), body_point(r.world_transform(right), c_right)
+        return _references(np.array([(ax + bx) / 2, (ay + by) / 2, self.z0]), np.array([0.0, 0.0, (1.0 - s) * vz]),
+                           touching)
 
     def extra_values(self) -> list[float]:
         return [1.0 if self.flight else 0.0, float(self.hops), self.E, self.E_star]
