@@ -77,7 +77,7 @@ MUTANTS: list[Mutant] = [
     Mutant("hopping energy rule (eq. 23's reference velocity)", "python", "repro/scenarios/hopping.py",
            "(1.0 - s) * vz", "(1.0 + s) * vz", "hop_energy_rule"),
     Mutant("hopping flight hold (eq. 12's tau_a)", "python", "repro/control/posture.py",
-           "tau[held] = -kp[held] * (", "tau[held] = kp[held] * (", "hop_flight_hold"),
+           "tau = -np.asarray(kp, dtype=float) * (", "tau = np.asarray(kp, dtype=float) * (", "hop_flight_hold"),
     _kernel("eq. 23 (CoM PD, position)", "eq23_position", "gaf.py", "f_u[a] = -kp[a] * e -", "f_u[a] = kp[a] * e -"),
     _kernel("eq. 23 (CoM PD, velocity)", "eq23_velocity", "gaf.py", "* e - kd[a] * de", "* e + kd[a] * de"),
     _kernel("eq. 24 (torso attitude)", "eq24", "attitude.py", "tau[t] += J_hat[0, t] * M[0]", "tau[t] -= J_hat[0, t] * M[0]"),
