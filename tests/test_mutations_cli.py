@@ -29,3 +29,12 @@ def test_an_unknown_term_is_refused():
     with pytest.raises(SystemExit) as exc:
         mutations.parse_args(["--only", "no such term"])
     assert exc.value.code == 2
+
+
+def test_every_mutants_text_occurs_once_in_its_file():
+    """Each mutant's text is in its file exactly once, so a refactor that moves a term fails here, in the suite, and
+    not only in the 2-minute `make mutations` (a rewrite of posture_torques once left the flight hold's text stale);
+    and its negated text differs from it."""
+    for m in mutations.MUTANTS:
+        text = (REPO_ROOT / m.path).read_text()
+        assert mutations.patch(text, m) != text, m.term  # patch raises unless the text occurs exactly once
