@@ -119,23 +119,6 @@ def _xy(points) -> np.ndarray:
     return np.ascontiguousarray(p[:, :2]) if p.size else np.zeros((0, 2))
 
 
-class HullBuffers:
-    """``hull_into``'s buffers, kept between calls on point sets of one size (a control tick's allocations):
-    ``hull_of(points)`` puts the hull in the first k rows of ``hull`` and returns k, the same kernel call as
-    ``convex_hull``'s."""
-
-    def __init__(self) -> None:
-        self.hull = self.scratch = None
-
-    def hull_of(self, points) -> int:
-        """The counter-clockwise convex hull of ``points``' x, y (n x 2 or n x 3, m) into ``hull[:k]``; returns k."""
-        p = np.ascontiguousarray(np.asarray(points, dtype=float)[:, :2])
-        n = len(p)
-        if self.hull is None or len(self.scratch) != n:
-            self.hull, self.scratch = np.zeros((2 * n, 2)), np.zeros((n, 2))
-        return hull_into(p, n, self.scratch, self.hull)
-
-
 def convex_hull(points: np.ndarray) -> np.ndarray:
     """Counter-clockwise convex hull (k x 2) of planar points (n x 2, or n x 3 with z ignored), ``hull_into``."""
     p = _xy(points)

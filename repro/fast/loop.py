@@ -483,7 +483,7 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
     # reference loop's first evaluate), and the CoM (a log step's kinematics) for e0
     book[:] = 0.0  # ... which books no work
     if dart:  # DART's contacts of the initial configuration (no forces yet), as the reference loop's first evaluate
-        s0 = sim.contact.evaluate()
+        s0 = sim.contact.detect()  # not ``evaluate``: its state would be completed by every after_step, a copy unused here
         dart_contact_into(s0.points, s0.forces, s0.active, fb.F, fb.P_last, active, fb.acc, no_push, False)
     e0 = float(skel.computeKineticEnergy()) + mass * g * float(fb.com[2])
     fb.acc[:] = 0.0

@@ -136,9 +136,8 @@ class Walking(Scenario):
             v_des[:] = vel  # the target's velocity at every floating point
             floating = [FloatingTarget(FOOT_BODIES[swing], local, np.add(offsets, target), v_des, flat=True)]
             # the sole centres as one-point products (Robot.points_world's) on the transforms the layer read this tick
-            c = st.centres[swing]
-            self._sole_xyz = c
-            (cx, cy, _), (sx, sy, _) = c.tolist(), st.centres[pl.stance].tolist()
+            self._sole_xyz = st.centres[swing]
+            (cx, cy, _), (sx, sy, _) = self._sole_xyz.tolist(), st.centres[pl.stance].tolist()
             dx, dy = cx - sx, cy - sy
             self.d_xy = math.sqrt(dx * dx + dy * dy)  # np.linalg.norm of the 2-vector, the same bits
             self._target = target
@@ -148,10 +147,10 @@ class Walking(Scenario):
         if p.stepping.balance == "dcm":
             # departure: the horizontal GAF M omega^2 (r_C - ZMP) of the DCM law's ZMP (controller.com.feedforward
             # adds M r_C,des''; eq. 23 acts on the height only)
-            z = st.zmp_ref.tolist()
+            zmp = st.zmp_ref.tolist()
             w2 = st.omega ** 2
-            c = st.com.tolist()  # the CoM the layer read this tick
-            acc = np.array([w2 * (c[0] - z[0]), w2 * (c[1] - z[1]), 0.0])
+            r_C = st.com.tolist()  # the CoM the layer read this tick
+            acc = np.array([w2 * (r_C[0] - zmp[0]), w2 * (r_C[1] - zmp[1]), 0.0])
             rpy = np.zeros(3)
             k = p.stepping.torso_counter
             if k and swing is not None and last is not None and len(last.f_F):
@@ -163,7 +162,7 @@ class Walking(Scenario):
                 for x, y, z in np.asarray(last.f_F).tolist():
                     f0, f1, f2 = f0 + x, f1 + y, f2 + z
                 a0, a1, a2 = self._sole_xyz.tolist()
-                m = cross3((a0 - c[0], a1 - c[1], a2 - c[2]), (f0, f1, f2))
+                m = cross3((a0 - r_C[0], a1 - r_C[1], a2 - r_C[2]), (f0, f1, f2))
                 kp = self.cfg.controller.attitude.kp
                 rpy[0], rpy[1] = -k * m[0] / kp, -k * m[1] / kp
             return References(com=com, com_velocity=np.array([np.nan, np.nan, 0.0]), com_acceleration=acc,

@@ -242,12 +242,17 @@ class DartContact:
                     forces, active)
         return ContactState(points, forces, active)
 
+    def detect(self) -> ContactState:
+        """The contacts of the current configuration (before a step: which soles touch, no forces), not completed by
+        ``after_step`` (the compiled loop's first state; it copies ``latest`` after each step itself)."""
+        return self._from_collisions(self._detect())
+
     def evaluate(self) -> ContactState:
         """The contacts of the last step (before the first step: which soles touch, no forces).
 
         The returned state is completed in place by ``after_step`` with the next step's contacts.
         """
-        s = self._latest if self._latest is not None else self._from_collisions(self._detect())
+        s = self._latest if self._latest is not None else self.detect()
         self._state = ContactState(s.points.copy(), s.forces.copy(), s.active.copy())
         return self._state
 
