@@ -96,7 +96,7 @@ MUTANTS: list[Mutant] = [
            "(1.0 + self.cfg.dcm_gain / self.omega)", "(1.0 - self.cfg.dcm_gain / self.omega)", "dcm_law",
            "tests/test_stepping.py"),
     Mutant("stepping: DCM balance GAF (departure)", "python", "repro/scenarios/walking.py",
-           "w2 * (c[0] - z[0]), w2 * (c[1] - z[1])", "w2 * (z[0] - c[0]), w2 * (z[1] - c[1])",
+           "w2 * (r_C[0] - zmp[0]), w2 * (r_C[1] - zmp[1])", "w2 * (zmp[0] - r_C[0]), w2 * (zmp[1] - r_C[1])",
            "dcm_balance_on_the_robot", "tests/test_stepping.py"),
     Mutant("stepping: DCM speed reference (departure)", "python", "repro/control/stepping.py",
            "b00 = b00 + cfg.speed_gain * (steady_start_xy(", "b00 = b00 - cfg.speed_gain * (steady_start_xy(",
