@@ -265,6 +265,63 @@ def evaluation_section(report_dir: Path, data_dir: Path | None = None, figures_d
             lines.append(f"| {r.direction:g} | {_j50_text(r.J50, r.how)} | {bt} |")
         path = _figure_map(curves, figures_dir / "push_map_walking.png")
         lines += ["", f"![push_map_walking]({_link(path, report_dir)})", ""]
+    lines += feasibility_lines(data_dir, report_dir, figures_dir)
     if len(lines) == 3:
         lines += ["No committed results.", ""]
+    return lines
+
+
+def feasibility_lines(data_dir: Path, report_dir: Path, figures_dir: Path) -> list[str]:
+    """The REPORT subsection on what the schedule asks of model I (``repro.feasibility``'s committed tables)."""
+    from repro import feasibility as fz
+
+    lipm, swing = _read("feasibility_lipm", data_dir), _read("feasibility_swing", data_dir)
+    if lipm is None or swing is None:
+        return []
+    lines = ["### What Fig. 11's schedule asks of model I (repro.feasibility)", "",
+             "Computed from the model and the schedule, not from a run of the controller (`python -m repro.feasibility`, "
+             "docs/walking.md, \"What the schedule asks of model I\"). **The point-mass bound:** a LIPM at the CoM height "
+             "of push_walking_stepping, point feet, instant exchanges every T, neutral placement (whatever speed a push "
+             "gives persists), the five pushes shifted over 16 offsets of one stride; survived = no placement farther "
+             "than the reach from the stance foot.", "",
+             "| step time T [s] | reach [m] | schedules survived | longest step [m] | longest swing D [m] |",
+             "|---|---|---|---|---|"]
+    for _, r in lipm.iterrows():
+        lines.append(f"| {r.step_time_s:g} | {r.max_step_m:g} | {int(r.survived)}/{int(r.offsets)} | "
+                     f"{r.longest_step_m:.2f} | {r.longest_swing_m:.2f} |")
+    full = lipm[lipm.survived == lipm.offsets]
+    lines += ["", "**The swing leg's budget:** model I's bodies, the swing sole rest to rest over D in T (quintic), both "
+              "soles flat, the CoM or the pelvis held on its line; the centre-of-pressure shift the swing's centroidal "
+              "angular momentum asks (over the weight), beside the sole's room of "
+              f"{fz.SOLE_HALF:g} m either way from its centre. '-': a sole out of reach.", "",
+              "| T [s] | D [m] | speed [m/s] | CoP shift, CoM held [m] | CoP shift, pelvis held [m] | horizontal force / "
+              "weight, pelvis held | HAT pitch to cancel it [rad] |", "|---|---|---|---|---|---|---|"]
+    com, pel = (swing[swing.hold == h].set_index(["step_time_s", "distance_m"]) for h in ("com", "pelvis"))
+
+    def span(r):
+        return "-" if pd.isna(r.cop_forward_m) else f"{max(r.cop_forward_m, r.cop_backward_m):.3f}"
+
+    for (T, D), p in pel.iterrows():
+        c = com.loc[(T, D)]
+        lines.append(f"| {T:g} | {D:g} | {p.speed_m_s:.2f} | {span(c)} | {span(p)} | "
+                     f"{'-' if pd.isna(p.horizontal_per_weight) else f'{p.horizontal_per_weight:.2f}'} | "
+                     f"{'-' if pd.isna(p.hat_pitch_rad) else f'{p.hat_pitch_rad:.2f}'} |")
+    if len(full):
+        # the least the schedule asks: the bound's fully surviving rows, each at the longest swing it used
+        asks = []
+        for _, r in full.iterrows():
+            g = pel.loc[r.step_time_s]
+            g = g[g.cop_forward_m.notna()]
+            dp = np.interp(r.longest_swing_m, g.index.to_numpy(float),
+                           np.maximum(g.cop_forward_m, g.cop_backward_m).to_numpy(float), right=np.nan)
+            if np.isfinite(dp):
+                asks.append((r.step_time_s, r.max_step_m, r.longest_swing_m, float(dp)))
+        if asks:
+            T, L, D, dp = min(asks, key=lambda a: a[3])
+            lines += ["", f"Of the bound's rows that survive all 16 offsets, the least demanding swing is at T = {T:g} s "
+                      f"(reach {L:g} m): swings up to {D:.2f} m, which ask a CoP shift of {dp:.2f} m with the pelvis held "
+                      f"(the less demanding hold; linear between the grid's distances), {dp / fz.SOLE_HALF:.1f} times "
+                      "the sole's room."]
+    path = fz.figure(swing, lipm, figures_dir / "feasibility.png")
+    lines += ["", f"![feasibility]({_link(path, report_dir)})", ""]
     return lines

@@ -1,0 +1,126 @@
+"""The point-mass stepping bound and the swing leg's momentum budget (repro.feasibility; docs/walking.md)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from repro import feasibility as fz
+from repro.model.robot import load_robot
+
+COM_HEIGHT = 0.6909  # m, the stepping configs' (configs/push_walking_stepping.yaml)
+PUSHES = [(4.0, 0.1, np.array([-1500.0, 0.0])), (7.0, 0.1, np.array([1500.0, 0.0])),
+          (10.0, 0.1, np.array([0.0, -1000.0])), (13.0, 0.1, np.array([0.0, 1000.0])),
+          (16.0, 0.1, np.array([0.0, -500.0]))]
+
+
+@pytest.fixture(scope="module")
+def model():
+    return fz.SwingModel(load_robot("model_i"))
+
+
+def test_centroidal_momentum_rate_matches_darts_inverse_dynamics(model):
+    """The budget's dP/dt and dL_c/dt (differentiated momenta) against DART's recursive Newton-Euler: the base wrench
+    W = (tau_o, F) that produces q'' against gravity gives dP/dt = F + M g and dL_c/dt = tau_o - c x F."""
+    for hold in fz.HOLDS:
+        pose = fz.swing_pose(model, 0.45, 0.25, COM_HEIGHT, hold=hold)
+        tr = fz.swing_trajectory(model, 0.45, 0.25, COM_HEIGHT, hold=hold, samples=5)
+        h = 2e-4
+        for t, Ldot, Pdot in zip(tr["t"], tr["Ldot"], tr["Pdot"]):
+            qm, q0, qp = pose(t - h), pose(t), pose(t + h)
+            sk = model.skel
+            sk.setPositions(q0)
+            sk.setVelocities((qp - qm) / (2 * h))
+            sk.setAccelerations((qp - 2 * q0 + qm) / h ** 2)
+            sk.computeInverseDynamics(False, False, False)
+            w = np.asarray(sk.getForces())[:6]  # the FreeJoint's (torque, force) at the upright pelvis, world axes
+            F = w[3:]
+            tau_o = w[:3] + np.cross(q0[3:6], F)
+            c = np.asarray(sk.getCOM())
+            assert np.allclose(Pdot, F + model.mass * np.array([0.0, 0.0, -fz.G]), atol=0.05), (hold, t)
+            assert np.allclose(Ldot, tau_o - np.cross(c, F), atol=0.05), (hold, t)
+            assert np.abs(Ldot).max() > 5.0  # the swing asks something
+
+
+def test_forward_swing_acceleration_moves_the_cop_forward(model):
+    """Early in a step the swing sole accelerates forward. With the CoM held on its line the rest of the body must
+    accelerate back: a couple that the ground takes by a forward CoP (the runs' +0.8 mm per N of forward swing
+    force, docs/walking.md); with the pelvis held the ground pushes forward (dP_x/dt > 0)."""
+    for hold, sign in (("com", 1.0), ("pelvis", None)):
+        tr = fz.swing_trajectory(model, 0.45, 0.25, COM_HEIGHT, hold=hold, samples=20)
+        dp = fz.cop_offset(tr, model.mass)
+        early = slice(1, 5)  # t = T/20 .. T/5: the quintic's acceleration is forward
+        if sign is not None:
+            assert (dp[early, 0] > 0.01).all()
+        else:
+            assert (tr["Pdot"][early, 0] > 50.0).all()
+
+
+def test_cop_demand_scales_as_distance_over_time_squared(model):
+    """Inertial forces dominate at these speeds: the CoP shift grows about linearly with D and as 1 / T^2."""
+    span = {(D, T): fz.swing_budget(model, D, T, COM_HEIGHT, hold="com").cop_span
+            for D, T in ((0.15, 0.3), (0.3, 0.3), (0.15, 0.2))}
+    assert span[(0.3, 0.3)] / span[(0.15, 0.3)] == pytest.approx(2.0, rel=0.15)
+    assert span[(0.15, 0.2)] / span[(0.15, 0.3)] == pytest.approx((0.3 / 0.2) ** 2, rel=0.1)
+    assert span[(0.15, 0.3)] > 0.05  # m: not nothing
+
+
+def test_standing_still_asks_nothing(model):
+    """No motion, no CoP shift: a step of (almost) zero length."""
+    b = fz.swing_budget(model, 1e-6, 0.3, COM_HEIGHT, clearance=0.0, hold="com")
+    assert b.cop_span < 1e-6 and b.yaw < 1e-4
+
+
+def test_out_of_reach_is_an_error():
+    with pytest.raises(ValueError, match="reach"):
+        fz.leg_ik(0.5, -0.5)
+    h, k, a = fz.leg_ik(0.0, -0.6)
+    assert h + k + a == pytest.approx(0.0) and k > 0  # sole flat, knee bent forward
+
+
+def test_lipm_neutral_gait_keeps_its_speed_unpushed():
+    run = fz.lipm_schedule([], step_time=0.3, max_step=0.6, com_height=COM_HEIGHT, mass=75.0, speed=0.5)
+    assert run.survived
+    x = np.array([f[0] for f in run.feet])
+    assert np.allclose(np.diff(x), 0.5 * 0.3, atol=1e-9)  # every step the steady one: the speed persists
+    y = np.array([f[1] for f in run.feet])
+    assert np.allclose(np.abs(y), 0.05, atol=1e-9) and (np.sign(y[1:]) == -np.sign(y[:-1])).all()
+
+
+def test_lipm_push_from_the_front_walks_backwards_and_keeps_that_speed():
+    """The paper's "walks to the direction of the external force": after 1500 N from the front the steps go back, at
+    a steady length (neutral: no return to the old speed)."""
+    run = fz.lipm_schedule([(4.0, 0.1, np.array([-1500.0, 0.0]))], step_time=0.25, max_step=0.7,
+                           com_height=COM_HEIGHT, mass=75.0, duration=8.0)
+    assert run.survived
+    x = np.array([f[0] for f in run.feet])
+    t = np.array(run.touchdowns)
+    late = np.diff(x)[t[1:] > 5.0]
+    assert (late < -0.2).all()  # m per step, backwards
+    assert np.ptp(late) < 1e-6  # the same step every time
+
+
+def test_lipm_schedule_needs_long_fast_steps():
+    """Fig. 11's schedule is beyond 0.3 m steps at 0.3 s and within 0.5 m steps at 0.2 s (the bound's extremes)."""
+    short = fz.lipm_schedule(PUSHES, step_time=0.3, max_step=0.3, com_height=COM_HEIGHT, mass=75.0)
+    assert not short.survived and 4.0 < short.t_end < 5.0
+    fast = fz.lipm_schedule(PUSHES, step_time=0.2, max_step=0.5, com_height=COM_HEIGHT, mass=75.0)
+    assert fast.survived and 0.3 < fast.longest_step <= 0.5
+
+
+def test_committed_lipm_table_is_the_modules():
+    """Regression guard: data/studies/feasibility_lipm.csv is what the module computes now."""
+    from repro.config import load_config
+
+    cfg = load_config(fz.ROOT / fz.CONFIG)
+    committed = pd.read_csv(fz.ROOT / "data" / "studies" / "feasibility_lipm.csv")
+    pd.testing.assert_frame_equal(fz.lipm_table(cfg).reset_index(drop=True), committed, check_dtype=False)
+
+
+def test_quintic_peak():
+    s = np.linspace(0, 1, 200001)
+    acc = 60 * s - 180 * s ** 2 + 120 * s ** 3  # d^2/ds^2 of 10 s^3 - 15 s^4 + 6 s^5
+    assert np.abs(acc).max() == pytest.approx(fz.QUINTIC_PEAK, rel=1e-6)
+    assert math.isclose(fz.QUINTIC_PEAK, 5.7735, rel_tol=1e-4)
