@@ -17,7 +17,7 @@ Two bounds, each computed from the model and the schedule, not from any run of t
   dp_x = -Ldot_c,y / (M g), dp_y = Ldot_c,x / (M g) from where the LIPM puts it, and the sole must hold the yaw moment
   Ldot_c,z. The sole is 0.15 m long (paper): dp_x beyond +-0.075 m cannot be had with a flat stance sole, whatever
   the controller. The HAT could take the angular momentum instead: ``hat_pitch`` is the torso-pitch excursion that
-  would cancel Ldot_c,y (centroidal momentum of the torso-pitch joint at the mid-stance posture).
+  would cancel Ldot_c,y (the torso-pitch column of the centroidal momentum matrix at the standing posture).
 
 ``tests/test_feasibility.py`` checks the momentum derivative against DART's own inverse dynamics (a recursive
 Newton-Euler, a different computation), the signs, and the LIPM rule's neutrality. docs/walking.md, "What the
@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
@@ -123,7 +124,7 @@ def lipm_schedule(pushes: list[tuple[float, float, tuple[float, float]]], *, ste
     return run
 
 
-def schedule_offsets(pushes, step_time: float, n: int = 16) -> list[float]:
+def schedule_offsets(step_time: float, n: int = 16) -> list[float]:
     """n offsets spanning one stride (two steps) of the LIPM gait, as push_offsets spans one of the robot's."""
     return [2.0 * step_time * k / n for k in range(n)]
 
@@ -337,13 +338,14 @@ def swing_budget(model: SwingModel, distance: float, step_time: float, com_heigh
 # The tables ``make evaluation`` writes (data/studies/feasibility_*.csv) and their figure
 # ---------------------------------------------------------------------------------------------------------------------
 
-ROOT = __import__("pathlib").Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parent.parent
 CONFIG = "configs/push_walking_stepping.yaml"  # the pushes, the CoM height and the model come from it
 STEP_TIMES = (0.2, 0.25, 0.3)  # s
 MAX_STEPS = (0.5, 0.6, 0.7)  # m, the reach a placement may use (the leg is 0.64 m + 0.06 m of ankle)
 DISTANCES = (0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.05, 1.2)  # m, the swing sole's ground distance over one step
 N_OFFSETS = 16  # schedule offsets over one stride, as push_offsets
 SOLE_HALF = 0.075  # m, half the paper's 0.15 m sole: the centre of pressure's room either way from the sole centre
+PAPER_MASS = 75.0  # kg (paper; model I's URDF sums to it)
 
 
 def lipm_table(cfg):
@@ -357,7 +359,7 @@ def lipm_table(cfg):
     for T in STEP_TIMES:
         for L in MAX_STEPS:
             survived, step, swing, sagittal = 0, 0.0, 0.0, 0.0
-            for o in schedule_offsets(pushes, T, N_OFFSETS):
+            for o in schedule_offsets(T, N_OFFSETS):
                 run = lipm_schedule([(s + o, d, f) for s, d, f in pushes], step_time=T, max_step=L,
                                     com_height=p.com_height, mass=PAPER_MASS, speed=float(cfg.initial.com_velocity[0]),
                                     width=2 * cfg.initial.feet_y, duration=cfg.duration)
@@ -372,8 +374,6 @@ def lipm_table(cfg):
                          "longest_sagittal_swing_m": round(sagittal, 4)})
     return pd.DataFrame(rows)
 
-
-PAPER_MASS = 75.0  # kg (paper; model I's URDF sums to it)
 
 
 def swing_table(model: SwingModel, com_height: float):
@@ -428,7 +428,7 @@ def _draw(swing, lipm, out):
     return save_png(fig, out)
 
 
-def main(argv=None) -> int:
+def main() -> int:
     """Write runs/feasibility/feasibility_lipm.csv and feasibility_swing.csv (``make evaluation`` copies them to
     data/studies/, from which REPORT.md's subsection and figure are made)."""
     from repro.config import load_config
