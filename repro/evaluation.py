@@ -322,6 +322,21 @@ def feasibility_lines(data_dir: Path, report_dir: Path, figures_dir: Path) -> li
                       f"(reach {L:g} m): swings up to {D:.2f} m, which ask a CoP shift of {dp:.2f} m with the pelvis held "
                       f"(the less demanding hold; linear between the grid's distances), {dp / fz.SOLE_HALF:.1f} times "
                       "the sole's room."]
+    speed = _read("feasibility_speed", data_dir)
+    if speed is not None:
+        lines += ["", "**Steady walking at Fig. 12's speeds:** the same budget for the steady gait at each speed (D = 2 v T), "
+                  f"the step time of {', '.join(f'{t:g}' for t in fz.SPEED_STEP_TIMES)} s that asks the least.", "",
+                  "| speed [m/s] | least CoP shift, pelvis held [m] (at T [s]) | least CoP shift, CoM held [m] (at T [s]) "
+                  "| fits the sole, pelvis held |", "|---|---|---|---|"]
+        for _, r in speed.iterrows():
+            com_cell = "- (out of reach)" if pd.isna(r.cop_com_m) else f"{r.cop_com_m:.3f} ({r.step_time_com_s:g})"
+            lines.append(f"| {r.speed_m_s:g} | {r.cop_pelvis_m:.3f} ({r.step_time_pelvis_s:g}) | {com_cell} | "
+                         f"{'yes' if r.fits_pelvis_held else 'no'} |")
+        fits = speed[speed.fits_pelvis_held.astype(bool)]
+        if len(fits):
+            lines += ["", f"The fastest steady speed whose swing fits the sole with the pelvis held: "
+                      f"{fits.speed_m_s.max():g} m/s (with the CoM held: "
+                      f"{speed[speed.cop_com_m <= fz.SOLE_HALF].speed_m_s.max():g} m/s)."]
     path = fz.figure(swing, lipm, figures_dir / "feasibility.png")
     lines += ["", f"![feasibility]({_link(path, report_dir)})", ""]
     return lines

@@ -344,6 +344,8 @@ STEP_TIMES = (0.2, 0.25, 0.3)  # s
 MAX_STEPS = (0.5, 0.6, 0.7)  # m, the reach a placement may use (the leg is 0.64 m + 0.06 m of ankle)
 DISTANCES = (0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.05, 1.2)  # m, the swing sole's ground distance over one step
 N_OFFSETS = 16  # schedule offsets over one stride, as push_offsets
+SPEEDS = tuple(round(0.4 + 0.1 * k, 1) for k in range(12))  # m/s, Fig. 12's references (speed_reference)
+SPEED_STEP_TIMES = (0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6)  # s, the steady gaits tried at each speed
 SOLE_HALF = 0.075  # m, half the paper's 0.15 m sole: the centre of pressure's room either way from the sole centre
 PAPER_MASS = 75.0  # kg (paper; model I's URDF sums to it)
 
@@ -397,6 +399,30 @@ def swing_table(model: SwingModel, com_height: float):
     return pd.DataFrame(rows).round(4)
 
 
+def speed_table(model: SwingModel, com_height: float):
+    """For each of ``SPEEDS``: the steady gait (D = 2 v T) over ``SPEED_STEP_TIMES`` whose swing asks the least CoP
+    shift, per hold (NaN when every step time puts a sole out of reach), and whether the pelvis-held one fits the
+    sole's room (``SOLE_HALF``)."""
+    import pandas as pd
+
+    rows = []
+    for v in SPEEDS:
+        row = {"speed_m_s": v}
+        for hold in HOLDS:
+            best = (np.nan, np.nan)
+            for T in SPEED_STEP_TIMES:
+                try:
+                    b = swing_budget(model, 2 * v * T, T, com_height, hold=hold)
+                except ValueError:
+                    continue
+                if not best[0] <= max(b.cop_forward, b.cop_backward):
+                    best = (max(b.cop_forward, b.cop_backward), T)
+            row[f"cop_{hold}_m"], row[f"step_time_{hold}_s"] = best
+        row["fits_pelvis_held"] = bool(row["cop_pelvis_m"] <= SOLE_HALF)
+        rows.append(row)
+    return pd.DataFrame(rows).round(4)
+
+
 def figure(swing, lipm, out):
     """The swing's centre-of-pressure demand against the swing distance, one line per step time and hold, with the
     sole's room and the swing distances the point-mass bound used; not drawn again from the same tables."""
@@ -429,7 +455,7 @@ def _draw(swing, lipm, out):
 
 
 def main() -> int:
-    """Write runs/feasibility/feasibility_lipm.csv and feasibility_swing.csv (``make evaluation`` copies them to
+    """Write runs/feasibility/feasibility_lipm.csv, feasibility_swing.csv and feasibility_speed.csv (``make evaluation`` copies them to
     data/studies/, from which REPORT.md's subsection and figure are made)."""
     from repro.config import load_config
     from repro.model.robot import load_robot
@@ -438,8 +464,10 @@ def main() -> int:
     cfg = load_config(ROOT / CONFIG)
     out = ROOT / "runs" / "feasibility"
     lipm = lipm_table(cfg)
-    swing = swing_table(SwingModel(load_robot(cfg.model)), cfg.scenario.com_height)
-    for name, df in (("feasibility_lipm", lipm), ("feasibility_swing", swing)):
+    model = SwingModel(load_robot(cfg.model))
+    swing = swing_table(model, cfg.scenario.com_height)
+    speed = speed_table(model, cfg.scenario.com_height)
+    for name, df in (("feasibility_lipm", lipm), ("feasibility_swing", swing), ("feasibility_speed", speed)):
         atomic_write(out / f"{name}.csv", lambda tmp, df=df: df.to_csv(tmp, index=False))
         print(f"wrote {out / name}.csv")
     return 0

@@ -124,3 +124,13 @@ def test_quintic_peak():
     acc = 60 * s - 180 * s ** 2 + 120 * s ** 3  # d^2/ds^2 of 10 s^3 - 15 s^4 + 6 s^5
     assert np.abs(acc).max() == pytest.approx(fz.QUINTIC_PEAK, rel=1e-6)
     assert math.isclose(fz.QUINTIC_PEAK, 5.7735, rel_tol=1e-4)
+
+
+def test_committed_speed_table_rows_are_the_modules(model):
+    """Regression guard on two rows of data/studies/feasibility_speed.csv (the whole table takes 10 s)."""
+    committed = pd.read_csv(fz.ROOT / "data" / "studies" / "feasibility_speed.csv").set_index("speed_m_s")
+    for v in (0.6, 1.1):
+        r = committed.loc[v]
+        b = fz.swing_budget(model, 2 * v * r.step_time_pelvis_s, r.step_time_pelvis_s, COM_HEIGHT, hold="pelvis")
+        assert max(b.cop_forward, b.cop_backward) == pytest.approx(r.cop_pelvis_m, abs=1e-4)
+    assert committed.index.tolist() == list(fz.SPEEDS)
