@@ -291,8 +291,9 @@ def feasibility_lines(data_dir: Path, report_dir: Path, figures_dir: Path) -> li
                      f"{r.longest_step_m:.2f} | {r.longest_swing_m:.2f} |")
     full = lipm[lipm.survived == lipm.offsets]
     lines += ["", "**The swing leg's budget:** model I's bodies, the swing sole rest to rest over D in T (quintic), both "
-              "soles flat, the CoM or the pelvis held on its line; the centre-of-pressure shift the swing's centroidal "
-              "angular momentum asks (over the weight), beside the sole's room of "
+              "soles flat, the CoM or the pelvis held on its line; the centre-of-pressure shift the swing asks "
+              "from where the CoM's steady path puts it (its centroidal momentum over the weight, and with the pelvis held "
+              "the CoM's own deviation), beside the sole's room of "
               f"{fz.SOLE_HALF:g} m either way from its centre. '-': a sole out of reach.", "",
               "| T [s] | D [m] | speed [m/s] | CoP shift, CoM held [m] | CoP shift, pelvis held [m] | horizontal force / "
               "weight, pelvis held | HAT pitch to cancel it [rad] |", "|---|---|---|---|---|---|---|"]

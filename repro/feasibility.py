@@ -1,6 +1,6 @@
 """What Fig. 11's pushes ask of model I: a point-mass stepping bound and the swing leg's momentum budget (issue 20).
 
-Two bounds, each computed from the model and the schedule, not from any run of the controller:
+Two estimates, each computed from the model and the schedule, not from any run of the controller:
 
 - **The point-mass bound** (``lipm_schedule``). A linear inverted pendulum (LIPM) of the walking config's CoM height
   and mass, point feet, the support exchanged instantly every ``step_time``, the paper's five pushes (0.1 s on the
@@ -10,14 +10,15 @@ Two bounds, each computed from the model and the schedule, not from any run of t
   paper's walking does ("walks to the direction of the external force"). A schedule is survived when no placement
   lies farther than ``max_step`` from the stance foot. This is optimistic: the swing costs no time and no force.
 - **The swing leg's budget** (``swing_budget``). On model I's URDF (DART's bodies), the swing sole moves rest to rest
-  along a quintic over a ground distance D in T, at a constant clearance profile, while the pelvis moves at the
-  steady speed D / (2 T) with its attitude held, the stance sole at rest on the ground and both soles flat (planar
-  leg inverse kinematics). The whole-body centroidal angular momentum L_c = sum m_i (r_i - c) x v_i + I_i w_i is
-  differentiated in time; with the CoM on the LIPM, the ground's centre of pressure must then move by
-  dp_x = -Ldot_c,y / (M g), dp_y = Ldot_c,x / (M g) from where the LIPM puts it, and the sole must hold the yaw moment
-  Ldot_c,z. The sole is 0.15 m long (paper): dp_x beyond +-0.075 m cannot be had with a flat stance sole, whatever
-  the controller. The HAT could take the angular momentum instead: ``hat_pitch`` is the torso-pitch excursion that
-  would cancel Ldot_c,y (the torso-pitch column of the centroidal momentum matrix at the standing posture).
+  along a quintic over a ground distance D in T, at a fixed clearance profile, the stance sole at rest on the ground,
+  both soles flat (planar leg inverse kinematics), the pelvis upright; either the CoM or the pelvis moves on a straight
+  line at the steady speed D / (2 T) (``HOLDS``: the body reacting to the swing fully, or not at all). The whole-body
+  momenta, P and the centroidal L_c = sum m_i (r_i - c) x v_i + I_i w_i, are differentiated in time, and the moment
+  balance gives how far the swing moves the ground's centre of pressure from where the CoM's steady path puts it
+  (``cop_offset``) and the yaw moment Ldot_c,z the sole must hold. The sole is 0.15 m long (paper): a shift beyond
+  +-0.075 m cannot be had with a flat stance sole. The HAT could take the angular momentum instead: ``hat_pitch`` is
+  the torso-pitch excursion that would cancel Ldot_c,y (the torso-pitch column of the centroidal momentum matrix at
+  the standing posture). These are estimates: the body motion that asks the least was not searched for.
 
 ``tests/test_feasibility.py`` checks the momentum derivative against DART's own inverse dynamics (a recursive
 Newton-Euler, a different computation), the signs, and the LIPM rule's neutrality. docs/walking.md, "What the
@@ -281,14 +282,23 @@ def swing_trajectory(model: SwingModel, distance: float, step_time: float, com_h
 
 
 def cop_offset(tr: dict[str, np.ndarray], mass: float) -> np.ndarray:
-    """The centre of pressure's offset (x, y) from the CoM's ground projection that the motion asks, m, on flat
-    ground, with the robot's weight as the normal force. From the moment balance about the CoM, (p - c) x F = dL_c/dt
-    with F = dP/dt + M g e_z the ground force and p_z = 0: p_x - c_x = -(c_z F_x + Ldot_c,y) / F_z and
-    p_y - c_y = (Ldot_c,x - c_z F_y) / F_z, here with F_z = M g (the moment over the weight: bounded where the actual
-    normal force dips, which ``normal_force`` reports). Zero when nothing accelerates."""
-    c, Ld, Pd = tr["com"], tr["Ldot"], tr["Pdot"]
+    """How far (x, y; m) the swing moves the centre of pressure from where the CoM's straight, steady path puts it,
+    on flat ground with the robot's weight as the normal force (bounded where the actual normal force dips, which
+    ``normal_force`` reports).
+
+    The moment balance about the CoM, (p - c) x F = dL_c/dt with F = dP/dt + M g e_z the ground force and p_z = 0,
+    gives p_x = c_x - (c_z F_x + Ldot_c,y) / F_z and p_y = c_y + (Ldot_c,x - c_z F_y) / F_z. The CoM's straight
+    path (the line between its positions at the step's start and end, at constant speed) needs F_x = F_y = 0 and
+    p = c_line: on the LIPM that is the part its own ZMP takes. What the swing adds is therefore
+    (c - c_line) - (c_z F_h + e_z x Ldot_c ...) / (M g): the CoM's deviation from its line (with the pelvis held, the
+    leg's own weight moving; zero with the CoM held) and the dynamic moment. Zero when nothing accelerates."""
+    c, Ld, Pd, t = tr["com"], tr["Ldot"], tr["Pdot"], tr["t"]
     mg = mass * G
-    return np.stack([-(c[:, 2] * Pd[:, 0] + Ld[:, 1]) / mg, (Ld[:, 0] - c[:, 2] * Pd[:, 1]) / mg], axis=1)
+    s = ((t - t[0]) / (t[-1] - t[0]))[:, None]
+    line = c[0, :2] + s * (c[-1, :2] - c[0, :2])
+    dev = c[:, :2] - line
+    return np.stack([dev[:, 0] - (c[:, 2] * Pd[:, 0] + Ld[:, 1]) / mg,
+                     dev[:, 1] + (Ld[:, 0] - c[:, 2] * Pd[:, 1]) / mg], axis=1)
 
 
 def normal_force(tr: dict[str, np.ndarray], mass: float) -> np.ndarray:
