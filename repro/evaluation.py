@@ -320,9 +320,9 @@ def feasibility_lines(data_dir: Path, report_dir: Path, figures_dir: Path) -> li
         if asks:
             T, L, D, dp = min(asks, key=lambda a: a[3])
             lines += ["", f"Of the bound's rows that survive all 16 offsets, the least demanding swing is at T = {T:g} s "
-                      f"(reach {L:g} m): swings up to {D:.2f} m, which ask a CoP shift of {dp:.2f} m with the pelvis held "
-                      f"(the less demanding hold; linear between the grid's distances), {dp / fz.SOLE_HALF:.1f} times "
-                      "the sole's room."]
+                      f"(reach {L:g} m): swings up to {D:.2f} m, which, with the CoM on its straight line, ask a CoP shift "
+                      f"of {dp:.2f} m with the pelvis held (the less demanding hold; linear between the grid's distances), "
+                      f"{dp / fz.SOLE_HALF:.1f} times the sole's room."]
     speed = _read("feasibility_speed", data_dir)
     if speed is not None:
         lines += ["", "**Steady walking at Fig. 12's speeds:** the same budget for the steady gait at each speed (D = 2 v T), "
@@ -338,6 +338,29 @@ def feasibility_lines(data_dir: Path, report_dir: Path, figures_dir: Path) -> li
             lines += ["", f"The fastest steady speed whose swing fits the sole with the pelvis held: "
                       f"{fits.speed_m_s.max():g} m/s (with the CoM held: "
                       f"{speed[speed.cop_com_m <= fz.SOLE_HALF].speed_m_s.max():g} m/s)."]
+    steps = _read("feasibility_steps", data_dir)
+    if steps is not None:
+        lines += ["", "**Over all planar motions** (`repro.feasibility.nlp`): the two holds fix how the rest of the body "
+                  "moves; a trajectory optimisation (CasADi, IPOPT) lets every sagittal coordinate move instead. One step "
+                  "of a steady periodic gait on 40 knots, both soles flat, the stance sole fixed, the pelvis upright, the "
+                  "swing sole leaving and landing at rest, Lagrange's equations of the URDF's bodies (checked against "
+                  "DART's inverse dynamics), friction at most the configs' mu = 1, the normal force 0.05-3 weights, the "
+                  "centre of pressure anywhere on the 0.15 m sole; it minimises the largest joint torque over its URDF "
+                  "effort. 'found' = IPOPT converged to a step within the sole and the efforts (a found step exists in "
+                  "the model; one not found would be evidence, not proof).", "",
+                  "| D [m] | T [s] | speed [m/s] | found | largest torque / effort | largest F_x / F_z | least F_z / weight "
+                  "| HAT pitch excursion [rad] |", "|---|---|---|---|---|---|---|---|"]
+        for _, r in steps.drop_duplicates(["distance_m", "step_time_s"]).iterrows():
+            lines.append(f"| {r.distance_m:g} | {r.step_time_s:g} | {r.speed_m_s:.2f} | "
+                         f"{'yes' if bool(r.exists) else 'no'} | {r.torque_ratio:.2f} | {r.friction:.2f} | "
+                         f"{r.normal_min:.2f} | {r.hat_pitch_rad:.2f} |")
+        found = steps[steps.exists.astype(bool)]
+        lines += ["", f"Found: {len(found.drop_duplicates(['distance_m', 'step_time_s']))} of "
+                  f"{len(steps.drop_duplicates(['distance_m', 'step_time_s']))} steps, the point-mass bound's longest "
+                  "swings included. So model I's flat feet do not forbid steady steps of the lengths and times that "
+                  "Fig. 11's pushes (by the point-mass bound) and Fig. 12's speeds need, if the CoM's path is planned "
+                  "with the swing; a CoM on the LIPM's straight path, as above, leaves the swing's momentum to the sole. "
+                  "A push's transient is not a steady step and was not solved."]
     path = fz.figure(swing, lipm, figures_dir / "feasibility.png")
     lines += ["", f"![feasibility]({_link(path, report_dir)})", ""]
     return lines

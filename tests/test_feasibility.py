@@ -134,3 +134,64 @@ def test_committed_speed_table_rows_are_the_modules(model):
         b = fz.swing_budget(model, 2 * v * r.step_time_pelvis_s, r.step_time_pelvis_s, COM_HEIGHT, hold="pelvis")
         assert max(b.cop_forward, b.cop_backward) == pytest.approx(r.cop_pelvis_m, abs=1e-4)
     assert committed.index.tolist() == list(fz.SPEEDS)
+
+
+# --- repro.feasibility.nlp: a flat-footed steady step found by trajectory optimisation --------------------------------
+
+@pytest.fixture(scope="module")
+def planar():
+    from repro.feasibility import nlp
+
+    return nlp.PlanarModel(fz.ROOT / "repro" / "model" / "model_i.urdf")
+
+
+@pytest.fixture(scope="module")
+def efforts():
+    from repro.sim.perturb import torque_limits
+
+    robot = load_robot("model_i")
+    return dict(zip(robot.joint_names, torque_limits(robot, 1.0)))
+
+
+def test_planar_momenta_are_darts(planar, model):
+    """The symbolic URDF model's CoM and momenta (a second reading of the file) against DART's bodies."""
+    from repro.feasibility import nlp
+
+    rng = np.random.default_rng(0)
+    robot = model.robot
+    dof = {name: 6 + i for i, name in enumerate(robot.joint_names)}
+    for _ in range(5):
+        z, zd = rng.normal(0, 0.3, nlp.NZ), rng.normal(0, 1.0, nlp.NZ)
+        z[1] = 0.6
+        q, dq = np.zeros(robot.skel.getNumDofs()), np.zeros(robot.skel.getNumDofs())
+        # DART 6.20's FreeJoint: rotation vector (pitch about y) and translation, their rates: the angular velocity
+        # in the pelvis's frame (about y either way) and the translation's rate in the world (measured: the momentum
+        # of a pitched pelvis's x rate is M e_x)
+        q[[1, 3, 5]], dq[[1, 3, 5]] = z[[2, 0, 1]], zd[[2, 0, 1]]
+        for name, a, b in zip(nlp.JOINTS, z[3:], zd[3:]):
+            q[dof[name]], dq[dof[name]] = a, b
+        c, P, _ = model.momentum(q, dq)
+        assert np.allclose(np.asarray(planar.com(z)).ravel(), c, atol=1e-12)
+        # the pelvis's translation rows of dT/dz' are the linear momentum (x, z) ...
+        assert np.allclose(np.asarray(planar.p(z, zd)).ravel()[:2], P[[0, 2]], atol=1e-9)
+        # ... and z'^T dT/dz' = 2 T, DART's kinetic energy
+        robot.skel.setPositions(q)
+        robot.skel.setVelocities(dq)
+        T = robot.skel.computeKineticEnergy()
+        assert float(np.dot(zd, np.asarray(planar.p(z, zd)).ravel())) == pytest.approx(2 * T, rel=1e-9)
+
+
+def test_flat_footed_step_exists_and_darts_dynamics_agree(planar, model, efforts):
+    """The paper's gait (0.15 m steps at 0.3 s, 0.5 m/s) as a torque-minimal flat-footed step on 20 knots: IPOPT
+    finds one inside the sole and the efforts, and DART's inverse dynamics, given the NLP's ground force at its centre
+    of pressure, needs the NLP's joint torques and no force on the pelvis (its sagittal rows)."""
+    from repro.feasibility import nlp
+
+    r = nlp.solve_step(planar, 0.3, 0.3, COM_HEIGHT, efforts, objective="torque", knots=20)
+    assert r.converged and r.exists
+    assert r.cop <= fz.SOLE_HALF + 1e-6 and r.torque_ratio < 1.0 and r.friction <= 1.0 + 1e-6
+    check = nlp.dart_check(planar, model.robot, r)
+    assert check["torque_error"] < 1.0  # N m, against peaks of tens
+    assert check["residual"] < 20.0  # N, N m: the discretisations differ at O(h^2), h = 15 ms; the weight is 736 N
+    longer = nlp.solve_step(planar, 0.6, 0.3, COM_HEIGHT, efforts, objective="torque", knots=20)
+    assert longer.converged and longer.torque_ratio > r.torque_ratio  # a longer, faster step costs more torque

@@ -95,6 +95,8 @@ class SymbolicKinematics:
                 else:
                     frames[j.child] = (R_j, p_j)
                 stack.append(j.child)
+        self.symbols = (q, R_b, p_b)
+        self.frames = frames  # link -> (R, p) in the world, CasADi expressions of the symbols
         self.mass = model.mass
         if self.mass <= 0:
             raise ModelError(f"{model.path}: total mass {self.mass} kg must be > 0")

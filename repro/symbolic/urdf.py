@@ -2,7 +2,7 @@
 
 Reads the same file DART loads (``repro/model/*.urdf``), so the CasADi model is not a second,
 hand-written copy of the robot. Only what the checks need is read: joint type, parent, child,
-origin (xyz, rpy), axis; link inertial origin (xyz) and mass; box collision shapes (origin and
+origin (xyz, rpy), axis; link inertial origin (xyz), mass and inertia; box collision shapes (origin and
 size). Lengths in m, angles in rad, masses in kg. The root link (the child of no joint) is the
 floating base.
 """
@@ -61,6 +61,7 @@ class Link:
     mass: float  # kg (0 when the link has no <inertial>)
     com: np.ndarray  # inertial origin xyz in the link frame, m
     boxes: tuple[Box, ...] = ()  # collision boxes
+    inertia: np.ndarray = field(default_factory=lambda: np.zeros((3, 3)))  # about the CoM, link axes, kg m^2
 
 
 @dataclass(frozen=True)
@@ -116,12 +117,20 @@ def parse_urdf(path: str | Path) -> UrdfModel:
         mass_el = None if inertial is None else inertial.find("mass")
         mass = 0.0 if mass_el is None else float(mass_el.get("value"))
         com = _origin(inertial, path, f"link {name} inertial").xyz if inertial is not None else np.zeros(3)
+        inertia = np.zeros((3, 3))
+        iel = None if inertial is None else inertial.find("inertia")
+        if iel is not None:
+            try:
+                ixx, iyy, izz, ixy, ixz, iyz = (float(iel.get(k, "0")) for k in ("ixx", "iyy", "izz", "ixy", "ixz", "iyz"))
+            except ValueError:
+                raise ModelError(f"{path}: link {name} inertia: not numbers") from None
+            inertia = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
         boxes = []
         for col in el.findall("collision"):
             box = col.find("geometry/box")
             if box is not None:
                 boxes.append(Box(_origin(col, path, f"link {name} collision"), _vector(box, "size", "", path, f"link {name} box")))
-        links[name] = Link(name, mass, com, tuple(boxes))
+        links[name] = Link(name, mass, com, tuple(boxes), inertia)
     joints = []
     for el in root.findall("joint"):
         name, jtype = el.get("name"), el.get("type")

@@ -16,14 +16,16 @@ Two estimates, each computed from the model and the schedule, not from any run o
   momenta, P and the centroidal L_c = sum m_i (r_i - c) x v_i + I_i w_i, are differentiated in time, and the moment
   balance gives how far the swing moves the ground's centre of pressure from where the CoM's steady path puts it
   (``cop_offset``) and the yaw moment Ldot_c,z the sole must hold. The sole is 0.15 m long (paper): a shift beyond
-  +-0.075 m cannot be had with a flat stance sole. The HAT could take the angular momentum instead: ``hat_pitch`` is
-  the torso-pitch excursion that would cancel Ldot_c,y (the torso-pitch column of the centroidal momentum matrix at
-  the standing posture). These are estimates: the body motion that asks the least was not searched for.
+  +-0.075 m cannot be had with a flat stance sole *while the CoM keeps that straight path*, i.e. when the CoM plan
+  leaves the swing out, as a LIPM plan does. The HAT could take the angular momentum instead: ``hat_pitch`` is the
+  torso-pitch excursion that would cancel Ldot_c,y (the torso-pitch column of the centroidal momentum matrix at the
+  standing posture). Letting the CoM's path take the swing is ``repro.feasibility.nlp``'s question.
 
 ``tests/test_feasibility.py`` checks the momentum derivative against DART's own inverse dynamics (a recursive
 Newton-Euler, a different computation), the signs, and the LIPM rule's neutrality. docs/walking.md, "What the
 schedule asks of model I", gives the numbers; ``python -m repro.feasibility`` writes them to runs/feasibility/
-(``make evaluation`` copies them to data/studies/, from which REPORT.md's subsection is made).
+(``repro.feasibility.__main__``; ``make evaluation`` copies them to data/studies/, from which REPORT.md's subsection is
+made).
 """
 from __future__ import annotations
 
@@ -348,7 +350,7 @@ def swing_budget(model: SwingModel, distance: float, step_time: float, com_heigh
 # The tables ``make evaluation`` writes (data/studies/feasibility_*.csv) and their figure
 # ---------------------------------------------------------------------------------------------------------------------
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]  # the repository
 CONFIG = "configs/push_walking_stepping.yaml"  # the pushes, the CoM height and the model come from it
 STEP_TIMES = (0.2, 0.25, 0.3)  # s
 MAX_STEPS = (0.5, 0.6, 0.7)  # m, the reach a placement may use (the leg is 0.64 m + 0.06 m of ankle)
@@ -462,26 +464,3 @@ def _draw(swing, lipm, out):
     ax.set_ylabel("largest CoP shift the swing asks [m]")
     ax.legend(fontsize=5, ncol=2)
     return save_png(fig, out)
-
-
-def main() -> int:
-    """Write runs/feasibility/feasibility_lipm.csv, feasibility_swing.csv and feasibility_speed.csv (``make evaluation`` copies them to
-    data/studies/, from which REPORT.md's subsection and figure are made)."""
-    from repro.config import load_config
-    from repro.model.robot import load_robot
-    from repro.traces import atomic_write
-
-    cfg = load_config(ROOT / CONFIG)
-    out = ROOT / "runs" / "feasibility"
-    lipm = lipm_table(cfg)
-    model = SwingModel(load_robot(cfg.model))
-    swing = swing_table(model, cfg.scenario.com_height)
-    speed = speed_table(model, cfg.scenario.com_height)
-    for name, df in (("feasibility_lipm", lipm), ("feasibility_swing", swing), ("feasibility_speed", speed)):
-        atomic_write(out / f"{name}.csv", lambda tmp, df=df: df.to_csv(tmp, index=False))
-        print(f"wrote {out / name}.csv")
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
