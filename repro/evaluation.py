@@ -360,7 +360,23 @@ def feasibility_lines(data_dir: Path, report_dir: Path, figures_dir: Path) -> li
                   "swings included. So model I's flat feet do not forbid steady steps of the lengths and times that "
                   "Fig. 11's pushes (by the point-mass bound) and Fig. 12's speeds need, if the CoM's path is planned "
                   "with the swing; a CoM on the LIPM's straight path, as above, leaves the swing's momentum to the sole. "
-                  "A push's transient is not a steady step and was not solved."]
+                  "A push's transient is not a steady step: below."]
+    rec = _read("feasibility_recovery", data_dir)
+    if rec is not None:
+        lines += ["", "**A push and what follows** (`solve_push_recovery`): the same model over 6 steps of 0.25 s; until "
+                  "the push the knots are the steady gait's (no anticipation), then every foothold is free within 0.7 m "
+                  "of the stance sole, the CoM stays above 90 % of the steady gait's mean height (a walk, not a crouch), "
+                  "the torques within the efforts, and the last step must be a steady one (the gait ends at a steady "
+                  "speed, whatever it is). 0.1 s on the pelvis.", "",
+                  "| push [N] | start [s] | walking before [m/s] | found | largest torque / effort | speed after [m/s] "
+                  "| longest step [m] | lowest CoM [m] | HAT pitch excursion [rad] | largest F_x / F_z |",
+                  "|---|---|---|---|---|---|---|---|---|---|"]
+        for _, r in rec.iterrows():
+            lines.append(f"| {r.push_n:g} | {r.push_start_s:g} | {r.speed_before_m_s:g} | "
+                         f"{'yes' if bool(r.exists) else 'no'} | {r.torque_ratio:.2f} | {r.final_speed_m_s:.2f} | "
+                         f"{r.longest_step_m:.2f} | {r.lowest_com_m:.2f} | {r.hat_pitch_rad:.2f} | {r.friction:.2f} |")
+        lines += ["", f"Found: {int(rec.exists.astype(bool).sum())} of {len(rec)}. The lateral pushes (3-5) need the "
+                  "lateral plane, which this model leaves out."]
     path = fz.figure(swing, lipm, figures_dir / "feasibility.png")
     lines += ["", f"![feasibility]({_link(path, report_dir)})", ""]
     return lines

@@ -195,3 +195,17 @@ def test_flat_footed_step_exists_and_darts_dynamics_agree(planar, model, efforts
     assert check["residual"] < 20.0  # N, N m: the discretisations differ at O(h^2), h = 15 ms; the weight is 736 N
     longer = nlp.solve_step(planar, 0.6, 0.3, COM_HEIGHT, efforts, objective="torque", knots=20)
     assert longer.converged and longer.torque_ratio > r.torque_ratio  # a longer, faster step costs more torque
+
+
+def test_push_recovery_after_a_push_from_the_front_walks_slower(planar, efforts):
+    """solve_push_recovery on 3 steps of 12 knots: 600 N from the front for 0.1 s (0.8 m/s on 75 kg) at 0.3 s of a
+    0.5 m/s gait. IPOPT finds a recovery within the efforts; the knots before the push are the steady gait's (the
+    first foothold is the steady step's); and the gait it ends in is slower than the one it was pushed out of, by
+    about the push's velocity change (a sign error in the push's generalised force would make it faster)."""
+    from repro.feasibility import nlp
+
+    r = nlp.solve_push_recovery(planar, efforts, COM_HEIGHT, 0.25, 3, -600.0, 0.3, knots=12)
+    assert r.converged and r.exists
+    assert r.footholds[1] == pytest.approx(0.125, abs=1e-6)  # step 0 landed before the push, as the steady gait
+    assert r.final_speed < 0.5 - 0.3
+    assert r.lowest_com >= 0.9 * 0.7  # m: a walk, not a crouch

@@ -10,9 +10,9 @@ from repro.traces import atomic_write
 
 
 def main() -> int:
-    """Write runs/feasibility/feasibility_lipm.csv, _swing, _speed and _steps (the last, ``repro.feasibility.nlp``'s,
-    takes about 5 min); ``make evaluation`` copies them to data/studies/, from which REPORT.md's subsection and figure
-    are made."""
+    """Write runs/feasibility/feasibility_lipm.csv, _swing, _speed, _steps and _recovery (the last two are
+    ``repro.feasibility.nlp``'s trajectory optimisations: about 5 and 25 min); ``make evaluation`` copies them to
+    data/studies/, from which REPORT.md's subsection and figure are made."""
     cfg = load_config(ROOT / CONFIG)
     out = ROOT / "runs" / "feasibility"
     lipm = lipm_table(cfg)
@@ -21,9 +21,11 @@ def main() -> int:
     swing = swing_table(model, cfg.scenario.com_height)
     speed = speed_table(model, cfg.scenario.com_height)
     efforts = dict(zip(robot.joint_names, torque_limits(robot, 1.0)))
-    steps = nlp.steps_table(nlp.PlanarModel(robot.path), efforts, cfg.scenario.com_height, cfg.sim.contact.friction)
+    planar = nlp.PlanarModel(robot.path)
+    steps = nlp.steps_table(planar, efforts, cfg.scenario.com_height, cfg.sim.contact.friction)
+    recovery = nlp.recovery_table(planar, efforts, cfg.scenario.com_height, cfg.sim.contact.friction)
     for name, df in (("feasibility_lipm", lipm), ("feasibility_swing", swing), ("feasibility_speed", speed),
-                     ("feasibility_steps", steps)):
+                     ("feasibility_steps", steps), ("feasibility_recovery", recovery)):
         atomic_write(out / f"{name}.csv", lambda tmp, df=df: df.to_csv(tmp, index=False))
         print(f"wrote {out / name}.csv")
     return 0

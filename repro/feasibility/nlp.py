@@ -1,4 +1,4 @@
-"""Does a flat-footed steady step of model I exist? A trajectory optimisation (CasADi, IPOPT; issue 20).
+"""Do flat-footed steps of model I exist, steady and after a push? Trajectory optimisation (CasADi, IPOPT; issue 20).
 
 ``repro.feasibility.core`` asks what a swing costs a flat stance sole when the rest of the body moves in one of two fixed
 ways. This module searches over the motions instead. One step of a steady gait is a trajectory of model I's sagittal
@@ -18,6 +18,9 @@ step time T, with
   p_x = -M_y / F_z;
 - the ground: MIN_NORMAL M g <= F_z <= ``MAX_NORMAL`` M g, |F_x| <= mu F_z;
 - the URDF's joint limits.
+
+``solve_push_recovery`` strings several such steps together after a push (no anticipation, free footholds, a
+steady last step); ``steps_table`` and ``recovery_table`` are the cases REPORT.md shows.
 
 Two objectives: ``objective="cop"`` minimises the largest |p_x| (joint torques free); ``"torque"`` minimises the
 largest |tau_j| / effort_j with |p_x| <= 0.075 m (the whole 0.15 m sole). A value <= 0.075 m, or <= 1, means that
@@ -46,6 +49,7 @@ CLEARANCE = 0.02  # m, the least swing-sole height at mid-step (times sin^2(pi t
 TOUCH_SPEED = 0.1  # m/s, the swing sole's largest speed over the step's first and last intervals
 MIN_NORMAL, MAX_NORMAL = 0.05, 3.0  # the ground's normal force between these many weights (no impulsive exchange)
 KNOTS = 40
+MIN_COM_FRACTION = 0.9  # of the steady gait's mean CoM height: the recovery's CoM stays above it (a walk, not a crouch)
 
 
 def _pitch(R):
@@ -93,7 +97,8 @@ class PlanarModel:
             centre, Rz = ca.substitute([p + R @ ca.DM([SOLE_AHEAD, 0.0, -ANKLE_HEIGHT]), R], *subs)
             soles.append(ca.vertcat(centre[0], centre[2], _pitch(Rz)))
         self.soles = ca.Function("soles", [z], [ca.vertcat(*soles)])  # left x, z, pitch; right x, z, pitch
-        self.J_stance = ca.Function("J_stance", [z], [ca.jacobian(soles[1], z)])  # 3 x NZ
+        self.J_stance = ca.Function("J_stance", [z], [ca.jacobian(soles[1], z)])  # 3 x NZ: the right sole's
+        self.J_left = ca.Function("J_left", [z], [ca.jacobian(soles[0], z)])  # the left sole's
 
 
 def extend(Z, k: int, step: float):
@@ -290,4 +295,218 @@ def steps_table(model: PlanarModel, efforts: dict, com_height: float, mu: float)
                      "hat_pitch_rad": r.hat_pitch,
                      **{f"tau_{name}_n_m": t for name, t in r.peak_torque.items()}})
         print(f"{kind} D {D:g} m T {T:g} s: torque ratio {r.torque_ratio:.2f}, converged {r.converged}", flush=True)
+    return pd.DataFrame(rows).round(4)
+
+
+def _sides(s: int):
+    """Step s's stance and swing sole indices into ``PlanarModel.soles`` (0 left, 1 right): step 0 stands on the right."""
+    return (1, 0) if s % 2 == 0 else (0, 1)
+
+
+def solve_push_recovery(model: PlanarModel, efforts: dict, com_height: float, step_time: float, steps: int,
+                        push: float, push_start: float, push_duration: float = 0.1, speed: float = 0.5,
+                        knots: int = 25, mu: float = 1.0, max_step: float = 0.7):
+    """A flat-footed recovery from one push, by trajectory optimisation over ``steps`` steps of ``step_time`` s.
+
+    Before t = 0 the robot walks the torque-minimal steady gait of ``speed`` (``solve_step``); a horizontal force
+    ``push`` (N, on the pelvis) acts from ``push_start`` for ``push_duration`` s; every step's landing point is free
+    (within ``max_step`` of the stance sole), and the last step must be a steady step (the next one would repeat it,
+    legs exchanged), so the gait ends walking at a steady speed, whatever it is. The constraints of each knot are
+    ``solve_step``'s (soles flat, stance fixed, clearance, landing at rest, the ground's cone and normal force, the
+    CoP on the sole, the joint limits) and the torques within the URDF efforts; the objective is the largest torque
+    over its effort. Until the push the knots are the steady gait's (no anticipation); the CoM stays above
+    ``MIN_COM_FRACTION`` of the steady gait's mean height. Returns a ``Recovery``."""
+    from repro.feasibility.core import lipm_schedule
+
+    T, N, S = step_time, knots, steps
+    h = T / N
+    K = S * N
+    D0 = 2 * speed * T
+    steady = solve_step(model, D0, T, com_height, efforts, objective="torque", mu=mu, knots=N)
+    Z0 = steady.solution  # N x NZ, stance right at 0, swing left from -D0/2 to +D0/2
+    L0 = D0 / 2
+    min_com = MIN_COM_FRACTION * float(np.mean([np.asarray(model.com(z)).ravel()[2] for z in Z0]))
+    history = np.asarray(extend(Z0, -1, L0))  # the knot before t = 0 (world: step 0's stance at 0)
+    # the initial guess: the LIPM's neutral steps after the push, the legs by IK, the pelvis on the CoM's path
+    run = lipm_schedule([(push_start, push_duration, np.array([push, 0.0]))], step_time=T, max_step=10.0,
+                        com_height=com_height, mass=model.mass, speed=speed, width=0.0, duration=T * (S + 1) + 1e-9)
+    # lipm_schedule starts at a step start with its stance at 0 and the previous foot at -speed T
+    feet = [0.0] + [f[0] for f in run.feet][:S]
+    P_guess = np.array(feet[:S + 1])
+    opti = ca.Opti()
+    Z = opti.variable(NZ, K)
+    P = opti.variable(S + 1)
+    t_ratio = opti.variable()
+    opti.subject_to(P[0] == 0)
+    effort = ca.DM([efforts[name] for name in JOINTS])
+    mg = model.mass * G
+    ground = []
+
+    def knot(k):
+        if k < 0:
+            return ca.DM(history)
+        if k >= K:  # the last step repeated, legs exchanged, moved by its own length
+            return _swap_world(Z[:, k - N], P[S] - P[S - 1])
+        return Z[:, k]
+
+    opti.subject_to(knot(K - N - 1) == _swap_world(Z[:, K - 1], -(P[S] - P[S - 1])))  # the last step is steady
+    # no anticipation: until the push the robot walks the steady gait
+    for k in range(K):
+        if k * h >= push_start:
+            break
+        s, j = divmod(k, N)
+        zk = np.asarray(Z0[j]) if s % 2 == 0 else np.asarray(Z0[j])[list(SWAP)]
+        zk = zk + np.eye(NZ)[0] * s * L0
+        opti.subject_to(Z[:, k] == zk)
+    for s in range(S):
+        st, sw = _sides(s)
+        prev = -L0 if s == 0 else P[s - 1]
+        opti.subject_to(opti.bounded(-max_step, P[s + 1] - P[s], max_step))
+        for j in range(N):
+            k = s * N + j
+            zk = knot(k)
+            so = model.soles(zk)
+            opti.subject_to([so[3 * st] == P[s], so[3 * st + 1] == 0, so[3 * st + 2] == 0, so[3 * sw + 2] == 0])
+            opti.subject_to(zk[2] == 0)
+            opti.subject_to(model.com(zk)[2] >= min_com)  # a walk, not a crouch
+            if j == 0:
+                nxt = model.soles(knot(k + 1))
+                opti.subject_to([so[3 * sw] == prev, so[3 * sw + 1] == 0])
+                opti.subject_to(opti.bounded(-TOUCH_SPEED * h, nxt[3 * sw] - so[3 * sw], TOUCH_SPEED * h))
+                opti.subject_to(opti.bounded(-TOUCH_SPEED * h, nxt[3 * sw + 1], TOUCH_SPEED * h))
+            else:
+                opti.subject_to(so[3 * sw + 1] >= CLEARANCE * math.sin(math.pi * j / N) ** 2)
+            if j == N - 1:
+                opti.subject_to(opti.bounded(-TOUCH_SPEED * h, P[s + 1] - so[3 * sw], TOUCH_SPEED * h))
+                opti.subject_to(opti.bounded(-TOUCH_SPEED * h, so[3 * sw + 1], TOUCH_SPEED * h))
+            for i, name in enumerate(JOINTS):
+                if name in model.limits:
+                    lo, hi = model.limits[name]
+                    opti.subject_to(opti.bounded(lo, zk[3 + i], hi))
+            Q = dynamics_at(model, knot(k - 1), zk, knot(k + 1), h)
+            t = k * h
+            f_push = push if push_start <= t < push_start + push_duration else 0.0
+            Qc = Q - ca.DM([f_push] + [0.0] * (NZ - 1))  # the push's generalised force (at the pelvis origin)
+            J = model.J_stance(zk) if st == 1 else model.J_left(zk)
+            W = ca.solve(J[:, :3].T, Qc[:3])
+            tau = Qc[3:] - J[:, 3:].T @ W
+            fx, fz, my = W[0], W[1], W[2]
+            opti.subject_to([fz >= MIN_NORMAL * mg, fz <= MAX_NORMAL * mg, fx <= mu * fz, -fx <= mu * fz,
+                             my <= SOLE_HALF * fz, -my <= SOLE_HALF * fz, tau <= t_ratio * effort,
+                             -tau <= t_ratio * effort])
+            ground.append(ca.vertcat(fx, fz))
+    reg = 0
+    for k in range(K):
+        reg = reg + ca.sumsqr(knot(k + 1) - 2 * knot(k) + knot(k - 1))
+    opti.minimize(t_ratio + 1e-4 * reg)
+    # the guess
+    guess = np.zeros((K, NZ))
+    hip_z = float(np.mean(Z0[:, 1]))
+    offset = float(np.mean(Z0[:, 0] - np.array([np.asarray(model.com(z)).ravel()[0] for z in Z0])))
+    c_path = _lipm_com_path(push, push_start, push_duration, T, S, N, com_height, model.mass, speed, P_guess)
+    for s in range(S):
+        st, sw = _sides(s)
+        prev = -L0 if s == 0 else P_guess[s - 1]
+        for j in range(N):
+            k = s * N + j
+            u = j / N
+            x_sw = prev + (P_guess[s + 1] - prev) * (10 * u ** 3 - 15 * u ** 4 + 6 * u ** 5)
+            z_sw = 0.05 * math.sin(math.pi * u) ** 2
+            xb = c_path[k] + offset
+            g = np.zeros(NZ)
+            g[0], g[1] = xb, hip_z
+            legs = {sw: (x_sw, z_sw), st: (P_guess[s], 0.0)}
+            for side, (x, zz) in legs.items():
+                try:
+                    a = leg_ik(x - xb - SOLE_AHEAD, zz + ANKLE_HEIGHT - hip_z)
+                except ValueError:
+                    a = leg_ik(math.copysign(0.3, x - xb), -0.5)
+                g[3 + 3 * side:6 + 3 * side] = a
+            guess[k] = g
+    opti.set_initial(Z, guess.T)
+    opti.set_initial(P, P_guess)
+    opti.set_initial(t_ratio, 2.0)
+    opti.solver("ipopt", {"print_time": False}, {"print_level": 0, "max_iter": 5000, "tol": 1e-7, "sb": "yes"})
+    try:
+        sol, ok = opti.solve(), True
+    except RuntimeError:
+        sol, ok = opti.debug, False
+    ok = ok and bool(opti.stats()["success"])
+    zs = np.asarray(sol.value(Z)).T
+    Ps = np.asarray(sol.value(P)).ravel()
+    g = np.array([np.asarray(sol.value(f)).ravel() for f in ground])
+    com = np.array([np.asarray(model.com(z)).ravel() for z in zs])
+    return Recovery(ok, float(sol.value(t_ratio)), Ps, zs, float((Ps[S] - Ps[S - 1]) / T),
+                    float(np.abs(np.diff(Ps)).max()), float(com[:, 2].min()), float(np.ptp(zs[:, 9])),
+                    float((np.abs(g[:, 0]) / g[:, 1]).max()), (float(g[:, 1].min() / mg), float(g[:, 1].max() / mg)))
+
+
+@dataclass
+class Recovery:
+    """``solve_push_recovery``'s result (SI units)."""
+
+    converged: bool
+    torque_ratio: float  # 1, the largest |tau_j| / effort_j
+    footholds: np.ndarray  # m, the stance soles' x, step by step (the first at 0)
+    knots: np.ndarray  # K x NZ
+    final_speed: float  # m/s, the last (steady) step's length over its time
+    longest_step: float  # m
+    lowest_com: float  # m
+    hat_pitch: float  # rad, the HAT's excursion (peak to peak)
+    friction: float  # 1, the largest |F_x| / F_z
+    normal: tuple  # the smallest and largest F_z over the weight
+
+    @property
+    def exists(self) -> bool:
+        return self.converged and self.torque_ratio <= 1.0 + 1e-6
+
+
+def _swap_world(zk, shift):
+    """A knot with the legs exchanged and the pelvis moved by ``shift`` (m, an expression)."""
+    out = ca.vertcat(*[zk[i] for i in SWAP])
+    return out + ca.vertcat(shift, *([0] * (NZ - 1)))
+
+
+def _lipm_com_path(push, push_start, push_duration, T, S, N, com_height, mass, speed, feet):
+    """The LIPM's CoM x on the knots of ``solve_push_recovery``'s guess, its ZMP on the given footholds."""
+    from repro.feasibility.core import _propagate, steady_start
+
+    w = math.sqrt(G / com_height)
+    c, v = steady_start(speed, T, 0.0, w, 1.0)
+    c, v = np.array([c[0]]), np.array([v[0]])
+    out = []
+    h = T / N
+    for s in range(S):
+        for j in range(N):
+            t = (s * N + j) * h
+            out.append(float(c[0]))
+            f = push if push_start <= t < push_start + push_duration else 0.0
+            c, v = _propagate(c, v, np.array([feet[s] - f / (mass * w * w)]), w, h)
+    return np.array(out)
+
+
+RECOVERY_STEP_TIME = 0.25  # s, the point-mass bound's: 16/16 schedules with 0.6 m of reach
+RECOVERY_STEPS = 6
+RECOVERIES = (  # (push N on the pelvis, its start s, the speed walked before it m/s): Fig. 11's first push at four
+    # phases of a step (the planar model's legs are alike, so one step spans the stride's phases), its second push
+    # from the backward gait the first one leaves (about -1.5 m/s by the point-mass bound) at two
+    (-1500.0, 0.26, 0.5), (-1500.0, 0.3, 0.5), (-1500.0, 0.375, 0.5), (-1500.0, 0.45, 0.5),
+    (1500.0, 0.3, -1.5), (1500.0, 0.425, -1.5))
+
+
+def recovery_table(model: PlanarModel, efforts: dict, com_height: float, mu: float):
+    """``solve_push_recovery`` on ``RECOVERIES``: a row per case."""
+    import pandas as pd
+
+    rows = []
+    for push, start, speed in RECOVERIES:
+        r = solve_push_recovery(model, efforts, com_height, RECOVERY_STEP_TIME, RECOVERY_STEPS, push, start,
+                                speed=speed, knots=20, mu=mu)
+        rows.append({"push_n": push, "push_start_s": start, "speed_before_m_s": speed, "converged": r.converged,
+                     "exists": r.exists, "torque_ratio": r.torque_ratio, "final_speed_m_s": r.final_speed,
+                     "longest_step_m": r.longest_step, "lowest_com_m": r.lowest_com, "hat_pitch_rad": r.hat_pitch,
+                     "friction": r.friction, "normal_min": r.normal[0], "normal_max": r.normal[1],
+                     "footholds_m": " ".join(f"{x:.3f}" for x in r.footholds)})
+        print(f"push {push:g} N at {start:g} s from {speed:g} m/s: torque ratio {r.torque_ratio:.2f}, "
+              f"converged {r.converged}, final speed {r.final_speed:.2f} m/s", flush=True)
     return pd.DataFrame(rows).round(4)
