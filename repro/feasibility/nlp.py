@@ -132,6 +132,16 @@ def wrench_and_torques(model: PlanarModel, z0, Q):
     return W, tau
 
 
+def _solve(opti, max_iter: int, tol: float):
+    """IPOPT on ``opti``, quietly: (the solution, or the last iterate when it failed; whether it converged)."""
+    opti.solver("ipopt", {"print_time": False}, {"print_level": 0, "max_iter": max_iter, "tol": tol, "sb": "yes"})
+    try:
+        sol, ok = opti.solve(), True
+    except RuntimeError:
+        sol, ok = opti.debug, False
+    return sol, ok and bool(opti.stats()["success"])
+
+
 def initial_guess(distance: float, step_time: float, com_height: float, knots: int = KNOTS) -> np.ndarray:
     """The pelvis on the CoM's line, the swing sole on ``repro.feasibility.core.swing_path``'s quintic (knots x NZ)."""
     from repro.feasibility.core import swing_path
@@ -216,12 +226,7 @@ def solve_step(model: PlanarModel, distance: float, step_time: float, com_height
     z0 = initial_guess(distance, step_time, com_height, knots) if guess is None else guess
     opti.set_initial(Z, z0.T)
     opti.set_initial(s, 0.3 if objective == "cop" else 3.0)
-    opti.solver("ipopt", {"print_time": False}, {"print_level": 0, "max_iter": 3000, "tol": 1e-8, "sb": "yes"})
-    try:
-        sol, ok = opti.solve(), True
-    except RuntimeError:
-        sol, ok = opti.debug, False
-    ok = ok and bool(opti.stats()["success"])
+    sol, ok = _solve(opti, 3000, 1e-8)
     vals = np.array([np.asarray(sol.value(o)).ravel() for o in out])  # knots x (3 + 7)
     tau = np.abs(vals[:, 3:]).max(axis=0)
     zs = np.asarray(sol.value(Z)).T
@@ -426,12 +431,7 @@ def solve_push_recovery(model: PlanarModel, efforts: dict, com_height: float, st
     opti.set_initial(Z, guess.T)
     opti.set_initial(P, P_guess)
     opti.set_initial(t_ratio, 2.0)
-    opti.solver("ipopt", {"print_time": False}, {"print_level": 0, "max_iter": 5000, "tol": 1e-7, "sb": "yes"})
-    try:
-        sol, ok = opti.solve(), True
-    except RuntimeError:
-        sol, ok = opti.debug, False
-    ok = ok and bool(opti.stats()["success"])
+    sol, ok = _solve(opti, 5000, 1e-7)
     zs = np.asarray(sol.value(Z)).T
     Ps = np.asarray(sol.value(P)).ravel()
     g = np.array([np.asarray(sol.value(f)).ravel() for f in ground])
