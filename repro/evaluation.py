@@ -273,7 +273,7 @@ def evaluation_section(report_dir: Path, data_dir: Path | None = None, figures_d
 
 def feasibility_lines(data_dir: Path, report_dir: Path, figures_dir: Path) -> list[str]:
     """The REPORT subsection on what the schedule asks of model I (``repro.feasibility``'s committed tables)."""
-    from repro import feasibility as fz
+    from repro.feasibility import core as fz
 
     lipm, swing = _read("feasibility_lipm", data_dir), _read("feasibility_swing", data_dir)
     if lipm is None or swing is None:

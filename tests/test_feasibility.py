@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from repro import feasibility as fz
+from repro.feasibility import core as fz
 from repro.model.robot import load_robot
 
 COM_HEIGHT = 0.6909  # m, the stepping configs' (configs/push_walking_stepping.yaml)
@@ -48,14 +48,57 @@ def test_forward_swing_acceleration_moves_the_cop_forward(model):
     """Early in a step the swing sole accelerates forward. With the CoM held on its line the rest of the body must
     accelerate back: a couple that the ground takes by a forward CoP (the runs' +0.8 mm per N of forward swing
     force, docs/walking.md); with the pelvis held the ground pushes forward (dP_x/dt > 0)."""
-    for hold, sign in (("com", 1.0), ("pelvis", None)):
-        tr = fz.swing_trajectory(model, 0.45, 0.25, COM_HEIGHT, hold=hold, samples=20)
-        dp = fz.cop_offset(tr, model.mass)
-        early = slice(1, 5)  # t = T/20 .. T/5: the quintic's acceleration is forward
-        if sign is not None:
-            assert (dp[early, 0] > 0.01).all()
-        else:
-            assert (tr["Pdot"][early, 0] > 50.0).all()
+    early = slice(1, 5)  # t = T/20 .. T/5 of 20 samples: the quintic's acceleration is forward
+    tr = fz.swing_trajectory(model, 0.45, 0.25, COM_HEIGHT, hold="com", samples=20)
+    assert (fz.cop_offset(tr, model.mass)[early, 0] > 0.01).all()
+    tr = fz.swing_trajectory(model, 0.45, 0.25, COM_HEIGHT, hold="pelvis", samples=20)
+    assert (tr["Pdot"][early, 0] > 50.0).all()
+
+
+def _dart_cop(model, pose, t, h=2e-4):
+    """The centre of pressure (x, y, m) of the ground wrench DART's inverse dynamics needs at time t of ``pose``."""
+    qm, q0, qp = pose(t - h), pose(t), pose(t + h)
+    sk = model.skel
+    sk.setPositions(q0)
+    sk.setVelocities((qp - qm) / (2 * h))
+    sk.setAccelerations((qp - 2 * q0 + qm) / h ** 2)
+    sk.computeInverseDynamics(False, False, False)
+    w = np.asarray(sk.getForces())[:6]
+    F, tau_o = w[3:], w[:3] + np.cross(q0[3:6], w[3:])
+    return np.array([-tau_o[1] / F[2], tau_o[0] / F[2]])  # (p x F) = tau_o on the ground plane z = 0
+
+
+@pytest.mark.parametrize("hold, D, T", [("com", 0.45, 0.25), ("pelvis", 0.3, 3.0)])
+def test_cop_offset_is_darts_centre_of_pressure(model, hold, D, T):
+    """``cop_offset`` (the shift from the CoM's straight line) against the centre of pressure of DART's inverse
+    dynamics, where its weight-normalised form is exact: with the CoM held at constant height (F_z = M g, F_x = 0:
+    the dynamic moment's sign and frame) and on a slow step with the pelvis held (the CoM's own deviation, the
+    leg's weight moving)."""
+    pose = fz.swing_pose(model, D, T, COM_HEIGHT, hold=hold)
+    tr = fz.swing_trajectory(model, D, T, COM_HEIGHT, hold=hold, samples=10)
+    dp = fz.cop_offset(tr, model.mass)
+    c = tr["com"]
+    s = ((tr["t"] - tr["t"][0]) / (tr["t"][-1] - tr["t"][0]))[:, None]
+    line = c[0, :2] + s * (c[-1, :2] - c[0, :2])
+    want = np.array([_dart_cop(model, pose, t) for t in tr["t"]]) - line
+    assert np.allclose(dp, want, atol=1e-3), (hold, np.abs(dp - want).max())
+    assert np.abs(want[:, 0]).max() > 0.005  # m: the shift is there to be got wrong
+
+
+def test_hat_momentum_per_rate_is_its_pitch_inertia_about_the_com():
+    """The torso-pitch column of the centroidal momentum at the standing posture against its closed form: a HAT of
+    mass m, pitch inertia I_yy and CoM d above its joint, turning at w, moves its CoM at w d forwards, so
+    dL_c,y / dw = I_yy + m d (z_HAT - z_C)."""
+    from repro.model.build_urdf import HAT_COM_Z, TORSO_JOINT_Z
+    from repro.symbolic.urdf import parse_urdf
+
+    robot = load_robot("model_i")
+    m_ = fz.SwingModel(robot)
+    hat = parse_urdf(robot.path).links["hat"]
+    base = m_.standing_base(COM_HEIGHT)
+    z_hat = base[1] + TORSO_JOINT_Z + HAT_COM_Z
+    want = hat.inertia[1, 1] + hat.mass * HAT_COM_Z * (z_hat - COM_HEIGHT)
+    assert m_.hat_momentum_per_rate(COM_HEIGHT) == pytest.approx(want, rel=1e-9)
 
 
 def test_cop_demand_scales_as_distance_over_time_squared(model):

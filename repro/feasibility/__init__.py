@@ -3,17 +3,7 @@ model I").
 
 - ``repro.feasibility.core``: the point-mass stepping bound (``lipm_schedule``) and what a swing costs a flat stance
   sole when the CoM's path leaves it out (``swing_budget``), with the tables and the figure REPORT.md shows.
-- ``repro.feasibility.nlp``: whether a flat-footed steady step exists at all, by trajectory optimisation (CasADi,
-  IPOPT).
+- ``repro.feasibility.nlp``: whether flat-footed steps exist at all, steady and after a push, by trajectory
+  optimisation (CasADi, IPOPT).
 - ``python -m repro.feasibility`` (``__main__``) writes their tables to runs/feasibility/.
 """
-from repro.feasibility.core import (CONFIG, DISTANCES, G, HOLDS, MAX_STEPS, N_OFFSETS, PAPER_MASS, QUINTIC_PEAK, ROOT,
-                                    SOLE_HALF, SPEED_STEP_TIMES, SPEEDS, STEP_TIMES, LipmRun, SwingBudget, SwingModel,
-                                    cop_offset, figure, leg_ik, lipm_schedule, lipm_table, normal_force,
-                                    schedule_offsets, speed_table, steady_start, swing_budget, swing_path, swing_pose,
-                                    swing_table, swing_trajectory)
-
-__all__ = ["CONFIG", "DISTANCES", "G", "HOLDS", "MAX_STEPS", "N_OFFSETS", "PAPER_MASS", "QUINTIC_PEAK", "ROOT",
-           "SOLE_HALF", "SPEED_STEP_TIMES", "SPEEDS", "STEP_TIMES", "LipmRun", "SwingBudget", "SwingModel", "cop_offset",
-           "figure", "leg_ik", "lipm_schedule", "lipm_table", "normal_force", "schedule_offsets", "speed_table",
-           "steady_start", "swing_budget", "swing_path", "swing_pose", "swing_table", "swing_trajectory"]

@@ -35,7 +35,10 @@ from pathlib import Path
 
 import numpy as np
 
-G = 9.81  # m/s^2
+from repro.model.build_urdf import ANKLE_HEIGHT, SHANK, SOLE_BACK, SOLE_LENGTH, THIGH
+from repro.model.robot import PAPER_MASSES
+from repro.sim.energy import G
+
 QUINTIC_PEAK = 10.0 / math.sqrt(3.0)  # peak |acceleration| of the rest-to-rest quintic over D in T, x D / T^2
 
 
@@ -136,9 +139,7 @@ def schedule_offsets(step_time: float, n: int = 16) -> list[float]:
 # The swing leg's momentum budget on model I
 # ---------------------------------------------------------------------------------------------------------------------
 
-THIGH = SHANK = 0.32  # m, model I's leg links (repro/model/build_urdf.py)
-ANKLE_HEIGHT = 0.06  # m, ankle axis above the sole's bottom
-SOLE_AHEAD = 0.025  # m, the sole centre ahead of the ankle (the sole's back edge 0.05 m behind it, 0.15 m long)
+SOLE_AHEAD = SOLE_LENGTH / 2 - SOLE_BACK  # m, the sole centre ahead of the ankle (model I's URDF: 0.025 m)
 FD_STEP = 1e-4  # s, the central differences of positions and momenta
 REACH = 0.99  # of the leg's length (thigh + shank): farther, the knee is straighter than 0.28 rad, taken as out of reach
 
@@ -316,7 +317,7 @@ class SwingBudget:
     step_time: float  # s
     speed: float  # m/s
     peak_acceleration: float  # m/s^2, the swing sole's (quintic: 5.77 D / T^2)
-    cop_forward: float  # m, the largest forward centre-of-pressure shift the swing asks (dp_x = -Ldot_c,y / M g)
+    cop_forward: float  # m, the largest forward centre-of-pressure shift the swing asks (``cop_offset``'s x)
     cop_backward: float  # m, the largest backward one (>= 0)
     cop_lateral: float  # m, the largest |dp_y|
     yaw: float  # N m, the largest |Ldot_c,z|
@@ -358,13 +359,12 @@ DISTANCES = (0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.05, 1.2)  # m, the swing sole's 
 N_OFFSETS = 16  # schedule offsets over one stride, as push_offsets
 SPEEDS = tuple(round(0.4 + 0.1 * k, 1) for k in range(12))  # m/s, Fig. 12's references (speed_reference)
 SPEED_STEP_TIMES = (0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6)  # s, the steady gaits tried at each speed
-SOLE_HALF = 0.075  # m, half the paper's 0.15 m sole: the centre of pressure's room either way from the sole centre
-PAPER_MASS = 75.0  # kg (paper; model I's URDF sums to it)
+SOLE_HALF = SOLE_LENGTH / 2  # m, half the paper's 0.15 m sole: the centre of pressure's room either way from its centre
 
 
 def lipm_table(cfg):
     """The point-mass bound over ``STEP_TIMES`` x ``MAX_STEPS``: schedules survived of ``N_OFFSETS``, the longest
-    step and swing (and its sagittal part) they used."""
+    step and swing they used."""
     import pandas as pd
 
     p = cfg.scenario
@@ -372,23 +372,19 @@ def lipm_table(cfg):
     rows = []
     for T in STEP_TIMES:
         for L in MAX_STEPS:
-            survived, step, swing, sagittal = 0, 0.0, 0.0, 0.0
+            survived, step, swing = 0, 0.0, 0.0
             for o in schedule_offsets(T, N_OFFSETS):
                 run = lipm_schedule([(s + o, d, f) for s, d, f in pushes], step_time=T, max_step=L,
-                                    com_height=p.com_height, mass=PAPER_MASS, speed=float(cfg.initial.com_velocity[0]),
+                                    com_height=p.com_height, mass=PAPER_MASSES[cfg.model],
+                                    speed=float(cfg.initial.com_velocity[0]),
                                     width=2 * cfg.initial.feet_y, duration=cfg.duration)
                 if run.survived:
                     survived += 1
                     step = max(step, run.longest_step)
                     swing = max(swing, max(run.swings))
-                    xs = [f[0] for f in run.feet]
-                    sagittal = max(sagittal, max(abs(b - a) for a, b in zip(xs[:-2], xs[2:])))
             rows.append({"step_time_s": T, "max_step_m": L, "survived": survived, "offsets": N_OFFSETS,
-                         "longest_step_m": round(step, 4), "longest_swing_m": round(swing, 4),
-                         "longest_sagittal_swing_m": round(sagittal, 4)})
+                         "longest_step_m": round(step, 4), "longest_swing_m": round(swing, 4)})
     return pd.DataFrame(rows)
-
-
 
 def swing_table(model: SwingModel, com_height: float):
     """``swing_budget`` over ``STEP_TIMES`` x ``DISTANCES`` x ``HOLDS`` (a row per case; NaN when out of reach)."""
@@ -421,14 +417,15 @@ def speed_table(model: SwingModel, com_height: float):
     for v in SPEEDS:
         row = {"speed_m_s": v}
         for hold in HOLDS:
-            best = (np.nan, np.nan)
+            best = (np.nan, np.nan)  # (the least shift, its step time); NaN while no step time is in reach
             for T in SPEED_STEP_TIMES:
                 try:
                     b = swing_budget(model, 2 * v * T, T, com_height, hold=hold)
                 except ValueError:
                     continue
-                if not best[0] <= max(b.cop_forward, b.cop_backward):
-                    best = (max(b.cop_forward, b.cop_backward), T)
+                shift = max(b.cop_forward, b.cop_backward)
+                if math.isnan(best[0]) or shift < best[0]:
+                    best = (shift, T)
             row[f"cop_{hold}_m"], row[f"step_time_{hold}_s"] = best
         row["fits_pelvis_held"] = bool(row["cop_pelvis_m"] <= SOLE_HALF)
         rows.append(row)

@@ -38,6 +38,7 @@ import casadi as ca
 import numpy as np
 
 from repro.feasibility.core import ANKLE_HEIGHT, G, SOLE_AHEAD, SOLE_HALF, leg_ik
+from repro.model.build_urdf import HIP_Y
 from repro.symbolic.kinematics import SymbolicKinematics
 from repro.symbolic.urdf import parse_urdf
 
@@ -97,8 +98,9 @@ class PlanarModel:
             centre, Rz = ca.substitute([p + R @ ca.DM([SOLE_AHEAD, 0.0, -ANKLE_HEIGHT]), R], *subs)
             soles.append(ca.vertcat(centre[0], centre[2], _pitch(Rz)))
         self.soles = ca.Function("soles", [z], [ca.vertcat(*soles)])  # left x, z, pitch; right x, z, pitch
-        self.J_stance = ca.Function("J_stance", [z], [ca.jacobian(soles[1], z)])  # 3 x NZ: the right sole's
-        self.J_left = ca.Function("J_left", [z], [ca.jacobian(soles[0], z)])  # the left sole's
+        # each sole's Jacobian (3 x NZ: its centre's x, z and its pitch), left then right
+        self.J_soles = tuple(ca.Function(f"J_{side}", [z], [ca.jacobian(sole, z)])
+                             for side, sole in zip(("left", "right"), soles))
 
 
 def extend(Z, k: int, step: float):
@@ -111,7 +113,7 @@ def extend(Z, k: int, step: float):
         return Z[:, k] if isinstance(Z, ca.MX) else np.asarray(Z[k])
     j, sign = (k + n, -1.0) if k < 0 else (k - n, 1.0)
     if isinstance(Z, ca.MX):
-        return ca.vertcat(*[Z[i, j] for i in SWAP]) + sign * ca.DM(shift)
+        return _swap_world(Z[:, j], sign * step)
     return np.asarray(Z[j])[list(SWAP)] + sign * shift
 
 
@@ -123,13 +125,30 @@ def dynamics_at(model: PlanarModel, zm, z0, zp, h: float):
     return (model.p(b, vb) - model.p(a, va)) / h - (model.dTdz(a, va) + model.dTdz(b, vb)) / 2 + model.dVdz(z0)
 
 
-def wrench_and_torques(model: PlanarModel, z0, Q):
-    """The ground's wrench W = (F_x, F_z, M_y) on the stance sole centre from the pelvis's three rows of
-    Q = S^T tau + J^T W, and the joint torques tau = Q_joints - J_joints^T W."""
-    J = model.J_stance(z0)
+def wrench_and_torques(model: PlanarModel, z0, Q, stance: int = 1):
+    """The ground's wrench W = (F_x, F_z, M_y) on the stance sole centre (``stance``: 0 left, 1 right) from the pelvis's
+    three rows of Q = S^T tau + J^T W, and the joint torques tau = Q_joints - J_joints^T W."""
+    J = model.J_soles[stance](z0)
     W = ca.solve(J[:, :3].T, Q[:3]) if isinstance(Q, (ca.MX, ca.SX)) else np.linalg.solve(np.asarray(J[:, :3]).T, np.asarray(Q[:3]).ravel())
     tau = Q[3:] - J[:, 3:].T @ W
     return W, tau
+
+
+def _joint_limits(opti, model: PlanarModel, zk) -> None:
+    """The URDF's limits on the knot's joints."""
+    for i, name in enumerate(JOINTS):
+        if name in model.limits:
+            lo, hi = model.limits[name]
+            opti.subject_to(opti.bounded(lo, zk[3 + i], hi))
+
+
+def _smoothness(knot, n: int):
+    """The sum of squared second differences over knots 0..n-1 (``knot(k)`` beyond them too): the NLPs' small
+    regulariser."""
+    reg = 0
+    for k in range(n):
+        reg = reg + ca.sumsqr(knot(k + 1) - 2 * knot(k) + knot(k - 1))
+    return reg
 
 
 def _solve(opti, max_iter: int, tol: float):
@@ -206,10 +225,7 @@ def solve_step(model: PlanarModel, distance: float, step_time: float, com_height
                 opti.subject_to(opti.bounded(-TOUCH_SPEED * h, a - b, TOUCH_SPEED * h))
         else:
             opti.subject_to(sole[1] >= CLEARANCE * math.sin(math.pi * k / knots) ** 2)
-        for i, name in enumerate(JOINTS):
-            if name in model.limits:
-                lo, hi = model.limits[name]
-                opti.subject_to(opti.bounded(lo, zk[3 + i], hi))
+        _joint_limits(opti, model, zk)
         Q = dynamics_at(model, extend(Z, k - 1, step), zk, extend(Z, k + 1, step), h)
         W, tau = wrench_and_torques(model, zk, Q)
         fx, fz, my = W[0], W[1], W[2]
@@ -219,10 +235,7 @@ def solve_step(model: PlanarModel, distance: float, step_time: float, com_height
         else:
             opti.subject_to([my <= SOLE_HALF * fz, -my <= SOLE_HALF * fz, tau <= s * effort, -tau <= s * effort])
         out.append(ca.vertcat(fx, fz, -my / fz, tau))
-    reg = 0
-    for k in range(knots):
-        reg = reg + ca.sumsqr(extend(Z, k + 1, step) - 2 * extend(Z, k, step) + extend(Z, k - 1, step))
-    opti.minimize(s + 1e-4 * reg)
+    opti.minimize(s + 1e-4 * _smoothness(lambda k: extend(Z, k, step), knots))
     z0 = initial_guess(distance, step_time, com_height, knots) if guess is None else guess
     opti.set_initial(Z, z0.T)
     opti.set_initial(s, 0.3 if objective == "cop" else 3.0)
@@ -268,7 +281,7 @@ def dart_check(model: PlanarModel, robot, result: StepResult) -> dict[str, float
         sk.setAccelerations((qp - 2 * q0 + qm) / h ** 2)
         sk.clearExternalForces()
         sole = np.asarray(model.soles(z0)).ravel()
-        foot.setExtForce(np.array([W[0], 0.0, W[1]]), np.array([sole[3] - W[2] / W[1], -0.09, sole[4]]), False, False)
+        foot.setExtForce(np.array([W[0], 0.0, W[1]]), np.array([sole[3] - W[2] / W[1], -HIP_Y, sole[4]]), False, False)
         sk.computeInverseDynamics(True, False, False)
         f = np.asarray(sk.getForces())
         residual = max(residual, float(np.abs(f[[1, 3, 5]]).max()))
@@ -384,26 +397,17 @@ def solve_push_recovery(model: PlanarModel, efforts: dict, com_height: float, st
             if j == N - 1:
                 opti.subject_to(opti.bounded(-TOUCH_SPEED * h, P[s + 1] - so[3 * sw], TOUCH_SPEED * h))
                 opti.subject_to(opti.bounded(-TOUCH_SPEED * h, so[3 * sw + 1], TOUCH_SPEED * h))
-            for i, name in enumerate(JOINTS):
-                if name in model.limits:
-                    lo, hi = model.limits[name]
-                    opti.subject_to(opti.bounded(lo, zk[3 + i], hi))
+            _joint_limits(opti, model, zk)
             Q = dynamics_at(model, knot(k - 1), zk, knot(k + 1), h)
-            t = k * h
-            f_push = push if push_start <= t < push_start + push_duration else 0.0
-            Qc = Q - ca.DM([f_push] + [0.0] * (NZ - 1))  # the push's generalised force (at the pelvis origin)
-            J = model.J_stance(zk) if st == 1 else model.J_left(zk)
-            W = ca.solve(J[:, :3].T, Qc[:3])
-            tau = Qc[3:] - J[:, 3:].T @ W
+            f_push = push if push_start <= k * h < push_start + push_duration else 0.0
+            Q = Q - ca.DM([f_push] + [0.0] * (NZ - 1))  # the push's generalised force (at the pelvis origin)
+            W, tau = wrench_and_torques(model, zk, Q, st)
             fx, fz, my = W[0], W[1], W[2]
             opti.subject_to([fz >= MIN_NORMAL * mg, fz <= MAX_NORMAL * mg, fx <= mu * fz, -fx <= mu * fz,
                              my <= SOLE_HALF * fz, -my <= SOLE_HALF * fz, tau <= t_ratio * effort,
                              -tau <= t_ratio * effort])
             ground.append(ca.vertcat(fx, fz))
-    reg = 0
-    for k in range(K):
-        reg = reg + ca.sumsqr(knot(k + 1) - 2 * knot(k) + knot(k - 1))
-    opti.minimize(t_ratio + 1e-4 * reg)
+    opti.minimize(t_ratio + 1e-4 * _smoothness(knot, K))
     # the guess
     guess = np.zeros((K, NZ))
     hip_z = float(np.mean(Z0[:, 1]))
