@@ -21,24 +21,28 @@ def model():
     return fz.SwingModel(load_robot("model_i"))
 
 
+def _dart_wrench(model, pose, t, h=2e-4):
+    """DART's recursive Newton-Euler at time t of ``pose`` (rates by central differences): the external wrench on
+    the floating base that produces the motion against gravity, as the force F and its moment tau_o about the world
+    origin, and the CoM. The FreeJoint's (torque, force) act at the upright pelvis, world axes."""
+    qm, q0, qp = pose(t - h), pose(t), pose(t + h)
+    sk = model.skel
+    sk.setPositions(q0)
+    sk.setVelocities((qp - qm) / (2 * h))
+    sk.setAccelerations((qp - 2 * q0 + qm) / h ** 2)
+    sk.computeInverseDynamics(False, False, False)
+    w = np.asarray(sk.getForces())[:6]
+    return w[3:], w[:3] + np.cross(q0[3:6], w[3:]), np.asarray(sk.getCOM())
+
+
 def test_centroidal_momentum_rate_matches_darts_inverse_dynamics(model):
     """The budget's dP/dt and dL_c/dt (differentiated momenta) against DART's recursive Newton-Euler: the base wrench
     W = (tau_o, F) that produces q'' against gravity gives dP/dt = F + M g and dL_c/dt = tau_o - c x F."""
     for hold in fz.HOLDS:
         pose = fz.swing_pose(model, 0.45, 0.25, COM_HEIGHT, hold=hold)
         tr = fz.swing_trajectory(model, 0.45, 0.25, COM_HEIGHT, hold=hold, samples=5)
-        h = 2e-4
         for t, Ldot, Pdot in zip(tr["t"], tr["Ldot"], tr["Pdot"]):
-            qm, q0, qp = pose(t - h), pose(t), pose(t + h)
-            sk = model.skel
-            sk.setPositions(q0)
-            sk.setVelocities((qp - qm) / (2 * h))
-            sk.setAccelerations((qp - 2 * q0 + qm) / h ** 2)
-            sk.computeInverseDynamics(False, False, False)
-            w = np.asarray(sk.getForces())[:6]  # the FreeJoint's (torque, force) at the upright pelvis, world axes
-            F = w[3:]
-            tau_o = w[:3] + np.cross(q0[3:6], F)
-            c = np.asarray(sk.getCOM())
+            F, tau_o, c = _dart_wrench(model, pose, t)
             assert np.allclose(Pdot, F + model.mass * np.array([0.0, 0.0, -fz.G]), atol=0.05), (hold, t)
             assert np.allclose(Ldot, tau_o - np.cross(c, F), atol=0.05), (hold, t)
             assert np.abs(Ldot).max() > 5.0  # the swing asks something
@@ -55,16 +59,9 @@ def test_forward_swing_acceleration_moves_the_cop_forward(model):
     assert (tr["Pdot"][early, 0] > 50.0).all()
 
 
-def _dart_cop(model, pose, t, h=2e-4):
+def _dart_cop(model, pose, t):
     """The centre of pressure (x, y, m) of the ground wrench DART's inverse dynamics needs at time t of ``pose``."""
-    qm, q0, qp = pose(t - h), pose(t), pose(t + h)
-    sk = model.skel
-    sk.setPositions(q0)
-    sk.setVelocities((qp - qm) / (2 * h))
-    sk.setAccelerations((qp - 2 * q0 + qm) / h ** 2)
-    sk.computeInverseDynamics(False, False, False)
-    w = np.asarray(sk.getForces())[:6]
-    F, tau_o = w[3:], w[:3] + np.cross(q0[3:6], w[3:])
+    F, tau_o, _ = _dart_wrench(model, pose, t)
     return np.array([-tau_o[1] / F[2], tau_o[0] / F[2]])  # (p x F) = tau_o on the ground plane z = 0
 
 
