@@ -101,6 +101,8 @@ MUTANTS: list[Mutant] = [
     Mutant("stepping: DCM speed reference (departure)", "python", "repro/control/stepping.py",
            "b00 = b00 + cfg.speed_gain * (steady_start_xy(", "b00 = b00 - cfg.speed_gain * (steady_start_xy(",
            "dcm_speed", "tests/test_stepping.py"),
+    Mutant("stepping: speed rate bound (departure)", "python", "repro/control/stepping.py",
+           "pl.v_step + dv)", "pl.v_step - dv)", "speed_rate", "tests/test_stepping.py"),
     Mutant("stepping: DCM lateral deviation kept (departure)", "python", "repro/control/stepping.py",
            "+ (1.0 - cfg.lateral_gain) * (dev / E)", "- (1.0 - cfg.lateral_gain) * (dev / E)", "dcm_placement",
            "tests/test_stepping.py"),

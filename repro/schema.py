@@ -168,6 +168,7 @@ class SteppingCfg(Section):
     lateral_gain: float = F(0.5, "1, fraction of the lateral DCM deviation from the steady gait removed per step (0: neutral, 1: deadbeat)", ge=0, le=1)
     speed_gain: float = F(0.0, "1, fraction of the forward DCM offset moved per step to the steady gait's at the kept speed (scenario.speed, else the speed memory; 0: neutral)", ge=0, le=1)
     speed_memory: float = F(0.0, "1, without scenario.speed: the kept speed moves this fraction of the way to each step's mean speed (0: off)", ge=0, le=1)
+    speed_rate: float | None = F(None, "m/s^2, the kept speed is held within this x step_time of the last step's mean forward speed: after a push the placement re-accelerates the gait at most this fast (null: off; departure)", gt=0)
     freeze_phase: float = F(0.6, "1, from this fraction of the step on the landing point and time are no longer re-planned", ge=0, le=1)
     touchdown_height: float = F(0.0, "m, the swing sole also counts as down when its lowest corner is below this (0: contact only)", ge=0, le=0.05)
     touchdown_phase: float = F(0.7, "1, a contact of the swing sole counts as touchdown from this fraction of the planned step on (a scuff before it does not)", ge=0, le=1)

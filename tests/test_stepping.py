@@ -199,6 +199,7 @@ def walk_dcm(st: Stepper, steps: int, v0=(0.5, 0.0), kick=None, drag: float = 0.
             v = v + np.asarray(kick[1])
         xi = c + v / omega
         st.learn_start(xi - p)
+        st.note_step(t, float(c[0]))
         out_v.append(v.copy())
         out_e.append(float(np.linalg.norm(xi - p - b0)))
         out_z.append(float(np.mean(zs)))
@@ -251,6 +252,22 @@ def test_stepping_dcm_placement_keeps_walking_after_a_push():
     v_off, _, _ = walk_dcm(dcm_stepper(lateral_gain=0.0, step_width=[0.0, 0.45]), 24, kick=(3, (0.0, 0.3)))
     assert abs(np.mean(v_on[-4:, 1])) < 0.02  # m/s mean lateral speed over the last 4 steps; measured 0.000 m/s
     assert abs(np.mean(v_off[-4:, 1])) > 0.1  # m/s; measured 0.21 m/s
+
+
+def test_stepping_speed_rate_bounds_the_re_acceleration_after_a_push():
+    """speed_rate (m/s^2): at 1 m/s with speed_gain 1, a push from the front takes 2 m/s at a touchdown. Unlimited,
+    the placement puts the gait back on the reference's steady offset at once: the touchdown speed jumps by 1.1 m/s
+    in one step. With speed_rate 1 m/s^2 (0.25 m/s a 0.25 s step) no step changes it by more than 0.3 m/s, and the
+    gait still walks the reference's speed again by the end (1.064 m/s, as unlimited)."""
+    def run(rate):
+        v, _, _ = walk_dcm(dcm_stepper(speed_gain=1.0, max_step=0.6, speed_rate=rate), 50, v0=(1.0, 0.0),
+                           kick=(10, (-2.0, 0.0)), speed_ref=1.0)
+        return np.diff(v[11:, 0]), v[-1, 0]
+    jumps_on, end_on = run(1.0)
+    jumps_off, end_off = run(None)
+    assert np.abs(jumps_on).max() < 0.3  # m/s per step; measured 0.27
+    assert np.abs(jumps_off).max() > 0.8  # m/s; measured 1.12
+    assert abs(end_on - end_off) < 0.02 and abs(end_on - 1.0) < 0.1  # m/s; measured 1.064 both
 
 
 def test_stepping_dcm_bias_learns_a_late_touchdown():

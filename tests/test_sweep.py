@@ -220,6 +220,33 @@ def test_heat_map_of_two_keys(tmp_path):
     assert path.stat().st_size > 1000
 
 
+def test_heat_map_keeps_a_null_key_as_its_first_row(tmp_path):
+    """A key swept over null (a switch off) and numbers: pandas drops NaN from a pivot's index; the heat map keeps
+    the null cells, as its first row, labelled "null", with the failed cells hatched."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from matplotlib.patches import Rectangle
+    import matplotlib.pyplot as plt
+    from repro.plots import sweep
+
+    rows = [{"a": a, "b": b, "cell_id": f"{a}{b}", "status": "fell" if b is None else "ok", "t_end": 1.0,
+             "fall_reason": None, "error": None, "survived": float(b is not None)}
+            for a in (1, 2) for b in (None, 0.5, 2.0)]
+    figures = []
+    save = sweep.save_png
+    sweep.save_png = lambda fig, out: figures.append(fig) or save(fig, out)
+    try:
+        sweep.plot_sweep(pd.DataFrame(rows), "a", "survived", tmp_path / "map.png", y="b")
+    finally:
+        sweep.save_png = save
+    ax = figures[0].axes[0]
+    assert [t.get_text() for t in ax.get_yticklabels()] == ["null", "0.5", "2"]
+    hatched = [p for p in ax.patches if isinstance(p, Rectangle) and p.get_hatch()]
+    assert sorted((round(p.get_y() + 0.5), round(p.get_x() + 0.5)) for p in hatched) == [(0, 0), (0, 1)]
+    plt.close("all")
+
+
 def test_heat_map_slants_x_labels_only_when_they_would_overlap():
     from repro.plots.sweep import x_tick_style
 

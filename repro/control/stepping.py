@@ -324,6 +324,7 @@ class StepPlan:
         self.touchdowns = 0
         self.want_next = np.full(2, np.nan)  # m, the DCM offset the planned step is to end with, latched at touchdown
         self.td_state = None  # (t, CoM x) at the last touchdown
+        self.v_step = math.nan  # m/s, the last step's mean forward speed (``Stepper.note_step``)
 
     @property
     def landing(self) -> tuple:
@@ -792,7 +793,7 @@ class Stepper:
         stance = self.plan.stance
         want = np.empty(2)
         want[0] = b[0]
-        v_keep = speed_ref if speed_ref is not None else (self.plan.v_given if cfg.speed_memory > 0 else None)
+        v_keep = self.kept_speed(speed_ref)
         if v_keep is not None and np.isfinite(v_keep) and cfg.speed_gain > 0:
             b_ref = self.steady_offset(v_keep)
             want[0] = b[0] + cfg.speed_gain * (b_ref - b[0])
@@ -899,8 +900,28 @@ class Stepper:
                                 np.nan if v_keep is None else float(v_keep), 1.0 if self.plan.stance == "left" else -1.0)
 
     def kept_speed(self, speed_ref):
-        """The forward speed (m/s) the placement keeps: the speed reference, else the speed memory's (None: neither)."""
-        return speed_ref if speed_ref is not None else (self.plan.v_given if self.cfg.speed_memory > 0 else None)
+        """The forward speed (m/s) the placement keeps: the speed reference, else the speed memory's (None: neither).
+
+        With ``speed_rate`` (departure) it is held within speed_rate x step_time of the last step's mean forward speed
+        (``note_step``), so that after a push the placement asks the gait to re-accelerate at most that fast instead of
+        reaching the reference's steady offset in one step.
+        """
+        pl, cfg = self.plan, self.cfg
+        v = speed_ref if speed_ref is not None else (pl.v_given if cfg.speed_memory > 0 else None)
+        if v is not None and cfg.speed_rate is not None and math.isfinite(pl.v_step):
+            dv = cfg.speed_rate * cfg.step_time
+            v = min(max(v, pl.v_step - dv), pl.v_step + dv)
+        return v
+
+    def note_step(self, t: float, com_x: float) -> None:
+        """At a touchdown (t s, CoM x m): the step's mean forward speed ``v_step`` (m/s, the CoM's advance since the last
+        touchdown over its time), the speed memory's update towards it, and this touchdown's state."""
+        pl = self.plan
+        if pl.td_state is not None and t > pl.td_state[0]:
+            pl.v_step = (com_x - pl.td_state[1]) / (t - pl.td_state[0])
+            if self.cfg.speed_memory > 0:
+                pl.v_given += self.cfg.speed_memory * (pl.v_step - pl.v_given)
+        pl.td_state = (t, com_x)
 
     def learn_start(self, b_td) -> None:
         """balance: dcm, at a touchdown: the learnt bias moves by bias_gain x (the DCM offset from the new sole - the planned b0).
@@ -1009,10 +1030,7 @@ class Stepper:
             st_xy = 0.5 * (corners[:, :2].max(axis=0) + corners[:, :2].min(axis=0))  # the stance sole's centre
             pl.touchdowns += 1
             self.learn(c + v / self.omega - st_xy)
-            if cfg.speed_memory > 0 and pl.td_state is not None and t > pl.td_state[0]:
-                v_step = (float(c[0]) - pl.td_state[1]) / (t - pl.td_state[0])  # the step's mean forward speed
-                pl.v_given += cfg.speed_memory * (v_step - pl.v_given)
-            pl.td_state = (t, float(c[0]))
+            self.note_step(t, float(c[0]))
             pl.old, pl.stance, pl.phase, pl.t0 = pl.stance, swing, "double", t
             if cfg.balance == "dcm":  # the new step's DCM reference: the offset planned for it, from now
                 new_st = self.sole_centre_xy(soles[swing][1])

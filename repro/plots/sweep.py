@@ -128,8 +128,10 @@ def plot_heatmap(table: pd.DataFrame, x: str, y: str, metric: str, out: Path, so
     others = _check(table, [x, y], metric, source)
     if x == y:
         raise ReproError(f"{source}: --x and --y are both {x!r}")
-    grid = table.pivot_table(index=y, columns=x, values=metric, aggfunc="mean", dropna=False)
-    ok = table.assign(_ok=(table["status"] == "ok").astype(float)).pivot_table(index=y, columns=x, values="_ok", aggfunc="min")
+    table = _null_first(table, (x, y))
+    grid = table.pivot_table(index=y, columns=x, values=metric, aggfunc="mean", dropna=False, observed=False)
+    ok = table.assign(_ok=(table["status"] == "ok").astype(float)).pivot_table(index=y, columns=x, values="_ok",
+                                                                               aggfunc="min", observed=False)
     xs, ys = list(grid.columns), list(grid.index)
     fig = new_figure(COLUMN_WIDTH, 2.8)
     ax = fig.add_subplot(1, 1, 1)
@@ -160,6 +162,18 @@ def plot_heatmap(table: pd.DataFrame, x: str, y: str, metric: str, out: Path, so
         ax.set_title(f"mean over {', '.join(others)}")
     fig.colorbar(im, ax=ax, label=_label(metric, labels))
     return save_png(fig, out)
+
+
+def _null_first(table: pd.DataFrame, keys) -> pd.DataFrame:
+    """A key swept over null (a switch off) and numbers: its values as ordered categories, "null" first, so that the
+    heat map has a row or column for it (pandas drops NaN from a pivot's index)."""
+    table = table.copy()
+    for k in keys:
+        if table[k].isna().any():
+            values = sorted(table[k].dropna().unique().tolist())
+            table[k] = pd.Categorical(table[k].astype(object).where(table[k].notna(), "null"),
+                                      categories=["null"] + values, ordered=True)
+    return table
 
 
 def _hatch(j: int, i: int):
