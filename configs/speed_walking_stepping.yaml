@@ -1,8 +1,10 @@
 # Fig. 12 with the stepping layer (beyond the paper; issue 20): speed-controlled walking whose steps come from the
 # stepping layer and whose ZMP comes from a DCM tracking law (scenario.stepping, balance: dcm); the speed reference
 # sets the DCM offset the steps aim at (the steady LIPM gait at that speed) instead of eq. 23's K_DC. Its numbers come
-# from the searches in docs/walking.md, "The stepping layer" (chosen on the unpushed run at 1 m/s only);
-# REPORT.md gives it its own verdict beside speed_walking_printed and speed_walking.
+# from the searches in docs/walking.md, "The stepping layer" (chosen on the unpushed run at 1 m/s only), the yaw gain
+# and the speed rate bound from configs/studies/stepping_speed_search.yaml and stepping_push_search.yaml (docs/walking.md,
+# "The yaw gain, the swing bound and the speed rate"); REPORT.md gives it its own verdict beside speed_walking_printed
+# and speed_walking.
 name: speed_walking_stepping
 description: "Fig. 12: speed-controlled walking to 1 m/s with the stepping layer (DCM balance and placement), -1500 N push at 4 s, model I"
 duration: 12.0            # s (>= 12 s)
@@ -58,7 +60,7 @@ controller:
     attitude_kd: 0.5      # N m s/rad
   yaw:                    # eq. 21 with eqs. 19 and 20
     heading: true
-    kp: 1000.0            # N m/rad (paper)
+    kp: 100.0             # N m/rad, departure (paper: 1000): the search's choice; at 1000 the stance sole spins after a push
     kd: 10.0              # N m s/rad (paper)
     compensate_swing: true
 scenario:
@@ -79,6 +81,7 @@ scenario:
     step_width: [0.10, 0.40]  # m
     lateral_gain: 0.8     # 1, lateral DCM deviation removed per step
     speed_gain: 1.0       # 1, forward DCM offset moved to the steady gait's at the kept speed each step
+    speed_rate: 0.5       # m/s^2, the kept speed within 0.5 x step_time of the last step's mean speed (the search's choice)
     bias_gain: 0.3        # 1, learnt start-offset bias (the robot's DCM grows slower than the LIPM's)
     max_bias: 0.2         # m
     touchdown_phase: 0.85 # 1

@@ -320,7 +320,8 @@ def studies_section(report_dir: Path, study_dir: Path | None = None, runs_dir: P
                     keys = [c for c in df.columns if c in (spec.get("grid") or {})]
                     ok = df[df[metric] == 1][keys].to_dict("records")
                     if len(ok) > 12:
-                        text += f" {int((df[metric] == 1).sum())} cells survived (see the figure)."
+                        text += f" {int((df[metric] == 1).sum())} cells survived" + (
+                            " (see the figure)." if spec.get("figure") else f" (`{_rel(results, root)}`).")
                     else:
                         text += " Survived: " + ("; ".join(", ".join(f"{k} = {v:g}" if isinstance(v, float) else f"{k} = {v}" for k, v in r.items()) for r in ok) or "none") + "."
             lines += [text, ""]
