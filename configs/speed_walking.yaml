@@ -6,7 +6,9 @@
 # (docs/walking.md, appendix, session 7): it survives the push started at 3 of 5 instants 40 ms apart (4.00, 4.04,
 # 4.16 s) and each survivor walks 0.90-0.91 m/s over its last 2 s; configs/studies/push_phase_speed_walking.yaml.
 # That search ran with eq. 20's printed sign; with the sign corrected it walked 0.81 m/s, and with its landing
-# departure then retired (the only one whose removal helped, docs/walking.md) 0.83 m/s (REPORT.md).
+# departure then retired (the only one whose removal helped, docs/walking.md) 0.83 m/s (REPORT.md). Eq. 21's yaw
+# gain is 300 N m/rad, chosen by configs/studies/yaw_gain_search_speed_walking.yaml (docs/walking.md, "Eq. 21's yaw
+# gain on the SWC configs"): at 1000 the stance sole spins after the push.
 name: speed_walking
 description: "Fig. 12: speed-controlled symmetric walking to 1 m/s (eq. 23 on the CoM velocity), -1500 N push at 4 s, model I"
 model: model_i
@@ -63,7 +65,7 @@ controller:
     attitude_kd: 0.5      # N m s/rad
   yaw:                    # eq. 21 with eqs. 19 and 20
     heading: true
-    kp: 1000.0            # N m/rad
+    kp: 300.0             # N m/rad, departure (paper: 1000): configs/studies/yaw_gain_search_speed_walking.yaml's choice
     kd: 10.0              # N m s/rad
     compensate_swing: true
 scenario:
