@@ -220,7 +220,7 @@ def test_heat_map_of_two_keys(tmp_path):
     assert path.stat().st_size > 1000
 
 
-def test_heat_map_keeps_a_null_key_as_its_first_row(tmp_path):
+def test_heat_map_keeps_a_null_key_as_its_first_row(tmp_path, monkeypatch):
     """A key swept over null (a switch off) and numbers: pandas drops NaN from a pivot's index; the heat map keeps
     the null cells, as its first row, labelled "null", with the failed cells hatched."""
     import matplotlib
@@ -235,11 +235,8 @@ def test_heat_map_keeps_a_null_key_as_its_first_row(tmp_path):
             for a in (1, 2) for b in (None, 0.5, 2.0)]
     figures = []
     save = sweep.save_png
-    sweep.save_png = lambda fig, out: figures.append(fig) or save(fig, out)
-    try:
-        sweep.plot_sweep(pd.DataFrame(rows), "a", "survived", tmp_path / "map.png", y="b")
-    finally:
-        sweep.save_png = save
+    monkeypatch.setattr(sweep, "save_png", lambda fig, out: figures.append(fig) or save(fig, out))
+    sweep.plot_sweep(pd.DataFrame(rows), "a", "survived", tmp_path / "map.png", y="b")
     ax = figures[0].axes[0]
     assert [t.get_text() for t in ax.get_yticklabels()] == ["null", "0.5", "2"]
     hatched = [p for p in ax.patches if isinstance(p, Rectangle) and p.get_hatch()]
