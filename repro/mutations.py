@@ -103,6 +103,8 @@ MUTANTS: list[Mutant] = [
            "dcm_speed", "tests/test_stepping.py"),
     Mutant("stepping: speed rate bound (departure)", "python", "repro/control/stepping.py",
            "pl.v_step + dv)", "pl.v_step - dv)", "speed_rate", "tests/test_stepping.py"),
+    Mutant("stepping: the step's mean speed (departure)", "python", "repro/control/stepping.py",
+           "(com_x - pl.td_state[1])", "(pl.td_state[1] - com_x)", "speed_rate", "tests/test_stepping.py"),
     Mutant("stepping: DCM lateral deviation kept (departure)", "python", "repro/control/stepping.py",
            "+ (1.0 - cfg.lateral_gain) * (dev / E)", "- (1.0 - cfg.lateral_gain) * (dev / E)", "dcm_placement",
            "tests/test_stepping.py"),
