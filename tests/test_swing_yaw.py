@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from repro.control.distribution import distribute_contact_forces
-from repro.control.swing import compensate_gaf, floating_point_forces
+from repro.control.swing import compensate_gaf, floating_point_forces, moment_zmp_shift
 from repro.control.yaw import heading_moment, yaw_contact_forces
 
 SOLE = np.array([[-0.05, 0.04, 0.0], [-0.05, 0.14, 0.0], [0.10, 0.14, 0.0], [0.10, 0.04, 0.0]])
@@ -37,6 +37,27 @@ def test_support_forces_stay_at_the_compensated_gaf():
     compensate_gaf(f_comp, f_F, len(f_F))
     f_S = distribute_contact_forces(f_comp, np.array([0.02, 0.09]), SOLE)
     np.testing.assert_allclose(f_S.sum(axis=0) + f_F.sum(axis=0), f_P, atol=1e-9)
+
+
+def test_moment_shift_makes_the_ground_supply_the_floating_forces_roll_and_pitch_moment():
+    """The contact forces at the ZMP moved by ``moment_zmp_shift`` put on the robot, about the CoM, the roll and pitch
+    moment of the floating forces' couple (+f_F at the points, -f_F at the CoM); a forward swing force on a sole below
+    the CoM moves the centre of pressure forward, a leftward one moves it left."""
+    r_C = np.array([0.02, 0.05, 0.70])
+    r_F = np.array([[0.30, -0.05, 0.06], [0.45, -0.05, 0.06], [0.45, -0.15, 0.06], [0.30, -0.15, 0.06]])
+    f_F = np.array([[50.0, 0.0, 10.0], [60.0, 5.0, 0.0], [40.0, 0.0, -5.0], [55.0, -3.0, 2.0]])
+    f_P = np.array([-20.0, 8.0, -735.0])  # the GAF (on the ground), its line through the CoM
+    dx, dy = moment_zmp_shift(r_F, f_F, len(f_F), r_C, f_P[2])
+    assert dx > 0.0  # 205 N forward, 0.64 m below the CoM
+    h = r_C[2]
+    zmp = r_C[:2] + h * f_P[:2] / (-f_P[2]) + (dx, dy)
+    f_S = distribute_contact_forces(f_P, zmp, SOLE + [0.0, -0.2, 0.0])
+    pts = SOLE + [0.0, -0.2, 0.0]
+    on_robot = np.cross(pts - r_C, -f_S).sum(axis=0)  # the ground's forces -f_S on the robot, about the CoM
+    couple = np.cross(r_F - r_C, f_F).sum(axis=0)
+    np.testing.assert_allclose(on_robot[:2], couple[:2], atol=1e-9)
+    _, dy_left = moment_zmp_shift(r_F[:1], np.array([[0.0, 100.0, 0.0]]), 1, r_C, f_P[2])
+    assert dy_left > 0.0
 
 
 def test_yaw_forces_are_a_pure_couple_with_the_wanted_moment_on_the_robot():

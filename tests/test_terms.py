@@ -165,6 +165,22 @@ def test_eq15_ground_carries_the_swing_reaction(loop):
     assert abs(slope("controller.swing.compensate=false")) < 1.0  # kg; measured -0.08 kg
 
 
+@loops
+def test_swing_moment_compensation_brings_the_measured_zmp_to_the_commanded(loop):
+    """The stepping gait (configs/speed_walking_stepping.yaml, unpushed over 1-3 s): with the floating forces' roll and
+    pitch moment put into the desired ZMP (``controller.swing.compensate_moment``, a departure) the measured centre of
+    pressure follows the commanded one closer than with eq. 15's force compensation alone, whose commanded ZMP leaves
+    out the moment the swing sole's force pair makes about the CoM (docs/walking.md, "The swing's moment")."""
+    def err(on):
+        d = simulate("speed_walking_stepping", loop, f"controller.swing.compensate_moment={on}", duration=3.0).trace
+        m = d.t >= 1.0
+        return rms(np.hypot(d.zmp_x - d.zmp_x_cmd, d.zmp_y - d.zmp_y_cmd)[m].dropna())
+
+    on, off = err("true"), err("false")
+    assert off > 0.06  # m; measured 7.1 cm on both loops
+    assert on < 0.9 * off  # measured 5.7 cm, 0.80x (the shift's sign negated: see make mutations)
+
+
 # --- eqs. 19-21: yaw ---------------------------------------------------------------------------
 
 @loops

@@ -44,7 +44,8 @@ from repro.control.gaf import GRAVITY_Z, bound_vertical, com_pd_force, desired_g
 from repro.control.qp import QpResult, QpWorkspace, project_in_place
 from repro.control.rotations import body_point, body_point_velocity
 from repro.control.support import hull_into, project, shrink_into
-from repro.control.swing import FloatingTarget, compensate_gaf, floating_point_forces, sole_attitude_torques
+from repro.control.swing import (FloatingTarget, compensate_gaf, floating_point_forces, moment_zmp_shift,
+                                 sole_attitude_torques)
 from repro.control.torque import add_point_force, joint_torques
 from repro.control.yaw import floating_compensation_moment, heading_moment, yaw_couple
 from repro.jit import njit
@@ -146,6 +147,7 @@ PAR = np.dtype([
     ("sw_att_kp", np.float64), ("sw_att_kd", np.float64),  # N m/rad, N m s/rad: swing-sole attitude (departure)
     ("compensate", np.bool_),  # eq. 15
     ("yaw_swing", np.bool_),  # eq. 20
+    ("compensate_moment", np.bool_),  # eq. 15 for the floating forces' roll and pitch moment (departure)
 ], align=True)
 # floating bodies, one record per slot (MAX_FLOATING): its point count k (0: slot unused), whether its sole is
 # held level (flat) and the three joints of that sole attitude (-1: none); flo (MAX_FLOATING x 3 x
@@ -227,7 +229,10 @@ def tick_forces(r_C, v_C, T_feet, R_pel, w_pel, T_flo, V_flo, support, fl, refs,
     hull = work[MAX_POINTS:]
     nh = hull_into(points, alpha, work[:MAX_POINTS], hull)
     shrink_into(hull, nh, cfg.margin)
-    truncate_gaf(f_P, r_C, hull, nh, GROUND_Z, zmp_raw, zmp_des)
+    dx, dy = 0.0, 0.0  # departure: the centre of pressure moved so that the ground supplies the floating forces' moment
+    if cfg.compensate_moment and cfg.compensate and beta > 0:
+        dx, dy = moment_zmp_shift(r_F, f_F, beta, r_C, f_P[2])
+    truncate_gaf(f_P, r_C, hull, nh, GROUND_Z, dx, dy, zmp_raw, zmp_des)
     if compensated:  # the balance layer's ZMP: that of the GAF before eq. 15, truncated
         zb = zmp_of_gaf((fb0, fb1, fb2), r_C, GROUND_Z)
         zmp_balance[0], zmp_balance[1] = project(zb[0], zb[1], hull, nh)
@@ -306,6 +311,7 @@ def parameters(robot: Robot, cfg: ControllerCfg) -> np.ndarray:
     p["feedforward"] = c.feedforward
     p["sw_kp"], p["sw_kd"] = swing_gains(cfg.swing)  # eq. 14, scalars broadcast
     p["sw_att_kp"], p["sw_att_kd"], p["compensate"] = s.attitude_kp, s.attitude_kd, s.compensate
+    p["compensate_moment"] = s.compensate_moment
     return par
 
 

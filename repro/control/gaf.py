@@ -65,22 +65,24 @@ def zmp_of_gaf(f_P, r_C, ground_z):
 
 
 @njit
-def truncate_gaf(f_P, r_C, hull, k, ground_z, zmp_raw, zmp):
+def truncate_gaf(f_P, r_C, hull, k, ground_z, dx, dy, zmp_raw, zmp):
     """Footnote 2: the desired ZMP of f_P truncated to the support polygon hull[:k], f_P recomputed to match.
 
-    ``zmp_raw`` gets the ZMP of f_P (``zmp_of_gaf``), ``zmp`` its projection onto the polygon (``project``);
-    when they differ (by more than 1e-12 m), the horizontal GAF is recomputed in place so that its line
-    passes through the truncated ZMP: f_P,xy = (r_P - r_C),xy (-f_zP) / h. The vertical GAF is
-    unchanged. Needs f_zP < 0 (a vertical push; the caller's flight branch otherwise). Returns whether it
-    truncated.
+    ``zmp_raw`` gets the ZMP of f_P (``zmp_of_gaf``) moved by (dx, dy) (m: 0 in the paper; the floating forces'
+    moment with ``controller.swing.compensate_moment``, ``repro.control.swing.moment_zmp_shift``), ``zmp`` its
+    projection onto the polygon (``project``); when they differ (by more than 1e-12 m), the horizontal GAF is
+    recomputed in place so that its line passes through the truncated ZMP less the shift:
+    f_P,xy = (r_P - d - r_C),xy (-f_zP) / h. The vertical GAF is unchanged. Needs f_zP < 0 (a vertical push;
+    the caller's flight branch otherwise). Returns whether it truncated.
     """
     h = r_C[2] - ground_z
-    zmp_raw[0], zmp_raw[1] = zmp_of_gaf(f_P, r_C, ground_z)
+    zx, zy = zmp_of_gaf(f_P, r_C, ground_z)
+    zmp_raw[0], zmp_raw[1] = zx + dx, zy + dy
     zmp[0], zmp[1] = project(zmp_raw[0], zmp_raw[1], hull, k)
     truncated = abs(zmp[0] - zmp_raw[0]) > 1e-12 or abs(zmp[1] - zmp_raw[1]) > 1e-12
     if truncated:
-        for a in range(2):
-            f_P[a] = (zmp[a] - r_C[a]) * (-f_P[2]) / h
+        f_P[0] = (zmp[0] - dx - r_C[0]) * (-f_P[2]) / h
+        f_P[1] = (zmp[1] - dy - r_C[1]) * (-f_P[2]) / h
     return truncated
 
 
@@ -106,5 +108,5 @@ def truncate_gaf_to_support(f_P, r_C, points, ground_z: float = GROUND_Z, margin
     k = hull_into(p, len(p), np.zeros((len(p), 2)), hull)
     shrink_into(hull, k, float(margin))
     zmp_raw, zmp = np.zeros(2), np.zeros(2)
-    truncated = truncate_gaf(f_P, np.asarray(r_C, dtype=float), hull, k, float(ground_z), zmp_raw, zmp)
+    truncated = truncate_gaf(f_P, np.asarray(r_C, dtype=float), hull, k, float(ground_z), 0.0, 0.0, zmp_raw, zmp)
     return ZmpResult(f_P, zmp_raw, zmp, bool(truncated))

@@ -1,7 +1,8 @@
 """Floating points: task-space PD forces for points not in contact (eqs. 14-15, Sec. III-D), and the swing-sole attitude.
 
-The kernels are ``floating_point_forces`` (eq. 14), ``compensate_gaf`` (eq. 15) and ``sole_attitude_torques``
-(a departure); ``floating_forces`` is eq. 14's array form.
+The kernels are ``floating_point_forces`` (eq. 14), ``compensate_gaf`` (eq. 15), and two departures:
+``moment_zmp_shift`` (eq. 15's force compensation extended to the floating forces' roll and pitch moment) and
+``sole_attitude_torques``; ``floating_forces`` is eq. 14's array form.
 """
 from __future__ import annotations
 
@@ -59,6 +60,31 @@ def compensate_gaf(f_P, f_F, k):
         for j in range(k):
             s += f_F[j, a]
         f_P[a] = f_P[a] - s
+
+
+@njit
+def moment_zmp_shift(r_F, f_F, k, r_C, f_Pz):
+    """(dx, dy) (m): how far the ground's centre of pressure must move so that the ground supplies the floating
+    forces' roll and pitch moment about the CoM, M = sum_j (r_Fj - r_C) x f_Fj over f_F[:k] (N m).
+
+    Eq. 15 puts the reaction of the floating forces into the GAF as a force through the CoM; but J_F^T f_F
+    relative to the CoM acts like +f_F at the points and -f_F at the CoM, a couple of moment M, which the rest
+    of the robot takes as the reaction unless the ground supplies it (eq. 20's reasoning, about the vertical).
+    The ground's force -f_P (f_Pz < 0, the GAF on the ground) through the CoM has no moment about it; moved by
+    (dx, dy) on the ground it has the moment (dx, dy, 0) x (-f_P), whose roll and pitch are M_x, M_y when
+    dy = M_x / (-f_Pz) and dx = -M_y / (-f_Pz). A forward swing force on a sole below the CoM (M_y < 0)
+    moves the centre of pressure forward.
+
+    Differs from the paper: eq. 15 compensates the force only (``controller.swing.compensate_moment``).
+    """
+    mx = 0.0
+    my = 0.0
+    for j in range(k):
+        dx, dy, dz = r_F[j, 0] - r_C[0], r_F[j, 1] - r_C[1], r_F[j, 2] - r_C[2]
+        mx += dy * f_F[j, 2] - dz * f_F[j, 1]
+        my += dz * f_F[j, 0] - dx * f_F[j, 2]
+    n = -f_Pz
+    return -my / n, mx / n
 
 
 @njit
