@@ -41,7 +41,7 @@ ROBUSTNESS := $(wildcard configs/studies/robustness*.yaml)
 robustness: $(STAMP)  ## rerun the robustness studies (issue 24, ~25 min on 2 cores) and copy their results to data/studies/
 	for s in $(ROBUSTNESS); do n=$$(basename $$s .yaml); $(BIN)/repro sweep $$s --workers 2 && cp runs/studies/$$n/results.csv data/studies/$$n.csv || exit 1; done
 
-EVALUATION := push_offsets push_phase_speed_walking speed_reference push_map_walking speed_rate_search stepping_speed_search stepping_push_search yaw_gain_search_speed_walking yaw_gain_search_push_walking moment_speed_search moment_push_search moment_search_speed_walking
+EVALUATION := push_offsets push_phase_speed_walking speed_reference push_map_walking speed_rate_search stepping_speed_search stepping_push_search yaw_gain_search_speed_walking yaw_gain_search_push_walking moment_speed_search moment_push_search moment_search_speed_walking sole_attitude_search_speed_walking sole_attitude_search_push_walking stepping_gait_speed_search stepping_gait_push_search moment_fit_speed_search moment_fit_push_search
 evaluation: $(STAMP)  ## rerun the walking evaluation studies (issue 20: schedule offsets, Fig. 12 push instants and speeds, push-recovery map, the stepping layer's searches; ~45 min on 1 core) and what the schedule asks of model I (repro.feasibility, about 30 min), and copy their results to data/studies/
 	for n in $(EVALUATION); do $(BIN)/repro sweep configs/studies/$$n.yaml --workers 1 && cp runs/studies/$$n/results.csv data/studies/$$n.csv || exit 1; done
 	$(BIN)/python -m repro.feasibility && cp runs/feasibility/feasibility_*.csv data/studies/

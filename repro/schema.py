@@ -122,6 +122,7 @@ class SwingCfg(Section):
     points: Literal["corners", "centre"] = F("corners", "the swing sole's 4 corners (Fig. 4(b)) or its centre")
     compensate: bool = F(True, "eq. 15: subtract the floating-point forces from the GAF")
     compensate_moment: bool = F(False, "departure: with eq. 15, move the desired ZMP so that the ground also supplies the floating forces' roll and pitch moment about the CoM (docs/walking.md)")
+    moment_priority: Literal["moment", "balance"] = F("moment", "with compensate_moment, where the moved ZMP leaves the support polygon: moment (the GAF's horizontal force yields) or balance (the GAF truncated as printed, the moment supplied as far as the polygon allows)")
     kp_z: float | None = F(None, "N/m per floating point, vertical K_PF (departure; null: kp, as printed)", ge=0)
     kd_z: float | None = F(None, "N s/m per floating point, vertical K_DF (departure; null: kd, as printed)", ge=0)
     attitude_kp: float = F(0.0, "N m/rad, swing-sole orientation PD through its ankle joints (departure; paper: omitted)", ge=0)

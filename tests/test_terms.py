@@ -171,14 +171,16 @@ def test_swing_moment_compensation_brings_the_measured_zmp_to_the_commanded(loop
     pitch moment put into the desired ZMP (``controller.swing.compensate_moment``, a departure) the measured centre of
     pressure follows the commanded one closer than with eq. 15's force compensation alone, whose commanded ZMP leaves
     out the moment the swing sole's force pair makes about the CoM (docs/walking.md, "The swing's moment")."""
-    def err(on):
-        d = simulate("speed_walking_stepping", loop, f"controller.swing.compensate_moment={on}", duration=3.0).trace
+    def err(on, *ov):
+        d = simulate("speed_walking_stepping", loop, f"controller.swing.compensate_moment={on}", *ov, duration=3.0).trace
         m = d.t >= 1.0
         return rms(np.hypot(d.zmp_x - d.zmp_x_cmd, d.zmp_y - d.zmp_y_cmd)[m].dropna())
 
     on, off = err("true"), err("false")
     assert off > 0.06  # m; measured 7.1 cm on both loops
     assert on < 0.9 * off  # measured 5.7 cm, 0.80x (the shift's sign negated: see make mutations)
+    # the balance first (the GAF truncated as printed, the moment as far as the sole allows): measured 6.2 cm, 0.88x
+    assert err("true", "controller.swing.moment_priority=balance") < 0.93 * off
 
 
 # --- eqs. 19-21: yaw ---------------------------------------------------------------------------

@@ -148,6 +148,7 @@ PAR = np.dtype([
     ("compensate", np.bool_),  # eq. 15
     ("yaw_swing", np.bool_),  # eq. 20
     ("compensate_moment", np.bool_),  # eq. 15 for the floating forces' roll and pitch moment (departure)
+    ("moment_fit", np.bool_),  # that moment only as far as the support polygon allows, the GAF kept
 ], align=True)
 # floating bodies, one record per slot (MAX_FLOATING): its point count k (0: slot unused), whether its sole is
 # held level (flat) and the three joints of that sole attitude (-1: none); flo (MAX_FLOATING x 3 x
@@ -230,9 +231,15 @@ def tick_forces(r_C, v_C, T_feet, R_pel, w_pel, T_flo, V_flo, support, fl, refs,
     nh = hull_into(points, alpha, work[:MAX_POINTS], hull)
     shrink_into(hull, nh, cfg.margin)
     dx, dy = 0.0, 0.0  # departure: the centre of pressure moved so that the ground supplies the floating forces' moment
-    if cfg.compensate_moment and cfg.compensate and beta > 0:
+    shifted = cfg.compensate_moment and cfg.compensate and beta > 0
+    if shifted:
         dx, dy = moment_zmp_shift(r_F, f_F, beta, r_C, f_P[2])
-    truncate_gaf(f_P, r_C, hull, nh, GROUND_Z, dx, dy, zmp_raw, zmp_des)
+    if shifted and cfg.moment_fit:  # the GAF truncated as printed, then the moment as far as the polygon allows
+        truncate_gaf(f_P, r_C, hull, nh, GROUND_Z, 0.0, 0.0, zmp_raw, zmp_des)
+        zmp_raw[0], zmp_raw[1] = zmp_des[0] + dx, zmp_des[1] + dy
+        zmp_des[0], zmp_des[1] = project(zmp_raw[0], zmp_raw[1], hull, nh)
+    else:  # the moment first: where the moved ZMP leaves the polygon, the GAF's horizontal force yields
+        truncate_gaf(f_P, r_C, hull, nh, GROUND_Z, dx, dy, zmp_raw, zmp_des)
     if compensated:  # the balance layer's ZMP: that of the GAF before eq. 15, truncated
         zb = zmp_of_gaf((fb0, fb1, fb2), r_C, GROUND_Z)
         zmp_balance[0], zmp_balance[1] = project(zb[0], zb[1], hull, nh)
@@ -311,7 +318,7 @@ def parameters(robot: Robot, cfg: ControllerCfg) -> np.ndarray:
     p["feedforward"] = c.feedforward
     p["sw_kp"], p["sw_kd"] = swing_gains(cfg.swing)  # eq. 14, scalars broadcast
     p["sw_att_kp"], p["sw_att_kd"], p["compensate"] = s.attitude_kp, s.attitude_kd, s.compensate
-    p["compensate_moment"] = s.compensate_moment
+    p["compensate_moment"], p["moment_fit"] = s.compensate_moment, s.moment_priority == "balance"
     return par
 
 
