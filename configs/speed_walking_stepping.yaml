@@ -3,8 +3,9 @@
 # sets the DCM offset the steps aim at (the steady LIPM gait at that speed) instead of eq. 23's K_DC. Its numbers come
 # from the searches in docs/walking.md, "The stepping layer" (chosen on the unpushed run at 1 m/s only), the yaw gain
 # and the speed rate bound from configs/studies/stepping_speed_search.yaml and stepping_push_search.yaml (docs/walking.md,
-# "The yaw gain, the swing bound and the speed rate"); REPORT.md gives it its own verdict beside speed_walking_printed
-# and speed_walking.
+# "The yaw gain, the swing bound and the speed rate"), the swing's moment compensation and the swing-sole attitude gain
+# from configs/studies/moment_push_search_fig12.yaml ("The swing's moment and the swing sole's attitude"); REPORT.md
+# gives it its own verdict beside speed_walking_printed and speed_walking.
 name: speed_walking_stepping
 description: "Fig. 12: speed-controlled walking to 1 m/s with the stepping layer (DCM balance and placement), -1500 N push at 4 s, model I"
 duration: 12.0            # s (>= 12 s)
@@ -56,7 +57,11 @@ controller:
     kd_z: 78.41           # N s/m per corner
     points: corners
     compensate: true
-    attitude_kp: 50.0     # N m/rad, departure: swing-sole level through its ankle
+    compensate_moment: true  # departure: eq. 15 for the swing forces' roll and pitch moment too, in the desired ZMP;
+                          # with attitude_kp 250 the choice of configs/studies/moment_push_search_fig12.yaml (docs/walking.md,
+                          # "The swing's moment and the swing sole's attitude"): Fig. 12's push survived at 6/8 held-out
+                          # instants (4/8 without), the shipped run walks the 12 s (fell at 5.25 s)
+    attitude_kp: 250.0    # N m/rad, departure: swing-sole level through its ankle (50 before the search above)
     attitude_kd: 0.5      # N m s/rad
   yaw:                    # eq. 21 with eqs. 19 and 20
     heading: true

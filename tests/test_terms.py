@@ -168,7 +168,7 @@ def test_eq15_ground_carries_the_swing_reaction(loop):
 @loops
 def test_swing_moment_compensation_brings_the_measured_zmp_to_the_commanded(loop):
     """The stepping gait (configs/speed_walking_stepping.yaml, unpushed over 1-3 s): with the floating forces' roll and
-    pitch moment put into the desired ZMP (``controller.swing.compensate_moment``, a departure) the measured centre of
+    pitch moment put into the desired ZMP (``controller.swing.compensate_moment``, a departure, on in that config) the measured centre of
     pressure follows the commanded one closer than with eq. 15's force compensation alone, whose commanded ZMP leaves
     out the moment the swing sole's force pair makes about the CoM (docs/walking.md, "The swing's moment")."""
     def err(on, *ov):
@@ -177,9 +177,9 @@ def test_swing_moment_compensation_brings_the_measured_zmp_to_the_commanded(loop
         return rms(np.hypot(d.zmp_x - d.zmp_x_cmd, d.zmp_y - d.zmp_y_cmd)[m].dropna())
 
     on, off = err("true"), err("false")
-    assert off > 0.06  # m; measured 7.1 cm on both loops
-    assert on < 0.9 * off  # measured 5.7 cm, 0.80x (the shift's sign negated: see make mutations)
-    # the balance first (the GAF truncated as printed, the moment as far as the sole allows): measured 6.2 cm, 0.88x
+    assert off > 0.06  # m; measured 7.2 cm on both loops (the shipped attitude gain, 250 N m/rad)
+    assert on < 0.9 * off  # measured 5.2 cm, 0.73x (the shift's sign negated: see make mutations)
+    # the balance first (the GAF truncated as printed, the moment as far as the sole allows): measured 5.6 cm, 0.78x
     assert err("true", "controller.swing.moment_priority=balance") < 0.93 * off
 
 
