@@ -4,7 +4,8 @@
 # from the searches in docs/walking.md, "The stepping layer" (chosen on the unpushed run at 1 m/s only), the yaw gain
 # and the speed rate bound from configs/studies/stepping_speed_search.yaml and stepping_push_search.yaml (docs/walking.md,
 # "The yaw gain, the swing bound and the speed rate"), the swing's moment compensation and the swing-sole attitude gain
-# from configs/studies/moment_push_search_fig12.yaml ("The swing's moment and the swing sole's attitude"); REPORT.md
+# from configs/studies/moment_push_search_fig12.yaml and the bias's bound from bias_search_fig12_stepping.yaml ("The
+# swing's moment and the swing sole's attitude"); REPORT.md
 # gives it its own verdict beside speed_walking_printed and speed_walking.
 name: speed_walking_stepping
 description: "Fig. 12: speed-controlled walking to 1 m/s with the stepping layer (DCM balance and placement), -1500 N push at 4 s, model I"
@@ -88,7 +89,7 @@ scenario:
     speed_gain: 1.0       # 1, forward DCM offset moved to the steady gait's at the kept speed each step
     speed_rate: 0.5       # m/s^2, the kept speed within 0.5 x step_time of the last step's mean speed (the search's choice)
     bias_gain: 0.3        # 1, learnt start-offset bias (the robot's DCM grows slower than the LIPM's)
-    max_bias: 0.2         # m
+    max_bias: 0.1         # m, the bias's bound: configs/studies/bias_search_fig12_stepping.yaml's choice (0.2 before; docs/walking.md)
     touchdown_phase: 0.85 # 1
     swing_bound: pd_xy    # the swing force bound on eq. 14's whole horizontal force (stiffness and damping)
     max_swing_force: 200.0  # N

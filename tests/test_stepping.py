@@ -304,13 +304,13 @@ def test_stepping_dcm_balance_on_the_robot_follows_the_speed_reference():
     """balance: dcm on the robot (speed_walking_stepping unpushed, 3 s, the reference ramping 0.5 -> 1 m/s): the GAF
     M omega^2 (r_C - ZMP) of the tracking law walks the last second faster, nearer the reference, than the printed
     balancing under the same stepping layer (whose steps alone aim at the reference's DCM offsets). Measured with the
-    swing's moment compensation off and the swing-sole attitude gain at 50 N m/rad, the config before they were
-    shipped (with them: 0.71 against 0.64 m/s)."""
+    swing's moment compensation off, the swing-sole attitude gain at 50 N m/rad and the bias bound at 0.2 m, the config
+    before they were shipped."""
     from term_runs import simulate
 
     def last_second_speed(*extra):
         r = simulate("speed_walking_stepping", "compiled", "scenario.pushes=[]", "controller.swing.compensate_moment=false",
-                     "controller.swing.attitude_kp=50", *extra, duration=3.0)
+                     "controller.swing.attitude_kp=50", "scenario.stepping.max_bias=0.2", *extra, duration=3.0)
         d = r.trace
         w = d[d.t >= 2.0]
         return r.status, float((w.com_x.iloc[-1] - w.com_x.iloc[0]) / (w.t.iloc[-1] - w.t.iloc[0]))
