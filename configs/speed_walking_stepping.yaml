@@ -93,6 +93,11 @@ scenario:
     touchdown_phase: 0.85 # 1
     swing_bound: pd_xy    # the swing force bound on eq. 14's whole horizontal force (stiffness and damping)
     max_swing_force: 200.0  # N
+    fast_above: 1.0       # m/s, departure: asked for more, the gait steps every 0.25 s with a 350 N bound (below); the
+                          # values from configs/studies/swing_bound_speed_search.yaml (docs/walking.md, "The swing bound and
+                          # the step time"); at and below 1 m/s (Fig. 12's push) the gait above is unchanged
+    fast_step_time: 0.25  # s
+    fast_max_swing_force: 350.0  # N
     swing_mass: 0.0       # kg, feed-forward off
   pushes:
     - {start: 4.0, duration: 0.1, force: [-1500.0, 0.0, 0.0]}   # -1500 N during 4.0-4.1 s (paper)

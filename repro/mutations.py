@@ -103,6 +103,8 @@ MUTANTS: list[Mutant] = [
     Mutant("stepping: DCM speed reference (departure)", "python", "repro/control/stepping.py",
            "b00 = b00 + cfg.speed_gain * (steady_start_xy(", "b00 = b00 - cfg.speed_gain * (steady_start_xy(",
            "dcm_speed", "tests/test_stepping.py"),
+    Mutant("stepping: the fast gait above its speed (departure)", "python", "repro/schema.py",
+           "not speed > self.fast_above", "not speed < self.fast_above", "fast_gait", "tests/test_stepping.py"),
     Mutant("stepping: speed rate bound (departure)", "python", "repro/control/stepping.py",
            "pl.v_step + dv)", "pl.v_step - dv)", "speed_rate", "tests/test_stepping.py"),
     Mutant("stepping: the step's mean speed (departure)", "python", "repro/control/stepping.py",

@@ -192,6 +192,16 @@ class SteppingCfg(Section):
     torso_counter: float = F(0.0, "1, with balance: dcm, eq. 24's torso moment gains -this x the swing force's moment about the CoM, (r_F - r_C) x f_F of the last tick, through its reference: the HAT counter-rotates (departure; 0: off)", ge=0, le=2)
     dcm_gain: float = F(4.0, "1/s, with balance: dcm, decay rate k of the DCM error: ZMP = sole centre + (1 + k / omega) (xi - xi_ref)", ge=0, le=50)
     zmp_inset: float = F(0.02, "m, with balance: dcm, the desired ZMP is kept this far inside the stance sole's edges", ge=0, le=0.05)
+    fast_above: float | None = F(None, "m/s, when scenario.speed exceeds this the layer steps with fast_step_time and fast_max_swing_force instead (departure, after footnote 5's stride that may vary with the walking speed; null: off)", gt=0)
+    fast_step_time: float = F(0.25, "s, step_time above fast_above", gt=0.05, le=1.0)
+    fast_max_swing_force: float = F(350.0, "N, max_swing_force above fast_above", gt=0)
+
+    def for_speed(self, speed: float | None) -> "SteppingCfg":
+        """This config for a run asked to walk ``speed`` (m/s, scenario.speed): the fast step time and swing bound when
+        the speed exceeds ``fast_above``, else itself."""
+        if self.fast_above is None or speed is None or not speed > self.fast_above:
+            return self
+        return self.model_copy(update={"step_time": self.fast_step_time, "max_swing_force": self.fast_max_swing_force})
 
 
 

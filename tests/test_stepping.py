@@ -321,6 +321,35 @@ def test_stepping_dcm_balance_on_the_robot_follows_the_speed_reference():
     assert v_on > v_printed + 0.08  # m/s; measured 0.77 against 0.61 m/s
 
 
+def test_stepping_fast_gait_is_taken_above_its_speed_only():
+    """fast_above: a run asked for more than it steps with fast_step_time and fast_max_swing_force; at or below it, or
+    without it, the config is the same object."""
+    from repro.schema import SteppingCfg
+    cfg = SteppingCfg(step_time=0.3, max_swing_force=200.0, fast_above=1.0, fast_step_time=0.25, fast_max_swing_force=350.0)
+    fast = cfg.for_speed(1.3)
+    assert (fast.step_time, fast.max_swing_force) == (0.25, 350.0)
+    assert cfg.for_speed(1.0) is cfg and cfg.for_speed(0.7) is cfg and cfg.for_speed(None) is cfg
+    assert SteppingCfg(step_time=0.3).for_speed(1.3).step_time == 0.3  # off by default
+
+
+def test_stepping_fast_gait_walks_a_fast_reference():
+    """speed_walking_stepping asked for 1.3 m/s, unpushed, 8 s: with its fast gait (0.25 s steps, a 350 N swing bound
+    above 1 m/s) it walks the 8 s at about the reference; with the 1 m/s gait it falls before 6 s."""
+    from term_runs import simulate
+
+    def run(fast_above):
+        r = simulate("speed_walking_stepping", "compiled", "scenario.pushes=[]", "scenario.speed=1.3",
+                     f"scenario.stepping.fast_above={fast_above}", duration=8.0)
+        d = r.trace
+        w = d[d.t >= d.t.iloc[-1] - 1.0]
+        return r.status, float(d.t.iloc[-1]), float((w.com_x.iloc[-1] - w.com_x.iloc[0]) / (w.t.iloc[-1] - w.t.iloc[0]))
+
+    status, _, v = run("1.0")
+    assert status == "ok" and abs(v - 1.3) < 0.1  # m/s; measured 1.311 m/s over 7-8 s
+    status, t_end, _ = run("null")
+    assert status == "fell" and t_end < 6.5  # s; measured a fall at 5.785 s
+
+
 def test_stepping_torso_counter_keeps_the_swing_reaction_off_the_stance_sole():
     """torso_counter: 1 (push_walking_stepping unpushed, 3 s): the HAT counter-rotating against the swing force's moment
     about the CoM, the measured ZMP moves less per N of forward swing force (its distance from the ZMP of the

@@ -89,7 +89,8 @@ class Walking(Scenario):
         self.last_zmp = None
         sw = self.cfg.controller.swing
         n_pts = 4 if sw.points == "corners" else 1
-        self.stepper = None if p.stepping is None else Stepper(p.stepping, p, self.cfg.sim.contact, sw.kp, n_pts, sw.kd)
+        self.stepper = None if p.stepping is None else Stepper(p.stepping.for_speed(p.speed), p, self.cfg.sim.contact,
+                                                               sw.kp, n_pts, sw.kd)
         self._v0 = float(self.cfg.initial.com_velocity[0])
         # per side, fixed for the run: the swing sole's floating points (eq. 14) and their offsets from its centre
         self._points = {}
