@@ -98,6 +98,8 @@ scenario:
                           # the step time"); at and below 1 m/s (Fig. 12's push) the gait above is unchanged
     fast_step_time: 0.25  # s
     fast_max_swing_force: 350.0  # N
+    fast_speed_rate: 2.0  # m/s^2, speed_rate above 1 m/s: configs/studies/fast_rate_search_stepping.yaml's choice (at
+                          # 0.5 the gait came back from Fig. 12's push at 1.3-1.5 m/s only to 1.12-1.13 m/s in the 12 s)
     swing_mass: 0.0       # kg, feed-forward off
   pushes:
     - {start: 4.0, duration: 0.1, force: [-1500.0, 0.0, 0.0]}   # -1500 N during 4.0-4.1 s (paper)

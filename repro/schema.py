@@ -195,13 +195,17 @@ class SteppingCfg(Section):
     fast_above: float | None = F(None, "m/s, when scenario.speed exceeds this the layer steps with fast_step_time and fast_max_swing_force instead (departure, after footnote 5's stride that may vary with the walking speed; null: off)", gt=0)
     fast_step_time: float = F(0.25, "s, step_time above fast_above", gt=0.05, le=1.0)
     fast_max_swing_force: float = F(350.0, "N, max_swing_force above fast_above", gt=0)
+    fast_speed_rate: float | None = F(None, "m/s^2, speed_rate above fast_above (null: speed_rate's)", gt=0)
 
     def for_speed(self, speed: float | None) -> "SteppingCfg":
-        """This config for a run asked to walk ``speed`` (m/s, scenario.speed): the fast step time and swing bound when
-        the speed exceeds ``fast_above``, else itself."""
+        """This config for a run asked to walk ``speed`` (m/s, scenario.speed): the fast step time, swing bound (and
+        speed rate, when set) when the speed exceeds ``fast_above``, else itself."""
         if self.fast_above is None or speed is None or not speed > self.fast_above:
             return self
-        return self.model_copy(update={"step_time": self.fast_step_time, "max_swing_force": self.fast_max_swing_force})
+        fast = {"step_time": self.fast_step_time, "max_swing_force": self.fast_max_swing_force}
+        if self.fast_speed_rate is not None:
+            fast["speed_rate"] = self.fast_speed_rate
+        return self.model_copy(update=fast)
 
 
 

@@ -330,6 +330,9 @@ def test_stepping_fast_gait_is_taken_above_its_speed_only():
     assert (fast.step_time, fast.max_swing_force) == (0.25, 350.0)
     assert cfg.for_speed(1.0) is cfg and cfg.for_speed(0.7) is cfg and cfg.for_speed(None) is cfg
     assert SteppingCfg(step_time=0.3).for_speed(1.3).step_time == 0.3  # off by default
+    assert fast.speed_rate is None  # fast_speed_rate null: speed_rate's
+    rated = SteppingCfg(speed_rate=0.5, fast_above=1.0, fast_speed_rate=2.0)
+    assert rated.for_speed(1.3).speed_rate == 2.0 and rated.for_speed(1.0).speed_rate == 0.5
 
 
 def test_stepping_fast_gait_walks_a_fast_reference():
