@@ -94,8 +94,8 @@ scenario:
     swing_bound: pd_xy    # the swing force bound on eq. 14's whole horizontal force (stiffness and damping)
     max_swing_force: 200.0  # N
     fast_above: 1.0       # m/s, departure: asked for more, the gait steps every 0.25 s with a 350 N bound (below); the
-                          # values from configs/studies/swing_bound_speed_search.yaml (docs/walking.md, "The swing bound and
-                          # the step time"); at and below 1 m/s (Fig. 12's push) the gait above is unchanged
+                          # values from configs/studies/swing_bound_speed_search.yaml (docs/walking.md, "The fast gait");
+                          # at and below 1 m/s (Fig. 12's push) the gait above is unchanged
     fast_step_time: 0.25  # s
     fast_max_swing_force: 350.0  # N
     fast_speed_rate: 2.0  # m/s^2, speed_rate above 1 m/s: configs/studies/fast_rate_search_stepping.yaml's choice (at
