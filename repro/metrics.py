@@ -768,6 +768,30 @@ def max_stance_roll(trace: pd.DataFrame) -> tuple[float, float]:
     return float(abs(roll[i])), float(trace.t.iloc[i])
 
 
+WALK_FLAT_TILT = 0.1  # rad: a sole "lies flat" while its tilt (the angle between its normal and the vertical) is below this
+WALK_FLAT_TARGET = 95.0  # %: issue 20's target for the flat share of the soles' contact time (not a paper claim)
+
+
+def flat_sole_share(trace: pd.DataFrame, tilt_max: float = WALK_FLAT_TILT) -> tuple[float, float]:
+    """The share (%) of the soles' contact time (rows with ``*foot_contact``, both soles counted) during which the
+    sole in contact is tilted less than ``tilt_max`` (rad) from level, and the median tilt (rad) of the tilted rows.
+
+    The tilt is the angle between the sole's normal and the vertical, from its logged roll and pitch
+    (``cos tilt = cos roll cos pitch`` for DART's XYZ angles). NaN when no sole is in contact."""
+    n = ok = 0
+    tilted = []
+    for f in ("lfoot", "rfoot"):
+        c = trace[f + "_contact"].to_numpy() > 0.5
+        tilt = np.arccos(np.clip(np.cos(trace[f + "_roll"].to_numpy()) * np.cos(trace[f + "_pitch"].to_numpy()), -1.0, 1.0))
+        n += int(c.sum())
+        ok += int((c & (tilt < tilt_max)).sum())
+        tilted.append(tilt[c & (tilt >= tilt_max)])
+    if n == 0:
+        return float("nan"), float("nan")
+    rest = np.concatenate(tilted)
+    return 100.0 * ok / n, float(np.median(rest)) if len(rest) else 0.0
+
+
 @claims(claim=_walking_claim, variants=walking_variants)
 def walking_metrics(trace: pd.DataFrame, meta: dict, variants: dict | None = None) -> list[Metric]:
     """Push walking (Fig. 11, ``scenario.speed`` null) or speed walking (Fig. 12): gait, speed, pushes, ZMP, Newton.
@@ -824,11 +848,15 @@ def walking_metrics(trace: pd.DataFrame, meta: dict, variants: dict | None = Non
     n_steps, t_step, l_step = step_statistics(trace, t0, t1, fwd)
     roll, t_roll = max_stance_roll(trace)
     roll_w, _ = max_stance_roll(trace[(trace.t >= t0 - 1e-9) & (trace.t <= t1 + 1e-9)])
+    flat, tilt_med = flat_sole_share(trace)
     info = [
         Metric("forward CoM velocity at the end", v_end, "m/s", note=f"t = {t_end:g} s"),
         Metric("mean step time", t_step, "s", note=f"{n_steps} touchdowns over t = {t0:g}-{t1:g} s"),
         Metric("mean step length", l_step, "m", note="CoM advance per step, same touchdowns"),
         Metric("max stance-sole roll", roll, "rad", note=f"at t = {t_roll:.3f} s; {roll_w:.3f} rad at most over t = {t0:g}-{t1:g} s"),
+        Metric(f"soles in contact lying flat (tilt < {WALK_FLAT_TILT:g} rad)", flat, "%",
+               note=f"of both soles' contact time over t = 0-{t_end:g} s; the tilted rows' median tilt {tilt_med:.3f} rad; "
+                    f"issue 20 asks >= {WALK_FLAT_TARGET:g} % (not a paper claim)"),
     ]
     out[1:1] = [*gait, speed, *others, push, *command_metrics(trace, meta),
                 *_zmp_and_newton(trace, meta, WALK_ZMP_INSIDE, WALK_NEWTON), *info]

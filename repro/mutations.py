@@ -63,6 +63,7 @@ MUTANTS: list[Mutant] = [
     _kernel("eq. 15 (GAF compensation)", "eq15", "swing.py", "f_P[a] = f_P[a] - s", "f_P[a] = f_P[a] + s"),
     _kernel("eq. 15 for the swing's moment (departure)", "swing_moment", "swing.py", "return -my / n, mx / n",
             "return my / n, -mx / n"),
+    _kernel("ankle damper fed forward (departure)", "ankle_damping", "torque.py", "s = -b / det", "s = b / det"),
     _kernel("eq. 19 (heading PD)", "eq19", "yaw.py", "return -kp * wrap_angle(yaw - yaw_des)",
             "return kp * wrap_angle(yaw - yaw_des)"),
     _kernel("eq. 20 (swing yaw compensation)", "eq20", "yaw.py", "s += (r_F[j, 0] - zmp[0])", "s -= (r_F[j, 0] - zmp[0])"),

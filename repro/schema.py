@@ -85,6 +85,8 @@ class DampingCfg(Section):
     legs: float = F(2.0, "N m s/rad", ge=0)
     torso: float = F(8.0, "N m s/rad", ge=0)
     arms: float = F(2.0, "N m s/rad", ge=0)
+    ankle_model: float = F(0.0, "N m s/rad, departure: the passive ankle damping the controller feeds forward (set it to sim.ankle_damping; 0: off): each ankle in ankle_feedforward gets the damper's torque at the rates that hold its sole still (docs/walking.md)", ge=0)
+    ankle_feedforward: Literal["swing", "all"] = F("swing", "with ankle_model: the held (flat) swing soles' ankles only, or every sole's (the supporting soles' too)")
 
 
 class AttitudeCfg(Section):

@@ -13,7 +13,7 @@ import pytest
 
 from repro.config import load_config
 from repro.assess import assess
-from repro.metrics import (G, detect_pushes, max_stance_roll, mean_forward_speed, step_statistics)
+from repro.metrics import (G, detect_pushes, flat_sole_share, max_stance_roll, mean_forward_speed, step_statistics)
 from repro.traces import BASE_COLUMNS
 
 CONFIGS = Path(__file__).resolve().parent.parent / "configs"
@@ -289,6 +289,28 @@ def test_max_stance_roll_reads_the_stance_sole_only():
     d.loc[k, "rfoot_roll"] = -0.12
     roll, when = max_stance_roll(d)
     assert roll == pytest.approx(0.12) and when == pytest.approx(d.t[k])
+
+
+def test_flat_sole_share_counts_contact_rows_by_their_tilt():
+    """The share of the contact rows whose sole tilts < 0.1 rad: a sole out of contact is not counted, however it
+    is tilted; a roll and a pitch of 0.08 rad each tilt the sole by 0.113 rad (flat by either angle alone);
+    the figure is reported among the walking numbers, not as a claim."""
+    cfg = _config("push_walking")
+    d = walk_trace(cfg)
+    lc, rc = d.lfoot_contact.to_numpy() > 0.5, d.rfoot_contact.to_numpy() > 0.5
+    n = int(lc.sum() + rc.sum())
+    assert flat_sole_share(d) == (100.0, 0.0)
+    d.loc[~lc, "lfoot_pitch"] = -0.4  # the swinging sole, toe up: not counted
+    assert flat_sole_share(d)[0] == 100.0
+    left = np.flatnonzero(lc)
+    d.loc[left[:40], "lfoot_pitch"] = -0.25  # landing heel first
+    d.loc[left[40:60], ["lfoot_roll", "lfoot_pitch"]] = 0.08
+    share, tilt = flat_sole_share(d)
+    assert share == pytest.approx(100.0 * (n - 60) / n)
+    assert tilt == pytest.approx(0.25)  # the median tilted row
+    m = _by_name(assess(d, _meta(cfg, cfg["duration"])))
+    flat = m["soles in contact lying flat (tilt < 0.1 rad)"]
+    assert flat.passed is None and flat.value == pytest.approx(share) and ">= 95 %" in flat.note
 
 
 def test_zmp_outside_the_stance_sole_is_counted():

@@ -183,6 +183,39 @@ def test_swing_moment_compensation_brings_the_measured_zmp_to_the_commanded(loop
     assert err("true", "controller.swing.moment_priority=balance") < 0.93 * off
 
 
+def _swing_tilt_and_cop_offset(loop, *ov):
+    """Over 1-3 s of the unpushed stepping gait: the RMS tilt (rad) of the sole out of contact, and the mean forward
+    offset (m) of the measured centre of pressure from the commanded one in single support."""
+    d = simulate("speed_walking_stepping", loop, *ov, duration=3.0).trace
+    d = d[d.t >= 1.0]
+    tilt = []
+    for f in ("lfoot", "rfoot"):
+        swing = d[f + "_contact"].to_numpy() < 0.5
+        tilt.append(np.arccos(np.cos(d[f + "_roll"]) * np.cos(d[f + "_pitch"])).to_numpy()[swing])
+    single = d[(d.lfoot_contact > 0.5) ^ (d.rfoot_contact > 0.5)].dropna(subset=["zmp_x", "zmp_x_cmd"])
+    return rms(np.concatenate(tilt)), float((single.zmp_x - single.zmp_x_cmd).mean())
+
+
+@loops
+def test_ankle_damping_feedforward_levels_the_swing_sole_and_centres_the_cop(loop):
+    """The ankles' passive damper (sim.ankle_damping, 20 N m s/rad in speed_walking_stepping) fed forward at the rates
+    that hold each sole still (``controller.damping.ankle_model``, a departure, off in the shipped configs).
+
+    On the swing ankle: the damper no longer drags the sole along with the swinging shank, so the swing sole stays
+    level. On the stance ankles too (``ankle_feedforward: all``): the damper no longer moves the centre of pressure
+    forward by b |w_shank| / f_z, so the measured one sits on the commanded one (docs/walking.md, "The ankles'
+    passive damper")."""
+    tilt_off, cop_off = _swing_tilt_and_cop_offset(loop)
+    tilt_swing, cop_swing = _swing_tilt_and_cop_offset(loop, "controller.damping.ankle_model=20",
+                                                       "controller.damping.ankle_feedforward=swing")
+    _, cop_all = _swing_tilt_and_cop_offset(loop, "controller.damping.ankle_model=20",
+                                            "controller.damping.ankle_feedforward=all")
+    assert tilt_off > 0.07  # rad; measured 0.103 rad (the sole lands 0.17 rad toe up)
+    assert tilt_swing < 0.3 * tilt_off  # measured 0.010 rad
+    assert cop_swing > 0.015  # m; measured 2.9 cm ahead (1.5 cm without the feed-forward, whose heel-first landings offset it)
+    assert abs(cop_all) < 0.3 * cop_swing  # measured 0.19 cm
+
+
 # --- eqs. 19-21: yaw ---------------------------------------------------------------------------
 
 @loops

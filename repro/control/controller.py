@@ -46,7 +46,7 @@ from repro.control.rotations import body_point, body_point_velocity
 from repro.control.support import hull_into, project, shrink_into
 from repro.control.swing import (FloatingTarget, compensate_gaf, floating_point_forces, moment_zmp_shift,
                                  sole_attitude_torques)
-from repro.control.torque import add_point_force, joint_torques
+from repro.control.torque import add_point_force, ankle_damping_feedforward, joint_torques
 from repro.control.yaw import floating_compensation_moment, heading_moment, yaw_couple
 from repro.jit import njit
 from repro.model.robot import N_BASE, SIDES, Robot
@@ -149,6 +149,9 @@ PAR = np.dtype([
     ("yaw_swing", np.bool_),  # eq. 20
     ("compensate_moment", np.bool_),  # eq. 15 for the floating forces' roll and pitch moment (departure)
     ("moment_fit", np.bool_),  # that moment only as far as the support polygon allows, the GAF kept
+    ("ank_b", np.float64),  # N m s/rad: the ankles' passive damping fed forward (departure; 0: off)
+    ("ank_all", np.bool_),  # that feed-forward on the supporting soles' ankles too, not only the held swing soles'
+    ("ankles", np.int64, (2, 3)),  # the left and right ankle joints (yaw, pitch, roll)
 ], align=True)
 # floating bodies, one record per slot (MAX_FLOATING): its point count k (0: slot unused), whether its sole is
 # held level (flat) and the three joints of that sole attitude (-1: none); flo (MAX_FLOATING x 3 x
@@ -277,6 +280,11 @@ def tick_torques(Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, T_fl
         o += k
         if k > 0 and fl[b].flat and (cfg.sw_att_kp > 0 or cfg.sw_att_kd > 0):
             sole_attitude_torques(tau, T, V_flo[b], J_flo[b], fl[b].joints, cfg.sw_att_kp, cfg.sw_att_kd)
+        if k > 0 and fl[b].flat and cfg.ank_b > 0:  # departure: the swing ankle's passive damper fed forward
+            ankle_damping_feedforward(tau, w_pel, J_flo[b], fl[b].joints, dq, cfg.ank_b)
+    if cfg.ank_b > 0 and cfg.ank_all:  # and the supporting soles' ankles'
+        for k in support:
+            ankle_damping_feedforward(tau, w_pel, J_feet[k], cfg.ankles[k], dq, cfg.ank_b)
     for i in range(tau.shape[0]):  # eq. 12's tau_a
         tau[i] = tau[i] + tau_a[i]
 
@@ -319,6 +327,8 @@ def parameters(robot: Robot, cfg: ControllerCfg) -> np.ndarray:
     p["sw_kp"], p["sw_kd"] = swing_gains(cfg.swing)  # eq. 14, scalars broadcast
     p["sw_att_kp"], p["sw_att_kd"], p["compensate"] = s.attitude_kp, s.attitude_kd, s.compensate
     p["compensate_moment"], p["moment_fit"] = s.compensate_moment, s.moment_priority == "balance"
+    p["ank_b"], p["ank_all"] = cfg.damping.ankle_model, cfg.damping.ankle_feedforward == "all"
+    p["ankles"] = [[robot.joint_index(f"{side}_ankle_{a}") for a in ("yaw", "pitch", "roll")] for side in SIDES]
     return par
 
 

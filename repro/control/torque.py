@@ -1,7 +1,8 @@
 """Commanded joint torques from desired contact forces, eq. 12.
 
-The kernels: ``add_point_force`` (J_p^T f for one body point relative to the CoM) and ``joint_torques``
-(eq. 12 over the supporting corners).
+The kernels: ``add_point_force`` (J_p^T f for one body point relative to the CoM), ``joint_torques``
+(eq. 12 over the supporting corners) and ``ankle_damping_feedforward`` (a departure: the ankles' passive
+damper fed forward).
 """
 from __future__ import annotations
 
@@ -46,3 +47,41 @@ def joint_torques(tau, T_feet, J_feet, Jc, support, nc, points, f_S, dq, damping
             j += 1
     for i in range(tau.shape[0]):
         tau[i] = tau[i] - damping[i] * dq[i]
+
+
+@njit
+def ankle_damping_feedforward(tau, w_base, J, ankles, dq, b):
+    """tau[ankles] += b dq_hold (N m): the torque the ankle's passive damper (``sim.ankle_damping``, b in
+    N m s/rad) takes from the joints at the rates dq_hold that hold the sole still in the world.
+
+    J (6 x n) is the sole's Jacobian ([angular; linear], joint columns), ``ankles`` its three ankle joints,
+    w_base (rad/s) the base's world angular velocity and dq (rad/s) the joint rates. The shank (the body
+    before the ankle) turns at w_s = w_base + sum over the other joints of J_w dq; dq_hold solves
+    J_a dq_hold = -w_s, J_a the ankle columns' angular rows (3 x 3). With it the damper's torque
+    b (dq_hold - dq) = -b J_a^-1 w_sole acts on the sole's world rate instead of its rate relative to the
+    shank: a swing sole is no longer dragged along by the swinging shank, and a stance sole's centre of
+    pressure is not moved by b |w_s| / f_z. The term reads the shank's rates, not the sole's own, so it does not
+    undo the implicit damping of the sole's fast modes. Nothing for a singular J_a.
+
+    Differs from the paper: its model has no ankle damper (a model departure, docs/walking.md).
+    """
+    a0, a1, a2 = ankles[0], ankles[1], ankles[2]
+    w0, w1, w2 = w_base[0], w_base[1], w_base[2]
+    for t in range(dq.shape[0]):
+        if t != a0 and t != a1 and t != a2:
+            w0 += J[0, t] * dq[t]
+            w1 += J[1, t] * dq[t]
+            w2 += J[2, t] * dq[t]
+    m00, m01, m02 = J[0, a0], J[0, a1], J[0, a2]
+    m10, m11, m12 = J[1, a0], J[1, a1], J[1, a2]
+    m20, m21, m22 = J[2, a0], J[2, a1], J[2, a2]
+    c00, c01, c02 = m11 * m22 - m12 * m21, m02 * m21 - m01 * m22, m01 * m12 - m02 * m11  # the adjugate
+    c10, c11, c12 = m12 * m20 - m10 * m22, m00 * m22 - m02 * m20, m02 * m10 - m00 * m12
+    c20, c21, c22 = m10 * m21 - m11 * m20, m01 * m20 - m00 * m21, m00 * m11 - m01 * m10
+    det = m00 * c00 + m01 * c10 + m02 * c20
+    if abs(det) < 1e-9:
+        return
+    s = -b / det
+    tau[a0] += s * (c00 * w0 + c01 * w1 + c02 * w2)
+    tau[a1] += s * (c10 * w0 + c11 * w1 + c12 * w2)
+    tau[a2] += s * (c20 * w0 + c21 * w1 + c22 * w2)
