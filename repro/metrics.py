@@ -845,6 +845,8 @@ def walking_metrics(trace: pd.DataFrame, meta: dict, variants: dict | None = Non
                              _passed(v_o, abs(v_o - asked) <= WALK_SPEED_TOL) and done, note))
     v_end = float(fwd @ trace[["com_vx", "com_vy"]].iloc[-1].to_numpy()) if len(trace) else float("nan")
     t1 = min(t1, t_end)
+    if t1 < t0:  # the run ended before the judged window: its last 2 s instead
+        t0 = max(0.0, t1 - WALK_SPEED_WINDOW)
     n_steps, t_step, l_step = step_statistics(trace, t0, t1, fwd)
     roll, t_roll = max_stance_roll(trace)
     roll_w, _ = max_stance_roll(trace[(trace.t >= t0 - 1e-9) & (trace.t <= t1 + 1e-9)])

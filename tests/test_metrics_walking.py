@@ -264,6 +264,17 @@ def test_speed_walking_that_fell_reports_its_last_2_s_and_fails():
     assert m[SPEED_LAST].passed is False and "asked: 10-12 s" in m[SPEED_LAST].note  # ... but not the asked window
 
 
+def test_speed_walking_that_fell_within_2_s_reports_its_steps_over_the_run():
+    """A run that ends before the last 2 s it is judged over (the printed configs fall at 1.3 s): the step numbers and
+    the roll window are those of the whole run, not of an empty window that starts after its end."""
+    cfg = _config("speed_walking")
+    d = walk_trace(cfg, _ramp_then(1.0))
+    d = d[d.t <= 1.6 + 1e-9]
+    m = _by_name(assess(d, _meta(cfg, 1.6, "fell", "CoM height")))
+    assert np.isfinite(m["mean step time"].value) and "over t = 0-1.6 s" in m["mean step time"].note
+    assert "over t = 0-1.6 s" in m["max stance-sole roll"].note
+
+
 def test_mean_forward_speed_is_along_the_initial_velocity():
     d = pd.DataFrame({"t": [0.0, 1.0, 2.0], "com_x": [0.0, 0.3, 0.6], "com_y": [0.0, 0.4, 0.8]})
     assert mean_forward_speed(d, 0.0, 2.0, np.array([0.6, 0.8])) == pytest.approx(0.5)
