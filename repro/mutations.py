@@ -122,7 +122,7 @@ MUTANTS: list[Mutant] = [
     Mutant("stepping: swing PD bound (departure)", "python", "repro/control/stepping.py",
            "k = max_force / n", "k = n / max_force", "pd_bound", "tests/test_stepping.py"),
     Mutant("stepping: torso counter-rotation (departure)", "python", "repro/scenarios/walking.py",
-           "rpy[0], rpy[1] = -k * m[0] / kp, -k * m[1] / kp", "rpy[0], rpy[1] = k * m[0] / kp, k * m[1] / kp",
+           "rpy = np.array([-k * m[0] / kp, -k * m[1] / kp, 0.0])", "rpy = np.array([k * m[0] / kp, k * m[1] / kp, 0.0])",
            "torso_counter", "tests/test_stepping.py"),
 ]
 

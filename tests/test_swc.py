@@ -9,6 +9,7 @@ from repro.config import load_config
 from repro.control import swc
 from repro.control.rotations import body_point, body_points_into
 from repro.control.swc import clearance, exchange_rule, heading_of, limit_step_width, mirror_target
+from repro.control.swing import translated_targets_into
 from repro.model.pose import stand
 from repro.model.robot import SIDES, load_robot
 from repro.run import run_config
@@ -167,6 +168,21 @@ def test_float_forms_give_the_array_formulation_bit_for_bit(seed):
         out = np.array(r_Q, dtype=float)
         out[1] = r_C[1] + side * float(np.clip(side * (out[1] - r_C[1]), lo, hi))
         assert limit_step_width(r_Q, r_C, side, lo, hi) == tuple(out.tolist())
+
+
+def test_swing_sole_targets_are_numpys_broadcast_bit_for_bit():
+    """translated_targets_into (the walking references' floating points) equals np.add(offsets, target) and the target
+    velocity broadcast to every point, the arrays the references built before it."""
+    r = np.random.default_rng(21)
+    for _ in range(500):
+        offsets, target, vel = r.normal(0, 0.1, (4, 3)), tuple(r.normal(0, 1, 3)), tuple(r.normal(0, 1, 3))
+        if r.random() < 0.2:
+            offsets[r.integers(4), r.integers(3)], target = -0.0, (-0.0, target[1], np.nan)
+        position, velocity = np.full((4, 3), np.inf), np.full((4, 3), np.inf)
+        translated_targets_into(offsets, *target, *vel, position, velocity)
+        want = np.empty((4, 3))
+        want[:] = vel
+        assert position.tobytes() == np.add(offsets, target).tobytes() and velocity.tobytes() == want.tobytes()
 
 
 @pytest.fixture(scope="module")

@@ -70,6 +70,13 @@ class References:
     joint_torque: np.ndarray | None = None  # N m per actuated joint: eq. 12's tau_a from the scenario (None: zero)
 
 
+def frozen(a) -> np.ndarray:
+    """A read-only copy of ``a``: a tick's ``References`` may share it with the next ticks' (a write raises)."""
+    a = np.array(a, dtype=float)
+    a.flags.writeable = False
+    return a
+
+
 @dataclass
 class Command:
     """The controller's output and the quantities a trace records."""

@@ -1,6 +1,7 @@
 """Floating points: task-space PD forces for points not in contact (eqs. 14-15, Sec. III-D), and the swing-sole attitude.
 
-The kernels are ``floating_point_forces`` (eq. 14), ``compensate_gaf`` (eq. 15), and two departures:
+The kernels are ``floating_point_forces`` (eq. 14), ``translated_targets_into`` (its targets for points that move
+with one reference point), ``compensate_gaf`` (eq. 15), and two departures:
 ``moment_zmp_shift`` (eq. 15's force compensation extended to the floating forces' roll and pitch moment) and
 ``sole_attitude_torques``; ``floating_forces`` is eq. 14's array form.
 """
@@ -46,6 +47,20 @@ def floating_point_forces(r_F, v_F, r_des, v_des, k, kp, kd, f_F):
     for j in range(k):
         for a in range(3):
             f_F[j, a] = -kp[a] * (r_F[j, a] - r_des[j, a]) - kd[a] * (v_F[j, a] - v_des[j, a])
+
+
+@njit
+def translated_targets_into(offsets, x, y, z, vx, vy, vz, position, velocity):
+    """Eq. 14's targets of a body's points that move with one reference point: position (k x 3, m) = offsets (k x 3,
+    the points' offsets from the reference point) + (x, y, z), the reference point's target, and velocity (k x 3,
+    m/s) = (vx, vy, vz) at every point.
+
+    numpy's ``np.add(offsets, (x, y, z))`` and a row broadcast, element for element (one addition each: the same
+    bits); the walking references' swing sole (``repro.scenarios.walking``), 1 us a tick less than numpy's.
+    """
+    for j in range(offsets.shape[0]):
+        position[j, 0], position[j, 1], position[j, 2] = offsets[j, 0] + x, offsets[j, 1] + y, offsets[j, 2] + z
+        velocity[j, 0], velocity[j, 1], velocity[j, 2] = vx, vy, vz
 
 
 @njit

@@ -29,7 +29,7 @@ from typing import Literal
 
 import numpy as np
 
-from repro.control.controller import References
+from repro.control.controller import References, frozen
 from repro.control.rotations import body_point
 from repro.control.posture import posture_torques
 from repro.metrics import hopping_metrics
@@ -47,14 +47,7 @@ def hop_energy_target(mass: float, k: float, flight_time: float) -> float:
     return 0.5 * mass * (G * flight_time / 2) ** 2 + (mass * G) ** 2 / (2 * k)
 
 
-def _frozen(a) -> np.ndarray:
-    """A read-only copy of ``a``: a tick's ``References`` may share it with the next ticks' (a write raises)."""
-    a = np.array(a, dtype=float)
-    a.flags.writeable = False
-    return a
-
-
-_ZERO3, _NAN3 = _frozen(np.zeros(3)), _frozen(np.full(3, np.nan))
+_ZERO3, _NAN3 = frozen(np.zeros(3)), frozen(np.full(3, np.nan))
 
 
 # the soles in contact (refs.support's order) by whether the left and the right one touch (the loops' sensed bools)
@@ -64,7 +57,7 @@ _TOUCHING = {(left, right): tuple(side for side, on in zip(SIDES, (left, right))
 
 def _references(com, com_velocity, support=SIDES, torso_rpy=_ZERO3, joint_torque=None) -> References:
     """A hopping tick's ``References``: zero CoM acceleration, torso rate and yaw, no floating targets. The constant
-    vectors are shared and read-only (``_frozen``) instead of made anew by the dataclass's factories and the branches:
+    vectors are shared and read-only (``frozen``) instead of made anew by the dataclass's factories and the branches:
     0.4 us a tick instead of 0.7 (stance), 1.0 (before ``start_time``) and 1.5 us (flight)."""
     return References(com=com, com_velocity=com_velocity, com_acceleration=_ZERO3, torso_rpy=torso_rpy,
                       torso_rate=_ZERO3, support=support, floating=[], joint_torque=joint_torque)
@@ -106,7 +99,7 @@ class Hopping(Scenario):
         self.hold_kp, self.hold_kd = np.full(r.n_joints, p.flight_kp), np.full(r.n_joints, p.flight_kd)
         self.hold_kp[g["ankles"]], self.hold_kd[g["ankles"]] = p.flight_ankle_kp, p.flight_ankle_kd
         self.soles = [(r.feet[side].body, r.feet[side].centre_local) for side in SIDES]  # (body, centre) per sole
-        self.com_hold = _frozen(self.com0)  # the CoM reference before start_time
+        self.com_hold = frozen(self.com0)  # the CoM reference before start_time
         self.flight_rpy = _NAN3 if p.flight_torso == "joints" else _ZERO3  # NaN: eq. 24 off
 
     def references(self, t: float, sensed=None, last=None) -> References:

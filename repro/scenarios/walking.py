@@ -33,9 +33,9 @@ from typing import Literal
 import numpy as np
 
 from repro.control import swc
-from repro.control.controller import References
+from repro.control.controller import References, frozen
 from repro.control.stepping import Stepper
-from repro.control.swing import FloatingTarget
+from repro.control.swing import FloatingTarget, translated_targets_into
 from repro.model.robot import SIDES, cross3
 from repro.metrics import walking_metrics
 from repro.plots.walking import (figures_push_walking, figures_push_walking_printed, figures_push_walking_stepping,
@@ -71,6 +71,9 @@ class WalkingScenario(Section):
 
 
 NAN3 = (np.nan, np.nan, np.nan)  # no swing target
+# the constant references, shared by the ticks (``frozen``): zero (CoM acceleration, torso attitude and rate), and the
+# CoM velocity of eq. 23 on the height only
+ZERO3, HEIGHT_RATE = frozen(np.zeros(3)), frozen([np.nan, np.nan, 0.0])
 FOOT_BODIES = {"left": "left_foot", "right": "right_foot"}  # the swing sole's body, the floating target's
 
 
@@ -92,11 +95,15 @@ class Walking(Scenario):
         self.stepper = None if p.stepping is None else Stepper(p.stepping.for_speed(p.speed), p, self.cfg.sim.contact,
                                                                sw.kp, n_pts, sw.kd)
         self._v0 = float(self.cfg.initial.com_velocity[0])
-        # per side, fixed for the run: the swing sole's floating points (eq. 14) and their offsets from its centre
-        self._points = {}
+        # per side, fixed for the run: the swing sole's floating points (eq. 14), their offsets from its centre, and the
+        # FloatingTarget handed to the controller, whose targets each tick rewrites (``_swing_target``)
+        self._offsets, self._floating = {}, {}
         for side, foot in self.robot.feet.items():
             local = foot.corners_local if sw.points == "corners" else foot.centre_local[None]
-            self._points[side] = (local, local - foot.centre_local)
+            self._offsets[side] = local - foot.centre_local
+            self._floating[side] = FloatingTarget(FOOT_BODIES[side], local, np.zeros(local.shape),
+                                                  np.zeros(local.shape), flat=True)
+        self._com_ref = frozen([np.nan, np.nan, p.com_height])  # m, eq. 23's CoM reference: the height only
         # swc.swc_tick's fixed inputs and buffers: the soles (left, right) in their frames, the fields it reads,
         # the exchange's state, the hull's buffers, its outputs
         feet = [self.robot.feet[s] for s in SIDES]
@@ -112,6 +119,8 @@ class Walking(Scenario):
         nc = self._corners.shape[1]
         self._buffers = np.zeros((nc, 3)), np.zeros((nc, 2)), np.zeros((nc, 2)), np.zeros((2 * nc, 2))
         self._no_zmp, self._no_velocity = np.zeros(2), np.zeros(6)
+        self._pushes = [(q.start, q.start + q.duration, np.asarray(q.force, dtype=float)) for q in p.pushes]  # s, s, N
+        self._no_push = np.zeros(3)
 
     def _speed_reference(self, t: float) -> float:
         """m/s, eq. 23's forward velocity reference (NaN: f_xu = 0), ramped over speed_ramp s from the initial speed."""
@@ -132,10 +141,7 @@ class Walking(Scenario):
         floating = []
         st = self.stepper
         if swing is not None:
-            local, offsets = self._points[swing]
-            v_des = np.empty((len(local), 3))
-            v_des[:] = vel  # the target's velocity at every floating point
-            floating = [FloatingTarget(FOOT_BODIES[swing], local, np.add(offsets, target), v_des, flat=True)]
+            floating = [self._swing_target(swing, target, vel)]
             # the sole centres as one-point products (Robot.points_world's) on the transforms the layer read this tick
             self._sole_xyz = st.centres[swing]
             (cx, cy, _), (sx, sy, _) = self._sole_xyz.tolist(), st.centres[pl.stance].tolist()
@@ -143,8 +149,8 @@ class Walking(Scenario):
             self.d_xy = math.sqrt(dx * dx + dy * dy)  # np.linalg.norm of the 2-vector, the same bits
             self._target = target
         else:
-            self.d_xy, self._target = np.nan, np.full(3, np.nan)
-        com = np.array([np.nan, np.nan, p.com_height])
+            self.d_xy, self._target = np.nan, NAN3
+        com = self._com_ref
         if p.stepping.balance == "dcm":
             # departure: the horizontal GAF M omega^2 (r_C - ZMP) of the DCM law's ZMP (controller.com.feedforward
             # adds M r_C,des''; eq. 23 acts on the height only)
@@ -152,7 +158,7 @@ class Walking(Scenario):
             w2 = st.omega ** 2
             r_C = st.com.tolist()  # the CoM the layer read this tick
             acc = np.array([w2 * (r_C[0] - zmp[0]), w2 * (r_C[1] - zmp[1]), 0.0])
-            rpy = np.zeros(3)
+            rpy = ZERO3
             k = p.stepping.torso_counter
             if k and swing is not None and last is not None and len(last.f_F):
                 # departure: the HAT counter-rotates against the swing force's moment about the CoM (eq. 24's
@@ -165,10 +171,11 @@ class Walking(Scenario):
                 a0, a1, a2 = self._sole_xyz.tolist()
                 m = cross3((a0 - r_C[0], a1 - r_C[1], a2 - r_C[2]), (f0, f1, f2))
                 kp = self.cfg.controller.attitude.kp
-                rpy[0], rpy[1] = -k * m[0] / kp, -k * m[1] / kp
-            return References(com=com, com_velocity=np.array([np.nan, np.nan, 0.0]), com_acceleration=acc,
-                              torso_rpy=rpy, support=support, floating=floating)
-        return References(com=com, com_velocity=np.array([v_ref, np.nan, 0.0]), support=support, floating=floating)
+                rpy = np.array([-k * m[0] / kp, -k * m[1] / kp, 0.0])
+            return References(com=com, com_velocity=HEIGHT_RATE, com_acceleration=acc, torso_rpy=rpy, torso_rate=ZERO3,
+                              support=support, floating=floating)
+        return References(com=com, com_velocity=np.array([v_ref, np.nan, 0.0]), com_acceleration=ZERO3, torso_rpy=ZERO3,
+                          torso_rate=ZERO3, support=support, floating=floating)
 
     def references(self, t: float, sensed=None, last=None) -> References:
         """This tick's references: eq. 22's swing target, the exchange, eq. 23's speed (module docstring).
@@ -196,20 +203,32 @@ class Walking(Scenario):
             bool(sensed and sensed[swing]), t, self._par, self._state, *self._buffers)
         self.stance, swing = SIDES[stance], SIDES[1 - stance]
         self._target = target = (tx, ty, tz)
-        local, offsets = self._points[swing]
-        vel = np.empty((len(local), 3))
-        vel[:] = ux, uy, uz
-        ft = FloatingTarget(FOOT_BODIES[swing], local, np.add(offsets, target), vel, flat=True)
-        com = np.array([np.nan, np.nan, p.com_height])
+        ft = self._swing_target(swing, target, (ux, uy, uz))
         v_ref = self._speed_reference(t)  # ramps from the initial speed over speed_ramp s (0: a step, as printed)
         vdes = np.array([v_ref, np.nan, 0.0])
-        return References(com=com, com_velocity=vdes, support=(self.stance,), floating=[ft])
+        return References(com=self._com_ref, com_velocity=vdes, com_acceleration=ZERO3, torso_rpy=ZERO3,
+                          torso_rate=ZERO3, support=(self.stance,), floating=[ft])
+
+    def _swing_target(self, swing: str, target, vel) -> FloatingTarget:
+        """The swing sole's FloatingTarget (eq. 14, held flat) for its centre's target ``target`` (m) moving at ``vel``
+        (m/s): each floating point's target is the centre's plus the point's offset, at the centre's velocity
+        (``translated_targets_into``).
+
+        One per side, kept for the run: its arrays hold this tick's targets until the next tick rewrites them (both
+        loops pack the References into the controller's buffers within the tick).
+        """
+        ft = self._floating[swing]
+        (x, y, z), (vx, vy, vz) = target, vel
+        translated_targets_into(self._offsets[swing], x, y, z, vx, vy, vz, ft.position, ft.velocity)
+        return ft
 
     def push(self, t: float) -> np.ndarray:
-        f = np.zeros(3)
-        for push in self.params.pushes:
-            if push.start <= t < push.start + push.duration:
-                f += np.asarray(push.force)
+        """The pushes' force on the base link (N, world) at t, summed in their order; between pushes one zero vector
+        kept for the run (both loops only read it)."""
+        f = self._no_push
+        for start, end, force in self._pushes:
+            if start <= t < end:
+                f = f + force
         return f
 
     def swing_target(self) -> np.ndarray:
@@ -217,7 +236,8 @@ class Walking(Scenario):
 
     def extra_values(self) -> list[float]:
         last = getattr(self, "_last", None)
-        diag = [np.nan] * 6 if last is None else [*last.f_F.sum(axis=0), *last.zmp_balance, last.tau_z]
+        diag = ([np.nan] * 6 if last is None
+                else [*last.f_F.sum(axis=0).tolist(), *last.zmp_balance.tolist(), last.tau_z])
         return [0.0 if self.stance == "left" else 1.0, float(self.touchdowns), self.d_xy, *diag]
 
 
