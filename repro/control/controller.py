@@ -383,9 +383,18 @@ class Controller:
     def pack_floating(self, floating: list[FloatingTarget], fl: np.ndarray, flo: np.ndarray) -> list:
         """refs.floating into the tick's fl (FLOATING records) and flo; returns the floating bodies (DART body nodes), in order.
 
-        ValueError for more than MAX_FLOATING bodies or MAX_FLOATING_POINTS points on one, an unknown body,
-        or a flat body that is not a foot (the sole attitude acts through the ankle joints).
+        ``pack_layout`` then ``pack_targets``; ValueError for more than MAX_FLOATING bodies or MAX_FLOATING_POINTS
+        points on one, an unknown body, or a flat body that is not a foot (the sole attitude acts through the ankle
+        joints).
         """
+        bodies = self.pack_layout(floating, fl)
+        pack_targets(floating, flo)
+        return bodies
+
+    def pack_layout(self, floating: list[FloatingTarget], fl: np.ndarray) -> list:
+        """What ``floating_layout`` names into the tick's fl (FLOATING records): each body's point count, whether it is
+        held flat and its ankle joints; returns the floating bodies (DART body nodes), in order. The errors of
+        ``pack_floating``."""
         check_floating_count(floating)
         fl[:] = _NO_FLOATING[:len(fl)]  # one structured copy (zeroing and setting two fields: 1.9 us)
         bodies = []
@@ -395,7 +404,6 @@ class Controller:
             if k > MAX_FLOATING_POINTS:
                 raise ValueError(f"{k} floating points on {ft.body_name}: the controller takes at most "
                                  f"{MAX_FLOATING_POINTS} per body")
-            flo[b, 0, :k], flo[b, 1, :k], flo[b, 2, :k] = ft.points_local, ft.position, ft.velocity
             fl["k"][b], fl["flat"][b] = k, ft.flat
             if ft.flat:
                 if ft.body_name not in self.ankles:
@@ -470,6 +478,20 @@ class Controller:
         """The last tick as a ``Command`` (copies)."""
         return snapshot(self.tau, self.f_P, self.zmp_des, self.zmp_raw, self.f_S, self.points, self.f_F,
                         self.zmp_balance, self.alpha, self.tau_z, self.beta, self.qp)
+
+
+def floating_layout(floating) -> list:
+    """The (body name, point count, flat) of each of References.floating: what ``Controller.pack_layout`` packs, so
+    that a loop packs it again only when it changes (a walking gait's changes at its exchanges only)."""
+    return [(ft.body_name, len(ft.points_local), ft.flat) for ft in floating]
+
+
+def pack_targets(floating, flo: np.ndarray) -> None:
+    """Each floating body's points (body frame), their targets and target rates (References.floating) into the tick's
+    flo, after ``Controller.pack_layout`` (which checks the counts)."""
+    for b, ft in enumerate(floating):
+        k = len(ft.points_local)
+        flo[b, 0, :k], flo[b, 1, :k], flo[b, 2, :k] = ft.points_local, ft.position, ft.velocity
 
 
 def check_floating_count(floating) -> None:

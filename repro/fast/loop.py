@@ -34,7 +34,8 @@ from repro.interrupt import STOP
 from repro.loops import (FALL_BODIES, FALL_CLEARANCE, FALL_HEIGHT_RATIO, LoopResult, controller_failed, fall_reason, non_finite,
                          step_counts, stopped)
 from repro.control.controller import (FLOATING, MAX_FLOATING, MAX_FLOATING_POINTS, REFS, Controller, distribute_qp,
-                                      pack_joint_torque, pack_refs, snapshot, tick_forces, tick_torques)
+                                      floating_layout, pack_joint_torque, pack_refs, pack_targets, snapshot, tick_forces,
+                                      tick_torques)
 from repro.fast.kinematics import jacobian_bodies, kinematics, tree_from_skeleton
 from repro.model.robot import SIDES
 from repro.sim import contact as cs, energy
@@ -466,7 +467,7 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
     refs_flat, fl = bufs.refs.view(np.float64), bufs.fl  # pack_refs' view of the tick's REFS record
     flo, row, book, gen = fb.flo, fb.row, fb.book, fb.gen
     support = ()
-    packed_empty = False
+    layout = None  # the floating bodies that fl and fl_body hold (``floating_layout``)
     tau_a_zero = False  # fb.tau_a holds zeros (a tick without References.joint_torque): the next such tick leaves it
     mass, g = robot.mass, energy.G
     no_push = np.zeros(3)
@@ -508,12 +509,15 @@ def compiled_loop(cfg, robot, sim, scenario, progress=None, perturbation=None):
         if control:
             act = active.tolist()
             refs = scenario.references(t, {"left": any(act[:ncf]), "right": any(act[ncf:2 * ncf])}, last)
-            if refs.floating or not packed_empty:  # no floating targets again: fl and flo hold that already
+            floating = refs.floating
+            now = floating_layout(floating)
+            if now != layout:  # the same floating bodies again: fl and fl_body hold them already
                 try:
-                    ib.fl_body[:len(refs.floating)] = [b.getIndexInSkeleton() for b in ctrl.pack_floating(refs.floating, fl, flo)]
+                    ib.fl_body[:len(floating)] = [b.getIndexInSkeleton() for b in ctrl.pack_layout(floating, fl)]
                 except ValueError as exc:
                     raise ConfigError(f"{cfg.name}: sim.loop = compiled at t = {t:.3f} s: {exc}") from None
-                packed_empty = not refs.floating
+                layout = now
+            pack_targets(floating, flo)
             pack_refs(refs, refs_flat)
             if refs.joint_torque is not None or not tau_a_zero:  # 0.3 us less a tick without tau_a (zeroing it)
                 pack_joint_torque(refs, fb.tau_a)
