@@ -8,8 +8,9 @@ realises the forces is tests/test_terms.py's ``test_eq10_11_*`` and ``test_eq21_
 import numpy as np
 import pytest
 
-from repro.control.distribution import (centre_of_pressure, distribute_contact_forces, distribute_yaw_moment,
-                                        distribution_matrix, min_norm_right_inverse, moment_matrix)
+from repro.control.distribution import (centre_of_pressure, command_values, distribute_contact_forces,
+                                        distribute_yaw_moment, distribution_matrix, min_norm_right_inverse,
+                                        moment_matrix)
 
 rng = np.random.default_rng(7)
 FEET = np.array([[-0.05, 0.04, 0], [-0.05, 0.14, 0], [0.10, 0.14, 0], [0.10, 0.04, 0],
@@ -72,3 +73,28 @@ def test_yaw_forces_are_the_least_norm_ones_with_that_moment():
     row = np.column_stack([-FEET[:, 1], FEET[:, 0]]).reshape(1, -1)  # [f_x1, f_y1, ...] -> sum_j x_j f_yj - y_j f_xj
     f = np.linalg.lstsq(row, np.array([3.7]), rcond=None)[0].reshape(-1, 2)
     np.testing.assert_allclose(distribute_yaw_moment(3.7, FEET), f, atol=1e-12)
+
+
+def _command_values_numpy(f_S, points):
+    """``command_values``'s array form, as it was written before its kernel: numpy's sums and centre of pressure."""
+    f = np.asarray(f_S, dtype=float).reshape(-1, 3)
+    total = f.sum(axis=0)
+    zmp = centre_of_pressure(f, np.asarray(points)) if -total[2] > 1.0 else np.full(2, np.nan)
+    return [float(zmp[0]), float(zmp[1]), *(-total).tolist()]
+
+
+def test_command_values_are_numpys_bit_for_bit():
+    """``command_columns`` (compiled) gives the array form's bits: the sums in numpy's orders (in order from 0.0 over
+    the points per axis, the vertical force's pairwise below and above 8 and 128 points), signed zeros, NaN, and
+    the ZMP NaN at 1 N or less."""
+    r = np.random.default_rng(21)
+    for n in [1, 2, 3, 4, 7, 8, 9, 15, 16, 17, 24, 127, 128, 129, 300] * 40:
+        f = r.normal(size=(n, 3)) * 10.0 ** r.integers(-3, 4)
+        f[:, 2] -= r.uniform(0.0, 3.0) * n
+        if r.random() < 0.2:
+            f[r.integers(n), r.integers(3)] = -0.0
+        if r.random() < 0.05:
+            f[r.integers(n), r.integers(3)] = np.nan
+        p = r.normal(size=(n, 3))
+        assert np.array(command_values(f, p)).tobytes() == np.array(_command_values_numpy(f, p)).tobytes()
+    assert np.isnan(command_values(np.zeros((0, 3)), np.zeros((0, 3)))).all()

@@ -128,15 +128,61 @@ forces (after eqs. 15 and 21, and the QP when it runs), m, and the ground reacti
 ask for, -sum_j f_Sj (N, world frame); NaN for a controller that commands no contact force."""
 
 
+@njit
+def pairwise_sum(x, lo, n):
+    """x[lo] + ... + x[lo + n - 1] as numpy's ``sum`` of a vector adds them (its pairwise summation,
+    ``pairwise_sum_DOUBLE``): in order from 0.0 below 8 terms, up to 128 in eight running sums, beyond in halves."""
+    if n < 8:
+        s = 0.0
+        for i in range(lo, lo + n):
+            s += x[i]
+        return s
+    if n <= 128:
+        r0, r1, r2, r3 = x[lo], x[lo + 1], x[lo + 2], x[lo + 3]
+        r4, r5, r6, r7 = x[lo + 4], x[lo + 5], x[lo + 6], x[lo + 7]
+        i = 8
+        while i < n - n % 8:
+            j = lo + i
+            r0, r1, r2, r3 = r0 + x[j], r1 + x[j + 1], r2 + x[j + 2], r3 + x[j + 3]
+            r4, r5, r6, r7 = r4 + x[j + 4], r5 + x[j + 5], r6 + x[j + 6], r7 + x[j + 7]
+            i += 8
+        s = ((r0 + r1) + (r2 + r3)) + ((r4 + r5) + (r6 + r7))
+        for j in range(lo + i, lo + n):
+            s += x[j]
+        return s
+    half = n // 2
+    half -= half % 8
+    return pairwise_sum(x, lo, half) + pairwise_sum(x, lo + half, n - half)
+
+
+@njit
+def command_columns(f_S, points):
+    """``command_values`` of f_S and points (alpha x 3, alpha > 0), compiled: (ZMP x, y, reaction x, y, z).
+
+    numpy's operations of the array form in the same order, the same bits (tests/test_distribution.py): the
+    reaction's sum over the points per axis in order from 0.0 (``f.sum(axis=0)``), the ZMP's moments
+    likewise and its vertical force by numpy's pairwise summation (``centre_of_pressure``).
+    """
+    n = f_S.shape[0]
+    t0, t1, t2, m0, m1 = 0.0, 0.0, 0.0, 0.0, 0.0
+    fz = np.empty(n)
+    for j in range(n):
+        t0, t1, t2 = t0 + f_S[j, 0], t1 + f_S[j, 1], t2 + f_S[j, 2]
+        m0, m1 = m0 + points[j, 0] * f_S[j, 2], m1 + points[j, 1] * f_S[j, 2]
+        fz[j] = f_S[j, 2]
+    if not -t2 > 1.0:
+        return np.nan, np.nan, -t0, -t1, -t2
+    w = 0.0 + pairwise_sum(fz, 0, n)
+    return m0 / w, m1 / w, -t0, -t1, -t2
+
+
 def command_values(f_S: np.ndarray, points: np.ndarray) -> list[float]:
     """The COMMAND_COLUMNS of a tick's commanded forces on the ground ``f_S`` (alpha x 3, N) at ``points`` (m).
 
     The ZMP is their centre of pressure (eq. 8), NaN when they press the ground with 1 N or less;
-    the reaction is -sum f_S. Empty ``f_S``: all NaN.
+    the reaction is -sum f_S. Empty ``f_S``: all NaN. ``command_columns``, a sixth of numpy's time (a log tick's).
     """
-    f = np.asarray(f_S, dtype=float).reshape(-1, 3)
+    f = np.ascontiguousarray(f_S, dtype=float).reshape(-1, 3)
     if not len(f):
         return [np.nan] * len(COMMAND_COLUMNS)
-    total = f.sum(axis=0)
-    zmp = centre_of_pressure(f, np.asarray(points)) if -total[2] > 1.0 else np.full(2, np.nan)
-    return [float(zmp[0]), float(zmp[1]), *(-total).tolist()]
+    return list(command_columns(f, np.ascontiguousarray(points, dtype=float)))
