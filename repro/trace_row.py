@@ -137,7 +137,7 @@ def assemble(t: float, kinematic, refs, swing_target, qp_values, command_values,
     ``command_values`` (``repro.control.distribution.command_values``); ``energy_values``
     (``repro.sim.energy.COLUMNS``); ``extra_values`` the scenario's own columns.
     """
-    r = kinematic.tolist()
-    return np.array([t, *r[RW_COM:RW_GRF], *refs.com, refs.com_velocity[0], *r[RW_GRF:RW_BASE], *refs.torso_rpy,
-                     *r[RW_BASE:RW_PUSH], *swing_target, *r[RW_PUSH:], *qp_values, *command_values,
-                     *energy_values, *extra_values], dtype=float)
+    k = kinematic
+    return np.concatenate(((t,), k[RW_COM:RW_GRF], refs.com, refs.com_velocity[:1], k[RW_GRF:RW_BASE], refs.torso_rpy,
+                           k[RW_BASE:RW_PUSH], swing_target, k[RW_PUSH:],
+                           [*qp_values, *command_values, *energy_values, *extra_values]), dtype=float)
