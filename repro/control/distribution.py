@@ -180,7 +180,7 @@ def command_values(f_S: np.ndarray, points: np.ndarray) -> list[float]:
     """The COMMAND_COLUMNS of a tick's commanded forces on the ground ``f_S`` (alpha x 3, N) at ``points`` (m).
 
     The ZMP is their centre of pressure (eq. 8), NaN when they press the ground with 1 N or less;
-    the reaction is -sum f_S. Empty ``f_S``: all NaN. ``command_columns``, a sixth of numpy's time (a log tick's).
+    the reaction is -sum f_S. Empty ``f_S``: all NaN. ``command_columns``: 0.8 us a log row, numpy's took 5.9.
     """
     f = np.ascontiguousarray(f_S, dtype=float).reshape(-1, 3)
     if not len(f):

@@ -119,7 +119,8 @@ class Walking(Scenario):
         nc = self._corners.shape[1]
         self._buffers = np.zeros((nc, 3)), np.zeros((nc, 2)), np.zeros((nc, 2)), np.zeros((2 * nc, 2))
         self._no_zmp, self._no_velocity = np.zeros(2), np.zeros(6)
-        self._pushes = [(q.start, q.start + q.duration, np.asarray(q.force, dtype=float)) for q in p.pushes]  # s, s, N
+        # per push its start and end (s) and force (N), and the force between pushes (``push``)
+        self._pushes = [(q.start, q.start + q.duration, np.asarray(q.force, dtype=float)) for q in p.pushes]
         self._no_push = np.zeros(3)
 
     def _speed_reference(self, t: float) -> float:
