@@ -318,6 +318,12 @@ def tick(r_C, v_C, Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, T_
     return alpha, tau_z, beta
 
 
+def ankle_joints(robot: Robot, side: str) -> list[int]:
+    """The indices of one leg's ankle joints (yaw, pitch, roll) among the actuated joints: the joints of its sole's
+    attitude (FLOATING.joints) and of the ankle damper's feed-forward (PAR.ankles)."""
+    return [robot.joint_index(f"{side}_ankle_{a}") for a in ("yaw", "pitch", "roll")]
+
+
 def parameters(robot: Robot, cfg: ControllerCfg) -> np.ndarray:
     """The tick's ``par`` (a one-element PAR array) of a controller config for a robot of ``robot.mass`` kg."""
     c, s = cfg.com, cfg.swing
@@ -335,7 +341,7 @@ def parameters(robot: Robot, cfg: ControllerCfg) -> np.ndarray:
     p["sw_att_kp"], p["sw_att_kd"], p["compensate"] = s.attitude_kp, s.attitude_kd, s.compensate
     p["compensate_moment"], p["moment_fit"] = s.compensate_moment, s.moment_priority == "balance"
     p["ank_b"], p["ank_all"] = cfg.damping.ankle_model, cfg.damping.ankle_feedforward == "all"
-    p["ankles"] = [[robot.joint_index(f"{side}_ankle_{a}") for a in ("yaw", "pitch", "roll")] for side in SIDES]
+    p["ankles"] = [ankle_joints(robot, side) for side in SIDES]
     return par
 
 
@@ -355,8 +361,7 @@ class Controller:
         corners = np.ascontiguousarray([robot.feet[s].corners_local for s in SIDES], dtype=float)
         self.fixed = (corners, parameters(robot, cfg), joint_damping(robot, cfg.damping),
                       np.ascontiguousarray(robot.groups["torso"], dtype=np.int64))
-        self.ankles = {robot.feet[s].body.getName(): [robot.joint_index(f"{s}_ankle_{a}") for a in ("yaw", "pitch", "roll")]
-                       for s in SIDES}
+        self.ankles = {robot.feet[s].body.getName(): ankle_joints(robot, s) for s in SIDES}
         self._support = {s: np.array([SIDES.index(x) for x in s], dtype=np.int64)
                          for s in (("left", "right"), ("right", "left"), ("left",), ("right",), ())}
         nc = corners.shape[1]
