@@ -270,6 +270,38 @@ def test_stepping_speed_rate_bounds_the_re_acceleration_after_a_push():
     assert abs(end_on - end_off) < 0.02 and abs(end_on - 1.0) < 0.1  # m/s; measured 1.064 both
 
 
+def test_stepping_speed_loop_walks_the_reference_against_an_unknown_drag():
+    """speed_integral (the speed loop): with a 60 N drag the layer does not know, forwards and backwards, the gait asked
+    for 1 m/s keeps the touchdown speed the undragged gait has (1.064 m/s, the steady LIPM orbit's, whose mean is the
+    reference); the loop off, the drag costs 0.2 m/s."""
+    for ref in (1.0, -1.0):
+        def run(k, drag):
+            v, _, _ = walk_dcm(dcm_stepper(speed_gain=1.0, speed_integral=k, max_step=0.6), 40, v0=(0.5 * ref, 0.0),
+                               speed_ref=ref, drag=drag * ref)
+            return float(np.mean(v[-6:, 0]))  # m/s, touchdown speed over the last 6 steps
+        free = run(0.0, 0.0)
+        assert abs(run(0.2, 60.0) - free) < 0.01  # m/s; measured 1.068 against 1.064 (and -1.068, -1.064)
+        assert abs(run(0.0, 60.0) - free) > 0.15  # m/s; measured 0.867 (and -0.867)
+
+
+def test_stepping_speed_loop_on_the_robot_walks_backwards_at_the_reference():
+    """speed_integral 0.2 on the robot (speed_walking_stepping unpushed, asked for -1 m/s, 8 s): the gait walks the last
+    2 s at the reference; without the loop the speed rate bound and the gait's shortfall from the LIPM's speed (it walks
+    0.56-0.83 of what its placement aims at) settle it at a third of it."""
+    from term_runs import simulate
+
+    def speed(*extra):
+        r = simulate("speed_walking_stepping", "compiled", "scenario.pushes=[]", "scenario.speed=-1.0", *extra,
+                     duration=8.0)
+        w = r.trace[r.trace.t >= 6.0]
+        return r.status, float((w.com_x.iloc[-1] - w.com_x.iloc[0]) / (w.t.iloc[-1] - w.t.iloc[0]))
+
+    status, v_on = speed("scenario.stepping.speed_integral=0.2")
+    assert status == "ok" and abs(v_on + 1.0) < 0.1  # m/s; measured -0.992 m/s
+    status, v_off = speed()
+    assert status == "ok" and v_off > -0.6  # m/s; measured -0.364 m/s
+
+
 def test_stepping_dcm_bias_learns_a_late_touchdown():
     """Each step lasting 30 ms longer than planned (an error the plan does not know): with bias_gain 0.3 the DCM offset
     from the new sole stays within 2 cm of the planned one; without, the gait runs away."""

@@ -325,6 +325,8 @@ class StepPlan:
         self.want_next = np.full(2, np.nan)  # m, the DCM offset the planned step is to end with, latched at touchdown
         self.td_state = None  # (t, CoM x) at the last touchdown
         self.v_step = math.nan  # m/s, the last step's mean forward speed (``Stepper.note_step``)
+        self.v_target = math.nan  # m/s, the speed the placement aims at, before the speed loop's correction (``kept_speed``)
+        self.v_corr = 0.0  # m/s, the speed loop's correction (``speed_integral``)
 
     @property
     def landing(self) -> tuple:
@@ -911,6 +913,9 @@ class Stepper:
         if v is not None and cfg.speed_rate is not None and math.isfinite(pl.v_step):
             dv = cfg.speed_rate * cfg.step_time
             v = min(max(v, pl.v_step - dv), pl.v_step + dv)
+        pl.v_target = math.nan if v is None else v
+        if v is not None and cfg.speed_integral > 0:
+            v = v + pl.v_corr
         return v
 
     def note_step(self, t: float, com_x: float) -> None:
@@ -919,6 +924,11 @@ class Stepper:
         pl = self.plan
         if pl.td_state is not None and t > pl.td_state[0]:
             pl.v_step = (com_x - pl.td_state[1]) / (t - pl.td_state[0])
+            cfg = self.cfg
+            if cfg.speed_integral > 0 and math.isfinite(pl.v_target):
+                e = min(max(pl.v_target - pl.v_step, -cfg.max_speed_error), cfg.max_speed_error)
+                u = pl.v_corr + cfg.speed_integral * e
+                pl.v_corr = min(max(u, -cfg.max_speed_correction), cfg.max_speed_correction)
             if self.cfg.speed_memory > 0:
                 pl.v_given += self.cfg.speed_memory * (pl.v_step - pl.v_given)
         pl.td_state = (t, com_x)
