@@ -15,7 +15,8 @@ and the paper's figures. None of them is a threshold chosen after seeing the res
 - ``push_map_walking``: one 0.1 s push, 8 directions x 6 impulses (25-150 N s) x 8 phases of the stride; a cell
   survives when its run walks to the end. The 50 %-survival impulse of a direction (``half_survival_impulse``)
   comes from the survival rate over the 8 phases at each impulse. Beside it: the standing joint-PD baseline
-  (``jointpd_push``, one phase, 5-60 N s) and the printed SWC, which falls at 1.3 s, before any push of the map.
+  (``jointpd_push``, one phase, 5-60 N s), the printed SWC, which falls at 1.3 s, before any push of the map, and the
+  stepping layer's map on the same grid (``push_map_walking_stepping``).
 """
 from __future__ import annotations
 
@@ -244,6 +245,10 @@ def evaluation_section(report_dir: Path, data_dir: Path | None = None, figures_d
     if mp is not None:
         walk = thresholds(push_map_table(mp))
         curves = {"SWC with the shipped departures (push_walking)": walk}
+        ms = _read("push_map_walking_stepping", data_dir)
+        stepping = thresholds(push_map_table(ms)) if ms is not None else None
+        if stepping is not None:
+            curves["stepping layer (push_walking_stepping)"] = stepping
         pd_df = _read("jointpd_push", data_dir)
         base = thresholds(jointpd_table(pd_df)) if pd_df is not None else None
         if base is not None:
@@ -257,12 +262,18 @@ def evaluation_section(report_dir: Path, data_dir: Path | None = None, figures_d
                   "straddle 50 %. The standing joint-PD baseline comes from `jointpd_push` (one phase, 5-60 N s, unlimited "
                   "torques). "
                   + (f"The printed SWC (`push_walking_printed`) falls at {printed:g} s unpushed, before any push of the map "
-                     "(the earliest is at 2.0 s), so its J_50 is 0 in every direction." if printed is not None else ""), "",
-                  "| direction [deg] | J_50 walking [N s] | J_50 joint PD, standing [N s] |", "|---|---|---|"]
+                     "(the earliest is at 2.0 s), so its J_50 is 0 in every direction." if printed is not None else "")
+                  + (f" The stepping layer's map (`push_map_walking_stepping`, push_walking_stepping on the same grid and "
+                     f"rule): {len(ms)} runs, {int(ms.survived.sum())} survived." if stepping is not None else ""), "",
+                  "| direction [deg] | J_50 walking, SWC [N s] | J_50 walking, stepping layer [N s] | J_50 joint PD, standing [N s] |",
+                  "|---|---|---|---|"]
+
+        def at(table, d) -> str:
+            row = table[table.direction == d] if table is not None else None
+            return _j50_text(row.J50.iloc[0], row.how.iloc[0]) if row is not None and len(row) else ""
         for _, r in walk.iterrows():
-            b = base[base.direction == r.direction] if base is not None else None
-            bt = _j50_text(b.J50.iloc[0], b.how.iloc[0]) if b is not None and len(b) else ""
-            lines.append(f"| {r.direction:g} | {_j50_text(r.J50, r.how)} | {bt} |")
+            lines.append(f"| {r.direction:g} | {_j50_text(r.J50, r.how)} | {at(stepping, r.direction)} | "
+                         f"{at(base, r.direction)} |")
         path = _figure_map(curves, figures_dir / "push_map_walking.png")
         lines += ["", f"![push_map_walking]({_link(path, report_dir)})", ""]
     lines += feasibility_lines(data_dir, report_dir, figures_dir)

@@ -53,6 +53,7 @@ def test_a_bad_shift_key_is_a_config_error(key, value, match):
 
 
 @pytest.mark.parametrize("name,cells", [("push_offsets", 16), ("speed_reference", 24), ("push_map_walking", 384),
+                                        ("push_map_walking_stepping", 384),
                                         ("push_phase_speed_walking", 8)])
 def test_the_evaluation_studies_have_their_grids(name, cells):
     assert len(study_cells(load_study(REPO_ROOT / "configs" / "studies" / f"{name}.yaml"))) == cells

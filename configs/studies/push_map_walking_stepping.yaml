@@ -70,4 +70,4 @@ x: scenario.pushes.0.start
 labels:
   scenario.pushes.0.start: "push start [s]"
   survived: "survived (1) or fell (0)"
-figure: figures/studies/push_map_walking_stepping.png
+figure: figures/studies/push_map_walking.png  # the map of both walking controllers and the baseline (repro.evaluation)
