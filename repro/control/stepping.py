@@ -906,7 +906,8 @@ class Stepper:
 
         With ``speed_rate`` (departure) it is held within speed_rate x step_time of the last step's mean forward speed
         (``note_step``), so that after a push the placement asks the gait to re-accelerate at most that fast instead of
-        reaching the reference's steady offset in one step.
+        reaching the reference's steady offset in one step. With ``speed_integral`` (departure) the speed loop's
+        correction (``note_step``) is added to that target (``plan.v_target``).
         """
         pl, cfg = self.plan, self.cfg
         v = speed_ref if speed_ref is not None else (pl.v_given if cfg.speed_memory > 0 else None)
@@ -920,7 +921,9 @@ class Stepper:
 
     def note_step(self, t: float, com_x: float) -> None:
         """At a touchdown (t s, CoM x m): the step's mean forward speed ``v_step`` (m/s, the CoM's advance since the last
-        touchdown over its time), the speed memory's update towards it, and this touchdown's state."""
+        touchdown over its time), the speed loop's correction (``v_corr`` += speed_integral x (v_target - v_step), the
+        error bounded by max_speed_error, the correction by max_speed_correction), the speed memory's update towards
+        it, and this touchdown's state."""
         pl = self.plan
         if pl.td_state is not None and t > pl.td_state[0]:
             pl.v_step = (com_x - pl.td_state[1]) / (t - pl.td_state[0])
@@ -929,8 +932,8 @@ class Stepper:
                 e = min(max(pl.v_target - pl.v_step, -cfg.max_speed_error), cfg.max_speed_error)
                 u = pl.v_corr + cfg.speed_integral * e
                 pl.v_corr = min(max(u, -cfg.max_speed_correction), cfg.max_speed_correction)
-            if self.cfg.speed_memory > 0:
-                pl.v_given += self.cfg.speed_memory * (pl.v_step - pl.v_given)
+            if cfg.speed_memory > 0:
+                pl.v_given += cfg.speed_memory * (pl.v_step - pl.v_given)
         pl.td_state = (t, com_x)
 
     def learn_start(self, b_td) -> None:
