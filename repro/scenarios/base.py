@@ -50,8 +50,9 @@ class Scenario:
         """External force on the base link (world frame, N) at time t."""
         return np.zeros(3)
 
-    def swing_target(self) -> np.ndarray:
-        """Current swing-foot target (world, m), NaN when there is none."""
+    def swing_target(self):
+        """Current swing-foot target (world, m; three floats, an array or a tuple, as ``trace_row.assemble`` takes
+        either), NaN when there is none."""
         return np.full(3, np.nan)
 
     def extra_values(self) -> list[float]:
