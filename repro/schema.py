@@ -197,6 +197,8 @@ class SteppingCfg(Section):
     torso_counter: float = F(0.0, "1, with balance: dcm, eq. 24's torso moment gains -this x the swing force's moment about the CoM, (r_F - r_C) x f_F of the last tick, through its reference: the HAT counter-rotates (departure; 0: off)", ge=0, le=2)
     dcm_gain: float = F(4.0, "1/s, with balance: dcm, decay rate k of the DCM error: ZMP = sole centre + (1 + k / omega) (xi - xi_ref)", ge=0, le=50)
     zmp_inset: float = F(0.02, "m, with balance: dcm, the desired ZMP is kept this far inside the stance sole's edges", ge=0, le=0.05)
+    com_estimate: Literal["com", "trunk"] = F("com", "the CoM state the layer's DCM law and placement read: the CoM, or trunk (departure): the CoM of the bodies outside the legs plus its low-passed offset from the CoM, so that the legs' motion within a step is left out")
+    trunk_offset_time: float = F(0.5, "s, with com_estimate: trunk, time constant of the low-pass on the CoM's offset from the trunk's CoM (position and velocity)", gt=0, le=10)
     fast_above: float | None = F(None, "m/s, when scenario.speed exceeds this the layer steps with fast_step_time and fast_max_swing_force instead (departure, after footnote 5's stride that may vary with the walking speed; null: off)", gt=0)
     fast_step_time: float = F(0.25, "s, step_time above fast_above", gt=0.05, le=1.0)
     fast_max_swing_force: float = F(350.0, "N, max_swing_force above fast_above", gt=0)

@@ -664,6 +664,54 @@ def stepping_tick(plan, par, t, com, com_vel, T_left, T_right, local, world, cen
     return 1
 
 
+class TrunkCom:
+    """``com_estimate: trunk`` (a departure): the CoM state the layer reads, with the legs' motion within a step left out.
+
+    The trunk is every body outside the legs (a leg: a sole's body and its ancestors below the root; on model I the
+    pelvis, the torso links and the HAT, 46.6 of 75 kg). The estimate is the trunk's CoM plus the CoM's offset from it
+    (position and velocity, horizontal) low-passed with time constant ``tau``: the offset's mean stays, its
+    step-frequency part (the swing leg running ahead of the body at up to 2-8 m/s while the stance leg lags) goes. Why:
+    the DCM law and the placement treat the CoM as the LIPM's point mass, so the CoM's surge while the swing leg
+    accelerates reads as a DCM error, which the law answers by moving the ZMP forward (toward the toe) and back, while
+    eq. 15 has the ground supply the swing's force anyway. The height and its rate stay the CoM's."""
+
+    def __init__(self, robot, tau: float):
+        leg = set()
+        for foot in robot.feet.values():
+            b = foot.body
+            while b.getParentBodyNode() is not None:
+                leg.add(b.getName())
+                b = b.getParentBodyNode()
+        self.bodies = [b for b in robot.skel.getBodyNodes() if b.getName() not in leg]
+        self.masses = [float(b.getMass()) for b in self.bodies]
+        self.mass = sum(self.masses)
+        self.tau = float(tau)
+        self.offset = None  # m, m/s: the low-passed (x, y, x', y') of the CoM less the trunk's CoM
+        self.t = None
+
+    def trunk(self) -> tuple[np.ndarray, np.ndarray]:
+        """The trunk's CoM and its velocity (3 each, world; m, m/s)."""
+        c, v = np.zeros(3), np.zeros(3)
+        for m, b in zip(self.masses, self.bodies):
+            c += m * np.asarray(b.getCOM())
+            v += m * np.asarray(b.getCOMLinearVelocity())
+        return c / self.mass, v / self.mass
+
+    def update(self, t: float, com, com_vel) -> tuple[np.ndarray, np.ndarray]:
+        """The estimate at t (s) from this tick's CoM and its velocity: (position, velocity), 3 each."""
+        ct, vt = self.trunk()
+        o = np.array([com[0] - ct[0], com[1] - ct[1], com_vel[0] - vt[0], com_vel[1] - vt[1]])
+        if self.offset is None:
+            self.offset = o
+        else:
+            self.offset += (o - self.offset) * min(1.0, (t - self.t) / self.tau)
+        self.t = t
+        c, v = np.array(com, dtype=float), np.array(com_vel, dtype=float)
+        c[:2] = ct[:2] + self.offset[:2]
+        v[:2] = vt[:2] + self.offset[2:]
+        return c, v
+
+
 def other(side: str) -> str:
     return "right" if side == "left" else "left"
 
@@ -708,6 +756,7 @@ class Stepper:
         self._out = np.zeros(6)  # the compiled tick's swing target and its velocity
         self._zmp_view = self.plan.record["zmp_ref"][0]  # the plan's desired ZMP (a view)
         self._buffers: dict = {}  # dcm_zmp_kernel's, per corner count
+        self.trunk = None  # com_estimate: trunk, the estimate (``TrunkCom``, made on the first tick)
 
     # --- measurements -------------------------------------------------------------------------------
     def _stack_points(self, feet) -> None:
@@ -998,6 +1047,10 @@ class Stepper:
         cfg, pl = self.cfg, self.plan
         self.com = robot.com()
         com_vel = robot.com_velocity()
+        if cfg.com_estimate == "trunk":  # departure: the legs' motion within a step left out (``TrunkCom``)
+            if self.trunk is None:
+                self.trunk = TrunkCom(robot, cfg.trunk_offset_time)
+            self.com, com_vel = self.trunk.update(t, self.com, com_vel)
         swing = other(pl.stance)
         feet = robot.feet
         if self._local is None:
