@@ -7,6 +7,8 @@ push gives kept, the lateral drift removed, a model error learnt. Each term off 
 negated, ``repro.mutations``) leaves the quantity clearly worse. The bounds are the values
 measured on the correct program with the margins stated beside them.
 """
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -16,6 +18,7 @@ from repro.control.stepping import Stepper, lift_height, predict, quintic, quint
 
 HALF = np.array([0.075, 0.05])  # m, half the sole (model I: 0.15 m x 0.10 m)
 MASS = 75.0  # kg, model I
+CONFIGS = Path(__file__).resolve().parent.parent / "configs"
 
 
 def stepper(**kw) -> Stepper:
@@ -402,6 +405,57 @@ def test_stepping_torso_counter_keeps_the_swing_reaction_off_the_stance_sole():
     (status, on), (_, off) = slope(), slope("scenario.stepping.torso_counter=0")
     assert status == "ok"  # the counter-rotation the other way round falls at 1.27 s
     assert abs(on) < 0.5 * abs(off)  # m/N; measured -0.07 against 0.51 mm/N
+
+
+def test_trunk_com_leaves_the_legs_motion_out():
+    """com_estimate: trunk (``TrunkCom``): on model I standing still the estimate is the CoM; a leg swung (its hip and
+    knee moved and turning, the trunk at rest) moves and speeds the CoM, while the estimate moves by only the low-pass's
+    share dt / tau of it. The legs' bodies are those below the pelvis."""
+    from repro.config import load_config
+    from repro.control.stepping import TrunkCom
+    from repro.model.pose import stand
+    from repro.model.robot import N_BASE, load_robot
+
+    cfg = load_config(CONFIGS / "speed_walking_stepping.yaml")
+    robot = load_robot(cfg.model)
+    stand(robot, cfg.initial.knee, feet_y=cfg.initial.feet_y, feet_x=tuple(cfg.initial.feet_x))
+    est = TrunkCom(robot, 0.5)
+    assert sorted(b.getName() for b in est.bodies) == ["hat", "pelvis", "torso_roll_link", "torso_yaw_link"]
+    assert abs(est.mass - 46.6) < 1e-9  # kg, of model I's 75
+    c0, v0 = robot.com().copy(), robot.com_velocity().copy()
+    c, v = est.update(0.0, c0, v0)
+    assert np.array_equal(c, c0) and np.array_equal(v, v0)  # the offset starts at the CoM's
+
+    skel = robot.skel
+    hip, knee = (N_BASE + robot.joint_index(j) for j in ("left_hip_pitch", "left_knee_pitch"))
+    skel.setPosition(hip, skel.getPosition(hip) - 0.8)  # rad: the left leg swung forward
+    skel.setPosition(knee, skel.getPosition(knee) + 0.3)
+    skel.setVelocity(hip, -6.0)  # rad/s, still swinging
+    c1, v1 = robot.com().copy(), robot.com_velocity().copy()
+    moved, speed = np.hypot(*(c1 - c0)[:2]), np.hypot(*v1[:2])
+    assert moved > 0.02 and speed > 0.1  # m, m/s: the CoM moves with the leg (measured 0.030 m, 0.175 m/s)
+    dt = 0.001
+    c, v = est.update(dt, c1, v1)
+    assert np.hypot(*(c - c0)[:2]) < 2 * dt / 0.5 * moved  # the estimate moves by dt / tau of it
+    assert np.hypot(*v[:2]) < 2 * dt / 0.5 * speed
+    assert c[2] == c1[2] and v[2] == v1[2]  # the height and its rate stay the CoM's
+
+
+def test_stepping_trunk_com_keeps_the_stance_soles_flatter():
+    """com_estimate: trunk on the robot (speed_walking_stepping unpushed at 0.85 m/s, 4 s): the DCM law no longer answers
+    the swing leg's surge by moving the ZMP toward the toe and back, and the stance soles lie flat (tilt < 0.1 rad) for
+    more of their contact time than with the CoM."""
+    from repro.metrics import flat_sole_share
+    from term_runs import simulate
+
+    def flat(est):
+        r = simulate("speed_walking_stepping", "compiled", "scenario.pushes=[]", "scenario.speed=0.85",
+                     f"scenario.stepping.com_estimate={est}", duration=4.0)
+        return r.status, flat_sole_share(r.trace)[0]
+
+    (status, on), (status_off, off) = flat("trunk"), flat("com")
+    assert status == "ok" and status_off == "ok"
+    assert on > off + 3.5  # %; measured 94.5 against 87.6
 
 
 def test_dcm_balance_without_feedforward_is_refused_naming_the_file_and_field():

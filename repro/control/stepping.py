@@ -706,9 +706,10 @@ class TrunkCom:
         else:
             self.offset += (o - self.offset) * min(1.0, (t - self.t) / self.tau)
         self.t = t
+        # the legs' part of the CoM's motion within the step, the CoM less the trunk's CoM and the low-passed offset
+        legs = o - self.offset
         c, v = np.array(com, dtype=float), np.array(com_vel, dtype=float)
-        c[:2] = ct[:2] + self.offset[:2]
-        v[:2] = vt[:2] + self.offset[2:]
+        c[:2], v[:2] = c[:2] - legs[:2], v[:2] - legs[2:]
         return c, v
 
 
