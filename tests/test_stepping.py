@@ -409,8 +409,8 @@ def test_stepping_torso_counter_keeps_the_swing_reaction_off_the_stance_sole():
 
 def test_trunk_com_leaves_the_legs_motion_out():
     """com_estimate: trunk (``TrunkCom``): on model I standing still the estimate is the CoM; a leg swung (its hip and
-    knee moved and turning, the trunk at rest) moves and speeds the CoM, while the estimate moves by only the low-pass's
-    share dt / tau of it. The legs' bodies are those below the pelvis."""
+    knee moved, its hip still turning, the trunk at rest) moves and speeds the CoM, while the estimate moves by only the
+    low-pass's share dt / tau of it. The legs' bodies are those below the pelvis."""
     from repro.config import load_config
     from repro.control.stepping import TrunkCom
     from repro.model.pose import stand
