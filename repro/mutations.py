@@ -91,6 +91,9 @@ MUTANTS: list[Mutant] = [
     _kernel("eq. 24 (torso attitude)", "eq24", "attitude.py", "tau[t] += J_hat[0, t] * M[0]", "tau[t] -= J_hat[0, t] * M[0]"),
     _kernel("pelvis hold (departure)", "pelvis", "attitude.py", "tau[i] = tau[i] - w * (J[0, i] * M[0]",
             "tau[i] = tau[i] + w * (J[0, i] * M[0]"),
+    Mutant("pelvis hold within the sole's room (departure)", "both", "repro/control/attitude.py",
+           "dx, dy = -M1 / load, M0 / load", "dx, dy = M1 / load, -M0 / load", "pelvis_hold_within_the_sole",
+           "tests/test_attitude.py"),
     # the stepping layer (issue 20, a departure) serves both loops (its single-support tick compiled, the rest in Python)
     _stepping("stepping: lateral DCM deviation kept (departure)", "stepping_lateral", "+ (1 - cfg.lateral_gain) * dev",
               "- (1 - cfg.lateral_gain) * dev"),

@@ -103,6 +103,7 @@ class PelvisCfg(Section):
     kp: float = F(1000.0, "N m/rad", ge=0)
     kd: float = F(100.0, "N m s/rad", ge=0)
     axes: list[float] = F([1.0, 1.0, 0.0], "weights of world roll, pitch, yaw", min_length=3, max_length=3)
+    sole_bound: bool = F(False, "each supporting sole takes at most the roll/pitch moment its centre of pressure holds (departure)")
 
 
 class QpCfg(Section):

@@ -7,6 +7,8 @@ columns of an angular Jacobian. The kernels are ``attitude_moment``, ``torso_att
 """
 from __future__ import annotations
 
+import numpy as np
+
 from repro.control.rotations import rotation_vector_error, rpy_matrix
 from repro.jit import njit
 
@@ -48,7 +50,42 @@ def foot_load(f_S, nc, f):
 
 
 @njit
-def pelvis_attitude_torques(tau, J_feet, support, f_S, nc, M):
+def sole_room(f_S, points, T, nc, f, load, M0, M1):
+    """s in [0, 1] (1): the largest share of the roll and pitch moment (M0, M1) (N m, world) that the f-th supporting
+    foot (rows nc f .. nc f + nc of f_S and ``points``, its sole's transform T) can take from the pelvis hold with the
+    centre of pressure that moment asks still on its sole.
+
+    A moment M applied to the pelvis through a leg whose foot stands still is taken by the ground under that foot:
+    its normal force F_z = ``load`` (N) moves from the centre of pressure c of the foot's distributed forces f_S by
+    d = (-M_y, M_x) / F_z (the ground's moment about the ankle, d x F_z e_z, equals M). Past the sole's edge the ground
+    cannot supply it and the sole tips about that edge. s is the largest fraction of d that keeps c + s d within the
+    sole's corners (the box of their coordinates in the sole's frame); 0 when the foot carries no load or c is off its
+    sole already.
+    """
+    if load <= 0.0:
+        return 0.0
+    cx = cy = cz = 0.0
+    for j in range(nc * f, nc * f + nc):
+        w = -f_S[j, 2]
+        cx, cy, cz = cx + w * points[j, 0], cy + w * points[j, 1], cz + w * points[j, 2]
+    cx, cy, cz = cx / load - T[0, 3], cy / load - T[1, 3], cz / load - T[2, 3]
+    dx, dy = -M1 / load, M0 / load
+    s = 1.0
+    for a in range(2):  # the sole frame's x (heel to toe) and y
+        c = T[0, a] * cx + T[1, a] * cy + T[2, a] * cz
+        d = T[0, a] * dx + T[1, a] * dy
+        lo, hi = np.inf, -np.inf
+        for j in range(nc * f, nc * f + nc):
+            x = T[0, a] * (points[j, 0] - T[0, 3]) + T[1, a] * (points[j, 1] - T[1, 3]) + T[2, a] * (points[j, 2] - T[2, 3])
+            lo, hi = min(lo, x), max(hi, x)
+        room = hi - c if d > 0.0 else c - lo
+        if d != 0.0:
+            s = min(s, max(room, 0.0) / abs(d))
+    return s
+
+
+@njit
+def pelvis_attitude_torques(tau, J_feet, support, f_S, nc, M, bound, points, T_feet):
     """tau -= sum_f w_f J_w,f^T M (N m): the moment M applied to the pelvis through the supporting legs.
 
     With a foot fixed on the ground, a leg's joint rates q' turn the pelvis at w = -J_w q', J_w
@@ -61,13 +98,24 @@ def pelvis_attitude_torques(tau, J_feet, support, f_S, nc, M):
     only says contact forces can make moments); without this term the pelvis drifts, measured
     up to about 1 rad in a squat (shared/DART_NOTES.md). Switch it off with
     ``controller.pelvis.enabled: false``.
+
+    ``bound`` (``controller.pelvis.sole_bound``, a departure): each foot's share of the roll and pitch moment is
+    scaled by ``sole_room`` (the support points ``points`` and the soles' transforms ``T_feet``), so that the hold
+    asks no foot for a centre of pressure off its sole; the yaw moment is kept.
     """
     n = tau.shape[0]
     wsum = 0.0
     for f in range(len(support)):
         wsum += foot_load(f_S, nc, f)
     for f in range(len(support)):
-        w = foot_load(f_S, nc, f) / wsum if wsum > 0 else 1.0 / len(support)
+        load = foot_load(f_S, nc, f)
+        w = load / wsum if wsum > 0 else 1.0 / len(support)
         J = J_feet[support[f]]
-        for i in range(n):
-            tau[i] = tau[i] - w * (J[0, i] * M[0] + J[1, i] * M[1] + J[2, i] * M[2])
+        if bound:
+            s = sole_room(f_S, points, T_feet[support[f]], nc, f, load, w * M[0], w * M[1])
+            m0, m1, m2 = w * (s * M[0]), w * (s * M[1]), w * M[2]
+            for i in range(n):
+                tau[i] = tau[i] - (J[0, i] * m0 + J[1, i] * m1 + J[2, i] * m2)
+        else:
+            for i in range(n):
+                tau[i] = tau[i] - w * (J[0, i] * M[0] + J[1, i] * M[1] + J[2, i] * M[2])
