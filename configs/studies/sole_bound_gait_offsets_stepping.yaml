@@ -1,0 +1,23 @@
+# Study: held out, the pelvis hold within the soles' room (controller.pelvis.sole_bound: true) on push_offsets_stepping's
+# 16 offsets with sole_bound_gait_search's two tied winners, (0.25 s, 500 N) and (0.3 s, 1000 N) at 0.75 m reach (its
+# rule, in that file, leaves them tied); the grid's other two cells are run too and not chosen from. Either is shipped
+# only if the schedule is survived at more of these offsets than push_walking_stepping's 0 and its verdict is at least
+# as good (docs/walking.md, "The pelvis hold within the sole").
+# Run:  repro sweep configs/studies/sole_bound_gait_offsets_stepping.yaml --workers 2
+name: sole_bound_gait_offsets_stepping
+description: "Fig. 11 walking with the stepping layer, the pelvis hold within the soles' room and a 0.75 m reach: the five-push schedule over push_offsets_stepping's 16 offsets vs the step time and swing bound (held out)"
+base: configs/push_walking_stepping.yaml
+set:
+  sim.loop: compiled                          # the same laws in numba (corner springs), ~1.6 x real time
+  controller.pelvis.sole_bound: true
+  scenario.stepping.max_step: 0.75
+grid:
+  scenario.stepping.step_time: [0.25, 0.3]            # s (shipped: 0.3)
+  scenario.stepping.max_swing_force: [500.0, 1000.0]   # N (shipped: 500)
+  scenario.pushes.*.start+: [0.000, 0.035, 0.070, 0.105, 0.140, 0.175, 0.210, 0.245,
+                             0.280, 0.315, 0.350, 0.385, 0.420, 0.455, 0.490, 0.525]  # s, added to every push's start
+metric: survived                               # 1 when the run finished (19 s) without a fall
+x: scenario.pushes.*.start+
+labels:
+  scenario.pushes.*.start+: "schedule offset [s]"
+  survived: "survived (1) or fell (0)"
