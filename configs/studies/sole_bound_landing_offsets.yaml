@@ -1,0 +1,21 @@
+# Study: held out, sole_bound_landing_search_swc's winner (its rule is in that file) on push_offsets' 16 offsets: the
+# pelvis hold within the soles' room, the swing-sole attitude at 1000 N m/rad and the swing ankles' damper fed forward
+# (20 N m s/rad) on push_walking (docs/walking.md, "The pelvis hold within the sole").
+# Run:  repro sweep configs/studies/sole_bound_landing_offsets.yaml --workers 2
+name: sole_bound_landing_offsets
+description: "Fig. 11 walking (SWC), the pelvis hold within the soles' room, the swing sole at 1000 N m/rad with the swing ankles' damper fed forward: the five-push schedule over push_offsets' 16 offsets (held out)"
+base: configs/push_walking.yaml
+set:
+  sim.loop: compiled                          # the same laws in numba (corner springs), ~1.6 x real time
+  controller.pelvis.sole_bound: true
+  controller.swing.attitude_kp: 1000.0
+  controller.damping.ankle_model: 20.0
+  controller.damping.ankle_feedforward: swing
+grid:
+  scenario.pushes.*.start+: [0.000, 0.035, 0.070, 0.105, 0.140, 0.175, 0.210, 0.245,
+                             0.280, 0.315, 0.350, 0.385, 0.420, 0.455, 0.490, 0.525]  # s, added to every push's start
+metric: survived                               # 1 when the run finished (19 s) without a fall
+x: scenario.pushes.*.start+
+labels:
+  scenario.pushes.*.start+: "schedule offset [s]"
+  survived: "survived (1) or fell (0)"
