@@ -198,6 +198,10 @@ def config_from_dict(raw: dict, source: str = "<config>", overrides: list[str] |
         raise ConfigError(_format_error(source, err)) from None
     _check_periods(cfg, source)
     _check_delay(cfg, source)
+    pel = cfg.controller.pelvis
+    if pel.excess != "none" and not pel.sole_bound:
+        raise ConfigError(f"{source}: controller.pelvis.excess = {pel.excess}: needs controller.pelvis.sole_bound = true "
+                          "(the excess is the moment the bound leaves out)")
     check = REGISTRY[cfg.scenario.type].check
     reason = check(cfg) if check is not None else None
     if reason is not None:

@@ -94,6 +94,9 @@ MUTANTS: list[Mutant] = [
     Mutant("pelvis hold within the sole's room (departure)", "both", "repro/control/attitude.py",
            "dx, dy = -M1 / load, M0 / load", "dx, dy = M1 / load, -M0 / load", "pelvis_hold_within_the_sole",
            "tests/test_attitude.py"),
+    Mutant("pelvis hold's excess through the torso (departure)", "both", "repro/control/controller.py",
+           "torso_attitude_torques(tau, J_hat, torso, (-e0, -e1, 0.0))", "torso_attitude_torques(tau, J_hat, torso, (e0, e1, 0.0))",
+           "pelvis_hold_excess_through_the_torso", "tests/test_attitude.py"),
     # the stepping layer (issue 20, a departure) serves both loops (its single-support tick compiled, the rest in Python)
     _stepping("stepping: lateral DCM deviation kept (departure)", "stepping_lateral", "+ (1 - cfg.lateral_gain) * dev",
               "- (1 - cfg.lateral_gain) * dev"),

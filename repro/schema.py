@@ -104,6 +104,7 @@ class PelvisCfg(Section):
     kd: float = F(100.0, "N m s/rad", ge=0)
     axes: list[float] = F([1.0, 1.0, 0.0], "weights of world roll, pitch, yaw", min_length=3, max_length=3)
     sole_bound: bool = F(False, "each supporting sole takes at most the roll/pitch moment its centre of pressure holds (departure)")
+    excess: Literal["none", "torso"] = F("none", "with sole_bound: the roll/pitch moment the soles cannot take is dropped (none) or given to the pelvis by the torso joints, against the HAT (torso; departure)")
 
 
 class QpCfg(Section):

@@ -96,6 +96,12 @@ def _switches(stack: ExitStack, gravity_compensation: bool, perturb: str | None)
         stack.enter_context(_patched(fast_loop, "Controller", WithoutGravity))
 
 
+def pelvis_roll_pitch(d):
+    """Roll and pitch (rad) of the pelvis from the trace's base quaternion."""
+    w, x, y, z = d[["base_qw", "base_qx", "base_qy", "base_qz"]].to_numpy().T
+    return np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y)), np.arcsin(np.clip(2 * (w * y - z * x), -1, 1))
+
+
 def simulate(config: str, loop: str, *overrides: str, duration: float, perturb: str | None = None,
              gravity_compensation: bool = True) -> Run:
     """The trace of ``configs/<config>.yaml`` run for ``duration`` s on ``loop`` with ``--set`` ``overrides``."""

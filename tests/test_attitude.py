@@ -93,3 +93,34 @@ def test_pelvis_hold_within_the_sole_keeps_the_stance_sole_from_tipping_after_fi
     assert status == "ok" and status_off == "ok"
     assert off > 0.6  # rad: the sole tips, unbounded
     assert on < 0.5 * off
+
+
+def test_pelvis_hold_excess_through_the_torso_keeps_the_pelvis_level_after_fig11_push():
+    """controller.pelvis.excess: torso (with sole_bound): the hold's moment that the soles cannot take goes to the pelvis
+    through the torso joints, the HAT taking the reaction. After Fig. 11's first push (push_walking_stepping, 4.0-4.6 s)
+    the bound alone lets the pelvis pitch (measured 0.98 rad); with the excess it stays within three quarters of that
+    (measured 0.60 rad) while the HAT turns more (measured 0.88 against 0.35 rad)."""
+    from term_runs import pelvis_roll_pitch, simulate
+
+    def run(excess):
+        r = simulate("push_walking_stepping", "compiled", "controller.pelvis.sole_bound=true",
+                     f"controller.pelvis.excess={excess}", duration=4.6)
+        d = r.trace[(r.trace.t >= 4.0) & (r.trace.t <= 4.6)]
+        return r.status, float(np.abs(pelvis_roll_pitch(d)[1]).max()), float(d.torso_pitch.abs().max())
+
+    (status, pelvis_on, hat_on), (status_off, pelvis_off, hat_off) = run("torso"), run("none")
+    assert status == "ok" and status_off == "ok"
+    assert pelvis_off > 0.6  # rad: the pelvis pitches with the bound alone
+    assert pelvis_on < 0.75 * pelvis_off
+    assert hat_on > hat_off  # the HAT takes the reaction
+
+
+def test_pelvis_excess_without_the_bound_is_refused_naming_the_file_and_field():
+    """excess is what the sole bound leaves out: without the bound load_config refuses it, naming the file and field."""
+    from repro.config import load_config
+    from repro.errors import ConfigError
+    from repro.run import REPO_ROOT
+    path = REPO_ROOT / "configs" / "push_walking_stepping.yaml"
+    with pytest.raises(ConfigError, match=rf"^{path}: controller\.pelvis\.excess = torso: needs controller\.pelvis\.sole_bound"):
+        load_config(path, ["controller.pelvis.excess=torso"])
+    assert load_config(path, ["controller.pelvis.excess=torso", "controller.pelvis.sole_bound=true"]).controller.pelvis.excess == "torso"

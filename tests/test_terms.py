@@ -16,7 +16,7 @@ which is how ``repro.mutations`` selects them.
 import numpy as np
 import pytest
 
-from term_runs import LOOPS, TWIST_RATE, YAW_OFFSET, posed, simulate
+from term_runs import LOOPS, TWIST_RATE, YAW_OFFSET, pelvis_roll_pitch, posed, simulate
 
 MASS = 75.0  # kg, model I
 loops = pytest.mark.parametrize("loop", LOOPS)
@@ -29,12 +29,6 @@ def rms(x) -> float:
 def at(d, t: float):
     """The trace row nearest to time t (s)."""
     return d.loc[(d.t - t).abs().idxmin()]
-
-
-def pelvis_roll_pitch(d):
-    """Roll and pitch (rad) of the pelvis from the trace's base quaternion."""
-    w, x, y, z = d[["base_qw", "base_qx", "base_qy", "base_qz"]].to_numpy().T
-    return np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y)), np.arcsin(np.clip(2 * (w * y - z * x), -1, 1))
 
 
 def stand(loop, *overrides, **kw):

@@ -101,12 +101,14 @@ def pelvis_attitude_torques(tau, J_feet, support, f_S, nc, M, bound, points, T_f
 
     ``bound`` (``controller.pelvis.sole_bound``, a departure): each foot's share of the roll and pitch moment is
     scaled by ``sole_room`` (the support points ``points`` and the soles' transforms ``T_feet``), so that the hold
-    asks no foot for a centre of pressure off its sole; the yaw moment is kept.
+    asks no foot for a centre of pressure off its sole; the yaw moment is kept. Returns the roll and pitch moment
+    (N m, world) the soles were not asked for, sum_f w_f (1 - s_f) M (zeros unbounded).
     """
     n = tau.shape[0]
     wsum = 0.0
     for f in range(len(support)):
         wsum += foot_load(f_S, nc, f)
+    e0 = e1 = 0.0
     for f in range(len(support)):
         load = foot_load(f_S, nc, f)
         w = load / wsum if wsum > 0 else 1.0 / len(support)
@@ -116,6 +118,8 @@ def pelvis_attitude_torques(tau, J_feet, support, f_S, nc, M, bound, points, T_f
             m0, m1, m2 = w * (s * M[0]), w * (s * M[1]), w * M[2]
             for i in range(n):
                 tau[i] = tau[i] - (J[0, i] * m0 + J[1, i] * m1 + J[2, i] * m2)
+            e0, e1 = e0 + (w * M[0] - m0), e1 + (w * M[1] - m1)
         else:
             for i in range(n):
                 tau[i] = tau[i] - w * (J[0, i] * M[0] + J[1, i] * M[1] + J[2, i] * M[2])
+    return e0, e1

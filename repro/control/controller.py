@@ -149,6 +149,7 @@ PAR = np.dtype([
     ("pelvis", np.bool_), ("pel_kp", np.float64), ("pel_kd", np.float64),  # the pelvis hold (departure)
     ("pel_axes", np.float64, 3),  # 1, its weights of world roll, pitch, yaw
     ("pel_bound", np.bool_),  # the hold's roll and pitch moment within each supporting sole's room (departure)
+    ("pel_excess", np.bool_),  # what the soles cannot take given to the pelvis by the torso joints, against the HAT
     ("heading", np.bool_), ("yaw_kp", np.float64), ("yaw_kd", np.float64),  # eq. 19, N m/rad, N m s/rad
     ("feedforward", np.bool_),  # M r_C,des'' added to eq. 23 (departure)
     ("sw_kp", np.float64, 3), ("sw_kd", np.float64, 3),  # N/m, N s/m per point: eq. 14's K_PF, K_DF (x, y, z)
@@ -303,7 +304,9 @@ def tick_torques(Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, T_fl
 
     if cfg.pelvis:  # pelvis hold through the supporting legs
         M = attitude_moment(R_pel, w_pel, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), cfg.pel_kp, cfg.pel_kd, cfg.pel_axes)
-        pelvis_attitude_torques(tau, J_feet, support, f_S, nc, M, cfg.pel_bound, points, T_feet)
+        e0, e1 = pelvis_attitude_torques(tau, J_feet, support, f_S, nc, M, cfg.pel_bound, points, T_feet)
+        if cfg.pel_excess:  # departure: the torso joints give the pelvis the moment the soles could not, the HAT the reaction
+            torso_attitude_torques(tau, J_hat, torso, (-e0, -e1, 0.0))
 
 
 @njit
@@ -335,7 +338,7 @@ def parameters(robot: Robot, cfg: ControllerCfg) -> np.ndarray:
     p["att_kp"], p["att_kd"] = cfg.attitude.kp, cfg.attitude.kd
     p["pelvis"], p["pel_kp"], p["pel_kd"], p["pel_axes"] = (cfg.pelvis.enabled, cfg.pelvis.kp, cfg.pelvis.kd,
                                                             cfg.pelvis.axes)
-    p["pel_bound"] = cfg.pelvis.sole_bound
+    p["pel_bound"], p["pel_excess"] = cfg.pelvis.sole_bound, cfg.pelvis.excess == "torso"
     p["heading"], p["yaw_kp"], p["yaw_kd"], p["yaw_swing"] = (cfg.yaw.heading, cfg.yaw.kp, cfg.yaw.kd,
                                                               cfg.yaw.compensate_swing)
     p["feedforward"] = c.feedforward
