@@ -95,7 +95,7 @@ def test_pelvis_hold_within_the_sole_keeps_the_stance_sole_from_tipping_after_fi
     assert on < 0.5 * off
 
 
-def test_pelvis_hold_excess_through_the_torso_keeps_the_pelvis_level_after_fig11_push():
+def test_pelvis_hold_excess_through_the_torso_pitches_the_pelvis_less_after_fig11_push():
     """controller.pelvis.excess: torso (with sole_bound): the hold's moment that the soles cannot take goes to the pelvis
     through the torso joints, the HAT taking the reaction. After Fig. 11's first push (push_walking_stepping, 4.0-4.6 s)
     the bound alone lets the pelvis pitch (measured 0.98 rad); with the excess it stays within three quarters of that
