@@ -30,6 +30,7 @@ from queue import Queue
 ROOT = Path(__file__).resolve().parent.parent
 COPIED = ("repro", "tests", "configs", "pyproject.toml")
 TESTS = "tests/test_terms.py"
+ATTITUDE_TESTS = "tests/test_attitude.py"  # the pelvis hold's sole bound and its excess, run on the robot
 # the modules holding the controller's kernels (repro.jit); a mutant of one drops the numba cache entries of them all
 # and of repro/fast/loop.py's and perturbed.py's functions that inline the tick
 KERNEL_MODULES = ("attitude", "controller", "distribution", "gaf", "rotations", "support", "swing", "torque", "yaw")
@@ -48,9 +49,9 @@ class Mutant:
     test_file: str = TESTS  # the test file, when not TESTS (the stepping layer's: tests/test_stepping.py)
 
 
-def _kernel(term: str, tests: str, path: str, old: str, new: str) -> Mutant:
-    """The term's mutant in its kernel (``path`` in repro/control), judged by its tests on both loops."""
-    return Mutant(term, "both", f"repro/control/{path}", old, new, tests)
+def _kernel(term: str, tests: str, path: str, old: str, new: str, test_file: str = TESTS) -> Mutant:
+    """The term's mutant in its kernel (``path`` in repro/control), judged by its tests (in ``test_file``) on both loops."""
+    return Mutant(term, "both", f"repro/control/{path}", old, new, tests, test_file)
 
 
 def _stepping(term: str, tests: str, old: str, new: str, path: str = "repro/control/stepping.py") -> Mutant:
@@ -91,12 +92,11 @@ MUTANTS: list[Mutant] = [
     _kernel("eq. 24 (torso attitude)", "eq24", "attitude.py", "tau[t] += J_hat[0, t] * M[0]", "tau[t] -= J_hat[0, t] * M[0]"),
     _kernel("pelvis hold (departure)", "pelvis", "attitude.py", "tau[i] = tau[i] - w * (J[0, i] * M[0]",
             "tau[i] = tau[i] + w * (J[0, i] * M[0]"),
-    Mutant("pelvis hold within the sole's room (departure)", "both", "repro/control/attitude.py",
-           "dx, dy = -M1 / load, M0 / load", "dx, dy = M1 / load, -M0 / load", "pelvis_hold_within_the_sole",
-           "tests/test_attitude.py"),
-    Mutant("pelvis hold's excess through the torso (departure)", "both", "repro/control/controller.py",
-           "torso_attitude_torques(tau, J_hat, torso, (-e0, -e1, 0.0))", "torso_attitude_torques(tau, J_hat, torso, (e0, e1, 0.0))",
-           "pelvis_hold_excess_through_the_torso", "tests/test_attitude.py"),
+    _kernel("pelvis hold within the sole's room (departure)", "pelvis_hold_within_the_sole", "attitude.py",
+            "dx, dy = -M1 / load, M0 / load", "dx, dy = M1 / load, -M0 / load", ATTITUDE_TESTS),
+    _kernel("pelvis hold's excess through the torso (departure)", "pelvis_hold_excess_through_the_torso", "controller.py",
+            "torso_attitude_torques(tau, J_hat, torso, (-e0, -e1, 0.0))",
+            "torso_attitude_torques(tau, J_hat, torso, (e0, e1, 0.0))", ATTITUDE_TESTS),
     # the stepping layer (issue 20, a departure) serves both loops (its single-support tick compiled, the rest in Python)
     _stepping("stepping: lateral DCM deviation kept (departure)", "stepping_lateral", "+ (1 - cfg.lateral_gain) * dev",
               "- (1 - cfg.lateral_gain) * dev"),
