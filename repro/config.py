@@ -202,6 +202,11 @@ def config_from_dict(raw: dict, source: str = "<config>", overrides: list[str] |
     if pel.excess != "none" and not pel.sole_bound:
         raise ConfigError(f"{source}: controller.pelvis.excess = {pel.excess}: needs controller.pelvis.sole_bound = true "
                           "(the excess is the moment the bound leaves out)")
+    ab, dmp = cfg.controller.ankle_bound, cfg.controller.damping
+    if ab.enabled and dmp.ankle_feedforward == "all" and dmp.ankle_model > 0 and ab.damper != dmp.ankle_model:
+        raise ConfigError(f"{source}: controller.ankle_bound.damper = {ab.damper:g}: with controller.damping.ankle_feedforward"
+                          f" = all needs {dmp.ankle_model:g}, controller.damping.ankle_model (the damper the feed-forward"
+                          " cancels; not counted, the feed-forward reads as a moment off the sole)")
     check = REGISTRY[cfg.scenario.type].check
     reason = check(cfg) if check is not None else None
     if reason is not None:

@@ -30,7 +30,7 @@ from queue import Queue
 ROOT = Path(__file__).resolve().parent.parent
 COPIED = ("repro", "tests", "configs", "pyproject.toml")
 TESTS = "tests/test_terms.py"
-ATTITUDE_TESTS = "tests/test_attitude.py"  # the pelvis hold's sole bound and its excess, run on the robot
+ATTITUDE_TESTS = "tests/test_attitude.py"  # the pelvis hold's sole bound and its excess, the ankle bound, run on the robot
 # the modules holding the controller's kernels (repro.jit); a mutant of one drops the numba cache entries of them all
 # and of repro/fast/loop.py's and perturbed.py's functions that inline the tick
 KERNEL_MODULES = ("attitude", "controller", "distribution", "gaf", "rotations", "support", "swing", "torque", "yaw")
@@ -97,6 +97,12 @@ MUTANTS: list[Mutant] = [
     _kernel("pelvis hold's excess through the torso (departure)", "pelvis_hold_excess_through_the_torso", "controller.py",
             "torso_attitude_torques(tau, J_hat, torso, (-e0, -e1, 0.0))",
             "torso_attitude_torques(tau, J_hat, torso, (e0, e1, 0.0))", ATTITUDE_TESTS),
+    _kernel("every stance ankle within its sole's room (departure)", "ankle_bound_on_the_robot", "attitude.py",
+            "tau[i] = tau[i] + J[0, i] * x0 + J[1, i] * x1", "tau[i] = tau[i] - J[0, i] * x0 - J[1, i] * x1",
+            ATTITUDE_TESTS),
+    _kernel("the ankle bound's passive damper (departure)", "ankle_bound_on_the_robot_with_the_dampers", "attitude.py",
+            "b0, b1, b2 = damper * h0 / det, damper * h1 / det, damper * h2 / det",
+            "b0, b1, b2 = -damper * h0 / det, -damper * h1 / det, -damper * h2 / det", ATTITUDE_TESTS),
     # the stepping layer (issue 20, a departure) serves both loops (its single-support tick compiled, the rest in Python)
     _stepping("stepping: lateral DCM deviation kept (departure)", "stepping_lateral", "+ (1 - cfg.lateral_gain) * dev",
               "- (1 - cfg.lateral_gain) * dev"),

@@ -107,6 +107,13 @@ class PelvisCfg(Section):
     excess: Literal["none", "torso"] = F("none", "with sole_bound: the roll/pitch moment the soles cannot take is dropped (none) or given to the pelvis by the torso joints, against the HAT (torso; departure)")
 
 
+class AnkleBoundCfg(Section):
+    """Every supporting ankle's roll/pitch torque within its sole's room (repro.control.attitude.ankle_sole_bound). Departure: not in the paper."""
+
+    enabled: bool = F(False, "switch: the share of the supporting ankles' roll/pitch moment beyond f_S's that would put the centre of pressure off the sole is taken out of the whole leg")
+    damper: float = F(0.0, "N m s/rad, the passive ankle damper counted in the ankle's torque (set it to sim.ankle_damping; 0: not counted)", ge=0)
+
+
 class QpCfg(Section):
     """Contact force QP (controller.distribution = qp, repro.control.qp). Departure: not in the paper."""
 
@@ -150,6 +157,7 @@ class ControllerCfg(Section):
     damping: DampingCfg = DampingCfg()
     attitude: AttitudeCfg = AttitudeCfg()
     pelvis: PelvisCfg = PelvisCfg()
+    ankle_bound: AnkleBoundCfg = AnkleBoundCfg()
     swing: SwingCfg = SwingCfg()
     yaw: YawCfg = YawCfg()
 

@@ -124,3 +124,161 @@ def test_pelvis_excess_without_the_bound_is_refused_naming_the_file_and_field():
     with pytest.raises(ConfigError, match=rf"^{path}: controller\.pelvis\.excess = torso: needs controller\.pelvis\.sole_bound"):
         load_config(path, ["controller.pelvis.excess=torso"])
     assert load_config(path, ["controller.pelvis.excess=torso", "controller.pelvis.sole_bound=true"]).controller.pelvis.excess == "torso"
+
+
+def _left_sole_alone(knee: float = 0.9, x: float = 0.025, load: float = 600.0):
+    """Model I standing, its left sole supporting alone: (robot, J_feet, T_feet, points, f_S, ankles) with f_S carrying
+    ``load`` N at a centre of pressure ``x`` m ahead of the sole's origin (its corners 0.05 m behind and 0.10 m ahead:
+    0.025 m is the sole's centre; heel and toe pairs weighted linearly)."""
+    from repro.control.controller import ankle_joints
+    robot = load_robot("model_i")
+    stand(robot, knee=knee)
+    foot = robot.feet["left"]
+    J_feet, T_feet = np.zeros((2, 6, robot.n_joints)), np.zeros((2, 4, 4))
+    J_feet[0], T_feet[0] = robot.body_jacobian_joints(foot.body), robot.world_transform(foot.body)
+    points = np.zeros((8, 3))
+    points[:4] = robot.points_world(foot.body, foot.corners_local)
+    local = foot.corners_local
+    u = (x - local[:, 0].min()) / np.ptp(local[:, 0])  # the toe pair's share
+    f_S = np.zeros((8, 3))
+    f_S[:4, 2] = -load / 2 * np.where(local[:, 0] > local[:, 0].mean(), u, 1 - u)  # the robot's push on the ground
+    ankles = np.array([ankle_joints(robot, s) for s in ("left", "right")], dtype=np.int64)
+    return robot, J_feet, T_feet, points, f_S, ankles
+
+
+def _sole_torques(robot, J_feet, T_feet, points, f_S):
+    """The joint torques that put f_S on the ground through the left sole's corners, eq. 12's CoM term left out."""
+    from repro.control.attitude import sole_force_torque
+    return np.array([sole_force_torque(J_feet[0], T_feet[0], points, f_S, 0, 4, i) for i in range(robot.n_joints)])
+
+
+def test_ankle_bound_keeps_the_ankles_centre_of_pressure_on_the_sole():
+    """``ankle_sole_bound`` (controller.ankle_bound): the torques of f_S alone pass untouched; a pitch moment M_y on the
+    pelvis through the stance leg (-J_w^T M, the pelvis hold's form) asks the ground for d_x = -M_y / F_z, and of
+    90 N m under 600 N (0.15 m asked, 0.075 m of room either way from the sole's centre) half is kept, and with the
+    centre of pressure 6 cm ahead of the centre 0.135 / 0.15 heel-ward and 0.015 / 0.15 toe-ward. The ankle's torque
+    is then that of a centre of pressure on the sole's edge, and the rest is out of the whole leg (the hip and knee
+    too), so the leg no longer puts it on the pelvis."""
+    from repro.control.attitude import ankle_sole_bound
+    robot, J_feet, T_feet, points, f_S, ankles = _left_sole_alone()
+    support, w, dq = np.array([0]), np.zeros(3), np.zeros(robot.n_joints)
+    tau_f = _sole_torques(robot, J_feet, T_feet, points, f_S)
+    tau = tau_f.copy()
+    assert ankle_sole_bound(tau, J_feet, support, f_S, 4, points, T_feet, ankles, 0.0, w, dq) == (0.0, 0.0)
+    assert np.array_equal(tau, tau_f)
+    Jw = J_feet[0, :3]
+    for My, kept in ((30.0, 1.0), (90.0, 0.5), (-90.0, 0.5)):  # heel-ward room 0.075 m, toe-ward 0.075 m
+        tau = tau_f - Jw.T @ np.array([0.0, My, 0.0])
+        e0, e1 = ankle_sole_bound(tau, J_feet, support, f_S, 4, points, T_feet, ankles, 0.0, w, dq)
+        assert e1 == pytest.approx((1 - kept) * My, rel=1e-9)
+        assert e0 == pytest.approx(0.0, abs=1e-9)
+        np.testing.assert_allclose(tau, tau_f - Jw.T @ np.array([0.0, kept * My, 0.0]), atol=1e-9)
+    # the centre of pressure 6 cm ahead of the sole's centre: 0.135 m of room heel-ward, 0.015 m toe-ward
+    robot, J_feet, T_feet, points, f_S, ankles = _left_sole_alone(x=0.085)
+    tau_f = _sole_torques(robot, J_feet, T_feet, points, f_S)
+    for My, kept in ((90.0, 0.135 / 0.15), (-90.0, 0.015 / 0.15)):
+        tau = tau_f - Jw.T @ np.array([0.0, My, 0.0])
+        e0, e1 = ankle_sole_bound(tau, J_feet, support, f_S, 4, points, T_feet, ankles, 0.0, w, dq)
+        assert e1 == pytest.approx((1 - kept) * My, rel=1e-9)
+        assert e0 == pytest.approx(0.0, abs=1e-9)
+        np.testing.assert_allclose(tau, tau_f - Jw.T @ np.array([0.0, kept * My, 0.0]), atol=1e-9)
+    # a roll moment meets the sideways room, 0.05 m of it: 60 N m asks d_y = +0.1 m
+    tau = tau_f - Jw.T @ np.array([60.0, 0.0, 0.0])
+    e0, e1 = ankle_sole_bound(tau, J_feet, support, f_S, 4, points, T_feet, ankles, 0.0, w, dq)
+    assert e0 == pytest.approx(30.0, rel=1e-9)
+    # an unloaded sole takes no moment: all of it out of the leg
+    tau = -Jw.T @ np.array([0.0, 10.0, 0.0])
+    ankle_sole_bound(tau, J_feet, support, np.zeros((8, 3)), 4, points, T_feet, ankles, 0.0, w, dq)
+    np.testing.assert_allclose(tau, 0.0, atol=1e-9)
+
+
+def test_ankle_bound_counts_the_dampers_torque_at_the_rates_that_hold_the_sole_still():
+    """With ``damper`` b the bound counts the passive ankle damper's -b q'_hold, q'_hold the ankle rates that hold the
+    sole still while the rest of the robot moves (``ankle_hold``): here the pelvis turns, the left sole stays still,
+    and those rates are the ankles' own. Commanded torques that cancel the damper (+b q'_hold, the feed-forward's) put
+    no moment on the sole, so counted they pass untouched; not counted (b = 0) they read as a moment off the sole and
+    are cut."""
+    from repro.control.attitude import ankle_sole_bound
+    from repro.control.torque import ankle_hold
+    robot, J_feet, T_feet, points, f_S, ankles = _left_sole_alone()
+    skel, foot = robot.skel, robot.feet["left"]
+    rng = np.random.default_rng(0)
+    v = np.zeros(skel.getNumDofs())
+    v[:3] = rng.normal(size=3) * 3.0  # rad/s, the pelvis turning
+    J = np.asarray(skel.getWorldJacobian(foot.body))
+    cols = N_BASE + robot.groups["left"]
+    v[cols] = np.linalg.lstsq(J[:, cols], -J[:, :N_BASE] @ v[:N_BASE], rcond=None)[0]
+    assert np.abs(J @ v).max() < 1e-9  # the sole is still
+    skel.setVelocities(v)
+    w, dq = robot.angular_velocity(skel.getBodyNode(0)), v[N_BASE:]
+    a = ankles[0]
+    h0, h1, h2, det = ankle_hold(w, J_feet[0], a[0], a[1], a[2], dq)
+    np.testing.assert_allclose(-np.array([h0, h1, h2]) / det, dq[a], rtol=1e-9, atol=1e-12)
+    b = 200.0  # N m s/rad: large, so that the damper's torque alone is off the sole
+    tau_f = _sole_torques(robot, J_feet, T_feet, points, f_S)
+    tau0 = tau_f.copy()
+    tau0[a] += b * dq[a]
+    tau = tau0.copy()
+    assert ankle_sole_bound(tau, J_feet, np.array([0]), f_S, 4, points, T_feet, ankles, b, w, dq) == (0.0, 0.0)
+    np.testing.assert_allclose(tau, tau0, atol=1e-9)
+    tau = tau0.copy()
+    e0, e1 = ankle_sole_bound(tau, J_feet, np.array([0]), f_S, 4, points, T_feet, ankles, 0.0, w, dq)
+    assert np.hypot(e0, e1) > 1.0  # N m cut
+
+
+def _max_contact_tilt(trace, t0, t1):
+    """rad: the largest tilt (angle of the normal from the vertical) of a sole in contact over [t0, t1] s."""
+    d = trace[(trace.t >= t0) & (trace.t <= t1)]
+    worst = 0.0
+    for f in ("lfoot", "rfoot"):
+        on = d[f + "_contact"] > 0
+        worst = max(worst, float(np.hypot(d[f + "_roll"], d[f + "_pitch"])[on].max()))
+    return worst
+
+
+def test_ankle_bound_on_the_robot_keeps_the_stance_sole_from_tipping_after_fig11_push():
+    """controller.ankle_bound on push_walking_stepping, Fig. 11's first push (1500 N from the front at 4.0 s): without
+    it the stance ankle asks the ground for a centre of pressure off the sole and the sole tips (measured 0.81 rad in
+    contact within 0.3 s); with every supporting ankle held to its sole's room it stays within half of that (measured
+    0.27 rad)."""
+    from term_runs import simulate
+    on = simulate("push_walking_stepping", "compiled", "controller.ankle_bound.enabled=true", duration=4.3)
+    off = simulate("push_walking_stepping", "compiled", "controller.pelvis.sole_bound=false", duration=4.3)  # shipped
+    assert on.status == "ok" and off.status == "ok"
+    tilt_on, tilt_off = _max_contact_tilt(on.trace, 4.0, 4.3), _max_contact_tilt(off.trace, 4.0, 4.3)
+    assert tilt_off > 0.6  # rad: the sole tips
+    assert tilt_on < 0.5 * tilt_off
+
+
+FEEDFORWARD_ALL = ("scenario.speed=0.85", "scenario.pushes.0.start=4.02", "controller.damping.ankle_model=20",
+                   "controller.damping.ankle_feedforward=all")  # 0.85 m/s, a push instant and speed of no evaluation
+
+
+def test_ankle_bound_on_the_robot_with_the_dampers_feedforward_holds_the_stance_sole_through_fig12_push():
+    """With the ankles' damper fed forward on every sole (controller.damping.ankle_feedforward: all) the stepping gait's
+    stance sole tips in Fig. 12's push (speed_walking_stepping at 0.85 m/s, pushed at 4.02 s; measured 0.83 rad in
+    contact by 4.4 s, its ankle at the 250 N m effort). The bound, counting the damper at the rates that hold the sole
+    still (controller.ankle_bound.damper), keeps it within half of that (measured 0.21 rad), and the run goes on."""
+    from term_runs import simulate
+    on = simulate("speed_walking_stepping", "compiled", *FEEDFORWARD_ALL, "controller.ankle_bound.enabled=true",
+                  "controller.ankle_bound.damper=20", duration=4.4)
+    off = simulate("speed_walking_stepping", "compiled", *FEEDFORWARD_ALL, duration=4.4)
+    assert on.status == "ok"
+    tilt_on, tilt_off = _max_contact_tilt(on.trace, 4.0, 4.4), _max_contact_tilt(off.trace, 4.0, 4.4)
+    assert tilt_off > 0.6
+    assert tilt_on < 0.5 * tilt_off
+
+
+def test_ankle_bound_with_the_feedforward_on_every_sole_needs_the_damper_counted():
+    """The feed-forward on the supporting soles cancels the damper; a bound that does not count the damper reads it as
+    a moment off the sole (the gait then falls, measured at 1.68 s unpushed), so load_config refuses it, naming the
+    file and the field."""
+    from repro.config import load_config
+    from repro.errors import ConfigError
+    from repro.run import REPO_ROOT
+    path = REPO_ROOT / "configs" / "speed_walking_stepping.yaml"
+    ff = ["controller.damping.ankle_model=20", "controller.damping.ankle_feedforward=all", "controller.ankle_bound.enabled=true"]
+    with pytest.raises(ConfigError, match=rf"^{path}: controller\.ankle_bound\.damper = 0: with controller\.damping\."
+                                          r"ankle_feedforward = all needs 20"):
+        load_config(path, ff)
+    assert load_config(path, ff + ["controller.ankle_bound.damper=20"]).controller.ankle_bound.damper == 20.0

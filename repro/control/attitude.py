@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from repro.control.rotations import rotation_vector_error, rpy_matrix
+from repro.control.torque import ankle_adjugate, ankle_hold
 from repro.jit import njit
 
 
@@ -82,6 +83,62 @@ def sole_room(f_S, points, T, nc, f, load, M0, M1):
         if d != 0.0:
             s = min(s, max(room, 0.0) / abs(d))
     return s
+
+
+@njit
+def sole_force_torque(J, T, points, f_S, j0, nc, i):
+    """Joint i's torque (N m) that puts the forces f_S[j0:j0 + nc] on the ground at the sole's points: sum_j J_p^T f_j,
+    J_p = J_v - [r]x J_w at r = p_j - o (J, T the sole's Jacobian and transform), without eq. 12's CoM term."""
+    t = 0.0
+    for j in range(j0, j0 + nc):
+        rx, ry, rz = points[j, 0] - T[0, 3], points[j, 1] - T[1, 3], points[j, 2] - T[2, 3]
+        t += ((J[3, i] - (-rz * J[1, i] + ry * J[2, i])) * f_S[j, 0] + (J[4, i] - (rz * J[0, i] - rx * J[2, i])) * f_S[j, 1]
+              + (J[5, i] - (-ry * J[0, i] + rx * J[1, i])) * f_S[j, 2])
+    return t
+
+
+@njit
+def ankle_sole_bound(tau, J_feet, support, f_S, nc, points, T_feet, ankles, damper, w_base, dq):
+    """Each supporting ankle's roll and pitch torque within what its sole holds (``controller.sole_bound``, a
+    departure): tau (N m) changed in place; returns the roll and pitch moment (N m, world) left out, summed over the feet.
+
+    A light sole standing still carries to the ground whatever moment its ankle joints put on it. The part the
+    distributed forces f_S need is their moment through the corners' Jacobians (J_p = J_v - [r]x J_w on the
+    ankle columns, the CoM term left out); the rest of the ankle torques tau_a, every other term of the tick (the
+    pelvis hold, eq. 12's damping and CoM term, the swing's compensation) and, with ``damper`` b > 0 (N m s/rad,
+    ``controller.ankle_bound.damper``), the passive damper's torque at the ankle rates that hold the sole still,
+    -b q'_hold (``ankle_hold``; not at the measured rates, whose damping of a tipping sole it would undo), is the moment M = -J_a^-T (tau_a - tau_a,f_S) a leg puts on the pelvis, J_a the sole's
+    angular Jacobian on the ankle columns. The ground supplies it by moving the centre of pressure of f_S by
+    d = (-M_y, M_x) / F_z (``sole_room``); past the sole's edge the sole would tip. The share 1 - s that does not
+    fit is taken out of the whole leg, tau += J_w^T (1 - s) (M_x, M_y, 0): the leg no longer puts it on the pelvis,
+    and the ankle's torque is that of a centre of pressure on the sole's edge. The yaw moment is kept.
+    """
+    e0 = e1 = 0.0
+    for f in range(len(support)):
+        load = foot_load(f_S, nc, f)  # an unloaded sole takes no moment (sole_room: s = 0)
+        k = support[f]
+        J, T = J_feet[k], T_feet[k]
+        a = ankles[k]
+        c00, c01, c02, c10, c11, c12, c20, c21, c22, det = ankle_adjugate(J, a[0], a[1], a[2])
+        if abs(det) < 1e-9:
+            continue
+        b0 = b1 = b2 = 0.0  # the passive damper's torque -b dq_hold at the rates that hold the sole still
+        if damper > 0.0:
+            h0, h1, h2, _ = ankle_hold(w_base, J, a[0], a[1], a[2], dq)
+            b0, b1, b2 = damper * h0 / det, damper * h1 / det, damper * h2 / det
+        d0 = tau[a[0]] - sole_force_torque(J, T, points, f_S, nc * f, nc, a[0]) + b0  # tau_a - tau_a,f_S - b dq_hold
+        d1 = tau[a[1]] - sole_force_torque(J, T, points, f_S, nc * f, nc, a[1]) + b1
+        d2 = tau[a[2]] - sole_force_torque(J, T, points, f_S, nc * f, nc, a[2]) + b2
+        # M = -J_a^-T d, J_a^-T = adj^T / det
+        M0 = -(c00 * d0 + c10 * d1 + c20 * d2) / det
+        M1 = -(c01 * d0 + c11 * d1 + c21 * d2) / det
+        s = sole_room(f_S, points, T, nc, f, load, M0, M1)
+        if s < 1.0:
+            x0, x1 = (1.0 - s) * M0, (1.0 - s) * M1
+            for i in range(tau.shape[0]):
+                tau[i] = tau[i] + J[0, i] * x0 + J[1, i] * x1
+            e0, e1 = e0 + x0, e1 + x1
+    return e0, e1
 
 
 @njit

@@ -50,6 +50,35 @@ def joint_torques(tau, T_feet, J_feet, Jc, support, nc, points, f_S, dq, damping
 
 
 @njit
+def ankle_adjugate(J, a0, a1, a2):
+    """The adjugate (c00, c01, ..., c22, row by row) and the determinant of J_a, the angular rows of J (6 x n,
+    [angular; linear]) on the ankle columns a0, a1, a2: J_a^-1 = adj / det."""
+    m00, m01, m02 = J[0, a0], J[0, a1], J[0, a2]
+    m10, m11, m12 = J[1, a0], J[1, a1], J[1, a2]
+    m20, m21, m22 = J[2, a0], J[2, a1], J[2, a2]
+    c00, c01, c02 = m11 * m22 - m12 * m21, m02 * m21 - m01 * m22, m01 * m12 - m02 * m11
+    c10, c11, c12 = m12 * m20 - m10 * m22, m00 * m22 - m02 * m20, m02 * m10 - m00 * m12
+    c20, c21, c22 = m10 * m21 - m11 * m20, m01 * m20 - m00 * m21, m00 * m11 - m01 * m10
+    return c00, c01, c02, c10, c11, c12, c20, c21, c22, m00 * c00 + m01 * c10 + m02 * c20
+
+
+@njit
+def ankle_hold(w_base, J, a0, a1, a2, dq):
+    """(h0, h1, h2, det): adj(J_a) w_s and det J_a, so that the ankle rates holding the sole still in the world are
+    dq_hold = -h / det. w_s = w_base + sum over the joints other than the ankles' a0, a1, a2 of J_w dq is the shank's
+    world rate (rad/s), J (6 x n) the sole's Jacobian ([angular; linear], joint columns), J_a its angular rows on the
+    ankle columns."""
+    w0, w1, w2 = w_base[0], w_base[1], w_base[2]
+    for t in range(dq.shape[0]):
+        if t != a0 and t != a1 and t != a2:
+            w0 += J[0, t] * dq[t]
+            w1 += J[1, t] * dq[t]
+            w2 += J[2, t] * dq[t]
+    c00, c01, c02, c10, c11, c12, c20, c21, c22, det = ankle_adjugate(J, a0, a1, a2)
+    return c00 * w0 + c01 * w1 + c02 * w2, c10 * w0 + c11 * w1 + c12 * w2, c20 * w0 + c21 * w1 + c22 * w2, det
+
+
+@njit
 def ankle_damping_feedforward(tau, w_base, J, ankles, dq, b):
     """tau[ankles] += b dq_hold (N m): the torque the ankle's passive damper (``sim.ankle_damping``, b in
     N m s/rad) takes from the joints at the rates dq_hold that hold the sole still in the world.
@@ -65,23 +94,10 @@ def ankle_damping_feedforward(tau, w_base, J, ankles, dq, b):
 
     Differs from the paper: its model has no ankle damper (a model departure, docs/walking.md).
     """
-    a0, a1, a2 = ankles[0], ankles[1], ankles[2]
-    w0, w1, w2 = w_base[0], w_base[1], w_base[2]
-    for t in range(dq.shape[0]):
-        if t != a0 and t != a1 and t != a2:
-            w0 += J[0, t] * dq[t]
-            w1 += J[1, t] * dq[t]
-            w2 += J[2, t] * dq[t]
-    m00, m01, m02 = J[0, a0], J[0, a1], J[0, a2]
-    m10, m11, m12 = J[1, a0], J[1, a1], J[1, a2]
-    m20, m21, m22 = J[2, a0], J[2, a1], J[2, a2]
-    c00, c01, c02 = m11 * m22 - m12 * m21, m02 * m21 - m01 * m22, m01 * m12 - m02 * m11  # the adjugate
-    c10, c11, c12 = m12 * m20 - m10 * m22, m00 * m22 - m02 * m20, m02 * m10 - m00 * m12
-    c20, c21, c22 = m10 * m21 - m11 * m20, m01 * m20 - m00 * m21, m00 * m11 - m01 * m10
-    det = m00 * c00 + m01 * c10 + m02 * c20
+    h0, h1, h2, det = ankle_hold(w_base, J, ankles[0], ankles[1], ankles[2], dq)
     if abs(det) < 1e-9:
         return
     s = -b / det
-    tau[a0] += s * (c00 * w0 + c01 * w1 + c02 * w2)
-    tau[a1] += s * (c10 * w0 + c11 * w1 + c12 * w2)
-    tau[a2] += s * (c20 * w0 + c21 * w1 + c22 * w2)
+    tau[ankles[0]] += s * h0
+    tau[ankles[1]] += s * h1
+    tau[ankles[2]] += s * h2
