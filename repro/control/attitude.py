@@ -3,7 +3,8 @@
 Both compute a desired moment M = -K_P e - K_D (w - w_des) (world frame, N m) from the
 rotation-vector error e of a body and map it to joint torques tau = +-J_w^T M through the joint
 columns of an angular Jacobian. The kernels are ``attitude_moment``, ``torso_attitude_torques`` and
-``pelvis_attitude_torques``.
+``pelvis_attitude_torques``; ``ankle_sole_bound`` holds each supporting ankle's roll and pitch torque to what its sole
+can give (a departure).
 """
 from __future__ import annotations
 
@@ -99,17 +100,18 @@ def sole_force_torque(J, T, points, f_S, j0, nc, i):
 
 @njit
 def ankle_sole_bound(tau, J_feet, support, f_S, nc, points, T_feet, ankles, damper, w_base, dq):
-    """Each supporting ankle's roll and pitch torque within what its sole holds (``controller.sole_bound``, a
+    """Each supporting ankle's roll and pitch torque within what its sole holds (``controller.ankle_bound``, a
     departure): tau (N m) changed in place; returns the roll and pitch moment (N m, world) left out, summed over the feet.
 
     A light sole standing still carries to the ground whatever moment its ankle joints put on it. The part the
-    distributed forces f_S need is their moment through the corners' Jacobians (J_p = J_v - [r]x J_w on the
-    ankle columns, the CoM term left out); the rest of the ankle torques tau_a, every other term of the tick (the
-    pelvis hold, eq. 12's damping and CoM term, the swing's compensation) and, with ``damper`` b > 0 (N m s/rad,
-    ``controller.ankle_bound.damper``), the passive damper's torque at the ankle rates that hold the sole still,
-    -b q'_hold (``ankle_hold``; not at the measured rates, whose damping of a tipping sole it would undo), is the moment M = -J_a^-T (tau_a - tau_a,f_S) a leg puts on the pelvis, J_a the sole's
-    angular Jacobian on the ankle columns. The ground supplies it by moving the centre of pressure of f_S by
-    d = (-M_y, M_x) / F_z (``sole_room``); past the sole's edge the sole would tip. The share 1 - s that does not
+    distributed forces f_S need is their moment through the corners' Jacobians (``sole_force_torque``: J_p =
+    J_v - [r]x J_w on the ankle columns, eq. 12's CoM term left out). The rest of the ankle torques tau_a comes from
+    every other term of the tick (the pelvis hold, eq. 12's damping and CoM term, the swing's compensation) and, with
+    ``damper`` b > 0 (N m s/rad, ``controller.ankle_bound.damper``), from the passive damper at the ankle rates that
+    hold the sole still, -b q'_hold (``ankle_hold``; not at the measured rates, whose damping of a tipping sole it
+    would undo). It is the moment M = -J_a^-T (tau_a - tau_a,f_S - b q'_hold) that the leg puts on the pelvis, J_a
+    the sole's angular Jacobian on the ankle columns. The ground supplies it by moving the centre of pressure of f_S
+    by d = (-M_y, M_x) / F_z (``sole_room``); past the sole's edge the sole would tip. The share 1 - s that does not
     fit is taken out of the whole leg, tau += J_w^T (1 - s) (M_x, M_y, 0): the leg no longer puts it on the pelvis,
     and the ankle's torque is that of a centre of pressure on the sole's edge. The yaw moment is kept.
     """
