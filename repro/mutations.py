@@ -97,6 +97,8 @@ MUTANTS: list[Mutant] = [
     _kernel("pelvis hold's excess through the torso (departure)", "pelvis_hold_excess_through_the_torso", "controller.py",
             "torso_attitude_torques(tau, J_hat, torso, (-e0, -e1, 0.0))",
             "torso_attitude_torques(tau, J_hat, torso, (e0, e1, 0.0))", ATTITUDE_TESTS),
+    _kernel("eq. 24's yaw held to the pelvis's (departure)", "torso_yaw_held_to_the_pelvis", "controller.py",
+            "(ref.rpy[0], ref.rpy[1], ref.rpy[2] + yaw)", "(ref.rpy[0], ref.rpy[1], ref.rpy[2] - yaw)", ATTITUDE_TESTS),
     _kernel("every stance ankle within its sole's room (departure)", "ankle_bound_on_the_robot", "attitude.py",
             "tau[i] = tau[i] + J[0, i] * x0 + J[1, i] * x1", "tau[i] = tau[i] - J[0, i] * x0 - J[1, i] * x1",
             ATTITUDE_TESTS),

@@ -282,3 +282,23 @@ def test_ankle_bound_with_the_feedforward_on_every_sole_needs_the_damper_counted
                                           r"ankle_feedforward = all needs 20"):
         load_config(path, ff)
     assert load_config(path, ff + ["controller.ankle_bound.damper=20"]).controller.ankle_bound.damper == 20.0
+
+
+def test_torso_yaw_held_to_the_pelvis_turns_the_base_less_after_fig11_push():
+    """controller.attitude.yaw: pelvis (eq. 24's yaw as a local feedback, the HAT's yaw held to the pelvis's) on
+    push_walking_stepping after Fig. 11's first push (4.0-4.6 s). Holding the HAT at world yaw zero leaves the push's
+    yaw impulse to the pelvis and legs alone: the base turns 1.30 rad and the torso yaw joint reaches its 1.0 rad limit
+    (measured). With the HAT turning with the pelvis the whole robot's yaw inertia takes it: the base turns within
+    half of that (measured 0.40 rad) and the torso yaw joint stays near zero (measured 0.10 rad)."""
+    from term_runs import simulate
+
+    def run(yaw):
+        r = simulate("push_walking_stepping", "compiled", f"controller.attitude.yaw={yaw}", duration=4.6)
+        d = r.trace[(r.trace.t >= 4.0) & (r.trace.t <= 4.6)]
+        return r.status, float(d.base_yaw.abs().max()), float(d.q_torso_yaw.abs().max())
+
+    (status, base_p, joint_p), (status_w, base_w, joint_w) = run("pelvis"), run("world")
+    assert status == "ok" and status_w == "ok"
+    assert base_w > 1.0  # rad
+    assert base_p < 0.5 * base_w
+    assert joint_p < 0.5 * joint_w

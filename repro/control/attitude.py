@@ -36,6 +36,8 @@ def torso_attitude_torques(tau, J_hat, torso, M):
     Differs from the paper: eq. 24 writes the PD on the torso angles phi; we take phi as the
     HAT's world orientation and apply the PD moment M (``attitude_moment``) through the torso joints
     (a local feedback, exactly eq. 24 when the pelvis is level). The reaction -M acts on the pelvis.
+    With ``controller.attitude.yaw: pelvis`` (``tick_torques``) the yaw reference and rate are the
+    pelvis's plus the scenario's: in yaw the PD is then on the torso's yaw relative to the base.
     """
     for t in torso:
         tau[t] += J_hat[0, t] * M[0] + J_hat[1, t] * M[1] + J_hat[2, t] * M[2]

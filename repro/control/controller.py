@@ -146,6 +146,7 @@ PAR = np.dtype([
     ("fz_min", np.float64),  # N, eq. 13's lower bound on the GAF's vertical push
     ("margin", np.float64),  # m, the support polygon shrunk by this (controller.gaf.zmp_margin)
     ("att_kp", np.float64), ("att_kd", np.float64),  # N m/rad, N m s/rad: eq. 24
+    ("att_yaw_pelvis", np.bool_),  # eq. 24's yaw reference and rate relative to the pelvis's (departure)
     ("pelvis", np.bool_), ("pel_kp", np.float64), ("pel_kd", np.float64),  # the pelvis hold (departure)
     ("pel_axes", np.float64, 3),  # 1, its weights of world roll, pitch, yaw
     ("pel_bound", np.bool_),  # the hold's roll and pitch moment within each supporting sole's room (departure)
@@ -301,7 +302,12 @@ def tick_torques(Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, T_fl
 
     # eq. 24: torso attitude through the torso joints (a NaN reference: off)
     if not (math.isnan(ref.rpy[0]) or math.isnan(ref.rpy[1]) or math.isnan(ref.rpy[2])):
-        M = attitude_moment(R_hat, w_hat, ref.rpy, ref.rate, cfg.att_kp, cfg.att_kd, (1.0, 1.0, 1.0))
+        if cfg.att_yaw_pelvis:  # departure: the HAT's yaw held to the pelvis's (a local feedback in yaw)
+            yaw = math.atan2(R_pel[1, 0], R_pel[0, 0])
+            M = attitude_moment(R_hat, w_hat, (ref.rpy[0], ref.rpy[1], ref.rpy[2] + yaw),
+                                (ref.rate[0], ref.rate[1], ref.rate[2] + w_pel[2]), cfg.att_kp, cfg.att_kd, (1.0, 1.0, 1.0))
+        else:
+            M = attitude_moment(R_hat, w_hat, ref.rpy, ref.rate, cfg.att_kp, cfg.att_kd, (1.0, 1.0, 1.0))
         torso_attitude_torques(tau, J_hat, torso, M)
 
     if cfg.pelvis:  # pelvis hold through the supporting legs
@@ -339,7 +345,7 @@ def parameters(robot: Robot, cfg: ControllerCfg) -> np.ndarray:
     p = par[0]
     p["kp"], p["kd"] = (c.kp_xy, c.kp_xy, c.kp_z), (c.kd_xy, c.kd_xy, c.kd_z)
     p["mass"], p["fz_min"], p["margin"] = robot.mass, cfg.gaf.fz_min, cfg.gaf.zmp_margin
-    p["att_kp"], p["att_kd"] = cfg.attitude.kp, cfg.attitude.kd
+    p["att_kp"], p["att_kd"], p["att_yaw_pelvis"] = cfg.attitude.kp, cfg.attitude.kd, cfg.attitude.yaw == "pelvis"
     p["pelvis"], p["pel_kp"], p["pel_kd"], p["pel_axes"] = (cfg.pelvis.enabled, cfg.pelvis.kp, cfg.pelvis.kd,
                                                             cfg.pelvis.axes)
     p["pel_bound"], p["pel_excess"] = cfg.pelvis.sole_bound, cfg.pelvis.excess == "torso"

@@ -1,0 +1,23 @@
+# Study: torso_yaw_schedule_search's candidates with ankle_bound_schedule_search's winner's fields (K_PY 300, every
+# stance ankle within its sole's room counting the damper, the damper fed forward on every sole). Its rule is in
+# torso_yaw_schedule_search.yaml.
+# Run:  repro sweep configs/studies/torso_yaw_schedule_search_bound.yaml --workers 2
+name: torso_yaw_schedule_search_bound
+description: "Fig. 11 walking with the stepping layer, every stance ankle within its sole's room, the ankles' damper fed forward and K_PY 300: the five-push schedule with eq. 24's yaw held to the world or to the pelvis, at schedule offsets the evaluation does not use"
+base: configs/push_walking_stepping.yaml
+set:
+  sim.loop: compiled
+  controller.yaw.kp: 300.0
+  controller.ankle_bound.enabled: true
+  controller.ankle_bound.damper: 20.0
+  controller.damping.ankle_model: 20.0
+  controller.damping.ankle_feedforward: all
+grid:
+  controller.attitude.yaw: [world, pelvis]             # shipped: world
+  scenario.pushes.*.start+: [0.0175, 0.0525, 0.0875, 0.1225, 0.1575, 0.1925, 0.2275, 0.2625,
+                             0.2975, 0.3325, 0.3675, 0.4025, 0.4375, 0.4725, 0.5075, 0.5425]  # s, added to every push's start
+metric: survived
+x: scenario.pushes.*.start+
+labels:
+  scenario.pushes.*.start+: "schedule offset [s]"
+  survived: "survived (1) or fell (0)"
