@@ -173,7 +173,10 @@ class Terms:
         return rpy_matrices(self.trace[["torso_roll", "torso_pitch", "torso_yaw"]].to_numpy())
 
     def torso_ref(self):
-        return rpy_matrices(self.trace[["torso_roll_des", "torso_pitch_des", "torso_yaw_des"]].to_numpy())
+        rpy = self.trace[["torso_roll_des", "torso_pitch_des", "torso_yaw_des"]].to_numpy()
+        if self.cfg["controller"]["attitude"].get("yaw", "world") == "pelvis":  # eq. 24's yaw held to the pelvis's
+            rpy = rpy + np.outer(self.trace["base_yaw"].to_numpy(), [0.0, 0.0, 1.0])
+        return rpy_matrices(rpy)
 
     def swing_state(self):
         """(left, right) corners or centre points, n x k x 3 (m), and each sole's rotation."""

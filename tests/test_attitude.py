@@ -302,3 +302,25 @@ def test_torso_yaw_held_to_the_pelvis_turns_the_base_less_after_fig11_push():
     assert base_w > 1.0  # rad
     assert base_p < 0.5 * base_w
     assert joint_p < 0.5 * joint_w
+
+
+def test_passivity_book_reads_eq24s_yaw_reference_as_the_controller_does():
+    """With controller.attitude.yaw: pelvis the trace's torso_yaw_des is the scenario's (zero); the passivity book
+    (``repro.passivity.Terms.torso_ref``) adds the base's yaw, as the controller does, so that eq. 24's storage
+    1/2 K_PA |e|^2 is the controller's. After Fig. 11's first push the HAT stays within 0.1 rad of the pelvis's yaw
+    while both turn about 0.4 rad (measured): the yaw part of the book's error e stays below half of the one against
+    the world's reference (a book that ignored the field would give the two equal)."""
+    from repro.config import load_config
+    from repro.passivity import Terms, rotation_vectors
+    from repro.run import REPO_ROOT
+    from term_runs import simulate
+    r = simulate("push_walking_stepping", "compiled", "controller.attitude.yaw=pelvis", duration=4.6)
+    cfg = load_config(REPO_ROOT / "configs" / "push_walking_stepping.yaml",
+                      ["controller.attitude.yaw=pelvis"]).model_dump()
+    d = r.trace[(r.trace.t >= 4.0) & (r.trace.t <= 4.6)].reset_index(drop=True)
+    world_cfg = {**cfg, "controller": {**cfg["controller"], "attitude": {**cfg["controller"]["attitude"], "yaw": "world"}}}
+    pelvis, world = Terms(cfg, "model_i", d), Terms(world_cfg, "model_i", d)
+    e_p = np.abs(rotation_vectors(pelvis.torso_state(), pelvis.torso_ref())[:, 2]).max()
+    e_w = np.abs(rotation_vectors(world.torso_state(), world.torso_ref())[:, 2]).max()
+    assert e_w > 0.3  # rad: the HAT turns with the pelvis, away from world yaw zero
+    assert e_p < 0.5 * e_w
