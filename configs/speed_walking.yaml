@@ -17,7 +17,7 @@ sim:
   physics_step: 0.0005    # s
   control_period: 0.001   # s
   log_period: 0.005       # s
-  loop: compiled          # repro.fast with the QP in Python between its two parts (docs/performance.md); python: the loop its reference was made in
+  loop: compiled          # repro.fast with the compiled QP step between its two parts (docs/performance.md); python: the loop its reference was made in
   contact:
     model: corner_springs
     stiffness: 1.0e5      # N/m per corner

@@ -15,7 +15,7 @@ sim:
   physics_step: 0.0005    # s
   control_period: 0.001   # s
   log_period: 0.005       # s
-  loop: compiled          # the stepping layer runs in Python for both loops; repro.fast for the rest
+  loop: compiled          # repro.fast; the stepping layer's tick is compiled calls made from Python (docs/performance.md)
   contact:
     model: corner_springs
     stiffness: 1.0e5      # N/m per corner
