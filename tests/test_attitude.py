@@ -194,12 +194,12 @@ def test_ankle_bound_keeps_the_ankles_centre_of_pressure_on_the_sole():
 
 def test_ankle_bound_counts_the_dampers_torque_at_the_rates_that_hold_the_sole_still():
     """With ``damper`` b the bound counts the passive ankle damper's -b q'_hold, q'_hold the ankle rates that hold the
-    sole still while the rest of the robot moves (``ankle_hold``): here the pelvis turns, the left sole stays still,
+    sole still while the rest of the robot moves (-adj(J_a) w_s / det J_a, ``shank_rate``): here the pelvis turns, the left sole stays still,
     and those rates are the ankles' own. Commanded torques that cancel the damper (+b q'_hold, the feed-forward's) put
     no moment on the sole, so counted they pass untouched; not counted (b = 0) they read as a moment off the sole and
     are cut."""
     from repro.control.attitude import ankle_sole_bound
-    from repro.control.torque import ankle_hold
+    from repro.control.torque import ankle_adjugate, shank_rate
     robot, J_feet, T_feet, points, f_S, ankles = _left_sole_alone()
     skel, foot = robot.skel, robot.feet["left"]
     rng = np.random.default_rng(0)
@@ -212,8 +212,9 @@ def test_ankle_bound_counts_the_dampers_torque_at_the_rates_that_hold_the_sole_s
     skel.setVelocities(v)
     w, dq = robot.angular_velocity(skel.getBodyNode(0)), v[N_BASE:]
     a = ankles[0]
-    h0, h1, h2, det = ankle_hold(w, J_feet[0], a[0], a[1], a[2], dq)
-    np.testing.assert_allclose(-np.array([h0, h1, h2]) / det, dq[a], rtol=1e-9, atol=1e-12)
+    *adj, det = ankle_adjugate(J_feet[0], a[0], a[1], a[2])
+    hold = -np.reshape(adj, (3, 3)) @ np.array(shank_rate(w, J_feet[0], a[0], a[1], a[2], dq)) / det
+    np.testing.assert_allclose(hold, dq[a], rtol=1e-9, atol=1e-12)
     b = 200.0  # N m s/rad: large, so that the damper's torque alone is off the sole
     tau_f = _sole_torques(robot, J_feet, T_feet, points, f_S)
     tau0 = tau_f.copy()
@@ -324,3 +325,32 @@ def test_passivity_book_reads_eq24s_yaw_reference_as_the_controller_does():
     e_w = np.abs(rotation_vectors(world.torso_state(), world.torso_ref())[:, 2]).max()
     assert e_w > 0.3  # rad: the HAT turns with the pelvis, away from world yaw zero
     assert e_p < 0.5 * e_w
+
+
+def test_torso_reference_turns_with_the_pelvis_when_the_robot_turns_as_one_body():
+    """``torso_reference`` with the pelvis reading: model I standing, turned 0.3 rad about the vertical and turning
+    rigidly at 1.5 rad/s (joints still), so that the HAT keeps the pelvis's yaw and yaw rate. Eq. 24's yaw moment
+    (``attitude_moment`` on DART's HAT rotation and rate) is then zero, while against the world's reference it is
+    about K_PA 0.3 + K_DA 1.5 (a reference that added the pelvis's rate with the wrong sign would leave K_DA 3)."""
+    from repro.control.attitude import attitude_moment
+    from repro.control.controller import torso_reference
+    robot = load_robot("model_i")
+    stand(robot, knee=0.9)
+    skel = robot.skel
+    q, v = robot.positions().copy(), np.zeros(skel.getNumDofs())
+    q[2] += 0.3  # rad: the FreeJoint's rotation vector, z (upright: a yaw)
+    v[2] = 1.5  # rad/s: the pelvis's rate about its z, the world's vertical when upright
+    skel.setPositions(q)
+    skel.setVelocities(v)
+    pel, hat = skel.getBodyNode(0), skel.getBodyNode("hat")
+    R_pel, w_pel = robot.rotation(pel), robot.angular_velocity(pel)
+    R_hat, w_hat = robot.rotation(hat), robot.angular_velocity(hat)
+    zero = np.zeros(3)
+    kp, kd = 1000.0, 10.0
+    rpy, rate = torso_reference(zero, zero, R_pel, w_pel, True)
+    assert rpy[2] == pytest.approx(0.3, abs=1e-9) and rate[2] == pytest.approx(1.5, abs=1e-9)
+    M = attitude_moment(R_hat, w_hat, rpy, rate, kp, kd, (1.0, 1.0, 1.0))
+    assert abs(M[2]) < 1e-6  # N m
+    rpy, rate = torso_reference(zero, zero, R_pel, w_pel, False)
+    M_world = attitude_moment(R_hat, w_hat, rpy, rate, kp, kd, (1.0, 1.0, 1.0))
+    assert M_world[2] == pytest.approx(-(kp * 0.3 + kd * 1.5), rel=0.02)

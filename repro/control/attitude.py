@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from repro.control.rotations import rotation_vector_error, rpy_matrix
-from repro.control.torque import ankle_adjugate, ankle_hold
+from repro.control.torque import ankle_adjugate, point_jacobian, shank_rate
 from repro.jit import njit
 
 
@@ -94,9 +94,8 @@ def sole_force_torque(J, T, points, f_S, j0, nc, i):
     J_p = J_v - [r]x J_w at r = p_j - o (J, T the sole's Jacobian and transform), without eq. 12's CoM term."""
     t = 0.0
     for j in range(j0, j0 + nc):
-        rx, ry, rz = points[j, 0] - T[0, 3], points[j, 1] - T[1, 3], points[j, 2] - T[2, 3]
-        t += ((J[3, i] - (-rz * J[1, i] + ry * J[2, i])) * f_S[j, 0] + (J[4, i] - (rz * J[0, i] - rx * J[2, i])) * f_S[j, 1]
-              + (J[5, i] - (-ry * J[0, i] + rx * J[1, i])) * f_S[j, 2])
+        jx, jy, jz = point_jacobian(J, i, points[j, 0] - T[0, 3], points[j, 1] - T[1, 3], points[j, 2] - T[2, 3])
+        t += jx * f_S[j, 0] + jy * f_S[j, 1] + jz * f_S[j, 2]
     return t
 
 
@@ -110,7 +109,7 @@ def ankle_sole_bound(tau, J_feet, support, f_S, nc, points, T_feet, ankles, damp
     J_v - [r]x J_w on the ankle columns, eq. 12's CoM term left out). The rest of the ankle torques tau_a comes from
     every other term of the tick (the pelvis hold, eq. 12's damping and CoM term, the swing's compensation) and, with
     ``damper`` b > 0 (N m s/rad, ``controller.ankle_bound.damper``), from the passive damper at the ankle rates that
-    hold the sole still, -b q'_hold (``ankle_hold``; not at the measured rates, whose damping of a tipping sole it
+    hold the sole still, -b q'_hold (``shank_rate``; not at the measured rates, whose damping of a tipping sole it
     would undo). It is the moment M = -J_a^-T (tau_a - tau_a,f_S - b q'_hold) that the leg puts on the pelvis, J_a
     the sole's angular Jacobian on the ankle columns. The ground supplies it by moving the centre of pressure of f_S
     by d = (-M_y, M_x) / F_z (``sole_room``); past the sole's edge the sole would tip. The share 1 - s that does not
@@ -128,7 +127,8 @@ def ankle_sole_bound(tau, J_feet, support, f_S, nc, points, T_feet, ankles, damp
             continue
         b0 = b1 = b2 = 0.0  # the passive damper's torque -b dq_hold at the rates that hold the sole still
         if damper > 0.0:
-            h0, h1, h2, _ = ankle_hold(w_base, J, a[0], a[1], a[2], dq)
+            w0, w1, w2 = shank_rate(w_base, J, a[0], a[1], a[2], dq)
+            h0, h1, h2 = c00 * w0 + c01 * w1 + c02 * w2, c10 * w0 + c11 * w1 + c12 * w2, c20 * w0 + c21 * w1 + c22 * w2
             b0, b1, b2 = damper * h0 / det, damper * h1 / det, damper * h2 / det
         d0 = tau[a[0]] - sole_force_torque(J, T, points, f_S, nc * f, nc, a[0]) + b0  # tau_a - tau_a,f_S - b dq_hold
         d1 = tau[a[1]] - sole_force_torque(J, T, points, f_S, nc * f, nc, a[1]) + b1

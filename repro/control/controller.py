@@ -274,6 +274,17 @@ def tick_forces(r_C, v_C, T_feet, R_pel, w_pel, T_flo, V_flo, support, fl, refs,
 
 
 @njit
+def torso_reference(rpy, rate, R_pel, w_pel, yaw_pelvis):
+    """Eq. 24's reference (roll-pitch-yaw, rad; world rate, rad/s; two 3-tuples) from the scenario's ``rpy`` and
+    ``rate``. With ``yaw_pelvis`` (``controller.attitude.yaw: pelvis``, a departure) the pelvis's heading (R_pel's) and
+    yaw rate (w_pel's z) are added: in yaw the PD then acts on the torso's yaw relative to the base."""
+    if yaw_pelvis:
+        return ((rpy[0], rpy[1], rpy[2] + math.atan2(R_pel[1, 0], R_pel[0, 0])),
+                (rate[0], rate[1], rate[2] + w_pel[2]))
+    return (rpy[0], rpy[1], rpy[2]), (rate[0], rate[1], rate[2])
+
+
+@njit
 def tick_torques(Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, T_flo, J_flo, V_flo, support, fl, refs,
                  tau_a, nc, par, damping, torso, tau, f_S, f_F, r_F, points):
     """The tick after the distribution: tau (N m) of eq. 12 with the (distributed) f_S, J_F^T f_F and the sole
@@ -302,12 +313,8 @@ def tick_torques(Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, T_fl
 
     # eq. 24: torso attitude through the torso joints (a NaN reference: off)
     if not (math.isnan(ref.rpy[0]) or math.isnan(ref.rpy[1]) or math.isnan(ref.rpy[2])):
-        if cfg.att_yaw_pelvis:  # departure: the HAT's yaw held to the pelvis's (a local feedback in yaw)
-            yaw = math.atan2(R_pel[1, 0], R_pel[0, 0])
-            M = attitude_moment(R_hat, w_hat, (ref.rpy[0], ref.rpy[1], ref.rpy[2] + yaw),
-                                (ref.rate[0], ref.rate[1], ref.rate[2] + w_pel[2]), cfg.att_kp, cfg.att_kd, (1.0, 1.0, 1.0))
-        else:
-            M = attitude_moment(R_hat, w_hat, ref.rpy, ref.rate, cfg.att_kp, cfg.att_kd, (1.0, 1.0, 1.0))
+        rpy, rate = torso_reference(ref.rpy, ref.rate, R_pel, w_pel, cfg.att_yaw_pelvis)
+        M = attitude_moment(R_hat, w_hat, rpy, rate, cfg.att_kp, cfg.att_kd, (1.0, 1.0, 1.0))
         torso_attitude_torques(tau, J_hat, torso, M)
 
     if cfg.pelvis:  # pelvis hold through the supporting legs

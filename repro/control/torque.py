@@ -10,6 +10,14 @@ from repro.jit import njit
 
 
 @njit
+def point_jacobian(J, i, rx, ry, rz):
+    """Column i of J_v - [r]x J_w (m/rad), the Jacobian of the body point at r = p - o (m, world) from the body's J
+    (6 x n, [angular; linear] at its origin o): (x, y, z)."""
+    return (J[3, i] - (-rz * J[1, i] + ry * J[2, i]), J[4, i] - (rz * J[0, i] - rx * J[2, i]),
+            J[5, i] - (-ry * J[0, i] + rx * J[1, i]))
+
+
+@njit
 def add_point_force(tau, J, Jc, rx, ry, rz, fx, fy, fz):
     """tau += J_p^T f (N m) for the force f (N) at one body point, J_p = d(p - r_C)/dq with the base held fixed.
 
@@ -18,9 +26,8 @@ def add_point_force(tau, J, Jc, rx, ry, rz, fx, fy, fz):
     Sec. III-B).
     """
     for i in range(tau.shape[0]):
-        jx = J[3, i] - (-rz * J[1, i] + ry * J[2, i]) - Jc[0, i]
-        jy = J[4, i] - (rz * J[0, i] - rx * J[2, i]) - Jc[1, i]
-        jz = J[5, i] - (-ry * J[0, i] + rx * J[1, i]) - Jc[2, i]
+        jx, jy, jz = point_jacobian(J, i, rx, ry, rz)
+        jx, jy, jz = jx - Jc[0, i], jy - Jc[1, i], jz - Jc[2, i]
         tau[i] += jx * fx + jy * fy + jz * fz
 
 
@@ -63,19 +70,17 @@ def ankle_adjugate(J, a0, a1, a2):
 
 
 @njit
-def ankle_hold(w_base, J, a0, a1, a2, dq):
-    """(h0, h1, h2, det): adj(J_a) w_s and det J_a, so that the ankle rates holding the sole still in the world are
-    dq_hold = -h / det. w_s = w_base + sum over the joints other than the ankles' a0, a1, a2 of J_w dq is the shank's
-    world rate (rad/s), J (6 x n) the sole's Jacobian ([angular; linear], joint columns), J_a its angular rows on the
-    ankle columns."""
+def shank_rate(w_base, J, a0, a1, a2, dq):
+    """w_s (rad/s, world): the shank's rate, w_base plus J_w dq over the joints other than the ankles' a0, a1, a2, J
+    (6 x n) the sole's Jacobian ([angular; linear], joint columns). The ankle rates that hold the sole still in the
+    world solve J_a dq_hold = -w_s (J_a the angular rows on the ankle columns): dq_hold = -adj(J_a) w_s / det J_a."""
     w0, w1, w2 = w_base[0], w_base[1], w_base[2]
     for t in range(dq.shape[0]):
         if t != a0 and t != a1 and t != a2:
             w0 += J[0, t] * dq[t]
             w1 += J[1, t] * dq[t]
             w2 += J[2, t] * dq[t]
-    c00, c01, c02, c10, c11, c12, c20, c21, c22, det = ankle_adjugate(J, a0, a1, a2)
-    return c00 * w0 + c01 * w1 + c02 * w2, c10 * w0 + c11 * w1 + c12 * w2, c20 * w0 + c21 * w1 + c22 * w2, det
+    return w0, w1, w2
 
 
 @njit
@@ -94,10 +99,12 @@ def ankle_damping_feedforward(tau, w_base, J, ankles, dq, b):
 
     Differs from the paper: its model has no ankle damper (a model departure, docs/walking.md).
     """
-    h0, h1, h2, det = ankle_hold(w_base, J, ankles[0], ankles[1], ankles[2], dq)
+    a0, a1, a2 = ankles[0], ankles[1], ankles[2]
+    w0, w1, w2 = shank_rate(w_base, J, a0, a1, a2, dq)
+    c00, c01, c02, c10, c11, c12, c20, c21, c22, det = ankle_adjugate(J, a0, a1, a2)
     if abs(det) < 1e-9:
         return
     s = -b / det
-    tau[ankles[0]] += s * h0
-    tau[ankles[1]] += s * h1
-    tau[ankles[2]] += s * h2
+    tau[a0] += s * (c00 * w0 + c01 * w1 + c02 * w2)
+    tau[a1] += s * (c10 * w0 + c11 * w1 + c12 * w2)
+    tau[a2] += s * (c20 * w0 + c21 * w1 + c22 * w2)
