@@ -2,8 +2,11 @@
 # the stepping layer and whose ZMP comes from a DCM tracking law (scenario.stepping, balance: dcm) instead of SWC's
 # mirror (eq. 22) with f_xu = f_yu = 0. The gait (swing gains, CoM height) is speed_walking_stepping's; without a
 # speed reference the layer keeps the speed it walks (speed_memory). Its numbers come from the searches in
-# docs/walking.md, "The stepping layer" (chosen on unpushed runs and single pushes other than Fig. 11's schedule);
-# REPORT.md gives it its own verdict beside push_walking_printed and push_walking.
+# docs/walking.md, "The stepping layer" (chosen on unpushed runs and single pushes other than Fig. 11's schedule); the
+# fields marked "speed_keeping_schedule_search" from configs/studies/speed_keeping_schedule_search.yaml (16 offsets of the
+# schedule that the evaluation does not use), held out on push_offsets_stepping's 16 offsets
+# (speed_keeping_offsets_stepping: 2/16 schedules survived against 0/16, verdict 4 of 7 against 2 of 7; docs/walking.md,
+# "Keeping the speed a push gives"). REPORT.md gives it its own verdict beside push_walking_printed and push_walking.
 name: push_walking_stepping
 description: "Fig. 11: walking with the stepping layer (DCM balance and placement) pushed 1500/1500/1000/1000/500 N, model I"
 duration: 19.0            # s: pushes at 4, 7, 10, 13, 16 s; >= 2 s after the last
@@ -41,9 +44,15 @@ controller:
   damping:
     legs: 2.0             # N m s/rad (paper)
     torso: 8.0            # N m s/rad (paper)
+    ankle_model: 20.0     # N m s/rad, departure: the passive ankle damper (sim.ankle_damping) fed forward ...
+    ankle_feedforward: all  # ... on every sole (speed_keeping_schedule_search)
+  ankle_bound:            # departure: every stance ankle's torque within its sole's room (speed_keeping_schedule_search)
+    enabled: true
+    damper: 20.0          # N m s/rad, the passive damper it counts (= ankle_model)
   attitude:               # eq. 24, torso attitude reference zero
     kp: 1000.0            # N m/rad (paper)
     kd: 10.0              # N m s/rad (paper)
+    yaw: pelvis           # departure: eq. 24's yaw relative to the pelvis, "a local feedback" (speed_keeping_schedule_search)
   pelvis:                 # departure: pelvis roll/pitch hold
     enabled: true
     kp: 1000.0            # N m/rad
@@ -59,7 +68,7 @@ controller:
     attitude_kd: 0.5      # N m s/rad
   yaw:                    # eq. 21 with eqs. 19 and 20
     heading: true
-    kp: 1000.0            # N m/rad (paper)
+    kp: 100.0             # N m/rad, departure (paper: 1000): speed_keeping_schedule_search (speed_walking_stepping's)
     kd: 10.0              # N m s/rad (paper)
     compensate_swing: true
 scenario:
@@ -76,15 +85,16 @@ scenario:
     min_step_time: 0.15   # s
     max_step: 0.55        # m, reach from the stance sole centre
     width: 0.10           # m, steady sole spacing (side by side, as the start)
-    step_width: [0.10, 0.40]  # m
-    lateral_gain: 0.8     # 1, lateral DCM deviation removed per step
+    step_width: [0.10, 0.55]  # m (0.40 before speed_keeping_schedule_search: the lateral pushes need wider steps)
+    lateral_gain: 0.5     # 1, lateral DCM deviation removed per step (0.8 before speed_keeping_schedule_search)
     speed_gain: 1.0       # 1, forward DCM offset moved to the steady gait's at the kept speed each step
-    speed_memory: 0.1     # 1, the kept speed follows each step's mean speed by 10 %
+    speed_memory: 1.0     # 1, the kept speed is each step's mean speed (0.1 before speed_keeping_schedule_search)
+    speed_integral: 0.4   # 1, departure: the speed loop, the gait walks the kept speed (speed_keeping_schedule_search)
     bias_gain: 0.3        # 1, learnt start-offset bias (the robot's DCM grows slower than the LIPM's)
     max_bias: 0.2         # m
     touchdown_phase: 0.85 # 1
     swing_bound: pd_xy    # the swing force bound on eq. 14's whole horizontal force (stiffness and damping)
-    max_swing_force: 500.0  # N (speed_walking_stepping: 200 N; the search's choice with the torso counter-rotation)
+    max_swing_force: 700.0  # N (speed_walking_stepping: 200 N; 500 before speed_keeping_schedule_search)
     torso_counter: 1.0    # 1, the HAT counter-rotates against the swing force's moment about the CoM (eq. 24's
                           # reference shifted): the measured ZMP moves 0.2 mm per N of swing force, not 0.8
     swing_mass: 0.0       # kg, feed-forward off

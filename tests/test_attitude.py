@@ -78,10 +78,10 @@ def test_pelvis_hold_within_the_sole_keeps_the_stance_sole_from_tipping_after_fi
     4.0 s): unbounded, the hold's pitch moment reaches the stance ankle at 5-10 times what the sole's centre of pressure
     holds and the stance sole tips (measured 0.81 rad within 0.3 s); bounded to the sole's room it stays within half of
     that (measured 0.27 rad)."""
-    from term_runs import simulate
+    from term_runs import FIG11_BEFORE_SPEED_KEEPING as BEFORE, simulate
 
     def tilt(bound):
-        r = simulate("push_walking_stepping", "compiled", f"controller.pelvis.sole_bound={bound}", duration=4.3)
+        r = simulate("push_walking_stepping", "compiled", *BEFORE, f"controller.pelvis.sole_bound={bound}", duration=4.3)
         d = r.trace[(r.trace.t >= 4.0) & (r.trace.t <= 4.3)]
         worst = 0.0
         for f in ("lfoot", "rfoot"):
@@ -100,10 +100,10 @@ def test_pelvis_hold_excess_through_the_torso_pitches_the_pelvis_less_after_fig1
     through the torso joints, the HAT taking the reaction. After Fig. 11's first push (push_walking_stepping, 4.0-4.6 s)
     the bound alone lets the pelvis pitch (measured 0.98 rad); with the excess it stays within three quarters of that
     (measured 0.60 rad) while the HAT turns more (measured 0.88 against 0.35 rad)."""
-    from term_runs import pelvis_roll_pitch, simulate
+    from term_runs import FIG11_BEFORE_SPEED_KEEPING as BEFORE, pelvis_roll_pitch, simulate
 
     def run(excess):
-        r = simulate("push_walking_stepping", "compiled", "controller.pelvis.sole_bound=true",
+        r = simulate("push_walking_stepping", "compiled", *BEFORE, "controller.pelvis.sole_bound=true",
                      f"controller.pelvis.excess={excess}", duration=4.6)
         d = r.trace[(r.trace.t >= 4.0) & (r.trace.t <= 4.6)]
         return r.status, float(np.abs(pelvis_roll_pitch(d)[1]).max()), float(d.torso_pitch.abs().max())
@@ -242,9 +242,9 @@ def test_ankle_bound_on_the_robot_keeps_the_stance_sole_from_tipping_after_fig11
     it the stance ankle asks the ground for a centre of pressure off the sole and the sole tips (measured 0.81 rad in
     contact within 0.3 s); with every supporting ankle held to its sole's room it stays within half of that (measured
     0.27 rad)."""
-    from term_runs import simulate
-    on = simulate("push_walking_stepping", "compiled", "controller.ankle_bound.enabled=true", duration=4.3)
-    off = simulate("push_walking_stepping", "compiled", "controller.pelvis.sole_bound=false", duration=4.3)  # shipped
+    from term_runs import FIG11_BEFORE_SPEED_KEEPING as BEFORE, simulate
+    on = simulate("push_walking_stepping", "compiled", *BEFORE, "controller.ankle_bound.enabled=true", duration=4.3)
+    off = simulate("push_walking_stepping", "compiled", *BEFORE, "controller.pelvis.sole_bound=false", duration=4.3)
     assert on.status == "ok" and off.status == "ok"
     tilt_on, tilt_off = _max_contact_tilt(on.trace, 4.0, 4.3), _max_contact_tilt(off.trace, 4.0, 4.3)
     assert tilt_off > 0.6  # rad: the sole tips
@@ -291,10 +291,10 @@ def test_torso_yaw_held_to_the_pelvis_turns_the_base_less_after_fig11_push():
     yaw impulse to the pelvis and legs alone: the base turns 1.30 rad and the torso yaw joint reaches its 1.0 rad limit
     (measured). With the HAT turning with the pelvis the whole robot's yaw inertia takes it: the base turns within
     half of that (measured 0.40 rad) and the torso yaw joint stays near zero (measured 0.10 rad)."""
-    from term_runs import simulate
+    from term_runs import FIG11_BEFORE_SPEED_KEEPING as BEFORE, simulate
 
     def run(yaw):
-        r = simulate("push_walking_stepping", "compiled", f"controller.attitude.yaw={yaw}", duration=4.6)
+        r = simulate("push_walking_stepping", "compiled", *BEFORE, f"controller.attitude.yaw={yaw}", duration=4.6)
         d = r.trace[(r.trace.t >= 4.0) & (r.trace.t <= 4.6)]
         return r.status, float(d.base_yaw.abs().max()), float(d.q_torso_yaw.abs().max())
 
@@ -314,10 +314,10 @@ def test_passivity_book_reads_eq24s_yaw_reference_as_the_controller_does():
     from repro.config import load_config
     from repro.passivity import Terms, rotation_vectors
     from repro.run import REPO_ROOT
-    from term_runs import simulate
-    r = simulate("push_walking_stepping", "compiled", "controller.attitude.yaw=pelvis", duration=4.6)
+    from term_runs import FIG11_BEFORE_SPEED_KEEPING as BEFORE, simulate
+    r = simulate("push_walking_stepping", "compiled", *BEFORE, "controller.attitude.yaw=pelvis", duration=4.6)
     cfg = load_config(REPO_ROOT / "configs" / "push_walking_stepping.yaml",
-                      ["controller.attitude.yaw=pelvis"]).model_dump()
+                      [*BEFORE, "controller.attitude.yaw=pelvis"]).model_dump()
     d = r.trace[(r.trace.t >= 4.0) & (r.trace.t <= 4.6)].reset_index(drop=True)
     world_cfg = {**cfg, "controller": {**cfg["controller"], "attitude": {**cfg["controller"]["attitude"], "yaw": "world"}}}
     pelvis, world = Terms(cfg, "model_i", d), Terms(world_cfg, "model_i", d)

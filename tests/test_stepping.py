@@ -305,6 +305,23 @@ def test_stepping_speed_loop_on_the_robot_walks_backwards_at_the_reference():
     assert status == "ok" and v_off > -0.6  # m/s; measured -0.364 m/s
 
 
+def test_stepping_speed_memory_keeps_push1s_direction_and_takes_push2():
+    """speed_memory 1.0 (push_walking_stepping as shipped, Fig. 11's first two pushes, 8.2 s): the kept speed is each
+    step's, so the gait is still walking backwards when push 2 (1500 N from behind at 7.0 s) comes (measured -0.26 m/s
+    over 6-7 s) and walks on 1 s past it; at 0.1 the kept speed has turned forward by then (measured +0.26 m/s), push 2
+    takes the gait to 2.4 m/s (1.7 m/s at 1.0) and it falls (measured at 7.72 s)."""
+    from term_runs import simulate
+
+    def run(memory):
+        r = simulate("push_walking_stepping", "compiled", f"scenario.stepping.speed_memory={memory}", duration=8.2)
+        d = r.trace
+        return r.status, float(d.com_vx[(d.t >= 6.0) & (d.t < 7.0)].mean())
+
+    (status, v_kept), (status_low, v_low) = run(1.0), run(0.1)
+    assert status == "ok" and v_kept < -0.1  # m/s: still walking in push 1's direction
+    assert status_low == "fell" and v_low > 0.1
+
+
 def test_stepping_dcm_bias_learns_a_late_touchdown():
     """Each step lasting 30 ms longer than planned (an error the plan does not know): with bias_gain 0.3 the DCM offset
     from the new sole stays within 2 cm of the planned one; without, the gait runs away."""
@@ -392,10 +409,10 @@ def test_stepping_torso_counter_keeps_the_swing_reaction_off_the_stance_sole():
     """torso_counter: 1 (push_walking_stepping unpushed, 3 s): the HAT counter-rotating against the swing force's moment
     about the CoM, the measured ZMP moves less per N of forward swing force (its distance from the ZMP of the
     commanded contact forces, regressed on the swing force over single support) than with the counter-rotation off."""
-    from term_runs import simulate
+    from term_runs import FIG11_BEFORE_SPEED_KEEPING as BEFORE, simulate
 
     def slope(*extra):
-        r = simulate("push_walking_stepping", "compiled", "scenario.pushes=[]", *extra, duration=3.0)
+        r = simulate("push_walking_stepping", "compiled", *BEFORE, "scenario.pushes=[]", *extra, duration=3.0)
         d = r.trace
         d = d[(d.t > 0.5) & ((d.lfoot_contact > 0.5) != (d.rfoot_contact > 0.5))]
         d = d[np.isfinite(d.zmp_x) & np.isfinite(d.zmp_x_cmd) & np.isfinite(d.swing_fx)]

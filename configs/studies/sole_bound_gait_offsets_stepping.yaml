@@ -8,6 +8,16 @@ name: sole_bound_gait_offsets_stepping
 description: "Fig. 11 walking with the stepping layer, the pelvis hold within the soles' room and a 0.75 m reach: the five-push schedule over push_offsets_stepping's 16 offsets vs the step time and swing bound (held out)"
 base: configs/push_walking_stepping.yaml
 set:
+  controller.attitude.yaw: world               # push_walking_stepping before speed_keeping_schedule_search (the gait this study was run on)
+  controller.damping.ankle_model: 0.0          # (the same)
+  controller.damping.ankle_feedforward: swing  # (the same)
+  controller.ankle_bound.enabled: false        # (the same)
+  controller.ankle_bound.damper: 0.0           # (the same)
+  controller.yaw.kp: 1000.0                    # (the same)
+  scenario.stepping.step_width: [0.10, 0.40]   # (the same)
+  scenario.stepping.lateral_gain: 0.8          # (the same)
+  scenario.stepping.speed_memory: 0.1          # (the same)
+  scenario.stepping.speed_integral: 0.0        # (the same)
   sim.loop: compiled                          # the same laws in numba (corner springs), ~1.6 x real time
   controller.pelvis.sole_bound: true
   scenario.stepping.max_step: 0.75

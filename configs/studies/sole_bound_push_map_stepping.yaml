@@ -6,6 +6,17 @@ name: sole_bound_push_map_stepping
 description: "Fig. 11 walking with the stepping layer: survival of one 0.1 s push vs its direction, impulse (25-150 N s) and phase in the stride, with the pelvis hold within the soles' room (held out)"
 base: configs/push_walking_stepping.yaml
 set:
+  controller.attitude.yaw: world               # push_walking_stepping before speed_keeping_schedule_search (the gait this study was run on)
+  controller.damping.ankle_model: 0.0          # (the same)
+  controller.damping.ankle_feedforward: swing  # (the same)
+  controller.ankle_bound.enabled: false        # (the same)
+  controller.ankle_bound.damper: 0.0           # (the same)
+  controller.yaw.kp: 1000.0                    # (the same)
+  scenario.stepping.step_width: [0.10, 0.40]   # (the same)
+  scenario.stepping.lateral_gain: 0.8          # (the same)
+  scenario.stepping.speed_memory: 0.1          # (the same)
+  scenario.stepping.speed_integral: 0.0        # (the same)
+  scenario.stepping.max_swing_force: 500.0     # (the same)
   duration: 5.0                               # s: 2 s of walking, the push within the next stride, >= 2.4 s after it
   sim.loop: compiled
   controller.pelvis.sole_bound: true            # the departure under test (docs/walking.md, "The pelvis hold within the sole")

@@ -19,6 +19,17 @@ name: sole_bound_schedule_search
 description: "Fig. 11 walking with the stepping layer: the five-push schedule with the pelvis hold unbounded or within the soles' room, at schedule offsets the evaluation does not use"
 base: configs/push_walking_stepping.yaml
 set:
+  controller.attitude.yaw: world               # push_walking_stepping before speed_keeping_schedule_search (the gait this study was run on)
+  controller.damping.ankle_model: 0.0          # (the same)
+  controller.damping.ankle_feedforward: swing  # (the same)
+  controller.ankle_bound.enabled: false        # (the same)
+  controller.ankle_bound.damper: 0.0           # (the same)
+  controller.yaw.kp: 1000.0                    # (the same)
+  scenario.stepping.step_width: [0.10, 0.40]   # (the same)
+  scenario.stepping.lateral_gain: 0.8          # (the same)
+  scenario.stepping.speed_memory: 0.1          # (the same)
+  scenario.stepping.speed_integral: 0.0        # (the same)
+  scenario.stepping.max_swing_force: 500.0     # (the same)
   sim.loop: compiled
 grid:
   controller.pelvis.sole_bound: [false, true]          # shipped: false
