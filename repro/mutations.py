@@ -132,6 +132,8 @@ MUTANTS: list[Mutant] = [
               "(pl.td_state[1] - com_x)"),
     _stepping("stepping: speed loop (departure)", "speed_loop", "min(max(pl.v_target - pl.v_step,",
               "min(max(pl.v_step - pl.v_target,"),
+    _stepping("stepping: the frozen landing re-planned after a push (departure)", "unfreeze",
+              "return math.sqrt(d0 * d0 + d1 * d1) > distance", "return math.sqrt(d0 * d0 + d1 * d1) < distance"),
     _stepping("stepping: speed memory (departure)", "speed_memory", "pl.v_given += cfg.speed_memory * (pl.v_step - pl.v_given)",
               "pl.v_given += cfg.speed_memory * (pl.v_given - pl.v_step)"),
     _stepping("stepping: the trunk's CoM, the legs' part left out (departure)", "trunk_com",

@@ -322,6 +322,30 @@ def test_stepping_speed_memory_keeps_push1s_direction_and_takes_push2():
     assert status_low == "fell" and v_low > 0.1
 
 
+def test_stepping_unfreeze_replans_a_landing_frozen_before_a_push():
+    """unfreeze_distance 0.2 m (push_walking_stepping, Fig. 11's first push at 4.1225 s, 0.6 of a step in, where the
+    landing point freezes): frozen ahead of the stance sole while the push drives the CoM backwards, the landing point
+    ends out of the swing leg's reach, the swing knee straightens, the sole never lands (no touchdown in the 0.58 s
+    after the push, measured) and the robot falls (at 4.71 s); re-planned once the placement's point moves 0.2 m, the
+    swing sole lands 0.18 s after the push's start, 0.34 m behind the CoM (measured), and the run goes on. Before the
+    push the freeze holds as before: the two runs are the same to the bit (never freezing would change them)."""
+    from term_runs import simulate
+    shifted = [f"scenario.pushes.{i}.start={t0 + 0.1225:.4f}" for i, t0 in enumerate((4.0, 7.0, 10.0, 13.0, 16.0))]
+
+    def run(distance):
+        r = simulate("push_walking_stepping", "compiled", *shifted, f"scenario.stepping.unfreeze_distance={distance}",
+                     duration=5.3)
+        d = r.trace[r.trace.t >= 4.1225]
+        landed = d.t[d.touchdowns.diff() > 0]
+        return r.status, (float(landed.iloc[0]) - 4.1225) if len(landed) else np.inf, r.trace[r.trace.t < 4.1225]
+
+    (status_on, first_on, before_on), (status_off, first_off, before_off) = run(0.2), run(0.0)
+    assert status_on == "ok" and first_on < 0.3  # s
+    assert status_off == "fell" and first_off > 0.5
+    assert before_on[["com_x", "com_y", "swing_x_des", "swing_y_des"]].equals(
+        before_off[["com_x", "com_y", "swing_x_des", "swing_y_des"]])
+
+
 def test_stepping_dcm_bias_learns_a_late_touchdown():
     """Each step lasting 30 ms longer than planned (an error the plan does not know): with bias_gain 0.3 the DCM offset
     from the new sole stays within 2 cm of the planned one; without, the gait runs away."""

@@ -429,9 +429,9 @@ def steady_start_xy(speed, s, step_time, width, E):
 # scenario's clearance, the DCM law's, eq. 14's summed gains
 TICK = np.dtype([(name, "f8") for name in (
     "step_time", "min_step_time", "max_step", "w_lo", "w_hi", "lateral_gain", "speed_gain", "freeze_phase", "lift_time",
-    "replan_horizon", "sink", "swing_mass", "max_swing_force", "zmp_inset", "width", "clearance", "omega", "E",
-    "zmp_gain", "kp_total", "kd_total", "touchdown_height", "touchdown_phase")] + [("dcm", "?"), ("quintic", "?"),
-                                                                                  ("pd_xy", "?")], align=True)
+    "unfreeze_distance", "replan_horizon", "sink", "swing_mass", "max_swing_force", "zmp_inset", "width", "clearance",
+    "omega", "E", "zmp_gain", "kp_total", "kd_total", "touchdown_height", "touchdown_phase")]
+                + [("dcm", "?"), ("quintic", "?"), ("pd_xy", "?")], align=True)
 
 
 @njit
@@ -514,6 +514,18 @@ def quintic_at(c, i, t):
 
 
 @njit
+def unfrozen(f0, f1, q0, q1, distance):
+    """True when the placement's landing point this tick (q0, q1) lies farther than ``distance`` (m, > 0; 0: never)
+    from the frozen one (f0, f1): a push late in the step has moved the DCM, and a landing point frozen before it can
+    end out of the swing leg's reach from the CoM the push drives away, so the step is re-planned (departure:
+    ``unfreeze_distance``)."""
+    if distance <= 0.0:
+        return False
+    d0, d1 = q0 - f0, q1 - f1
+    return math.sqrt(d0 * d0 + d1 * d1) > distance
+
+
+@njit
 def single_support_tick(plan, par, t, c0, c1, v0, v1, v_keep, side, stance, swing, placed, pts, hull, scratch, out):
     """A single-support tick of the stepping layer (``Stepper.update_single``), compiled: the plan updated in place,
     the swing target and its velocity (m, m/s, world) into out[0:3], out[3:6].
@@ -528,10 +540,11 @@ def single_support_tick(plan, par, t, c0, c1, v0, v1, v_keep, side, stance, swin
 
     In order: the stance sole's box (Python's min and max over the corners), the timing and placement (the DCM's, on
     the nominal time to landing, then on the np.linspace of earlier ones while the landing point is beyond the reach),
-    a step only ever ending sooner, the width band and reach (``clamp_landing``), the freeze late in the step, the DCM
-    law's ZMP (``dcm_zmp_kernel``), the swing path (the quintic re-planned from its own state, ``quintic_into``,
-    ``quintic_at``), the lift (``lift_height``), the swing mass's feed-forward, and the PD bound (``pd_xy_bound``):
-    the operations of the Python tick in the same order, the same bits (every walking trace byte-identical).
+    a step only ever ending sooner, the width band and reach (``clamp_landing``), the freeze late in the step (unless
+    this tick's landing point has moved beyond ``unfreeze_distance`` from it, ``unfrozen``), the DCM law's ZMP
+    (``dcm_zmp_kernel``), the swing path (the quintic re-planned from its own state, ``quintic_into``, ``quintic_at``),
+    the lift (``lift_height``), the swing mass's feed-forward, and the PD bound (``pd_xy_bound``): the operations of
+    the Python tick in the same order, the same bits (every walking trace byte-identical).
     """
     pl, cfg = plan[0], par[0]
     lo0, lo1 = stance[1, 0], stance[1, 1]
@@ -573,7 +586,8 @@ def single_support_tick(plan, par, t, c0, c1, v0, v1, v_keep, side, stance, swin
     t_land = py_max(t_land, t_min)
     q0, q1, _ = clamp_landing(p[0], p[1], st0, st1, side, cfg.w_lo, cfg.w_hi, cfg.max_step)
     phase = (t - pl.t0) / py_max(pl.t_land - pl.t0, 1e-3)
-    if phase >= cfg.freeze_phase and math.isfinite(pl.landing[0]) and math.isfinite(pl.landing[1]):
+    if phase >= cfg.freeze_phase and math.isfinite(pl.landing[0]) and math.isfinite(pl.landing[1]) \
+            and not unfrozen(pl.landing[0], pl.landing[1], q0, q1, cfg.unfreeze_distance):
         q0, q1, t_land = pl.landing[0], pl.landing[1], pl.t_land  # late in the step the landing point and time stay put
         b0 = (pl.b0[0], pl.b0[1])
     pl.landing[0], pl.landing[1], pl.t_land = q0, q1, t_land
@@ -744,7 +758,7 @@ class Stepper:
         self.par = np.zeros(1, dtype=TICK)  # the compiled tick's constants
         par = self.par[0]
         for name in ("step_time", "min_step_time", "max_step", "lateral_gain", "speed_gain", "freeze_phase", "lift_time",
-                     "replan_horizon", "sink", "swing_mass", "zmp_inset", "width"):
+                     "unfreeze_distance", "replan_horizon", "sink", "swing_mass", "zmp_inset", "width"):
             par[name] = getattr(cfg, name)
         par["w_lo"], par["w_hi"] = cfg.step_width
         par["max_swing_force"] = cfg.max_swing_force or 0.0  # 0: unbounded
