@@ -6,7 +6,8 @@
 # fields marked "speed_keeping_schedule_search" from configs/studies/speed_keeping_schedule_search.yaml (16 offsets of the
 # schedule that the evaluation does not use), held out on push_offsets_stepping's 16 offsets
 # (speed_keeping_offsets_stepping: 2/16 schedules survived against 0/16, verdict 4 of 7 against 2 of 7; docs/walking.md,
-# "Keeping the speed a push gives"). REPORT.md gives it its own verdict beside push_walking_printed and push_walking.
+# "Keeping the speed a push gives"), and unfreeze_distance from unfreeze_schedule_search (held out 3/16). REPORT.md gives
+# it its own verdict beside push_walking_printed and push_walking.
 name: push_walking_stepping
 description: "Fig. 11: walking with the stepping layer (DCM balance and placement) pushed 1500/1500/1000/1000/500 N, model I"
 duration: 19.0            # s: pushes at 4, 7, 10, 13, 16 s; >= 2 s after the last
@@ -93,6 +94,9 @@ scenario:
     bias_gain: 0.3        # 1, learnt start-offset bias (the robot's DCM grows slower than the LIPM's)
     max_bias: 0.2         # m
     touchdown_phase: 0.85 # 1
+    unfreeze_distance: 0.1  # m, departure: a landing point frozen late in the step (freeze_phase 0.6) is re-planned once
+                          # the placement's point has moved this far from it, after a push: configs/studies/
+                          # unfreeze_schedule_search.yaml's choice, held out 3/16 schedules against 2/16 (docs/walking.md)
     swing_bound: pd_xy    # the swing force bound on eq. 14's whole horizontal force (stiffness and damping)
     max_swing_force: 700.0  # N (speed_walking_stepping: 200 N; 500 before speed_keeping_schedule_search)
     torso_counter: 1.0    # 1, the HAT counter-rotates against the swing force's moment about the CoM (eq. 24's

@@ -306,14 +306,16 @@ def test_stepping_speed_loop_on_the_robot_walks_backwards_at_the_reference():
 
 
 def test_stepping_speed_memory_keeps_push1s_direction_and_takes_push2():
-    """speed_memory 1.0 (push_walking_stepping as shipped, Fig. 11's first two pushes, 8.2 s): the kept speed is each
+    """speed_memory 1.0 (push_walking_stepping as shipped but for unfreeze_distance, off: the gait it was measured on;
+    Fig. 11's first two pushes, 8.2 s): the kept speed is each
     step's, so the gait is still walking backwards when push 2 (1500 N from behind at 7.0 s) comes (measured -0.26 m/s
     over 6-7 s) and walks on 1 s past it; at 0.1 the kept speed has turned forward by then (measured +0.26 m/s), push 2
     takes the gait to 2.4 m/s (1.7 m/s at 1.0) and it falls (measured at 7.72 s)."""
     from term_runs import simulate
 
     def run(memory):
-        r = simulate("push_walking_stepping", "compiled", f"scenario.stepping.speed_memory={memory}", duration=8.2)
+        r = simulate("push_walking_stepping", "compiled", f"scenario.stepping.speed_memory={memory}",
+                     "scenario.stepping.unfreeze_distance=0", duration=8.2)
         d = r.trace
         return r.status, float(d.com_vx[(d.t >= 6.0) & (d.t < 7.0)].mean())
 
