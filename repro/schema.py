@@ -94,7 +94,7 @@ class AttitudeCfg(Section):
 
     kp: float = F(1000.0, "N m/rad", ge=0)
     kd: float = F(10.0, "N m s/rad", ge=0)
-    yaw: Literal["world", "pelvis"] = F("world", "the HAT's yaw reference: world (eq. 24 on the HAT's world orientation, as for roll and pitch) or pelvis (the yaw reference and rate added to the pelvis's: eq. 24's yaw as a local feedback on the torso's yaw relative to the base; departure from the shipped reading)")
+    yaw: Literal["world", "pelvis"] = F("world", "the HAT's yaw reference: world (eq. 24 on the HAT's world orientation, as for roll and pitch) or pelvis (the yaw reference and rate added to the pelvis's: eq. 24's yaw as a local feedback on the torso's yaw relative to the base; a departure)")
 
 
 class PelvisCfg(Section):
