@@ -184,6 +184,7 @@ class SteppingCfg(Section):
     speed_gain: float = F(0.0, "1, fraction of the forward DCM offset moved per step to the steady gait's at the kept speed (scenario.speed, else the speed memory; 0: neutral)", ge=0, le=1)
     speed_memory: float = F(0.0, "1, without scenario.speed: the kept speed moves this fraction of the way to each step's mean speed (0: off)", ge=0, le=1)
     speed_rate: float | None = F(None, "m/s^2, the kept speed is held within this x step_time of the last step's mean forward speed: after a push the placement re-accelerates the gait at most this fast (null: off; departure)", gt=0)
+    max_kept_speed: float | None = F(None, "m/s, without scenario.speed: the speed memory's kept speed is held within +-this before the speed loop's correction, so that after a push the placement asks for a speed the gait can walk, not the push's (null: off; departure)", gt=0, le=3)
     speed_integral: float = F(0.0, "1, the speed loop (departure): at each touchdown the kept speed's correction moves by this x (the step's target speed - its mean forward speed) (0: off)", ge=0, le=1)
     max_speed_error: float = F(0.1, "m/s, bound on one step's error in the speed loop (a push is not a model error)", ge=0, le=2)
     max_speed_correction: float = F(0.5, "m/s, bound on the speed loop's correction", ge=0, le=2)

@@ -970,11 +970,15 @@ class Stepper:
 
         With ``speed_rate`` (departure) it is held within speed_rate x step_time of the last step's mean forward speed
         (``note_step``), so that after a push the placement asks the gait to re-accelerate at most that fast instead of
-        reaching the reference's steady offset in one step. With ``speed_integral`` (departure) the speed loop's
+        reaching the reference's steady offset in one step. With ``max_kept_speed`` (departure) the speed memory's
+        speed is held within +-max_kept_speed: after a push the placement asks for a speed the gait walks, not the
+        push's. With ``speed_integral`` (departure) the speed loop's
         correction (``note_step``) is added to that target (``plan.v_target``).
         """
         pl, cfg = self.plan, self.cfg
         v = speed_ref if speed_ref is not None else (pl.v_given if cfg.speed_memory > 0 else None)
+        if speed_ref is None and v is not None and cfg.max_kept_speed is not None:
+            v = min(max(v, -cfg.max_kept_speed), cfg.max_kept_speed)
         if v is not None and cfg.speed_rate is not None and math.isfinite(pl.v_step):
             dv = cfg.speed_rate * cfg.step_time
             v = min(max(v, pl.v_step - dv), pl.v_step + dv)
