@@ -273,6 +273,23 @@ def test_stepping_speed_rate_bounds_the_re_acceleration_after_a_push():
     assert abs(end_on - end_off) < 0.02 and abs(end_on - 1.0) < 0.1  # m/s; measured 1.064 both
 
 
+def test_stepping_max_kept_speed_bounds_the_speed_a_push_leaves_the_memory():
+    """max_kept_speed (m/s): with speed_memory 1.0 and speed_gain 1 the gait keeps the speed a push gives it, +1.16 m/s
+    after a +0.8 m/s kick at 0.6 m/s and -1.16 m/s after a -1.6 m/s one (touchdown speeds over the last 6 of 40
+    steps). Held within +-1.0 m/s, the placement walks it back to the bound's speed in either direction, and the
+    unpushed gait (0.58 m/s, inside the bound) is the same."""
+    def end_speed(cap, kick):
+        st = dcm_stepper(speed_gain=1.0, speed_memory=1.0, max_step=0.6, max_kept_speed=cap)
+        st.plan.v_given = 0.5  # m/s, as the robot's first step sets it (the start's speed)
+        v, _, _ = walk_dcm(st, 40, kick=None if kick is None else (10, (kick, 0.0)))
+        return float(np.mean(v[-6:, 0]))
+    for kick, sign in ((0.8, 1.0), (-1.6, -1.0)):
+        free, bounded = end_speed(None, kick), end_speed(1.0, kick)
+        assert sign * free > 1.1  # m/s; measured 1.164 and -1.165
+        assert abs(bounded - sign * 1.0) < 0.06  # m/s; measured 0.992 and -1.037
+    assert end_speed(1.0, None) == end_speed(None, None)  # the unpushed gait, bit for bit
+
+
 def test_stepping_speed_loop_walks_the_reference_against_an_unknown_drag():
     """speed_integral (the speed loop): with a 60 N drag the layer does not know, forwards and backwards, the gait asked
     for 1 m/s keeps the touchdown speed the undragged gait has (1.064 m/s, the steady LIPM orbit's, whose mean is the
