@@ -172,7 +172,12 @@ class Walking(Scenario):
                 a0, a1, a2 = self._sole_xyz.tolist()
                 m = cross3((a0 - r_C[0], a1 - r_C[1], a2 - r_C[2]), (f0, f1, f2))
                 kp = self.cfg.controller.attitude.kp
-                rpy = np.array([-k * m[0] / kp, -k * m[1] / kp, 0.0])
+                lim = p.stepping.torso_counter_limit
+                if lim is not None:  # departure: the counter moment k M held within +-lim per axis
+                    m0, m1 = min(max(k * m[0], -lim), lim), min(max(k * m[1], -lim), lim)
+                    rpy = np.array([-m0 / kp, -m1 / kp, 0.0])
+                else:
+                    rpy = np.array([-k * m[0] / kp, -k * m[1] / kp, 0.0])
             return References(com=com, com_velocity=HEIGHT_RATE, com_acceleration=acc, torso_rpy=rpy, torso_rate=ZERO3,
                               support=support, floating=floating)
         return References(com=com, com_velocity=np.array([v_ref, np.nan, 0.0]), com_acceleration=ZERO3, torso_rpy=ZERO3,
