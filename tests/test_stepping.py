@@ -467,6 +467,24 @@ def test_stepping_torso_counter_keeps_the_swing_reaction_off_the_stance_sole():
     assert abs(on) < 0.5 * abs(off)  # m/N; measured -0.07 against 0.51 mm/N
 
 
+def test_stepping_torso_counter_limit_bounds_the_torso_reference():
+    """torso_counter_limit (N m; push_walking_stepping unpushed, 2 s): the counter moment shifts eq. 24's reference by
+    at most limit / K_PA per axis. Unbounded the pitch reference reaches 0.098 rad; at 50 N m (K_PA 1000) it stays
+    within 0.05 rad and still follows the swing force's moment both ways (forward and backward leans)."""
+    from term_runs import simulate
+
+    def refs(*extra):
+        r = simulate("push_walking_stepping", "compiled", "scenario.pushes=[]", *extra, duration=2.0)
+        return r.status, r.trace.torso_pitch_des.to_numpy(), r.trace.torso_roll_des.to_numpy()
+
+    _, free, _ = refs()
+    status, pitch, roll = refs("scenario.stepping.torso_counter_limit=50.0")
+    assert status == "ok"
+    assert np.nanmax(np.abs(free)) > 0.09  # rad; measured 0.0975
+    assert max(np.nanmax(np.abs(pitch)), np.nanmax(np.abs(roll))) <= 0.05 + 1e-12  # rad; measured 0.05 and 0.027
+    assert (pitch > 1e-4).mean() > 0.2 and (pitch < -1e-4).mean() > 0.2  # of the rows; measured 0.64 and 0.34
+
+
 def test_trunk_com_leaves_the_legs_motion_out():
     """com_estimate: trunk (``TrunkCom``): on model I standing still the estimate is the CoM; a leg swung (its hip and
     knee moved, its hip still turning, the trunk at rest) moves and speeds the CoM, while the estimate moves by only the
