@@ -430,7 +430,8 @@ def steady_start_xy(speed, s, step_time, width, E):
 TICK = np.dtype([(name, "f8") for name in (
     "step_time", "min_step_time", "max_step", "w_lo", "w_hi", "lateral_gain", "speed_gain", "freeze_phase", "lift_time",
     "unfreeze_distance", "replan_horizon", "sink", "swing_mass", "max_swing_force", "zmp_inset", "width", "clearance",
-    "omega", "E", "zmp_gain", "kp_total", "kd_total", "touchdown_height", "touchdown_phase")]
+    "omega", "E", "zmp_gain", "kp_total", "kd_total", "touchdown_height", "touchdown_phase", "landing_hold",
+    "landing_hold_time")]
                 + [("dcm", "?"), ("quintic", "?"), ("pd_xy", "?")], align=True)
 
 
@@ -616,6 +617,8 @@ def single_support_tick(plan, par, t, c0, c1, v0, v1, v_keep, side, stance, swin
         pl.planned, pl.t_plan = True, t
     T = py_max(t_land - pl.t0, 1e-3)
     s = (t - pl.t0) / T
+    if held_up(cfg.landing_hold, cfg.landing_hold_time, s, t - t_land, x0 - swing[0], x1 - swing[1]):
+        s = 0.55  # the sole held at its clearance while it lags its path (``landing_hold``)
     z, dz, ddz = lift_height(s, cfg.clearance, cfg.sink, 0.35, 0.55)
     # feed-forward m a of the planned path, as a shift of eq. 14's target (the PD force then
     # gains exactly m a: -K_P (r - r_des - m a / K_P) = -K_P (r - r_des) + m a)
@@ -627,6 +630,16 @@ def single_support_tick(plan, par, t, c0, c1, v0, v1, v_keep, side, stance, swin
                                          cfg.max_swing_force, cfg.kp_total, cfg.kd_total)
     out[0], out[1], out[2], out[3], out[4], out[5] = tg0, tg1, tg2, vl0, vl1, vl2
     return 1
+
+
+@njit
+def held_up(hold, hold_time, s, late, e0, e1):
+    """``landing_hold`` (a departure; 0: off): whether the swing sole stays at its clearance instead of descending at
+    phase s (past 0.55, where ``lift_height`` lowers it): while its centre lags its path's point of this tick by more
+    than ``hold`` (m; (e0, e1) = path - sole, horizontal; NaN: not read, no hold), at most ``hold_time`` s past the
+    planned landing (``late``, s). A swing that its force bound holds back after a push then lands near the planned
+    point a little later instead of touching down short of it (docs/walking.md, "Holding the lagging swing sole up")."""
+    return hold > 0.0 and s > 0.55 and late <= hold_time and math.sqrt(e0 * e0 + e1 * e1) > hold
 
 
 @njit
@@ -766,6 +779,7 @@ class Stepper:
         par["kp_total"], par["kd_total"] = self.kp_total, self.kd_total
         par["dcm"], par["quintic"], par["pd_xy"] = cfg.balance == "dcm", cfg.path == "quintic", cfg.swing_bound == "pd_xy"
         par["touchdown_height"], par["touchdown_phase"] = cfg.touchdown_height, cfg.touchdown_phase
+        par["landing_hold"], par["landing_hold_time"] = cfg.landing_hold, cfg.landing_hold_time
         self._placed = np.full(5, np.nan)  # the printed balancing's landing point, time and offset (``_place_printed``)
         self._swing = np.full(4, np.nan)  # the swing sole centre's x, y and their velocities (``pd_xy``)
         self._out = np.zeros(6)  # the compiled tick's swing target and its velocity
