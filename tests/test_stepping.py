@@ -485,6 +485,27 @@ def test_stepping_torso_counter_limit_bounds_the_torso_reference():
     assert (pitch > 1e-4).mean() > 0.2 and (pitch < -1e-4).mean() > 0.2  # of the rows; measured 0.64 and 0.34
 
 
+def test_stepping_landing_hold_keeps_a_lagging_swing_sole_up():
+    """landing_hold 0.1 m (push_walking_stepping, one 1500 N push from behind at 3.1 or 3.2 s): the sole that its force
+    bound holds back after the push is kept at its clearance while it lags its path, so it touches down near its path's
+    point; off, the clearance's clock brings it down short of it. Measured at the first touchdown after the push, the
+    sole's horizontal distance from the swing target on the row before it."""
+    from term_runs import simulate
+
+    def first_lag(start, hold):
+        push = f"scenario.pushes=[{{start: {start}, duration: 0.1, force: [1500.0, 0.0, 0.0]}}]"
+        d = simulate("push_walking_stepping", "compiled", push, f"scenario.stepping.landing_hold={hold}",
+                     duration=start + 0.6).trace
+        i = next(i for i in np.flatnonzero(d.touchdowns.diff().fillna(0).to_numpy() > 0) if d.t.iloc[i] >= start)
+        prev = d.iloc[i - 1]
+        side = "l" if prev.stance == 1 else "r"  # stance 1: the right sole; the left one swings
+        return float(np.hypot(prev.swing_x_des - prev[f"{side}foot_x"], prev.swing_y_des - prev[f"{side}foot_y"]))
+
+    for start in (3.1, 3.2):
+        held, free = first_lag(start, 0.1), first_lag(start, 0.0)
+        assert held < 0.1 < free  # m; measured 0.018 against 0.288 (3.1 s) and 0.033 against 0.104 (3.2 s)
+
+
 def test_trunk_com_leaves_the_legs_motion_out():
     """com_estimate: trunk (``TrunkCom``): on model I standing still the estimate is the CoM; a leg swung (its hip and
     knee moved, its hip still turning, the trunk at rest) moves and speeds the CoM, while the estimate moves by only the
