@@ -11,13 +11,14 @@
 # Looked at before the rule, and disclosed: pelvis kp 1000/2500 x kd 100/250 on these 16 offsets (3/37, 4/38, 0/23,
 # 1/32 schedules/pushes); and this session's other searches on them (kept_speed_, torso_counter_limit_, step_time_,
 # landing_hold_schedule_search), none shipped.
-# Rule: the candidate whose gait survives the whole five-push schedule (walks to 19 s) at the most of these 16
+# Rule (committed with pelvis_excess_schedule_search, before either's runs): the candidate whose gait survives the whole five-push schedule (walks to 19 s) at the most of these 16
 # offsets (none of push_offsets_stepping's, which is held out, as is the shipped run); ties by the pushes survived (a
 # push counts when the run goes on 1 s past its end) summed over the offsets, then fewer fields changed from
 # push_walking_stepping (kd 100, sole_bound false, excess none). The winner, if not the shipped config, is shipped only
 # if every held-out target (push_offsets_stepping's 16 offsets with the winner: whole schedules survived, pushes
 # survived; the shipped run's verdict from repro check) is at least as good as shipped (3/16, 34 pushes; 4 of 7) and
-# one better. (excess: torso without the sole bound is refused by the config check, an error cell, not a candidate.)
+# one better. The candidates are this file's four and pelvis_excess_schedule_search's two (the sole bound with
+# excess: torso, which the config check refuses without the bound), one union under this rule.
 # Run:  repro sweep configs/studies/pelvis_hold_schedule_search.yaml --workers 2
 name: pelvis_hold_schedule_search
 description: "Fig. 11 walking with the stepping layer: the five-push schedule vs the pelvis hold's damping, its sole bound and where its excess goes, at schedule offsets the evaluation does not use"
@@ -26,8 +27,7 @@ set:
   sim.loop: compiled
 grid:
   controller.pelvis.kd: [100.0, 250.0]                                      # N m s/rad (shipped: 100)
-  controller.pelvis.sole_bound: [false, true]                               # shipped: false
-  controller.pelvis.excess: [none, torso]                                    # shipped: none
+  controller.pelvis.sole_bound: [false, true]                               # shipped: false (excess none)
   scenario.pushes.*.start+: [0.0175, 0.0525, 0.0875, 0.1225, 0.1575, 0.1925, 0.2275, 0.2625,
                              0.2975, 0.3325, 0.3675, 0.4025, 0.4375, 0.4725, 0.5075, 0.5425]  # s, added to every push's start
 metric: survived
