@@ -6,7 +6,8 @@
 # fields marked "speed_keeping_schedule_search" from configs/studies/speed_keeping_schedule_search.yaml (16 offsets of the
 # schedule that the evaluation does not use), held out on push_offsets_stepping's 16 offsets
 # (speed_keeping_offsets_stepping: 2/16 schedules survived against 0/16, verdict 4 of 7 against 2 of 7; docs/walking.md,
-# "Keeping the speed a push gives"), and unfreeze_distance from unfreeze_schedule_search (held out 3/16). REPORT.md gives
+# "Keeping the speed a push gives"), unfreeze_distance from unfreeze_schedule_search (held out 3/16) and the pelvis
+# hold's damping from pelvis_hold_schedule_search (held out 5/16). REPORT.md gives
 # it its own verdict beside push_walking_printed and push_walking.
 name: push_walking_stepping
 description: "Fig. 11: walking with the stepping layer (DCM balance and placement) pushed 1500/1500/1000/1000/500 N, model I"
@@ -57,7 +58,7 @@ controller:
   pelvis:                 # departure: pelvis roll/pitch hold
     enabled: true
     kp: 1000.0            # N m/rad
-    kd: 100.0             # N m s/rad
+    kd: 250.0             # N m s/rad (100 before pelvis_hold_schedule_search: held out 5/16 schedules against 3/16)
   swing:                  # eq. 14 on the 4 swing-sole corners, eq. 15 on; the gains of speed_walking
     kp: 1000.0            # N/m per corner (paper)
     kd: 32.83             # N s/m per corner (departure: paper 10)

@@ -112,7 +112,10 @@ FIG11_BEFORE_SPEED_KEEPING = (
     "controller.ankle_bound.enabled=false", "controller.ankle_bound.damper=0", "controller.yaw.kp=1000",
     "scenario.stepping.step_width=[0.10,0.40]", "scenario.stepping.lateral_gain=0.8",
     "scenario.stepping.speed_memory=0.1", "scenario.stepping.speed_integral=0",
-    "scenario.stepping.max_swing_force=500", "scenario.stepping.unfreeze_distance=0")
+    "scenario.stepping.max_swing_force=500", "scenario.stepping.unfreeze_distance=0", "controller.pelvis.kd=100")
+# push_walking_stepping before pelvis_hold_schedule_search (the pelvis hold's damping 100 N m s/rad): the gait the tests
+# measured on it were measured on
+FIG11_BEFORE_PELVIS_DAMPING = ("controller.pelvis.kd=100",)
 
 
 def simulate(config: str, loop: str, *overrides: str, duration: float, perturb: str | None = None,

@@ -323,16 +323,17 @@ def test_stepping_speed_loop_on_the_robot_walks_backwards_at_the_reference():
 
 
 def test_stepping_speed_memory_keeps_push1s_direction_and_takes_push2():
-    """speed_memory 1.0 (push_walking_stepping as shipped but for unfreeze_distance, off: the gait it was measured on;
+    """speed_memory 1.0 (push_walking_stepping as shipped but for unfreeze_distance, off, and the pelvis hold's damping,
+    100 N m s/rad: the gait it was measured on;
     Fig. 11's first two pushes, 8.2 s): the kept speed is each
     step's, so the gait is still walking backwards when push 2 (1500 N from behind at 7.0 s) comes (measured -0.26 m/s
     over 6-7 s) and walks on 1 s past it; at 0.1 the kept speed has turned forward by then (measured +0.26 m/s), push 2
     takes the gait to 2.4 m/s (1.7 m/s at 1.0) and it falls (measured at 7.72 s)."""
-    from term_runs import simulate
+    from term_runs import FIG11_BEFORE_PELVIS_DAMPING, simulate
 
     def run(memory):
         r = simulate("push_walking_stepping", "compiled", f"scenario.stepping.speed_memory={memory}",
-                     "scenario.stepping.unfreeze_distance=0", duration=8.2)
+                     "scenario.stepping.unfreeze_distance=0", *FIG11_BEFORE_PELVIS_DAMPING, duration=8.2)
         d = r.trace
         return r.status, float(d.com_vx[(d.t >= 6.0) & (d.t < 7.0)].mean())
 
@@ -342,18 +343,19 @@ def test_stepping_speed_memory_keeps_push1s_direction_and_takes_push2():
 
 
 def test_stepping_unfreeze_replans_a_landing_frozen_before_a_push():
-    """unfreeze_distance 0.2 m (push_walking_stepping, Fig. 11's first push at 4.1225 s, 0.6 of a step in, where the
+    """unfreeze_distance 0.2 m (push_walking_stepping with the pelvis hold's damping at 100 N m s/rad, the gait it was
+    measured on; Fig. 11's first push at 4.1225 s, 0.6 of a step in, where the
     landing point freezes): frozen ahead of the stance sole while the push drives the CoM backwards, the landing point
     ends out of the swing leg's reach, the swing knee straightens, the sole never lands (no touchdown in the 0.58 s
     after the push, measured) and the robot falls (at 4.71 s); re-planned once the placement's point moves 0.2 m, the
     swing sole lands 0.18 s after the push's start, 0.34 m behind the CoM (measured), and the run goes on. Before the
     push the freeze holds as before: the two runs are the same to the bit (never freezing would change them)."""
-    from term_runs import simulate
+    from term_runs import FIG11_BEFORE_PELVIS_DAMPING, simulate
     shifted = [f"scenario.pushes.{i}.start={t0 + 0.1225:.4f}" for i, t0 in enumerate((4.0, 7.0, 10.0, 13.0, 16.0))]
 
     def run(distance):
         r = simulate("push_walking_stepping", "compiled", *shifted, f"scenario.stepping.unfreeze_distance={distance}",
-                     duration=5.3)
+                     *FIG11_BEFORE_PELVIS_DAMPING, duration=5.3)
         d = r.trace[r.trace.t >= 4.1225]
         landed = d.t[d.touchdowns.diff() > 0]
         return r.status, (float(landed.iloc[0]) - 4.1225) if len(landed) else np.inf, r.trace[r.trace.t < 4.1225]
@@ -468,13 +470,15 @@ def test_stepping_torso_counter_keeps_the_swing_reaction_off_the_stance_sole():
 
 
 def test_stepping_torso_counter_limit_bounds_the_torso_reference():
-    """torso_counter_limit (N m; push_walking_stepping unpushed, 2 s): the counter moment shifts eq. 24's reference by
+    """torso_counter_limit (N m; push_walking_stepping unpushed, 2 s, the pelvis hold's damping at 100 N m s/rad as
+    measured): the counter moment shifts eq. 24's reference by
     at most limit / K_PA per axis. Unbounded the pitch reference reaches 0.098 rad; at 50 N m (K_PA 1000) it stays
     within 0.05 rad and still follows the swing force's moment both ways (forward and backward leans)."""
-    from term_runs import simulate
+    from term_runs import FIG11_BEFORE_PELVIS_DAMPING, simulate
 
     def refs(*extra):
-        r = simulate("push_walking_stepping", "compiled", "scenario.pushes=[]", *extra, duration=2.0)
+        r = simulate("push_walking_stepping", "compiled", "scenario.pushes=[]", *FIG11_BEFORE_PELVIS_DAMPING, *extra,
+                     duration=2.0)
         return r.status, r.trace.torso_pitch_des.to_numpy(), r.trace.torso_roll_des.to_numpy()
 
     _, free, _ = refs()
@@ -486,16 +490,17 @@ def test_stepping_torso_counter_limit_bounds_the_torso_reference():
 
 
 def test_stepping_landing_hold_keeps_a_lagging_swing_sole_up():
-    """landing_hold 0.1 m (push_walking_stepping, one 1500 N push from behind at 3.1 or 3.2 s): the sole that its force
-    bound holds back after the push is kept at its clearance while it lags its path, so it touches down near its path's
-    point; off, the clearance's clock brings it down short of it. Measured at the first touchdown after the push, the
-    sole's horizontal distance from the swing target on the row before it."""
-    from term_runs import simulate
+    """landing_hold 0.1 m (push_walking_stepping with the pelvis hold's damping at 100 N m s/rad, as measured; one
+    1500 N push from behind at 3.1 or 3.2 s): the sole that its force bound holds back after the push is kept at its
+    clearance while it lags its path, so it touches down near its path's point; off, the clearance's clock brings it
+    down short of it. Measured at the first touchdown after the push, the sole's horizontal distance from the swing
+    target on the row before it."""
+    from term_runs import FIG11_BEFORE_PELVIS_DAMPING, simulate
 
     def first_lag(start, hold):
         push = f"scenario.pushes=[{{start: {start}, duration: 0.1, force: [1500.0, 0.0, 0.0]}}]"
         d = simulate("push_walking_stepping", "compiled", push, f"scenario.stepping.landing_hold={hold}",
-                     duration=start + 0.6).trace
+                     *FIG11_BEFORE_PELVIS_DAMPING, duration=start + 0.6).trace
         i = next(i for i in np.flatnonzero(d.touchdowns.diff().fillna(0).to_numpy() > 0) if d.t.iloc[i] >= start)
         prev = d.iloc[i - 1]
         side = "l" if prev.stance == 1 else "r"  # stance 1: the right sole; the left one swings

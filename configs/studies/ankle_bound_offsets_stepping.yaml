@@ -6,6 +6,7 @@ name: ankle_bound_offsets_stepping
 description: "Fig. 11 walking with the stepping layer, every stance ankle within its sole's room, the ankles' damper fed forward and K_PY 300: the five-push schedule over push_offsets_stepping's 16 offsets (held out)"
 base: configs/push_walking_stepping.yaml
 set:
+  controller.pelvis.kd: 100.0                  # push_walking_stepping before pelvis_hold_schedule_search (the gait this study was run on)
   scenario.stepping.unfreeze_distance: 0.0  # push_walking_stepping before unfreeze_schedule_search (the gait this study was run on)
   controller.attitude.yaw: world              # push_walking_stepping before speed_keeping_schedule_search (the gait this study was run on)
   scenario.stepping.step_width: [0.10, 0.40]  # (the same)

@@ -6,6 +6,7 @@ name: freeze_offsets_stepping
 description: "Fig. 11 walking with the stepping layer, the landing point and time frozen from 0.75 of the step on: the five-push schedule over push_offsets_stepping's 16 offsets (held out)"
 base: configs/push_walking_stepping.yaml
 set:
+  controller.pelvis.kd: 100.0                  # push_walking_stepping before pelvis_hold_schedule_search (the gait this study was run on)
   scenario.stepping.unfreeze_distance: 0.0  # push_walking_stepping before unfreeze_schedule_search (the gait this study was run on)
   sim.loop: compiled
   scenario.stepping.freeze_phase: 0.75

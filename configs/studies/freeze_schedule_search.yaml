@@ -17,6 +17,7 @@ name: freeze_schedule_search
 description: "Fig. 11 walking with the stepping layer: the five-push schedule vs the step phase from which the landing point and time are frozen, at schedule offsets the evaluation does not use"
 base: configs/push_walking_stepping.yaml
 set:
+  controller.pelvis.kd: 100.0                  # push_walking_stepping before pelvis_hold_schedule_search (the gait this study was run on)
   scenario.stepping.unfreeze_distance: 0.0  # push_walking_stepping before unfreeze_schedule_search (the gait this study was run on)
   sim.loop: compiled
 grid:

@@ -11,6 +11,7 @@ name: gait_search_push_walking_stepping
 description: "Fig. 11 walking with the stepping layer: the five-push schedule vs the step time, the bias bound and the swing-sole attitude gain, at schedule offsets the evaluation does not use"
 base: configs/push_walking_stepping.yaml
 set:
+  controller.pelvis.kd: 100.0                  # push_walking_stepping before pelvis_hold_schedule_search (the gait this study was run on)
   scenario.stepping.unfreeze_distance: 0.0  # push_walking_stepping before unfreeze_schedule_search (the gait this study was run on)
   controller.attitude.yaw: world               # push_walking_stepping before speed_keeping_schedule_search (the gait this study was run on)
   controller.damping.ankle_model: 0.0          # (the same)

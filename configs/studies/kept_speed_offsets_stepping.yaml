@@ -6,6 +6,7 @@ name: kept_speed_offsets_stepping
 description: "Fig. 11 walking with the stepping layer, the kept speed held within +-1.5 m/s: the five-push schedule over push_offsets_stepping's 16 offsets (held out)"
 base: configs/push_walking_stepping.yaml
 set:
+  controller.pelvis.kd: 100.0                  # push_walking_stepping before pelvis_hold_schedule_search (the gait this study was run on)
   sim.loop: compiled
   scenario.stepping.max_kept_speed: 1.5
 grid:

@@ -20,6 +20,7 @@ name: kept_speed_schedule_search
 description: "Fig. 11 walking with the stepping layer: the five-push schedule vs a bound on the speed the speed memory keeps, at schedule offsets the evaluation does not use"
 base: configs/push_walking_stepping.yaml
 set:
+  controller.pelvis.kd: 100.0                  # push_walking_stepping before pelvis_hold_schedule_search (the gait this study was run on)
   sim.loop: compiled
 grid:
   scenario.stepping.max_kept_speed: [null, 0.6, 0.8, 1.0, 1.2, 1.5]  # m/s (shipped: null, off)

@@ -20,6 +20,7 @@ name: landing_hold_schedule_search
 description: "Fig. 11 walking with the stepping layer: the five-push schedule vs holding a lagging swing sole at its clearance, at schedule offsets the evaluation does not use"
 base: configs/push_walking_stepping.yaml
 set:
+  controller.pelvis.kd: 100.0                  # push_walking_stepping before pelvis_hold_schedule_search (the gait this study was run on)
   sim.loop: compiled
 grid:
   scenario.stepping.landing_hold: [0.0, 0.05, 0.1, 0.15, 0.2]  # m (shipped: 0, off)

@@ -8,6 +8,7 @@ name: sole_bound_gait_offsets_stepping
 description: "Fig. 11 walking with the stepping layer, the pelvis hold within the soles' room and a 0.75 m reach: the five-push schedule over push_offsets_stepping's 16 offsets vs the step time and swing bound (held out)"
 base: configs/push_walking_stepping.yaml
 set:
+  controller.pelvis.kd: 100.0                  # push_walking_stepping before pelvis_hold_schedule_search (the gait this study was run on)
   scenario.stepping.unfreeze_distance: 0.0  # push_walking_stepping before unfreeze_schedule_search (the gait this study was run on)
   controller.attitude.yaw: world               # push_walking_stepping before speed_keeping_schedule_search (the gait this study was run on)
   controller.damping.ankle_model: 0.0          # (the same)

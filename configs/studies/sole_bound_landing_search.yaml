@@ -19,6 +19,7 @@ name: sole_bound_landing_search
 description: "Fig. 11 walking with the stepping layer, the pelvis hold within the soles' room: the five-push schedule vs the swing sole's attitude gain and the swing ankles' damper fed forward, at schedule offsets the evaluation does not use"
 base: configs/push_walking_stepping.yaml
 set:
+  controller.pelvis.kd: 100.0                  # push_walking_stepping before pelvis_hold_schedule_search (the gait this study was run on)
   scenario.stepping.unfreeze_distance: 0.0  # push_walking_stepping before unfreeze_schedule_search (the gait this study was run on)
   controller.attitude.yaw: world              # push_walking_stepping before speed_keeping_schedule_search (the gait this study was run on)
   controller.ankle_bound.enabled: false       # (the same)

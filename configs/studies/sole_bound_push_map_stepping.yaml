@@ -6,6 +6,7 @@ name: sole_bound_push_map_stepping
 description: "Fig. 11 walking with the stepping layer: survival of one 0.1 s push vs its direction, impulse (25-150 N s) and phase in the stride, with the pelvis hold within the soles' room (held out)"
 base: configs/push_walking_stepping.yaml
 set:
+  controller.pelvis.kd: 100.0                  # push_walking_stepping before pelvis_hold_schedule_search (the gait this study was run on)
   scenario.stepping.unfreeze_distance: 0.0  # push_walking_stepping before unfreeze_schedule_search (the gait this study was run on)
   controller.attitude.yaw: world               # push_walking_stepping before speed_keeping_schedule_search (the gait this study was run on)
   controller.damping.ankle_model: 0.0          # (the same)

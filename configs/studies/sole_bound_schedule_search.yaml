@@ -19,6 +19,7 @@ name: sole_bound_schedule_search
 description: "Fig. 11 walking with the stepping layer: the five-push schedule with the pelvis hold unbounded or within the soles' room, at schedule offsets the evaluation does not use"
 base: configs/push_walking_stepping.yaml
 set:
+  controller.pelvis.kd: 100.0                  # push_walking_stepping before pelvis_hold_schedule_search (the gait this study was run on)
   scenario.stepping.unfreeze_distance: 0.0  # push_walking_stepping before unfreeze_schedule_search (the gait this study was run on)
   controller.attitude.yaw: world               # push_walking_stepping before speed_keeping_schedule_search (the gait this study was run on)
   controller.damping.ankle_model: 0.0          # (the same)

@@ -7,6 +7,7 @@ name: speed_keeping_offsets_stepping
 description: "Fig. 11 walking with the stepping layer keeping the speed each push gives (speed memory 1.0, the speed loop 0.4), a 700 N swing bound, K_PY 100, soles up to 0.55 m apart and lateral_gain 0.5, with the ankles within their soles, the damper fed forward and eq. 24's yaw to the pelvis: the five-push schedule over push_offsets_stepping's 16 offsets (held out)"
 base: configs/push_walking_stepping.yaml
 set:
+  controller.pelvis.kd: 100.0                  # push_walking_stepping before pelvis_hold_schedule_search (the gait this study was run on)
   scenario.stepping.unfreeze_distance: 0.0  # push_walking_stepping before unfreeze_schedule_search (the gait this study was run on)
   sim.loop: compiled
   controller.ankle_bound.enabled: true

@@ -22,6 +22,7 @@ name: speed_keeping_schedule_search
 description: "Fig. 11 walking with the stepping layer (ankles within their soles, the damper fed forward, eq. 24's yaw to the pelvis): the five-push schedule vs the speed memory, the speed loop, the swing bound, K_PY, the sole spacing bound and the lateral gain, at schedule offsets the evaluation does not use"
 base: configs/push_walking_stepping.yaml
 set:
+  controller.pelvis.kd: 100.0                  # push_walking_stepping before pelvis_hold_schedule_search (the gait this study was run on)
   scenario.stepping.unfreeze_distance: 0.0  # push_walking_stepping before unfreeze_schedule_search (the gait this study was run on)
   sim.loop: compiled
   controller.ankle_bound.enabled: true

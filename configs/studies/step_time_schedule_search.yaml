@@ -20,6 +20,7 @@ name: step_time_schedule_search
 description: "Fig. 11 walking with the stepping layer: the five-push schedule vs the step time, the reach and the swing force bound, at schedule offsets the evaluation does not use"
 base: configs/push_walking_stepping.yaml
 set:
+  controller.pelvis.kd: 100.0                  # push_walking_stepping before pelvis_hold_schedule_search (the gait this study was run on)
   sim.loop: compiled
 grid:
   scenario.stepping.step_time: [0.3, 0.25, 0.2]         # s (shipped: 0.3)

@@ -20,6 +20,7 @@ name: torso_counter_limit_schedule_search
 description: "Fig. 11 walking with the stepping layer: the five-push schedule vs a bound on the torso counter-rotation's moment, at schedule offsets the evaluation does not use"
 base: configs/push_walking_stepping.yaml
 set:
+  controller.pelvis.kd: 100.0                  # push_walking_stepping before pelvis_hold_schedule_search (the gait this study was run on)
   sim.loop: compiled
 grid:
   scenario.stepping.torso_counter_limit: [null, 50.0, 100.0, 150.0, 200.0, 300.0]  # N m (shipped: null, unbounded)

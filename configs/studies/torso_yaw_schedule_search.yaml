@@ -20,6 +20,7 @@ name: torso_yaw_schedule_search
 description: "Fig. 11 walking with the stepping layer: the five-push schedule with eq. 24's yaw held to the world or to the pelvis, at schedule offsets the evaluation does not use"
 base: configs/push_walking_stepping.yaml
 set:
+  controller.pelvis.kd: 100.0                  # push_walking_stepping before pelvis_hold_schedule_search (the gait this study was run on)
   scenario.stepping.unfreeze_distance: 0.0  # push_walking_stepping before unfreeze_schedule_search (the gait this study was run on)
   controller.damping.ankle_model: 0.0          # push_walking_stepping before speed_keeping_schedule_search (the gait this study was run on)
   controller.damping.ankle_feedforward: swing  # (the same)

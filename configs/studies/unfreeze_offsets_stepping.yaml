@@ -6,6 +6,7 @@ name: unfreeze_offsets_stepping
 description: "Fig. 11 walking with the stepping layer, a frozen landing point re-planned once the placement's point has moved 0.1 m from it: the five-push schedule over push_offsets_stepping's 16 offsets (held out)"
 base: configs/push_walking_stepping.yaml
 set:
+  controller.pelvis.kd: 100.0                  # push_walking_stepping before pelvis_hold_schedule_search (the gait this study was run on)
   sim.loop: compiled
   scenario.stepping.unfreeze_distance: 0.1
 grid:

@@ -20,6 +20,7 @@ name: unfreeze_schedule_search
 description: "Fig. 11 walking with the stepping layer: the five-push schedule vs re-planning a frozen landing point once the placement's point has moved this far from it, at schedule offsets the evaluation does not use"
 base: configs/push_walking_stepping.yaml
 set:
+  controller.pelvis.kd: 100.0                  # push_walking_stepping before pelvis_hold_schedule_search (the gait this study was run on)
   sim.loop: compiled
 grid:
   scenario.stepping.unfreeze_distance: [0.0, 0.1, 0.2, 0.3]  # m (shipped: 0, off)
