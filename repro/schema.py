@@ -190,6 +190,7 @@ class SteppingCfg(Section):
     max_speed_correction: float = F(0.5, "m/s, bound on the speed loop's correction", ge=0, le=2)
     freeze_phase: float = F(0.6, "1, from this fraction of the step on the landing point and time are no longer re-planned", ge=0, le=1)
     unfreeze_distance: float = F(0.0, "m, departure: a frozen landing point is re-planned while the placement's new one lies farther than this from it (a push late in the step has moved the DCM; 0: off)", ge=0, le=1.0)
+    inner_margin: float | None = F(None, "m, departure: with balance: dcm, a step whose landing point lies more than this inside step_width's lower bound (the DCM asks the swing sole to cross towards or past the stance sole: a push towards the stance side) ends as soon as the DCM allows it not to, at min_step_time at the latest, so that the other sole steps out sooner (null: off)", ge=0, le=0.5)
     landing_hold: float = F(0.0, "m, departure: with path: quintic and swing_bound: pd_xy, the swing sole is held at its clearance, not lowered, while its centre lags its path's point by more than this (horizontally), so that a swing its force bound holds back after a push lands near the planned point, later, instead of short (0: off)", ge=0, le=1.0)
     landing_hold_time: float = F(0.1, "s, with landing_hold, the longest the hold lasts past the planned landing time", ge=0, le=1.0)
     touchdown_height: float = F(0.0, "m, the swing sole also counts as down when its lowest corner is below this (0: contact only)", ge=0, le=0.05)

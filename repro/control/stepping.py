@@ -431,7 +431,7 @@ TICK = np.dtype([(name, "f8") for name in (
     "step_time", "min_step_time", "max_step", "w_lo", "w_hi", "lateral_gain", "speed_gain", "freeze_phase", "lift_time",
     "unfreeze_distance", "replan_horizon", "sink", "swing_mass", "max_swing_force", "zmp_inset", "width", "clearance",
     "omega", "E", "zmp_gain", "kp_total", "kd_total", "touchdown_height", "touchdown_phase", "landing_hold",
-    "landing_hold_time")]
+    "landing_hold_time", "inner_margin")]
                 + [("dcm", "?"), ("quintic", "?"), ("pd_xy", "?")], align=True)
 
 
@@ -571,14 +571,15 @@ def single_support_tick(plan, par, t, c0, c1, v0, v1, v_keep, side, stance, swin
     if cfg.dcm:
         p, b, b0 = place_dcm_kernel(plan, par, xi0, xi1, st0, st1, lz0, lz1, hz0, hz1, t, tau_nom, v_keep, -side)
         dx, dy = p[0] - st0, p[1] - st1
-        if math.sqrt(dx * dx + dy * dy) > cfg.max_step and t_land > t_min:
+        if (math.sqrt(dx * dx + dy * dy) > cfg.max_step or inner(side, dy, cfg.w_lo, cfg.inner_margin)) \
+                and t_land > t_min:
             end = py_max(t_min - t, 0.0)
             for i in range(1, 6):
                 tau = linspace_at(tau_nom, end, i, 6)
                 p, b, b0 = place_dcm_kernel(plan, par, xi0, xi1, st0, st1, lz0, lz1, hz0, hz1, t, tau, v_keep, -side)
                 t_land = t + tau
                 dx, dy = p[0] - st0, p[1] - st1
-                if math.sqrt(dx * dx + dy * dy) <= cfg.max_step:
+                if math.sqrt(dx * dx + dy * dy) <= cfg.max_step and not inner(side, dy, cfg.w_lo, cfg.inner_margin):
                     break
     else:
         p, b, b0, t_land = (placed[0], placed[1]), (placed[3], placed[4]), (math.nan, math.nan), placed[2]
@@ -630,6 +631,16 @@ def single_support_tick(plan, par, t, c0, c1, v0, v1, v_keep, side, stance, swin
                                          cfg.max_swing_force, cfg.kp_total, cfg.kd_total)
     out[0], out[1], out[2], out[3], out[4], out[5] = tg0, tg1, tg2, vl0, vl1, vl2
     return 1
+
+
+@njit
+def inner(side, dy, w_lo, margin):
+    """``inner_margin`` (a departure; negative: off): whether the placement's landing point, dy (m) to the side of the
+    stance sole centre, lies more than ``margin`` inside the step-width band's lower bound w_lo on the swing side
+    (``side``: 1 left, -1 right): the DCM asks the swing sole to cross towards or past the stance sole, which the band
+    does not allow. Such a step then ends as soon as the DCM allows it not to cross, at min_step_time at the latest, so
+    that the other sole steps out sooner (a push towards the stance side: docs/walking.md, "A quick inner step")."""
+    return margin >= 0.0 and side * dy < w_lo - margin
 
 
 @njit
@@ -780,6 +791,7 @@ class Stepper:
         par["dcm"], par["quintic"], par["pd_xy"] = cfg.balance == "dcm", cfg.path == "quintic", cfg.swing_bound == "pd_xy"
         par["touchdown_height"], par["touchdown_phase"] = cfg.touchdown_height, cfg.touchdown_phase
         par["landing_hold"], par["landing_hold_time"] = cfg.landing_hold, cfg.landing_hold_time
+        par["inner_margin"] = -1.0 if cfg.inner_margin is None else cfg.inner_margin  # negative: off
         self._placed = np.full(5, np.nan)  # the printed balancing's landing point, time and offset (``_place_printed``)
         self._swing = np.full(4, np.nan)  # the swing sole centre's x, y and their velocities (``pd_xy``)
         self._out = np.zeros(6)  # the compiled tick's swing target and its velocity
