@@ -153,6 +153,8 @@ MUTANTS: list[Mutant] = [
               "(xiT[0] - b0[0] - bias[0], xiT[1] - b0[1] - bias[1])"),
     _stepping("stepping: swing PD bound (departure)", "pd_bound", "k = max_force / n",
               "k = n / max_force"),
+    _stepping("stepping: the quick inner step (departure)", "inner_margin",
+              "return margin >= 0.0 and side * dy < w_lo - margin", "return margin >= 0.0 and side * dy > w_lo - margin"),
     _stepping("stepping: the lagging swing sole held up (departure)", "landing_hold",
               "and math.sqrt(e0 * e0 + e1 * e1) > hold", "and math.sqrt(e0 * e0 + e1 * e1) < hold"),
     _stepping("stepping: the torso counter-rotation's bound (departure)", "torso_counter_limit",

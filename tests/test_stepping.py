@@ -511,6 +511,26 @@ def test_stepping_landing_hold_keeps_a_lagging_swing_sole_up():
         assert held < 0.1 < free  # m; measured 0.018 against 0.288 (3.1 s) and 0.033 against 0.104 (3.2 s)
 
 
+def test_stepping_inner_margin_ends_a_crossing_step_sooner():
+    """inner_margin 0.05 m (push_walking_stepping; one 1000 N push towards -y at 3.09 or 3.15 s, the right sole in
+    stance): the push drives the DCM over the stance sole, the placement asks the left sole to cross it, and the step
+    ends sooner, so the right sole can step out sooner: the first touchdown after the push comes at 0.15 and 0.09 s
+    against 0.275 and 0.20 s off (measured). Unpushed no step asks for that, and 4 s of the gait are the same bits."""
+    from term_runs import simulate
+
+    def first_touchdown(start, margin):
+        push = f"scenario.pushes=[{{start: {start}, duration: 0.1, force: [0.0, -1000.0, 0.0]}}]"
+        d = simulate("push_walking_stepping", "compiled", push, f"scenario.stepping.inner_margin={margin}",
+                     duration=start + 0.5).trace
+        return float(d.t[(d.touchdowns.diff() > 0) & (d.t >= start)].iloc[0]) - start
+
+    for start in (3.09, 3.15):
+        assert first_touchdown(start, "0.05") < first_touchdown(start, "null") - 0.08  # s
+    quiet = [simulate("push_walking_stepping", "compiled", "scenario.pushes=[]", f"scenario.stepping.inner_margin={m}",
+                      duration=4.0).trace for m in ("0.05", "null")]
+    assert quiet[0].equals(quiet[1])
+
+
 def test_trunk_com_leaves_the_legs_motion_out():
     """com_estimate: trunk (``TrunkCom``): on model I standing still the estimate is the CoM; a leg swung (its hip and
     knee moved, its hip still turning, the trunk at rest) moves and speeds the CoM, while the estimate moves by only the
