@@ -162,8 +162,8 @@ MUTANTS: list[Mutant] = [
               "m0, m1 = max(min(k * m[0], -lim), lim), max(min(k * m[1], -lim), lim)",
               path="repro/scenarios/walking.py"),
     _stepping("stepping: torso counter-rotation (departure)", "torso_counter",
-              "rpy = np.array([-k * m[0] / kp, -k * m[1] / kp, 0.0])",
-              "rpy = np.array([k * m[0] / kp, k * m[1] / kp, 0.0])", path="repro/scenarios/walking.py"),
+              "rpy = np.array([-m0 / kp, -m1 / kp, 0.0])",
+              "rpy = np.array([m0 / kp, m1 / kp, 0.0])", path="repro/scenarios/walking.py"),
 ]
 
 # the unmutated tests each slot runs first (they must pass; the compiled ones warm the slot's numba cache)

@@ -103,10 +103,10 @@ def pelvis_roll_pitch(d):
 
 
 # push_walking_stepping as it was shipped before configs/studies/speed_keeping_schedule_search.yaml (and
-# unfreeze_schedule_search) set its speed
-# memory, speed loop, swing bound, K_PY, sole spacing and lateral gain and switched on the ankle bound, the damper's
-# feed-forward on every sole and eq. 24's yaw to the pelvis: the gait the tests of those departures were measured on
-# (each test's own overrides come after these and win)
+# unfreeze_schedule_search and pelvis_hold_schedule_search) set its speed memory, speed loop, swing bound, K_PY, sole
+# spacing and lateral gain, switched on the ankle bound, the damper's feed-forward on every sole and eq. 24's yaw to
+# the pelvis, and raised the pelvis hold's damping: the gait the tests of those departures were measured on (each
+# test's own overrides come after these and win)
 FIG11_BEFORE_SPEED_KEEPING = (
     "controller.attitude.yaw=world", "controller.damping.ankle_model=0", "controller.damping.ankle_feedforward=swing",
     "controller.ankle_bound.enabled=false", "controller.ankle_bound.damper=0", "controller.yaw.kp=1000",

@@ -582,6 +582,25 @@ def test_stepping_trunk_com_keeps_the_stance_soles_flatter():
     assert on > off + 3.5  # %; measured 94.5 against 87.6
 
 
+@pytest.mark.parametrize("field, value, other", [
+    ("landing_hold", "0.1", "scenario.stepping.swing_bound=stiffness"),  # the hold reads the sole pd_xy reads
+    ("inner_margin", "0.05", "scenario.stepping.path=linear"),  # the DCM placement's timing, in the quintic tick
+    ("max_kept_speed", "1.0", "scenario.stepping.speed_memory=0"),  # nothing kept to bound
+    ("torso_counter_limit", "50.0", "scenario.stepping.torso_counter=0"),  # no counter moment to bound
+])
+def test_a_stepping_departure_that_would_do_nothing_is_refused(field, value, other):
+    """Each of these departures acts on one path of the layer only; asked for where it would do nothing, load_config
+    refuses the config, naming the file and the field, instead of running it silently unchanged. On the shipped
+    config's own path each loads."""
+    from repro.config import load_config
+    from repro.errors import ConfigError
+    from repro.run import REPO_ROOT
+    path = REPO_ROOT / "configs" / "push_walking_stepping.yaml"
+    with pytest.raises(ConfigError, match=rf"^{path}: scenario\.stepping\.{field} = "):
+        load_config(path, [f"scenario.stepping.{field}={value}", other])
+    assert getattr(load_config(path, [f"scenario.stepping.{field}={value}"]).scenario.stepping, field) == float(value)
+
+
 def test_dcm_balance_without_feedforward_is_refused_naming_the_file_and_field():
     """balance: dcm puts its horizontal GAF in as M r_C,des'' (controller.com.feedforward); without it the layer's
     ZMP law would be silently dropped, so load_config refuses the config, naming the file and the field."""

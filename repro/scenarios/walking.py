@@ -122,6 +122,8 @@ class Walking(Scenario):
         # per push its start and end (s) and force (N), and the force between pushes (``push``)
         self._pushes = [(q.start, q.start + q.duration, np.asarray(q.force, dtype=float)) for q in p.pushes]
         self._no_push = np.zeros(3)
+        lim = p.stepping.torso_counter_limit if p.stepping is not None else None
+        self._counter_limit = math.inf if lim is None else lim  # N m, stepping.torso_counter_limit (inf: unbounded)
 
     def _speed_reference(self, t: float) -> float:
         """m/s, eq. 23's forward velocity reference (NaN: f_xu = 0), ramped over speed_ramp s from the initial speed."""
@@ -172,12 +174,11 @@ class Walking(Scenario):
                 a0, a1, a2 = self._sole_xyz.tolist()
                 m = cross3((a0 - r_C[0], a1 - r_C[1], a2 - r_C[2]), (f0, f1, f2))
                 kp = self.cfg.controller.attitude.kp
-                lim = p.stepping.torso_counter_limit
-                if lim is not None:  # departure: the counter moment k M held within +-lim per axis
-                    m0, m1 = min(max(k * m[0], -lim), lim), min(max(k * m[1], -lim), lim)
-                    rpy = np.array([-m0 / kp, -m1 / kp, 0.0])
-                else:
-                    rpy = np.array([-k * m[0] / kp, -k * m[1] / kp, 0.0])
+                # departure (torso_counter_limit): the counter moment k M held within +-lim per axis; unbounded, the
+                # clip is the identity and -(k M) / K_PA has the bits of (-k) M / K_PA
+                lim = self._counter_limit
+                m0, m1 = min(max(k * m[0], -lim), lim), min(max(k * m[1], -lim), lim)
+                rpy = np.array([-m0 / kp, -m1 / kp, 0.0])
             return References(com=com, com_velocity=HEIGHT_RATE, com_acceleration=acc, torso_rpy=rpy, torso_rate=ZERO3,
                               support=support, floating=floating)
         return References(com=com, com_velocity=np.array([v_ref, np.nan, 0.0]), com_acceleration=ZERO3, torso_rpy=ZERO3,
@@ -253,6 +254,22 @@ def check(cfg) -> str | None:
     if st is not None and st.balance == "dcm" and not cfg.controller.com.feedforward:
         return ("controller.com.feedforward = False: scenario.stepping.balance = dcm needs it true "
                 "(its horizontal GAF is M r_C,des'')")
+    if st is None:
+        return None
+    # the departures that act only on one path of the layer: set elsewhere they would do nothing, silently
+    if st.landing_hold > 0 and not (st.balance == "dcm" and st.path == "quintic" and st.swing_bound == "pd_xy"
+                                    and st.max_swing_force):
+        return (f"scenario.stepping.landing_hold = {st.landing_hold:g}: needs balance = dcm, path = quintic and "
+                "swing_bound = pd_xy with a max_swing_force (the compiled tick that reads the swing sole's position)")
+    if st.inner_margin is not None and not (st.balance == "dcm" and st.path == "quintic"):
+        return (f"scenario.stepping.inner_margin = {st.inner_margin:g}: needs balance = dcm and path = quintic "
+                "(the DCM placement's timing)")
+    if st.max_kept_speed is not None and st.speed_memory <= 0:
+        return (f"scenario.stepping.max_kept_speed = {st.max_kept_speed:g}: needs speed_memory > 0 "
+                "(it bounds the speed the memory keeps)")
+    if st.torso_counter_limit is not None and not (st.balance == "dcm" and st.torso_counter > 0):
+        return (f"scenario.stepping.torso_counter_limit = {st.torso_counter_limit:g}: needs balance = dcm and "
+                "torso_counter > 0 (it bounds the counter-rotation's moment)")
     return None
 
 
