@@ -7,7 +7,9 @@
 # "Keeping the speed a push gives").
 # Looked at before the rule, and disclosed: torso_gain_schedule_search on these offsets (the shipped gains won); probes
 # on the shipped run (offset 0, a held-out cell of push_offsets_stepping): kp 3000 keeps the pelvis within -0.13 to
-# +0.33 rad over 2-4 s and falls at 8.40 s; the hold off falls at 7.29 s. No tuning cell run.
+# +0.33 rad over 2-4 s and falls at 8.40 s; the hold off falls at 7.29 s. No tuning cell run in this session; an
+# earlier exploration on these offsets, disclosed in pelvis_hold_schedule_search.yaml, ran kp 2500 with kd 100 and 250
+# on the gait before it (0 and 1 schedules, 23 and 32 pushes).
 # Rule: the (kp, kd) whose gait survives the whole five-push schedule (walks to 19 s) at the most of these 16 offsets
 # (none of push_offsets_stepping's, which is held out, as is the shipped run); ties by the pushes survived (a push
 # counts when the run goes on 1 s past its end) summed over the offsets, then the shipped value, then the smaller kp.
