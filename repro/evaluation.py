@@ -17,6 +17,10 @@ and the paper's figures. None of them is a threshold chosen after seeing the res
   comes from the survival rate over the 8 phases at each impulse. Beside it: the standing joint-PD baseline
   (``jointpd_push``, one phase, 5-60 N s), the printed SWC, which falls at 1.3 s, before any push of the map, and the
   stepping layer's map on the same grid (``push_map_walking_stepping``).
+
+The first three are shown for both shipped gaits side by side, SWC and the stepping layer (``push_offsets_stepping``,
+``push_phase_speed_walking_stepping``, ``speed_reference_stepping``: the same grids and rules), each count with its
+Wilson 95 % interval (``wilson``).
 """
 from __future__ import annotations
 
@@ -58,6 +62,46 @@ def half_survival_impulse(impulse: np.ndarray, rate: np.ndarray) -> tuple[float,
         if r[i + 1] < HALF:
             return float(J[i] + (r[i] - HALF) / (r[i] - r[i + 1]) * (J[i + 1] - J[i])), "interpolated"
     return float(J[-1]), f"not reached (>= {J[-1]:g} N s)"
+
+
+def wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
+    """The Wilson score interval (lo, hi) of a rate of k successes in n trials; z = 1.96 gives 95 %.
+
+    (p + z^2 / 2n -+ z sqrt(p (1 - p) / n + z^2 / 4n^2)) / (1 + z^2 / n), p = k / n: unlike p -+ z sqrt(p (1 - p) / n)
+    it stays within [0, 1] and does not shrink to a point at 0/n or n/n. (NaN, NaN) for n = 0."""
+    if n <= 0:
+        return float("nan"), float("nan")
+    p, z2 = k / n, z * z
+    d = 1.0 + z2 / n
+    c, h = (p + z2 / (2 * n)) / d, z * np.sqrt(p * (1 - p) / n + z2 / (4 * n * n)) / d
+    return float(max(0.0, c - h)), float(min(1.0, c + h))
+
+
+def _counts(counts: dict[str, tuple[int, int]]) -> str:
+    """"label k/n (lo-hi %)", ...: each count with its Wilson 95 % interval."""
+    out = []
+    for label, (k, n) in counts.items():
+        lo, hi = wilson(k, n)
+        out.append(f"{label} {k}/{n} ({100 * lo:.0f}-{100 * hi:.0f} %)")
+    return ", ".join(out)
+
+
+INTERVAL_NOTE = ("In brackets, each count's Wilson 95 % interval (`repro.evaluation.wilson`): the survival rates over "
+                 "many such cells that the count does not rule out. With 8-16 cells the intervals are 19-57 points "
+                 "wide, so counts one or two apart do not tell two gaits apart.")
+
+
+def _side_by_side(dfs: dict[str, pd.DataFrame], key: str) -> list[tuple[float, list]]:
+    """Per value of ``key`` in any of ``dfs`` (sorted, rounded to 1e-9), each frame's row there (None: no such cell)."""
+    xs = sorted({round(float(v), 9) for d in dfs.values() for v in d[key]})
+    out = []
+    for x in xs:
+        rows = []
+        for d in dfs.values():
+            m = d[np.isclose(d[key].to_numpy(float), x, rtol=0.0, atol=1e-9)]
+            rows.append(m.iloc[0] if len(m) else None)
+        out.append((x, rows))
+    return out
 
 
 def _schedule() -> list[dict]:
@@ -155,9 +199,10 @@ def _draw_line(x, ys: dict[str, np.ndarray], xlabel: str, ylabel: str, out: Path
                fell: dict[str, np.ndarray] | None = None) -> Path:
     from repro.plots.common import new_figure, save_png
 
-    fig = new_figure(3.5, 2.3)
-    ax = fig.add_subplot(1, 1, 1)
-    for (label, y), marker in zip(ys.items(), "os^"):
+    many = len(ys) > 2  # the legend goes to the right of the axes, off the data
+    fig = new_figure(5.2 if many else 3.5, 2.3)
+    ax = fig.add_axes((0.12, 0.19, 0.52, 0.76)) if many else fig.add_subplot(1, 1, 1)
+    for (label, y), marker in zip(ys.items(), "os^Dv<>p"):
         ax.plot(x, y, marker=marker, ms=4, lw=0.8, label=label)
         if fell is not None and fell[label].any():
             ax.plot(np.asarray(x)[fell[label]], y[fell[label]], "x", color="black", ms=6,
@@ -167,7 +212,10 @@ def _draw_line(x, ys: dict[str, np.ndarray], xlabel: str, ylabel: str, out: Path
         ax.fill_between(x, x - WALK_SPEED_TOL, x + WALK_SPEED_TOL, color="0.85", lw=0, label=f"+-{WALK_SPEED_TOL:g} m/s")
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
-    ax.legend(fontsize=6)
+    if many:
+        ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
+    else:
+        ax.legend(fontsize=6)
     return save_png(fig, out)
 
 
@@ -182,65 +230,95 @@ def evaluation_section(report_dir: Path, data_dir: Path | None = None, figures_d
     lines = ["## Walking evaluation (issue 20)", "",
              "Studies that judge the walking over many push instants rather than one (`make evaluation` reruns them, "
              "results `data/studies/<name>.csv`, rules in docs/evaluation.md). The pass rules were fixed before the runs. "
-             "They were run on the shipped walking configs (`push_walking`, `speed_walking`, compiled loop, torque limits "
-             "as each config sets them).", ""]
-    off = _read("push_offsets", data_dir)
-    if off is not None:
-        k = int(off.survived.sum())
-        lines += ["### Fig. 11: the five-push schedule at 16 offsets (push_offsets)", "",
-                  f"**Survived {k}/{len(off)}** (target >= {OFFSETS_TARGET}/16; a schedule is survived when the run walks to "
-                  "the end, 19 s).", "", "| offset [s] | status | t_end [s] | pushes survived |", "|---|---|---|---|"]
+             "They were run on the shipped walking configs, SWC (`push_walking`, `speed_walking`) and the stepping layer "
+             "(`push_walking_stepping`, `speed_walking_stepping`), compiled loop, torque limits as each config sets them.", ""]
+    printed = _printed_falls_at()
+    off = {label: df for label, df in ((label, _read(name, data_dir)) for label, name in
+                                       (("SWC", "push_offsets"), ("stepping layer", "push_offsets_stepping"))) if df is not None}
+    if off:
         schedule = _schedule()
-        for _, r in off.sort_values(OFFSET_KEY).iterrows():
-            ends = [p["start"] + r[OFFSET_KEY] + p["duration"] for p in schedule]
-            done = len(ends) if r.status == "ok" else sum(r.t_end >= e + SURVIVED_AFTER for e in ends)
-            lines.append(f"| {r[OFFSET_KEY]:.3f} | {r.status} | {r.t_end:g} | {done} |")
-        path = _figure_line(off[OFFSET_KEY].to_numpy(float), {"t_end": off.t_end.to_numpy(float)}, "schedule offset [s]",
-                            "run ends [s] (19: survived)", figures_dir / "push_offsets.png")
-        lines += ["", f"A push counts as survived when the run goes on at least {SURVIVED_AFTER:g} s past its end.", "",
-                  f"![push_offsets]({_link(path, report_dir)})", ""]
-    ph = _read("push_phase_speed_walking", data_dir)
-    if ph is not None:
-        k = int(ph.survived.sum())
-        lines += ["### Fig. 12: the -1500 N push at 8 instants 40 ms apart (push_phase_speed_walking)", "",
-                  f"**Survived {k}/{len(ph)}** (target >= {INSTANTS_TARGET}/8; survived = walks to 12 s).", "",
-                  "| push start [s] | status | t_end [s] | mean forward speed, last 2 s [m/s] |", "|---|---|---|---|"]
-        for _, r in ph.sort_values("scenario.pushes.0.start").iterrows():
-            lines.append(f"| {r['scenario.pushes.0.start']:.2f} | {r.status} | {r.t_end:g} | {r[SPEED_COLUMN]:.3f} |")
-        ph = ph.sort_values("scenario.pushes.0.start")
-        path = _figure_line(ph["scenario.pushes.0.start"].to_numpy(float), {"t_end": ph.t_end.to_numpy(float)},
+
+        def pushes_done(r) -> int:
+            ends = [q["start"] + r[OFFSET_KEY] + q["duration"] for q in schedule]
+            return len(ends) if r.status == "ok" else sum(r.t_end >= e + SURVIVED_AFTER for e in ends)
+        lines += ["### Fig. 11: the five-push schedule at 16 offsets (push_offsets, push_offsets_stepping)", "",
+                  f"**Survived: {_counts({g: (int(d.survived.sum()), len(d)) for g, d in off.items()})}** (target >= "
+                  f"{OFFSETS_TARGET}/16; a schedule is survived when the run walks to the end, 19 s). SWC is "
+                  "`push_walking` (eq. 22 with the shipped departures), the stepping layer `push_walking_stepping`"
+                  + (f"; the printed SWC (`push_walking_printed`) falls at {printed:g} s, before the first push, at "
+                     "every offset" if printed is not None else "") + ".", "",
+                  "| offset [s] | " + " | ".join(f"{g}: status, t_end [s], pushes survived" for g in off) + " |",
+                  "|---|" + "---|" * len(off)]
+        table = _side_by_side(off, OFFSET_KEY)
+        for x, rows in table:
+            lines.append(f"| {x:.3f} | " + " | ".join("" if r is None else f"{r.status}, {r.t_end:g}, {pushes_done(r)}"
+                                                       for r in rows) + " |")
+        xs = np.array([x for x, _ in table])
+        path = _figure_line(xs, {g: np.array([np.nan if r is None else r.t_end for r in (rows[i] for _, rows in table)])
+                                 for i, g in enumerate(off)},
+                            "schedule offset [s]", "run ends [s] (19: survived)", figures_dir / "push_offsets.png")
+        lines += ["", f"A push counts as survived when the run goes on at least {SURVIVED_AFTER:g} s past its end. "
+                  + INTERVAL_NOTE, "", f"![push_offsets]({_link(path, report_dir)})", ""]
+    ph = {label: df for label, df in ((label, _read(name, data_dir)) for label, name in
+                                      (("SWC", "push_phase_speed_walking"),
+                                       ("stepping layer", "push_phase_speed_walking_stepping"))) if df is not None}
+    if ph:
+        key = "scenario.pushes.0.start"
+        lines += ["### Fig. 12: the -1500 N push at 8 instants 40 ms apart (push_phase_speed_walking, "
+                  "push_phase_speed_walking_stepping)", "",
+                  f"**Survived: {_counts({g: (int(d.survived.sum()), len(d)) for g, d in ph.items()})}** (target >= "
+                  f"{INSTANTS_TARGET}/8; survived = walks to 12 s). SWC is `speed_walking`, the stepping layer "
+                  "`speed_walking_stepping`.", "",
+                  "| push start [s] | " + " | ".join(f"{g}: status, t_end [s], mean forward speed, last 2 s [m/s]"
+                                                    for g in ph) + " |", "|---|" + "---|" * len(ph)]
+        table = _side_by_side(ph, key)
+        for x, rows in table:
+            lines.append(f"| {x:.2f} | " + " | ".join("" if r is None else f"{r.status}, {r.t_end:g}, {r[SPEED_COLUMN]:.3f}"
+                                                       for r in rows) + " |")
+        xs = np.array([x for x, _ in table])
+        path = _figure_line(xs, {g: np.array([np.nan if r is None else r.t_end for r in (rows[i] for _, rows in table)])
+                                 for i, g in enumerate(ph)},
                             "push start [s]", "run ends [s] (12: survived)", figures_dir / "push_phase_speed_walking.png")
-        lines += ["", f"![push_phase_speed_walking]({_link(path, report_dir)})", ""]
-    sp = _read("speed_reference", data_dir)
-    if sp is not None:
-        sp = sp.copy()
-        sp["pass"] = (sp.status == "ok") & ((sp[SPEED_COLUMN] - sp[SPEED_KEY]).abs() <= WALK_SPEED_TOL)
-        lines += ["### Fig. 12: speed reference 0.4-1.5 m/s (speed_reference)", "",
+        lines += ["", INTERVAL_NOTE, "", f"![push_phase_speed_walking]({_link(path, report_dir)})", ""]
+    sp = {label: df for label, df in ((label, _read(name, data_dir)) for label, name in
+                                      (("SWC", "speed_reference"), ("stepping layer", "speed_reference_stepping")))
+          if df is not None}
+    if sp:
+        for g, d in sp.items():
+            d = sp[g] = d.copy()
+            d["pass"] = (d.status == "ok") & ((d[SPEED_COLUMN] - d[SPEED_KEY]).abs() <= WALK_SPEED_TOL)
+        counts = {f"{g} {'unpushed' if pushed == 0 else 'after the push'}":
+                  (int(d[d[PUSH_KEY] == pushed]["pass"].sum()), int((d[PUSH_KEY] == pushed).sum()))
+                  for g, d in sp.items() for pushed in (0.0, -1500.0)}
+        lines += ["### Fig. 12: speed reference 0.4-1.5 m/s (speed_reference, speed_reference_stepping)", "",
                   f"Pass: walks to 12 s and the mean forward CoM speed over the last {WALK_SPEED_WINDOW:g} s is within "
-                  f"{WALK_SPEED_TOL:g} m/s of the reference. **Unpushed {int(sp[sp[PUSH_KEY] == 0]['pass'].sum())}/"
-                  f"{int((sp[PUSH_KEY] == 0).sum())}, after the -1500 N push {int(sp[sp[PUSH_KEY] != 0]['pass'].sum())}/"
-                  f"{int((sp[PUSH_KEY] != 0).sum())}.**", "",
-                  "| reference [m/s] | unpushed: speed [m/s], status | after the push: speed [m/s], status |", "|---|---|---|"]
+                  f"{WALK_SPEED_TOL:g} m/s of the reference. **Passed: {_counts(counts)}.** SWC is `speed_walking`, the "
+                  "stepping layer `speed_walking_stepping`, each with `--set scenario.speed=...`.", "",
+                  "| reference [m/s] | " + " | ".join(f"{g}, {w}: speed [m/s], status" for g in sp
+                                                      for w in ("unpushed", "after the push")) + " |",
+                  "|---|" + "---|" * (2 * len(sp))]
         ys, fell = {}, {}
-        for push, g in sp.groupby(PUSH_KEY):
-            label = "unpushed" if push == 0 else f"push {push:g} N"
-            g = g.sort_values(SPEED_KEY)
-            ys[label], fell[label] = g[SPEED_COLUMN].to_numpy(float), (g.status != "ok").to_numpy()
-        for v, g in sp.groupby(SPEED_KEY):
+        for g, d in sp.items():
+            for push, h in d.groupby(PUSH_KEY):
+                label = f"{g}, {'unpushed' if push == 0 else f'push {push:g} N'}"
+                h = h.sort_values(SPEED_KEY)
+                ys[label], fell[label] = h[SPEED_COLUMN].to_numpy(float), (h.status != "ok").to_numpy()
+        x = np.sort(np.unique(np.concatenate([d[SPEED_KEY].unique() for d in sp.values()])))
+        for v in x:
             cells = []
-            for push in (0.0, -1500.0):
-                r = g[g[PUSH_KEY] == push]
-                if len(r):
-                    r = r.iloc[0]
-                    cells.append(f"{r[SPEED_COLUMN]:.3f}, {r.status}{'' if r.status == 'ok' else f' at {r.t_end:g} s'}"
-                                 f"{' (pass)' if r['pass'] else ''}")
-                else:
-                    cells.append("")
-            lines.append(f"| {v:g} | {cells[0]} | {cells[1]} |")
-        x = np.sort(sp[SPEED_KEY].unique())
-        path = _figure_line(x, ys, "speed reference [m/s]", "mean speed, last 2 s [m/s]", figures_dir / "speed_reference.png", ref=True,
-                            fell=fell)
-        lines += ["", f"![speed_reference]({_link(path, report_dir)})", ""]
+            for g, d in sp.items():
+                for push in (0.0, -1500.0):
+                    r = d[(d[SPEED_KEY] == v) & (d[PUSH_KEY] == push)]
+                    if len(r):
+                        r = r.iloc[0]
+                        cells.append(f"{r[SPEED_COLUMN]:.3f}, {r.status}{'' if r.status == 'ok' else f' at {r.t_end:g} s'}"
+                                     f"{' (pass)' if r['pass'] else ''}")
+                    else:
+                        cells.append("")
+            lines.append(f"| {v:g} | " + " | ".join(cells) + " |")
+        path = _figure_line(x, ys, "speed reference [m/s]", "mean speed, last 2 s [m/s]", figures_dir / "speed_reference.png",
+                            ref=True, fell=fell)
+        lines += ["", INTERVAL_NOTE, "", f"![speed_reference]({_link(path, report_dir)})", ""]
     mp = _read("push_map_walking", data_dir)
     if mp is not None:
         walk = thresholds(push_map_table(mp))
@@ -253,7 +331,6 @@ def evaluation_section(report_dir: Path, data_dir: Path | None = None, figures_d
         base = thresholds(jointpd_table(pd_df)) if pd_df is not None else None
         if base is not None:
             curves["joint PD, standing (jointpd_push)"] = base
-        printed = _printed_falls_at()
         lines += ["### Push-recovery map (push_map_walking)", "",
                   f"One 0.1 s push on the base after 2 s of walking (direction 0 deg: towards +x, a push from behind; "
                   f"90 deg: towards +y); 8 directions x 6 impulses (25-150 N s) x 8 phases over "

@@ -57,3 +57,31 @@ def test_a_bad_shift_key_is_a_config_error(key, value, match):
                                         ("push_phase_speed_walking", 8)])
 def test_the_evaluation_studies_have_their_grids(name, cells):
     assert len(study_cells(load_study(REPO_ROOT / "configs" / "studies" / f"{name}.yaml"))) == cells
+
+
+def test_the_wilson_interval_has_its_textbook_values_and_bounds():
+    from repro.evaluation import wilson
+
+    lo, hi = wilson(5, 16)  # p = 0.3125: (p + 1.96^2/32 -+ 1.96 sqrt(p q / 16 + 1.96^2 / 1024)) / (1 + 1.96^2 / 16)
+    assert (lo, hi) == pytest.approx((0.1416, 0.5560), abs=1e-4)
+    assert wilson(0, 16)[0] == 0.0 and wilson(0, 16)[1] == pytest.approx(0.1936, abs=1e-4)  # not the point 0
+    for n in (8, 12, 16):
+        for k in range(n + 1):
+            lo, hi = wilson(k, n)
+            assert 0.0 <= lo <= k / n <= hi <= 1.0 and hi - lo > 0.15  # contains the rate, never a point at 8-16 cells
+            assert (lo, hi) == pytest.approx(tuple(1.0 - x for x in reversed(wilson(n - k, n))))  # fails <-> survives
+    assert wilson(5, 160)[1] - wilson(5, 160)[0] < wilson(5, 16)[1] - wilson(5, 16)[0]  # more cells, narrower
+
+
+def test_the_evaluation_section_sets_the_two_gaits_side_by_side(tmp_path):
+    from repro.evaluation import evaluation_section
+
+    off = [0.0, 0.035]
+    pd.DataFrame({"scenario.pushes.*.start+": off, "status": ["ok", "fell"], "t_end": [19.0, 7.5],
+                  "survived": [1, 0]}).to_csv(tmp_path / "push_offsets_stepping.csv", index=False)
+    pd.DataFrame({"scenario.pushes.*.start+": off[::-1], "status": ["fell", "fell"], "t_end": [4.3, 4.8],
+                  "survived": [0, 0]}).to_csv(tmp_path / "push_offsets.csv", index=False)
+    text = "\n".join(evaluation_section(tmp_path, data_dir=tmp_path, figures_dir=tmp_path / "fig"))
+    assert "SWC 0/2 (0-66 %), stepping layer 1/2 (9-91 %)" in text
+    # each offset's row holds both gaits' runs at that offset, whatever the files' order
+    assert "| 0.000 | fell, 4.8, 0 | ok, 19, 5 |" in text and "| 0.035 | fell, 4.3, 0 | fell, 7.5, 1 |" in text
