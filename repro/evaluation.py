@@ -20,7 +20,7 @@ and the paper's figures. None of them is a threshold chosen after seeing the res
 
 The first three are shown for both shipped gaits side by side, SWC and the stepping layer (``push_offsets_stepping``,
 ``push_phase_speed_walking_stepping``, ``speed_reference_stepping``: the same grids and rules), each count with its
-Wilson 95 % interval (``wilson``).
+Wilson 95 % interval (``repro.robustness.wilson``, as the robustness studies').
 """
 from __future__ import annotations
 
@@ -31,6 +31,7 @@ import numpy as np
 import pandas as pd
 
 from repro.metrics import WALK_SPEED_TOL, WALK_SPEED_WINDOW
+from repro.robustness import wilson
 
 ROOT = Path(__file__).resolve().parent.parent
 DATA = ROOT / "data" / "studies"
@@ -64,19 +65,6 @@ def half_survival_impulse(impulse: np.ndarray, rate: np.ndarray) -> tuple[float,
     return float(J[-1]), f"not reached (>= {J[-1]:g} N s)"
 
 
-def wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
-    """The Wilson score interval (lo, hi) of a rate of k successes in n trials; z = 1.96 gives 95 %.
-
-    (p + z^2 / 2n -+ z sqrt(p (1 - p) / n + z^2 / 4n^2)) / (1 + z^2 / n), p = k / n: unlike p -+ z sqrt(p (1 - p) / n)
-    it stays within [0, 1] and does not shrink to a point at 0/n or n/n. (NaN, NaN) for n = 0."""
-    if n <= 0:
-        return float("nan"), float("nan")
-    p, z2 = k / n, z * z
-    d = 1.0 + z2 / n
-    c, h = (p + z2 / (2 * n)) / d, z * np.sqrt(p * (1 - p) / n + z2 / (4 * n * n)) / d
-    return float(max(0.0, c - h)), float(min(1.0, c + h))
-
-
 def _counts(counts: dict[str, tuple[int, int]]) -> str:
     """"label k/n (lo-hi %)", ...: each count with its Wilson 95 % interval."""
     out = []
@@ -86,7 +74,7 @@ def _counts(counts: dict[str, tuple[int, int]]) -> str:
     return ", ".join(out)
 
 
-INTERVAL_NOTE = ("In brackets, each count's Wilson 95 % interval (`repro.evaluation.wilson`): the survival rates over "
+INTERVAL_NOTE = ("In brackets, each count's Wilson 95 % interval (`repro.robustness.wilson`): the survival rates over "
                  "many such cells that the count does not rule out. With 8-16 cells the intervals are 19-57 points "
                  "wide, so counts one or two apart do not tell two gaits apart.")
 

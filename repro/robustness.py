@@ -27,7 +27,7 @@ def wilson(k: int, n: int, z: float = Z95) -> tuple[float, float]:
         return math.nan, math.nan
     p = k / n
     centre, half = p + z * z / (2 * n), z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
-    return (centre - half) / (1 + z * z / n), (centre + half) / (1 + z * z / n)
+    return max(0.0, (centre - half) / (1 + z * z / n)), min(1.0, (centre + half) / (1 + z * z / n))  # [0, 1] to the last bit
 
 
 def studies(study_dir: Path | None = None, data_dir: Path | None = None) -> list[tuple[dict, pd.DataFrame]]:

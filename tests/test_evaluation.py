@@ -60,15 +60,15 @@ def test_the_evaluation_studies_have_their_grids(name, cells):
 
 
 def test_the_wilson_interval_has_its_textbook_values_and_bounds():
-    from repro.evaluation import wilson
+    from repro.robustness import wilson  # the robustness studies' interval, which the evaluation's counts use too
 
     lo, hi = wilson(5, 16)  # p = 0.3125: (p + 1.96^2/32 -+ 1.96 sqrt(p q / 16 + 1.96^2 / 1024)) / (1 + 1.96^2 / 16)
     assert (lo, hi) == pytest.approx((0.1416, 0.5560), abs=1e-4)
     assert wilson(0, 16)[0] == 0.0 and wilson(0, 16)[1] == pytest.approx(0.1936, abs=1e-4)  # not the point 0
-    for n in (8, 12, 16):
+    for n in (2, 8, 12, 16, 20, 100):
         for k in range(n + 1):
             lo, hi = wilson(k, n)
-            assert 0.0 <= lo <= k / n <= hi <= 1.0 and hi - lo > 0.15  # contains the rate, never a point at 8-16 cells
+            assert 0.0 <= lo <= k / n <= hi <= 1.0 and hi - lo > 0.0  # contains the rate, never a point
             assert (lo, hi) == pytest.approx(tuple(1.0 - x for x in reversed(wilson(n - k, n))))  # fails <-> survives
     assert wilson(5, 160)[1] - wilson(5, 160)[0] < wilson(5, 16)[1] - wilson(5, 16)[0]  # more cells, narrower
 
