@@ -92,6 +92,27 @@ def _side_by_side(dfs: dict[str, pd.DataFrame], key: str) -> list[tuple[float, l
     return out
 
 
+def _gaits(data_dir: Path, swc: str, stepping: str) -> dict[str, pd.DataFrame]:
+    """One evaluation study's committed results by gait: "SWC" (``swc``) and "stepping layer" (``stepping``), the ones
+    that exist."""
+    out = {}
+    for label, name in (("SWC", swc), ("stepping layer", stepping)):
+        df = _read(name, data_dir)
+        if df is not None:
+            out[label] = df
+    return out
+
+
+def _ends_table(dfs: dict[str, pd.DataFrame], key: str, x_format: str, cell, xlabel: str, ylabel: str,
+                out: Path) -> tuple[list[str], Path]:
+    """The table rows "| x | one cell per gait |" over ``key``'s values (``cell(row)``, empty where a gait has no such
+    run) and the figure of each gait's run ends (t_end, s) against them."""
+    table = _side_by_side(dfs, key)
+    rows = [f"| {x:{x_format}} | " + " | ".join("" if r is None else cell(r) for r in runs) + " |" for x, runs in table]
+    ends = {g: np.array([np.nan if runs[i] is None else runs[i].t_end for _, runs in table]) for i, g in enumerate(dfs)}
+    return rows, _figure_line(np.array([x for x, _ in table]), ends, xlabel, ylabel, out)
+
+
 def _schedule() -> list[dict]:
     """Fig. 11's pushes as configs/push_walking.yaml sets them (start, duration in s; force in N)."""
     from repro.config import yaml_load
@@ -221,8 +242,7 @@ def evaluation_section(report_dir: Path, data_dir: Path | None = None, figures_d
              "They were run on the shipped walking configs, SWC (`push_walking`, `speed_walking`) and the stepping layer "
              "(`push_walking_stepping`, `speed_walking_stepping`), compiled loop, torque limits as each config sets them.", ""]
     printed = _printed_falls_at()
-    off = {label: df for label, df in ((label, _read(name, data_dir)) for label, name in
-                                       (("SWC", "push_offsets"), ("stepping layer", "push_offsets_stepping"))) if df is not None}
+    off = _gaits(data_dir, "push_offsets", "push_offsets_stepping")
     if off:
         schedule = _schedule()
 
@@ -237,19 +257,12 @@ def evaluation_section(report_dir: Path, data_dir: Path | None = None, figures_d
                      "every offset" if printed is not None else "") + ".", "",
                   "| offset [s] | " + " | ".join(f"{g}: status, t_end [s], pushes survived" for g in off) + " |",
                   "|---|" + "---|" * len(off)]
-        table = _side_by_side(off, OFFSET_KEY)
-        for x, rows in table:
-            lines.append(f"| {x:.3f} | " + " | ".join("" if r is None else f"{r.status}, {r.t_end:g}, {pushes_done(r)}"
-                                                       for r in rows) + " |")
-        xs = np.array([x for x, _ in table])
-        path = _figure_line(xs, {g: np.array([np.nan if r is None else r.t_end for r in (rows[i] for _, rows in table)])
-                                 for i, g in enumerate(off)},
-                            "schedule offset [s]", "run ends [s] (19: survived)", figures_dir / "push_offsets.png")
+        rows, path = _ends_table(off, OFFSET_KEY, ".3f", lambda r: f"{r.status}, {r.t_end:g}, {pushes_done(r)}",
+                                 "schedule offset [s]", "run ends [s] (19: survived)", figures_dir / "push_offsets.png")
+        lines += rows
         lines += ["", f"A push counts as survived when the run goes on at least {SURVIVED_AFTER:g} s past its end. "
                   + INTERVAL_NOTE, "", f"![push_offsets]({_link(path, report_dir)})", ""]
-    ph = {label: df for label, df in ((label, _read(name, data_dir)) for label, name in
-                                      (("SWC", "push_phase_speed_walking"),
-                                       ("stepping layer", "push_phase_speed_walking_stepping"))) if df is not None}
+    ph = _gaits(data_dir, "push_phase_speed_walking", "push_phase_speed_walking_stepping")
     if ph:
         key = "scenario.pushes.0.start"
         lines += ["### Fig. 12: the -1500 N push at 8 instants 40 ms apart (push_phase_speed_walking, "
@@ -259,18 +272,11 @@ def evaluation_section(report_dir: Path, data_dir: Path | None = None, figures_d
                   "`speed_walking_stepping`.", "",
                   "| push start [s] | " + " | ".join(f"{g}: status, t_end [s], mean forward speed, last 2 s [m/s]"
                                                     for g in ph) + " |", "|---|" + "---|" * len(ph)]
-        table = _side_by_side(ph, key)
-        for x, rows in table:
-            lines.append(f"| {x:.2f} | " + " | ".join("" if r is None else f"{r.status}, {r.t_end:g}, {r[SPEED_COLUMN]:.3f}"
-                                                       for r in rows) + " |")
-        xs = np.array([x for x, _ in table])
-        path = _figure_line(xs, {g: np.array([np.nan if r is None else r.t_end for r in (rows[i] for _, rows in table)])
-                                 for i, g in enumerate(ph)},
-                            "push start [s]", "run ends [s] (12: survived)", figures_dir / "push_phase_speed_walking.png")
+        rows, path = _ends_table(ph, key, ".2f", lambda r: f"{r.status}, {r.t_end:g}, {r[SPEED_COLUMN]:.3f}",
+                                 "push start [s]", "run ends [s] (12: survived)", figures_dir / "push_phase_speed_walking.png")
+        lines += rows
         lines += ["", INTERVAL_NOTE, "", f"![push_phase_speed_walking]({_link(path, report_dir)})", ""]
-    sp = {label: df for label, df in ((label, _read(name, data_dir)) for label, name in
-                                      (("SWC", "speed_reference"), ("stepping layer", "speed_reference_stepping")))
-          if df is not None}
+    sp = _gaits(data_dir, "speed_reference", "speed_reference_stepping")
     if sp:
         for g, d in sp.items():
             d = sp[g] = d.copy()
