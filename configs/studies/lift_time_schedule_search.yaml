@@ -4,6 +4,8 @@
 # tuning offsets against the shipped 10 (push 2 ends 6 of the 11 held-out schedules that fall), but push 3 at fewer
 # (8 with the shipped double support, against the shipped gait's 6), and whole schedules at 3 against
 # 4; that grid had only 0.03 and 0.01 s. Between them the lift may keep push 2's gain and lose less of push 3.
+# (Corrected after the runs: with the shipped inset that grid's 0.01 s lift took push 3 at 8 offsets, more than the
+# shipped gait's 6, not fewer; it lost the schedules at pushes 4 and 5. The rule above is unchanged.)
 # Looked at before the rule, and disclosed: step_delay_schedule_search's results on these offsets (the 0.01 s cells
 # are this grid's 0.01 s cells, the same runs); torso_gain_, pelvis_stiffness_, sole_attitude_schedule_search.
 # Rule: the lift_time whose gait survives the whole five-push schedule (walks to 19 s) at the most of these 16 offsets
