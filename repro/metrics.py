@@ -270,6 +270,7 @@ def run_metrics(trace: pd.DataFrame, meta: dict, min_duration: float) -> list[Me
             Metric("wall time", wall, "s", note=f"{meta['t_end'] / wall:.2f} x real time" if wall > 0 else "", volatile=True),
             *energy_metrics(trace),
             *torque_metrics(meta),
+            *joint_limit_metrics(trace, meta),
             *_passivity_metrics(trace, meta),
             ]
 
@@ -286,6 +287,43 @@ def torque_metrics(meta: dict) -> list[Metric]:
     how = (f"clamped to {limit[joint]:.4g} N m there" if limit else "no clamp (the URDF effort is not enforced unless sim.torque_limits)")
     return [Metric("peak joint torque / URDF effort", peak[joint] / effort[joint], "1",
                    note=f"{joint}: {peak[joint]:.4g} of {effort[joint]:.4g} N m; {how}")]
+
+
+AT_LIMIT = 0.02  # rad: a joint this close to a bound of its URDF range counts as at its limit
+
+
+@lru_cache(maxsize=None)
+def urdf_limits(model: str) -> dict[str, tuple[float, float]]:
+    """{joint: (lower, upper)} (rad) of the revolute joints of repro/model/<model>.urdf ({} for an unknown model)."""
+    import xml.etree.ElementTree as ET
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parent / "model" / f"{model}.urdf"
+    if not path.is_file():
+        return {}
+    out = {}
+    for j in ET.parse(path).getroot().iter("joint"):
+        lim = j.find("limit")
+        if j.get("type") == "revolute" and lim is not None and lim.get("lower") is not None:
+            out[j.get("name")] = (float(lim.get("lower")), float(lim.get("upper")))
+    return out
+
+
+def joint_limit_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:
+    """Informational: the share (%) of the trace's rows with some joint within AT_LIMIT of a bound of its URDF range
+    (DART enforces the ranges; the paper disregards them, Sec. V-C), and the joint most often there. Empty without the
+    model's ranges or the trace's ``q_<joint>`` columns."""
+    limits = urdf_limits(str(meta.get("config", {}).get("model", "")))
+    cols = {n: "q_" + n for n in limits if "q_" + n in trace.columns}
+    if not cols or not len(trace):
+        return []
+    at = {n: ((trace[c] <= limits[n][0] + AT_LIMIT) | (trace[c] >= limits[n][1] - AT_LIMIT)).to_numpy() for n, c in cols.items()}
+    share = {n: 100.0 * float(a.mean()) for n, a in at.items()}
+    most = max(share, key=share.get)
+    where = f"most often {most}, {share[most]:.1f} % of the rows" if share[most] > 0 else "none of them"
+    return [Metric("rows with a joint at its position limit", 100.0 * float(np.any(list(at.values()), axis=0).mean()), "%",
+                   note=f"within {AT_LIMIT:g} rad of its URDF range (enforced by DART; the paper disregards joint limits); "
+                        + where)]
 
 
 def _passivity_metrics(trace: pd.DataFrame, meta: dict) -> list[Metric]:

@@ -239,3 +239,18 @@ def test_gaf_realisation_is_zero_when_the_motion_follows_the_command_and_one_whe
     d["gaf_z_cmd"] = MASS * G + np.random.default_rng(1).normal(0.0, 1.0, len(d))
     ratio, e, s = gaf_realisation(d, MASS, DT_LOG)
     assert ratio > 10.0  # the error is the whole random force, the command barely changes
+
+
+def test_joint_limit_rows_count_a_joint_at_either_bound_of_its_urdf_range():
+    from repro.metrics import AT_LIMIT, joint_limit_metrics, urdf_limits
+
+    lim = urdf_limits("model_i")
+    assert lim["left_knee_pitch"] == (0.02, 2.4) and lim["torso_pitch"] == (-0.8, 1.2)  # repro/model/model_i.urdf
+    lo, hi = lim["left_knee_pitch"]
+    trace = pd.DataFrame({"t": [0.0, 0.005, 0.01, 0.015],
+                          "q_left_knee_pitch": [0.8, lo, lo + 0.5 * AT_LIMIT, 0.8],  # at the straight-leg bound twice
+                          "q_torso_pitch": [0.0, 0.0, 0.0, 1.2],                   # at its upper bound once
+                          "q_right_knee_pitch": [0.8, 0.8, lo + 2 * AT_LIMIT, 0.8]})  # near, not at
+    (m,) = joint_limit_metrics(trace, {"config": {"model": "model_i"}})
+    assert m.value == pytest.approx(75.0) and "most often left_knee_pitch, 50.0 %" in m.note
+    assert joint_limit_metrics(trace, {"config": {"model": "no_such_model"}}) == []
