@@ -102,6 +102,9 @@ def pelvis_roll_pitch(d):
     return np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y)), np.arcsin(np.clip(2 * (w * y - z * x), -1, 1))
 
 
+# push_walking_stepping before pelvis_hold_schedule_search (the pelvis hold's damping 100 N m s/rad): the gait the tests
+# measured on it were measured on
+FIG11_BEFORE_PELVIS_DAMPING = ("controller.pelvis.kd=100",)
 # push_walking_stepping as it was shipped before configs/studies/speed_keeping_schedule_search.yaml (and
 # unfreeze_schedule_search and pelvis_hold_schedule_search) set its speed memory, speed loop, swing bound, K_PY, sole
 # spacing and lateral gain, switched on the ankle bound, the damper's feed-forward on every sole and eq. 24's yaw to
@@ -112,10 +115,7 @@ FIG11_BEFORE_SPEED_KEEPING = (
     "controller.ankle_bound.enabled=false", "controller.ankle_bound.damper=0", "controller.yaw.kp=1000",
     "scenario.stepping.step_width=[0.10,0.40]", "scenario.stepping.lateral_gain=0.8",
     "scenario.stepping.speed_memory=0.1", "scenario.stepping.speed_integral=0",
-    "scenario.stepping.max_swing_force=500", "scenario.stepping.unfreeze_distance=0", "controller.pelvis.kd=100")
-# push_walking_stepping before pelvis_hold_schedule_search (the pelvis hold's damping 100 N m s/rad): the gait the tests
-# measured on it were measured on
-FIG11_BEFORE_PELVIS_DAMPING = ("controller.pelvis.kd=100",)
+    "scenario.stepping.max_swing_force=500", "scenario.stepping.unfreeze_distance=0", *FIG11_BEFORE_PELVIS_DAMPING)
 
 
 def simulate(config: str, loop: str, *overrides: str, duration: float, perturb: str | None = None,
