@@ -5,7 +5,8 @@
 # and the speed rate bound from configs/studies/stepping_speed_search.yaml and stepping_push_search.yaml (docs/walking.md,
 # "The yaw gain, the swing bound and the speed rate"), the swing's moment compensation and the swing-sole attitude gain
 # from configs/studies/moment_push_search_fig12.yaml and the bias's bound from bias_search_fig12_stepping.yaml ("The
-# swing's moment and the swing sole's attitude"); REPORT.md
+# swing's moment and the swing sole's attitude"), the lateral gain from lateral_step_speed_search.yaml and
+# lateral_step_push_search.yaml ("The lateral step bounds on Fig. 12's gait"); REPORT.md
 # gives it its own verdict beside speed_walking_printed and speed_walking.
 name: speed_walking_stepping
 description: "Fig. 12: speed-controlled walking to 1 m/s with the stepping layer (DCM balance and placement), -1500 N push at 4 s, model I"
@@ -85,7 +86,8 @@ scenario:
     max_step: 0.55        # m, reach from the stance sole centre
     width: 0.10           # m, steady sole spacing (side by side, as the start)
     step_width: [0.10, 0.40]  # m
-    lateral_gain: 0.8     # 1, lateral DCM deviation removed per step
+    lateral_gain: 0.5     # 1, lateral DCM deviation removed per step (0.8 before lateral_step_speed_search: held out
+                          # speed_reference_stepping pushed 9/12 against 8/12, the rest the same; push_walking_stepping's)
     speed_gain: 1.0       # 1, forward DCM offset moved to the steady gait's at the kept speed each step
     speed_rate: 0.5       # m/s^2, the kept speed within 0.5 x step_time of the last step's mean speed (the search's choice)
     bias_gain: 0.3        # 1, learnt start-offset bias (the robot's DCM grows slower than the LIPM's)
