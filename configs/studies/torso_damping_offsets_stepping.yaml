@@ -1,0 +1,18 @@
+# Study: held out, torso_gain_low_schedule_search's winner (eq. 24 with the paper's K_PA 1000 N m/rad and K_DA
+# 30 N m s/rad instead of 10: 6 schedules and 45 pushes on the search's offsets against the shipped 4 and 38) on
+# push_offsets_stepping's 16 offsets. Its rule, and the ship rule, are in that file.
+# Run:  repro sweep configs/studies/torso_damping_offsets_stepping.yaml --workers 2
+name: torso_damping_offsets_stepping
+description: "Fig. 11 walking with the stepping layer, eq. 24's K_DA 30 N m s/rad: the five-push schedule over push_offsets_stepping's 16 offsets (held out)"
+base: configs/push_walking_stepping.yaml
+set:
+  sim.loop: compiled
+  controller.attitude.kd: 30.0
+grid:
+  scenario.pushes.*.start+: [0.000, 0.035, 0.070, 0.105, 0.140, 0.175, 0.210, 0.245,
+                             0.280, 0.315, 0.350, 0.385, 0.420, 0.455, 0.490, 0.525]  # s, added to every push's start
+metric: survived                               # 1 when the run finished (19 s) without a fall
+x: scenario.pushes.*.start+
+labels:
+  scenario.pushes.*.start+: "schedule offset [s]"
+  survived: "survived (1) or fell (0)"
