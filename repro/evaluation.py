@@ -18,6 +18,10 @@ and the paper's figures. None of them is a threshold chosen after seeing the res
   (``jointpd_push``, one phase, 5-60 N s), the printed SWC, which falls at 1.3 s, before any push of the map, and the
   stepping layer's map on the same grid (``push_map_walking_stepping``).
 
+- ``push_phase_speed_map_stepping`` (a measurement, no target of its own): Fig. 12's push at each of
+  speed_reference's 12 speeds x push_phase_speed_walking's 8 instants on the stepping layer, each cell judged as
+  ``speed_reference``'s (``speed_map_lines``).
+
 The first three are shown for both shipped gaits side by side, SWC and the stepping layer (``push_offsets_stepping``,
 ``push_phase_speed_walking_stepping``, ``speed_reference_stepping``: the same grids and rules), each count with its
 Wilson 95 % interval (``repro.robustness.wilson``, as the robustness studies').
@@ -44,6 +48,7 @@ SURVIVED_AFTER = 1.0  # s: in a schedule that fell, a push counts as survived wh
 SPEED_KEY, PUSH_KEY = "scenario.speed", "scenario.pushes.0.force.0"
 SPEED_COLUMN = "mean_forward_com_speed_over_the_last_2_s_m_s"
 OFFSET_KEY = "scenario.pushes.*.start+"
+START_KEY = "scenario.pushes.0.start"
 PRINTED_REFERENCE = ROOT / "data" / "reference" / "push_walking_printed.json"
 
 
@@ -228,6 +233,31 @@ def _draw_line(x, ys: dict[str, np.ndarray], xlabel: str, ylabel: str, out: Path
     return save_png(fig, out)
 
 
+def speed_map_lines(df: pd.DataFrame) -> list[str]:
+    """The REPORT lines of ``push_phase_speed_map_stepping`` (a measurement, no ship rule): Fig. 12's push at every
+    speed reference x push instant, one row per speed (P: the speed rule passed, s: survived but off the speed, f:
+    fell; the rule of ``speed_reference``), each speed's passes with their Wilson interval."""
+    d = df.copy()
+    d["pass"] = (d.status == "ok") & ((d[SPEED_COLUMN] - d[SPEED_KEY]).abs() <= WALK_SPEED_TOL)
+    starts, speeds = np.sort(d[START_KEY].unique()), np.sort(d[SPEED_KEY].unique())
+    lines = ["### Fig. 12: the push at every speed and instant (push_phase_speed_map_stepping)", "",
+             f"A measurement, not a ship rule: `speed_walking_stepping` pushed -1500 N for 0.1 s at each of {len(speeds)} "
+             f"speed references x {len(starts)} instants, each cell judged as speed_reference's (walks to 12 s within "
+             f"{WALK_SPEED_TOL:g} m/s of the reference over the last {WALK_SPEED_WINDOW:g} s). **Passed "
+             f"{int(d['pass'].sum())} of {len(d)}** ({int((d.status == 'ok').sum())} survived). P: passed, s: survived "
+             "off the speed, f: fell.", "",
+             "| reference [m/s] | " + " | ".join(f"{t:.2f} s" for t in starts) + " | passed |",
+             "|---|" + "---|" * (len(starts) + 1)]
+    for v in speeds:
+        row = d[d[SPEED_KEY] == v]
+        cells = []
+        for t in starts:
+            r = row[row[START_KEY] == t]
+            cells.append("" if not len(r) else "P" if r["pass"].iloc[0] else "s" if r.status.iloc[0] == "ok" else "f")
+        lines.append(f"| {v:g} | " + " | ".join(cells) + f" | {_counts({'': (int(row['pass'].sum()), len(row))}).strip()} |")
+    return lines + ["", INTERVAL_NOTE, ""]
+
+
 def _link(path: Path, report_dir: Path) -> str:
     path, report_dir = Path(path).resolve(), Path(report_dir).resolve()
     return str(path.relative_to(report_dir)) if path.is_relative_to(report_dir) else str(path)
@@ -313,6 +343,9 @@ def evaluation_section(report_dir: Path, data_dir: Path | None = None, figures_d
         path = _figure_line(x, ys, "speed reference [m/s]", "mean speed, last 2 s [m/s]", figures_dir / "speed_reference.png",
                             ref=True, fell=fell)
         lines += ["", INTERVAL_NOTE, "", f"![speed_reference]({_link(path, report_dir)})", ""]
+    sm = _read("push_phase_speed_map_stepping", data_dir)
+    if sm is not None:
+        lines += speed_map_lines(sm)
     mp = _read("push_map_walking", data_dir)
     if mp is not None:
         walk = thresholds(push_map_table(mp))

@@ -85,3 +85,18 @@ def test_the_evaluation_section_sets_the_two_gaits_side_by_side(tmp_path):
     assert "SWC 0/2 (0-66 %), stepping layer 1/2 (9-91 %)" in text
     # each offset's row holds both gaits' runs at that offset, whatever the files' order
     assert "| 0.000 | fell, 4.8, 0 | ok, 19, 5 |" in text and "| 0.035 | fell, 4.3, 0 | fell, 7.5, 1 |" in text
+
+
+def test_the_speed_map_marks_each_cell_by_the_speed_rule(tmp_path):
+    """push_phase_speed_map_stepping's grid: a run that walks the 12 s off the speed is not a pass, a fall is marked
+    as one, and each speed's passes are counted over its own instants only."""
+    from repro.evaluation import evaluation_section
+
+    pd.DataFrame({"scenario.speed": [0.5, 0.5, 1.0, 1.0], "scenario.pushes.0.start": [4.0, 4.04, 4.0, 4.04],
+                  "status": ["ok", "fell", "ok", "ok"], "t_end": [12.0, 5.5, 12.0, 12.0],
+                  "mean_forward_com_speed_over_the_last_2_s_m_s": [0.55, -1.2, 1.05, 0.85],
+                  "survived": [1, 0, 1, 1]}).to_csv(tmp_path / "push_phase_speed_map_stepping.csv", index=False)
+    text = "\n".join(evaluation_section(tmp_path, data_dir=tmp_path, figures_dir=tmp_path / "fig"))
+    assert "**Passed 2 of 4** (3 survived)" in text
+    assert "| 0.5 | P | f | 1/2 (9-91 %) |" in text
+    assert "| 1 | P | s | 1/2 (9-91 %) |" in text  # 0.85 m/s asked 1.0: survived, off the speed
