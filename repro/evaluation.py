@@ -70,13 +70,21 @@ def half_survival_impulse(impulse: np.ndarray, rate: np.ndarray) -> tuple[float,
     return float(J[-1]), f"not reached (>= {J[-1]:g} N s)"
 
 
+def _count(k: int, n: int) -> str:
+    """"k/n (lo-hi %)": a count with its Wilson 95 % interval."""
+    lo, hi = wilson(k, n)
+    return f"{k}/{n} ({100 * lo:.0f}-{100 * hi:.0f} %)"
+
+
 def _counts(counts: dict[str, tuple[int, int]]) -> str:
     """"label k/n (lo-hi %)", ...: each count with its Wilson 95 % interval."""
-    out = []
-    for label, (k, n) in counts.items():
-        lo, hi = wilson(k, n)
-        out.append(f"{label} {k}/{n} ({100 * lo:.0f}-{100 * hi:.0f} %)")
-    return ", ".join(out)
+    return ", ".join(f"{label} {_count(k, n)}" for label, (k, n) in counts.items())
+
+
+def _speed_pass(d: pd.DataFrame) -> pd.Series:
+    """``speed_reference``'s pass rule, per row: the run walked to its end and its mean forward speed over the last
+    WALK_SPEED_WINDOW is within WALK_SPEED_TOL of the reference."""
+    return (d.status == "ok") & ((d[SPEED_COLUMN] - d[SPEED_KEY]).abs() <= WALK_SPEED_TOL)
 
 
 INTERVAL_NOTE = ("In brackets, each count's Wilson 95 % interval (`repro.robustness.wilson`): the survival rates over "
@@ -238,7 +246,7 @@ def speed_map_lines(df: pd.DataFrame) -> list[str]:
     speed reference x push instant, one row per speed (P: the speed rule passed, s: survived but off the speed, f:
     fell; the rule of ``speed_reference``), each speed's passes with their Wilson interval."""
     d = df.copy()
-    d["pass"] = (d.status == "ok") & ((d[SPEED_COLUMN] - d[SPEED_KEY]).abs() <= WALK_SPEED_TOL)
+    d["pass"] = _speed_pass(d)
     starts, speeds = np.sort(d[START_KEY].unique()), np.sort(d[SPEED_KEY].unique())
     lines = ["### Fig. 12: the push at every speed and instant (push_phase_speed_map_stepping)", "",
              f"A measurement, not a ship rule: `speed_walking_stepping` pushed -1500 N for 0.1 s at each of {len(speeds)} "
@@ -254,7 +262,7 @@ def speed_map_lines(df: pd.DataFrame) -> list[str]:
         for t in starts:
             r = row[row[START_KEY] == t]
             cells.append("" if not len(r) else "P" if r["pass"].iloc[0] else "s" if r.status.iloc[0] == "ok" else "f")
-        lines.append(f"| {v:g} | " + " | ".join(cells) + f" | {_counts({'': (int(row['pass'].sum()), len(row))}).strip()} |")
+        lines.append(f"| {v:g} | " + " | ".join(cells) + f" | {_count(int(row['pass'].sum()), len(row))} |")
     return lines + ["", INTERVAL_NOTE, ""]
 
 
@@ -294,7 +302,6 @@ def evaluation_section(report_dir: Path, data_dir: Path | None = None, figures_d
                   + INTERVAL_NOTE, "", f"![push_offsets]({_link(path, report_dir)})", ""]
     ph = _gaits(data_dir, "push_phase_speed_walking", "push_phase_speed_walking_stepping")
     if ph:
-        key = "scenario.pushes.0.start"
         lines += ["### Fig. 12: the -1500 N push at 8 instants 40 ms apart (push_phase_speed_walking, "
                   "push_phase_speed_walking_stepping)", "",
                   f"**Survived: {_counts({g: (int(d.survived.sum()), len(d)) for g, d in ph.items()})}** (target >= "
@@ -302,7 +309,7 @@ def evaluation_section(report_dir: Path, data_dir: Path | None = None, figures_d
                   "`speed_walking_stepping`.", "",
                   "| push start [s] | " + " | ".join(f"{g}: status, t_end [s], mean forward speed, last 2 s [m/s]"
                                                     for g in ph) + " |", "|---|" + "---|" * len(ph)]
-        rows, path = _ends_table(ph, key, ".2f", lambda r: f"{r.status}, {r.t_end:g}, {r[SPEED_COLUMN]:.3f}",
+        rows, path = _ends_table(ph, START_KEY, ".2f", lambda r: f"{r.status}, {r.t_end:g}, {r[SPEED_COLUMN]:.3f}",
                                  "push start [s]", "run ends [s] (12: survived)", figures_dir / "push_phase_speed_walking.png")
         lines += rows
         lines += ["", INTERVAL_NOTE, "", f"![push_phase_speed_walking]({_link(path, report_dir)})", ""]
@@ -310,7 +317,7 @@ def evaluation_section(report_dir: Path, data_dir: Path | None = None, figures_d
     if sp:
         for g, d in sp.items():
             d = sp[g] = d.copy()
-            d["pass"] = (d.status == "ok") & ((d[SPEED_COLUMN] - d[SPEED_KEY]).abs() <= WALK_SPEED_TOL)
+            d["pass"] = _speed_pass(d)
         counts = {f"{g} {'unpushed' if pushed == 0 else 'after the push'}":
                   (int(d[d[PUSH_KEY] == pushed]["pass"].sum()), int((d[PUSH_KEY] == pushed).sum()))
                   for g, d in sp.items() for pushed in (0.0, -1500.0)}

@@ -294,12 +294,14 @@ AT_LIMIT = 0.02  # rad: a joint this close to a bound of its URDF range counts a
 
 @lru_cache(maxsize=None)
 def urdf_limits(model: str) -> dict[str, tuple[float, float]]:
-    """{joint: (lower, upper)} (rad) of the revolute joints of repro/model/<model>.urdf ({} for an unknown model)."""
+    """{joint: (lower, upper)} (rad) of the revolute joints of the model's URDF (``repro.model.robot.MODELS``; {} for an
+    unknown model)."""
     import xml.etree.ElementTree as ET
-    from pathlib import Path
 
-    path = Path(__file__).resolve().parent / "model" / f"{model}.urdf"
-    if not path.is_file():
+    from repro.model.robot import MODELS
+
+    path = MODELS.get(model)
+    if path is None or not path.is_file():
         return {}
     out = {}
     for j in ET.parse(path).getroot().iter("joint"):
