@@ -148,6 +148,7 @@ class YawCfg(Section):
     kp: float = F(1000.0, "N m/rad", ge=0)
     kd: float = F(10.0, "N m s/rad", ge=0)
     compensate_swing: bool = F(False, "eq. 20: cancel the floating points' yaw moment")
+    sole_bound: bool = F(False, "departure: each supporting ankle's yaw moment beyond f_S's within what its sole's friction still holds (controller.qp.mu), the rest taken out of the whole leg (repro.control.attitude.ankle_yaw_bound)")
 
 
 class ControllerCfg(Section):

@@ -192,6 +192,45 @@ def test_ankle_bound_keeps_the_ankles_centre_of_pressure_on_the_sole():
     np.testing.assert_allclose(tau, 0.0, atol=1e-9)
 
 
+def test_yaw_bound_keeps_the_ankles_yaw_moment_within_the_soles_friction():
+    """``ankle_yaw_bound`` (controller.yaw.sole_bound): the torques of f_S alone pass untouched; a yaw moment M_z on the
+    pelvis through the stance leg asks the ground for M_z by friction. 600 N at the sole's centre on its four corners
+    (0.15 x 0.10 m, each 0.0901 m from the centre) hold at most 4 x 0.0901 x mu x 150 N = 43.3 N m at mu = 0.8, and
+    less when f_S already uses the corners' friction for a horizontal force (100 N forward per corner: sqrt(120^2 -
+    100^2) = 66.3 N each, 23.9 N m). 20 N m passes; of 100 N m the room is kept and the rest is out of the whole leg,
+    either sign; an unloaded sole takes none."""
+    from repro.control.attitude import ankle_yaw_bound
+    robot, J_feet, T_feet, points, f_S, ankles = _left_sole_alone()
+    support, mu = np.array([0]), 0.8
+    tau_f = _sole_torques(robot, J_feet, T_feet, points, f_S)
+    tau = tau_f.copy()
+    assert ankle_yaw_bound(tau, J_feet, support, f_S, 4, points, T_feet, ankles, mu) == 0.0
+    assert np.array_equal(tau, tau_f)
+    Jw = J_feet[0, :3]
+    rho = np.hypot(*(points[:4, :2] - points[:4, :2].mean(axis=0)).T)
+    np.testing.assert_allclose(rho, np.hypot(0.075, 0.05), rtol=1e-6)
+    room = float(np.sum(rho * mu * 150.0))
+    assert room == pytest.approx(43.27, abs=0.01)
+    for Mz, kept in ((20.0, 20.0), (100.0, room), (-100.0, -room)):
+        tau = tau_f - Jw.T @ np.array([0.0, 0.0, Mz])
+        e2 = ankle_yaw_bound(tau, J_feet, support, f_S, 4, points, T_feet, ankles, mu)
+        assert e2 == pytest.approx(Mz - kept, abs=1e-9)
+        np.testing.assert_allclose(tau, tau_f - Jw.T @ np.array([0.0, 0.0, kept]), atol=1e-9)
+    # f_S's own horizontal forces use part of each corner's friction
+    pushed = f_S.copy()
+    pushed[:4, 0] = 100.0
+    tau_f = _sole_torques(robot, J_feet, T_feet, points, pushed)
+    tau = tau_f - Jw.T @ np.array([0.0, 0.0, 100.0])
+    e2 = ankle_yaw_bound(tau, J_feet, support, pushed, 4, points, T_feet, ankles, mu)
+    room = float(np.sum(rho * np.sqrt((mu * 150.0) ** 2 - 100.0 ** 2)))
+    assert room == pytest.approx(23.9, abs=0.05)
+    assert e2 == pytest.approx(100.0 - room, rel=1e-9)
+    # an unloaded sole takes no yaw moment: all of it out of the leg
+    tau = -Jw.T @ np.array([0.0, 0.0, 10.0])
+    assert ankle_yaw_bound(tau, J_feet, support, np.zeros((8, 3)), 4, points, T_feet, ankles, mu) == pytest.approx(10.0)
+    np.testing.assert_allclose(tau, 0.0, atol=1e-9)
+
+
 def test_ankle_bound_counts_the_dampers_torque_at_the_rates_that_hold_the_sole_still():
     """With ``damper`` b the bound counts the passive ankle damper's -b q'_hold, q'_hold the ankle rates that hold the
     sole still while the rest of the robot moves (-adj(J_a) w_s / det J_a, ``shank_rate``): here the pelvis turns, the left sole stays still,

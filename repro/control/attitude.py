@@ -4,9 +4,11 @@ Both compute a desired moment M = -K_P e - K_D (w - w_des) (world frame, N m) fr
 rotation-vector error e of a body and map it to joint torques tau = +-J_w^T M through the joint
 columns of an angular Jacobian. The kernels are ``attitude_moment``, ``torso_attitude_torques`` and
 ``pelvis_attitude_torques``; ``ankle_sole_bound`` holds each supporting ankle's roll and pitch torque to what its sole
-can give (a departure).
+can give, ``ankle_yaw_bound`` its yaw moment to what the sole's friction gives (departures).
 """
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -143,6 +145,63 @@ def ankle_sole_bound(tau, J_feet, support, f_S, nc, points, T_feet, ankles, damp
                 tau[i] = tau[i] + J[0, i] * x0 + J[1, i] * x1
             e0, e1 = e0 + x0, e1 + x1
     return e0, e1
+
+
+@njit
+def sole_yaw_room(f_S, points, nc, f, load, mu):
+    """N m: the yaw moment the f-th supporting foot's sole can still take by friction (rows nc f .. nc f + nc of f_S
+    and ``points``): sum_j rho_j sqrt((mu n_j)^2 - |t_j|^2), n_j = -f_zSj its corners' normal loads, t_j their
+    horizontal forces (what f_S already asks of their friction), rho_j their horizontal distances from f_S's centre
+    of pressure, ``mu`` the Coulomb coefficient the controller assumes. A couple about the centre of pressure turns
+    each corner's friction force perpendicular to rho_j; past this sum a sole standing still starts to spin. 0 when
+    the foot carries no load."""
+    if load <= 0.0:
+        return 0.0
+    cx = cy = 0.0
+    for j in range(nc * f, nc * f + nc):
+        w = -f_S[j, 2]
+        cx, cy = cx + w * points[j, 0], cy + w * points[j, 1]
+    cx, cy = cx / load, cy / load
+    room = 0.0
+    for j in range(nc * f, nc * f + nc):
+        n = max(-f_S[j, 2], 0.0)
+        free = (mu * n) ** 2 - (f_S[j, 0] ** 2 + f_S[j, 1] ** 2)
+        if free > 0.0:
+            room += math.sqrt((points[j, 0] - cx) ** 2 + (points[j, 1] - cy) ** 2) * math.sqrt(free)
+    return room
+
+
+@njit
+def ankle_yaw_bound(tau, J_feet, support, f_S, nc, points, T_feet, ankles, mu):
+    """Each supporting ankle's yaw moment within what its sole's friction holds (``controller.yaw.sole_bound``, a
+    departure): tau (N m) changed in place; returns the yaw moment (N m, world) left out, summed over the feet.
+
+    As ``ankle_sole_bound`` for roll and pitch: the part of the ankle torques tau_a that f_S needs is their moment
+    through the corners' Jacobians (``sole_force_torque``); the rest is the moment M = -J_a^-T (tau_a - tau_a,f_S) the
+    leg puts on the pelvis, which a sole standing still must get from the ground. The ground's yaw moment is friction:
+    at most ``sole_yaw_room`` beyond what f_S already uses. The part of M_z past it, x = M_z - sign(M_z) room, is taken
+    out of the whole leg, tau += J_w^T (0, 0, x): the sole is not asked to spin. Roll and pitch are kept.
+    """
+    e2 = 0.0
+    for f in range(len(support)):
+        load = foot_load(f_S, nc, f)
+        k = support[f]
+        J, T = J_feet[k], T_feet[k]
+        a = ankles[k]
+        c00, c01, c02, c10, c11, c12, c20, c21, c22, det = ankle_adjugate(J, a[0], a[1], a[2])
+        if abs(det) < 1e-9:
+            continue
+        d0 = tau[a[0]] - sole_force_torque(J, T, points, f_S, nc * f, nc, a[0])  # tau_a - tau_a,f_S
+        d1 = tau[a[1]] - sole_force_torque(J, T, points, f_S, nc * f, nc, a[1])
+        d2 = tau[a[2]] - sole_force_torque(J, T, points, f_S, nc * f, nc, a[2])
+        M2 = -(c02 * d0 + c12 * d1 + c22 * d2) / det  # the yaw row of M = -J_a^-T d
+        room = sole_yaw_room(f_S, points, nc, f, load, mu)
+        if abs(M2) > room:
+            x2 = M2 - room if M2 > 0.0 else M2 + room
+            for i in range(tau.shape[0]):
+                tau[i] = tau[i] + J[2, i] * x2
+            e2 += x2
+    return e2
 
 
 @njit

@@ -38,7 +38,7 @@ import dartpy
 import numpy as np
 
 from repro.schema import ControllerCfg
-from repro.control.attitude import ankle_sole_bound, attitude_moment, pelvis_attitude_torques, torso_attitude_torques
+from repro.control.attitude import ankle_sole_bound, ankle_yaw_bound, attitude_moment, pelvis_attitude_torques, torso_attitude_torques
 from repro.control.distribution import distribute_forces
 from repro.control.gaf import GRAVITY_Z, bound_vertical, com_pd_force, desired_gaf, truncate_gaf, zmp_of_gaf
 from repro.control.qp import QpResult, QpWorkspace, project_in_place
@@ -164,6 +164,8 @@ PAR = np.dtype([
     ("ankles", np.int64, (2, 3)),  # the left and right ankle joints (yaw, pitch, roll)
     ("ank_bound", np.bool_),  # every supporting ankle's roll and pitch torque within its sole's room (departure)
     ("ank_bound_b", np.float64),  # N m s/rad: the passive ankle damper that bound counts (0: none)
+    ("yaw_bound", np.bool_),  # every supporting ankle's yaw moment within its sole's friction (departure)
+    ("yaw_bound_mu", np.float64),  # 1: the Coulomb coefficient that bound assumes (controller.qp.mu)
 ], align=True)
 # floating bodies, one record per slot (MAX_FLOATING): its point count k (0: slot unused), whether its sole is
 # held level (flat) and the three joints of that sole attitude (-1: none); flo (MAX_FLOATING x 3 x
@@ -324,6 +326,8 @@ def tick_torques(Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, T_fl
             torso_attitude_torques(tau, J_hat, torso, (-e0, -e1, 0.0))
     if cfg.ank_bound:  # departure: every supporting ankle within its sole's room, the rest out of the leg
         ankle_sole_bound(tau, J_feet, support, f_S, nc, points, T_feet, cfg.ankles, cfg.ank_bound_b, w_pel, dq)
+    if cfg.yaw_bound:  # departure: every supporting ankle's yaw within its sole's friction, the rest out of the leg
+        ankle_yaw_bound(tau, J_feet, support, f_S, nc, points, T_feet, cfg.ankles, cfg.yaw_bound_mu)
 
 
 @njit
@@ -365,6 +369,7 @@ def parameters(robot: Robot, cfg: ControllerCfg) -> np.ndarray:
     p["ank_b"], p["ank_all"] = cfg.damping.ankle_model, cfg.damping.ankle_feedforward == "all"
     p["ankles"] = [ankle_joints(robot, side) for side in SIDES]
     p["ank_bound"], p["ank_bound_b"] = cfg.ankle_bound.enabled, cfg.ankle_bound.damper
+    p["yaw_bound"], p["yaw_bound_mu"] = cfg.yaw.sole_bound, cfg.qp.mu
     return par
 
 
