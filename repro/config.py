@@ -203,7 +203,8 @@ def config_from_dict(raw: dict, source: str = "<config>", overrides: list[str] |
         raise ConfigError(f"{source}: controller.pelvis.excess = {pel.excess}: needs controller.pelvis.sole_bound = true "
                           "(the excess is the moment the bound leaves out)")
     ab, dmp = cfg.controller.ankle_bound, cfg.controller.damping
-    if ab.enabled and dmp.ankle_feedforward == "all" and dmp.ankle_model > 0 and ab.damper != dmp.ankle_model:
+    bounded = ab.enabled or cfg.controller.yaw.sole_bound  # both ankle bounds count the damper ankle_bound.damper says
+    if bounded and dmp.ankle_feedforward == "all" and dmp.ankle_model > 0 and ab.damper != dmp.ankle_model:
         raise ConfigError(f"{source}: controller.ankle_bound.damper = {ab.damper:g}: with controller.damping.ankle_feedforward"
                           f" = all needs {dmp.ankle_model:g}, controller.damping.ankle_model (the damper the feed-forward"
                           " cancels; not counted, the feed-forward reads as a moment off the sole)")

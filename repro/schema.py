@@ -112,7 +112,7 @@ class AnkleBoundCfg(Section):
     """Every supporting ankle's roll/pitch torque within its sole's room (repro.control.attitude.ankle_sole_bound). Departure: not in the paper."""
 
     enabled: bool = F(False, "switch: the share of the supporting ankles' roll/pitch moment beyond f_S's that would put the centre of pressure off the sole is taken out of the whole leg")
-    damper: float = F(0.0, "N m s/rad, the passive ankle damper counted in the ankle's torque (set it to sim.ankle_damping; 0: not counted)", ge=0)
+    damper: float = F(0.0, "N m s/rad, the passive ankle damper counted in the ankle's torque by this bound and controller.yaw.sole_bound (set it to sim.ankle_damping; 0: not counted)", ge=0)
 
 
 class QpCfg(Section):
@@ -148,7 +148,7 @@ class YawCfg(Section):
     kp: float = F(1000.0, "N m/rad", ge=0)
     kd: float = F(10.0, "N m s/rad", ge=0)
     compensate_swing: bool = F(False, "eq. 20: cancel the floating points' yaw moment")
-    sole_bound: bool = F(False, "departure: each supporting ankle's yaw moment beyond f_S's within what its sole's friction still holds (controller.qp.mu), the rest taken out of the whole leg (repro.control.attitude.ankle_yaw_bound)")
+    sole_bound: bool = F(False, "departure: each supporting ankle's yaw moment beyond f_S's within what its sole's friction still holds (controller.qp.mu), the rest taken out of the whole leg; counts controller.ankle_bound.damper as that bound does (repro.control.attitude.ankle_yaw_bound)")
 
 
 class ControllerCfg(Section):

@@ -201,10 +201,10 @@ def test_yaw_bound_keeps_the_ankles_yaw_moment_within_the_soles_friction():
     either sign; an unloaded sole takes none."""
     from repro.control.attitude import ankle_yaw_bound
     robot, J_feet, T_feet, points, f_S, ankles = _left_sole_alone()
-    support, mu = np.array([0]), 0.8
+    support, mu, w, dq = np.array([0]), 0.8, np.zeros(3), np.zeros(robot.n_joints)
     tau_f = _sole_torques(robot, J_feet, T_feet, points, f_S)
     tau = tau_f.copy()
-    assert ankle_yaw_bound(tau, J_feet, support, f_S, 4, points, T_feet, ankles, mu) == 0.0
+    assert ankle_yaw_bound(tau, J_feet, support, f_S, 4, points, T_feet, ankles, mu, 0.0, w, dq) == 0.0
     assert np.array_equal(tau, tau_f)
     Jw = J_feet[0, :3]
     rho = np.hypot(*(points[:4, :2] - points[:4, :2].mean(axis=0)).T)
@@ -213,7 +213,7 @@ def test_yaw_bound_keeps_the_ankles_yaw_moment_within_the_soles_friction():
     assert room == pytest.approx(43.27, abs=0.01)
     for Mz, kept in ((20.0, 20.0), (100.0, room), (-100.0, -room)):
         tau = tau_f - Jw.T @ np.array([0.0, 0.0, Mz])
-        e2 = ankle_yaw_bound(tau, J_feet, support, f_S, 4, points, T_feet, ankles, mu)
+        e2 = ankle_yaw_bound(tau, J_feet, support, f_S, 4, points, T_feet, ankles, mu, 0.0, w, dq)
         assert e2 == pytest.approx(Mz - kept, abs=1e-9)
         np.testing.assert_allclose(tau, tau_f - Jw.T @ np.array([0.0, 0.0, kept]), atol=1e-9)
     # f_S's own horizontal forces use part of each corner's friction
@@ -221,13 +221,13 @@ def test_yaw_bound_keeps_the_ankles_yaw_moment_within_the_soles_friction():
     pushed[:4, 0] = 100.0
     tau_f = _sole_torques(robot, J_feet, T_feet, points, pushed)
     tau = tau_f - Jw.T @ np.array([0.0, 0.0, 100.0])
-    e2 = ankle_yaw_bound(tau, J_feet, support, pushed, 4, points, T_feet, ankles, mu)
+    e2 = ankle_yaw_bound(tau, J_feet, support, pushed, 4, points, T_feet, ankles, mu, 0.0, w, dq)
     room = float(np.sum(rho * np.sqrt((mu * 150.0) ** 2 - 100.0 ** 2)))
     assert room == pytest.approx(23.9, abs=0.05)
     assert e2 == pytest.approx(100.0 - room, rel=1e-9)
     # an unloaded sole takes no yaw moment: all of it out of the leg
     tau = -Jw.T @ np.array([0.0, 0.0, 10.0])
-    assert ankle_yaw_bound(tau, J_feet, support, np.zeros((8, 3)), 4, points, T_feet, ankles, mu) == pytest.approx(10.0)
+    assert ankle_yaw_bound(tau, J_feet, support, np.zeros((8, 3)), 4, points, T_feet, ankles, mu, 0.0, w, dq) == pytest.approx(10.0)
     np.testing.assert_allclose(tau, 0.0, atol=1e-9)
 
 
@@ -264,6 +264,14 @@ def test_ankle_bound_counts_the_dampers_torque_at_the_rates_that_hold_the_sole_s
     tau = tau0.copy()
     e0, e1 = ankle_sole_bound(tau, J_feet, np.array([0]), f_S, 4, points, T_feet, ankles, 0.0, w, dq)
     assert np.hypot(e0, e1) > 1.0  # N m cut
+    # the yaw bound (controller.yaw.sole_bound) counts the same damper: the feed-forward's yaw passes, not counted it
+    # reads as a yaw moment off the sole (0.8 x 600 N over the corners holds 43 N m; b q'_hold here asks more)
+    from repro.control.attitude import ankle_yaw_bound
+    tau = tau0.copy()
+    assert ankle_yaw_bound(tau, J_feet, np.array([0]), f_S, 4, points, T_feet, ankles, 0.8, b, w, dq) == 0.0
+    np.testing.assert_allclose(tau, tau0, atol=1e-9)
+    tau = tau0.copy()
+    assert abs(ankle_yaw_bound(tau, J_feet, np.array([0]), f_S, 4, points, T_feet, ankles, 0.8, 0.0, w, dq)) > 1.0
 
 
 def _max_contact_tilt(trace, t0, t1):
@@ -321,6 +329,8 @@ def test_ankle_bound_with_the_feedforward_on_every_sole_needs_the_damper_counted
     with pytest.raises(ConfigError, match=rf"^{path}: controller\.ankle_bound\.damper = 0: with controller\.damping\."
                                           r"ankle_feedforward = all needs 20"):
         load_config(path, ff)
+    with pytest.raises(ConfigError, match=rf"^{path}: controller\.ankle_bound\.damper = 0: with controller\.damping\."):
+        load_config(path, ff[:2] + ["controller.yaw.sole_bound=true"])  # the yaw bound counts the same damper
     assert load_config(path, ff + ["controller.ankle_bound.damper=20"]).controller.ankle_bound.damper == 20.0
 
 

@@ -8,6 +8,11 @@
 # keeps it off. On, it is shipped only if the held-out yaw_bound_offsets_stepping (push_offsets_stepping's 16 offsets)
 # gives at least 5/16 schedules and 45 pushes and the shipped run's verdict (repro check) at least 4 of 7, and one of
 # them better.
+# Run twice, disclosed: the first run's kernel did not count the passive ankle damper, which push_walking_stepping
+# feeds forward on every sole (controller.damping.ankle_feedforward: all); the bound read the feed-forward's yaw as a
+# moment off the sole and cut it, and every run fell at 1.275 s, before the first push (as the roll/pitch bound does
+# when it does not count the damper, tests/test_attitude.py). The bound now counts controller.ankle_bound.damper as
+# ankle_bound does (load_config demands it); this file's rule is unchanged, and its results are the second run's.
 # Run:  repro sweep configs/studies/yaw_bound_schedule_search.yaml --workers 2
 name: yaw_bound_schedule_search
 description: "Fig. 11 walking with the stepping layer: the five-push schedule with and without the stance soles' yaw bound, at schedule offsets the evaluation does not use"

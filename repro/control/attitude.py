@@ -102,6 +102,29 @@ def sole_force_torque(J, T, points, f_S, j0, nc, i):
 
 
 @njit
+def leg_moment(tau, J, T, points, f_S, nc, f, a, damper, w_base, dq):
+    """(ok, M_x, M_y, M_z): the moment (N m, world) that the f-th supporting leg's ankle torques put on the pelvis
+    beyond what its distributed forces f_S need, M = -J_a^-T (tau_a - tau_a,f_S - b q'_hold) (``ankle_sole_bound``);
+    J, T its sole's Jacobian and transform, ``a`` its ankle joints (yaw, pitch, roll), ``damper`` b (N m s/rad) the
+    passive ankle damper counted at the rates that hold the sole still (0: not counted). ok is False (and M zero) when
+    the ankle's angular Jacobian is singular."""
+    c00, c01, c02, c10, c11, c12, c20, c21, c22, det = ankle_adjugate(J, a[0], a[1], a[2])
+    if abs(det) < 1e-9:
+        return False, 0.0, 0.0, 0.0
+    b0 = b1 = b2 = 0.0  # the passive damper's torque -b dq_hold at the rates that hold the sole still
+    if damper > 0.0:
+        w0, w1, w2 = shank_rate(w_base, J, a[0], a[1], a[2], dq)
+        h0, h1, h2 = c00 * w0 + c01 * w1 + c02 * w2, c10 * w0 + c11 * w1 + c12 * w2, c20 * w0 + c21 * w1 + c22 * w2
+        b0, b1, b2 = damper * h0 / det, damper * h1 / det, damper * h2 / det
+    d0 = tau[a[0]] - sole_force_torque(J, T, points, f_S, nc * f, nc, a[0]) + b0  # tau_a - tau_a,f_S - b dq_hold
+    d1 = tau[a[1]] - sole_force_torque(J, T, points, f_S, nc * f, nc, a[1]) + b1
+    d2 = tau[a[2]] - sole_force_torque(J, T, points, f_S, nc * f, nc, a[2]) + b2
+    # M = -J_a^-T d, J_a^-T = adj^T / det
+    return (True, -(c00 * d0 + c10 * d1 + c20 * d2) / det, -(c01 * d0 + c11 * d1 + c21 * d2) / det,
+            -(c02 * d0 + c12 * d1 + c22 * d2) / det)
+
+
+@njit
 def ankle_sole_bound(tau, J_feet, support, f_S, nc, points, T_feet, ankles, damper, w_base, dq):
     """Each supporting ankle's roll and pitch torque within what its sole holds (``controller.ankle_bound``, a
     departure): tau (N m) changed in place; returns the roll and pitch moment (N m, world) left out, summed over the feet.
@@ -122,23 +145,11 @@ def ankle_sole_bound(tau, J_feet, support, f_S, nc, points, T_feet, ankles, damp
     for f in range(len(support)):
         load = foot_load(f_S, nc, f)  # an unloaded sole takes no moment (sole_room: s = 0)
         k = support[f]
-        J, T = J_feet[k], T_feet[k]
-        a = ankles[k]
-        c00, c01, c02, c10, c11, c12, c20, c21, c22, det = ankle_adjugate(J, a[0], a[1], a[2])
-        if abs(det) < 1e-9:
+        J = J_feet[k]
+        ok, M0, M1, _ = leg_moment(tau, J, T_feet[k], points, f_S, nc, f, ankles[k], damper, w_base, dq)
+        if not ok:
             continue
-        b0 = b1 = b2 = 0.0  # the passive damper's torque -b dq_hold at the rates that hold the sole still
-        if damper > 0.0:
-            w0, w1, w2 = shank_rate(w_base, J, a[0], a[1], a[2], dq)
-            h0, h1, h2 = c00 * w0 + c01 * w1 + c02 * w2, c10 * w0 + c11 * w1 + c12 * w2, c20 * w0 + c21 * w1 + c22 * w2
-            b0, b1, b2 = damper * h0 / det, damper * h1 / det, damper * h2 / det
-        d0 = tau[a[0]] - sole_force_torque(J, T, points, f_S, nc * f, nc, a[0]) + b0  # tau_a - tau_a,f_S - b dq_hold
-        d1 = tau[a[1]] - sole_force_torque(J, T, points, f_S, nc * f, nc, a[1]) + b1
-        d2 = tau[a[2]] - sole_force_torque(J, T, points, f_S, nc * f, nc, a[2]) + b2
-        # M = -J_a^-T d, J_a^-T = adj^T / det
-        M0 = -(c00 * d0 + c10 * d1 + c20 * d2) / det
-        M1 = -(c01 * d0 + c11 * d1 + c21 * d2) / det
-        s = sole_room(f_S, points, T, nc, f, load, M0, M1)
+        s = sole_room(f_S, points, T_feet[k], nc, f, load, M0, M1)
         if s < 1.0:
             x0, x1 = (1.0 - s) * M0, (1.0 - s) * M1
             for i in range(tau.shape[0]):
@@ -172,13 +183,13 @@ def sole_yaw_room(f_S, points, nc, f, load, mu):
 
 
 @njit
-def ankle_yaw_bound(tau, J_feet, support, f_S, nc, points, T_feet, ankles, mu):
+def ankle_yaw_bound(tau, J_feet, support, f_S, nc, points, T_feet, ankles, mu, damper, w_base, dq):
     """Each supporting ankle's yaw moment within what its sole's friction holds (``controller.yaw.sole_bound``, a
     departure): tau (N m) changed in place; returns the yaw moment (N m, world) left out, summed over the feet.
 
-    As ``ankle_sole_bound`` for roll and pitch: the part of the ankle torques tau_a that f_S needs is their moment
-    through the corners' Jacobians (``sole_force_torque``); the rest is the moment M = -J_a^-T (tau_a - tau_a,f_S) the
-    leg puts on the pelvis, which a sole standing still must get from the ground. The ground's yaw moment is friction:
+    As ``ankle_sole_bound`` for roll and pitch (``leg_moment``, the passive damper ``damper`` counted as there): the
+    part of the ankle torques tau_a that f_S needs is their moment through the corners' Jacobians; the rest is the
+    moment M the leg puts on the pelvis, which a sole standing still must get from the ground. The ground's yaw moment is friction:
     at most ``sole_yaw_room`` beyond what f_S already uses. The part of M_z past it, x = M_z - sign(M_z) room, is taken
     out of the whole leg, tau += J_w^T (0, 0, x): the sole is not asked to spin. Roll and pitch are kept.
     """
@@ -186,15 +197,10 @@ def ankle_yaw_bound(tau, J_feet, support, f_S, nc, points, T_feet, ankles, mu):
     for f in range(len(support)):
         load = foot_load(f_S, nc, f)
         k = support[f]
-        J, T = J_feet[k], T_feet[k]
-        a = ankles[k]
-        c00, c01, c02, c10, c11, c12, c20, c21, c22, det = ankle_adjugate(J, a[0], a[1], a[2])
-        if abs(det) < 1e-9:
+        J = J_feet[k]
+        ok, _, _, M2 = leg_moment(tau, J, T_feet[k], points, f_S, nc, f, ankles[k], damper, w_base, dq)
+        if not ok:
             continue
-        d0 = tau[a[0]] - sole_force_torque(J, T, points, f_S, nc * f, nc, a[0])  # tau_a - tau_a,f_S
-        d1 = tau[a[1]] - sole_force_torque(J, T, points, f_S, nc * f, nc, a[1])
-        d2 = tau[a[2]] - sole_force_torque(J, T, points, f_S, nc * f, nc, a[2])
-        M2 = -(c02 * d0 + c12 * d1 + c22 * d2) / det  # the yaw row of M = -J_a^-T d
         room = sole_yaw_room(f_S, points, nc, f, load, mu)
         if abs(M2) > room:
             x2 = M2 - room if M2 > 0.0 else M2 + room

@@ -327,7 +327,8 @@ def tick_torques(Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, T_fl
     if cfg.ank_bound:  # departure: every supporting ankle within its sole's room, the rest out of the leg
         ankle_sole_bound(tau, J_feet, support, f_S, nc, points, T_feet, cfg.ankles, cfg.ank_bound_b, w_pel, dq)
     if cfg.yaw_bound:  # departure: every supporting ankle's yaw within its sole's friction, the rest out of the leg
-        ankle_yaw_bound(tau, J_feet, support, f_S, nc, points, T_feet, cfg.ankles, cfg.yaw_bound_mu)
+        ankle_yaw_bound(tau, J_feet, support, f_S, nc, points, T_feet, cfg.ankles, cfg.yaw_bound_mu, cfg.ank_bound_b,
+                        w_pel, dq)
 
 
 @njit
