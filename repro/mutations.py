@@ -108,6 +108,8 @@ MUTANTS: list[Mutant] = [
     _kernel("the ankle bound's passive damper (departure)", "ankle_bound_on_the_robot_with_the_dampers", "attitude.py",
             "b0, b1, b2 = damper * h0 / det, damper * h1 / det, damper * h2 / det",
             "b0, b1, b2 = -damper * h0 / det, -damper * h1 / det, -damper * h2 / det", ATTITUDE_TESTS),
+    _kernel("every stance ankle's yaw within its sole's friction (departure)", "yaw_bound_on_the_robot", "attitude.py",
+            "tau[i] = tau[i] + J[2, i] * x2", "tau[i] = tau[i] - J[2, i] * x2", ATTITUDE_TESTS),
     # the stepping layer (issue 20, a departure) serves both loops (its single-support tick compiled, the rest in Python)
     _stepping("stepping: lateral DCM deviation kept (departure)", "stepping_lateral", "+ (1 - cfg.lateral_gain) * dev",
               "- (1 - cfg.lateral_gain) * dev"),

@@ -264,7 +264,8 @@ def _shown(p: Path) -> str:
 
 
 # --- figures ---------------------------------------------------------------------------------------
-VOLATILE_META = ("wall_time_s", "timing_s", "git_commit")  # meta.json entries no figure draws
+VOLATILE_META = ("wall_time_s", "timing_s", "git_commit", "source_sha256")  # meta.json entries no figure draws (the
+# sources are in the render key themselves)
 
 
 def render_key(job: Job, jobs: list[Job], package: Path = PACKAGE) -> str | None:

@@ -26,6 +26,7 @@ from repro.loops import (FALL_BODIES, FALL_CLEARANCE, FALL_HEIGHT_RATIO, LoopRes
                          fall_reason, non_finite, step_counts, stopped)
 from repro.model.pose import stand
 from repro.model.robot import SIDES, load_robot
+from repro.rendered import sources_digest
 from repro.scenarios import SCENARIOS
 from repro.sim.contact import rest_penetration
 from repro.sim.dart_contact import REST_PENETRATION
@@ -220,7 +221,7 @@ def run_config(cfg: Config, out: Path, progress=None, controller: str | None = N
         "model": {"path": str(robot.path.resolve().relative_to(REPO_ROOT)) if robot.path.resolve().is_relative_to(REPO_ROOT) else str(robot.path), "sha256": robot.sha256()},
         "loop": "compiled" if compiled else "python", "control_period": ctrl_every * dt, "physics_step": dt, "log_period": log_every * dt,
         "logging": "one row per log_period; grf_* and push_* are means over the physics steps since the previous row",
-        "versions": _versions(), "git_commit": _git_commit(),
+        "versions": _versions(), "git_commit": _git_commit(), "source_sha256": sources_digest(),
         **perturbation.meta(), "wall_time_s": round(wall, 3), "timing_s": {k: round(v, 3) for k, v in res.timing.items()},
     }
     if res.error is not None:

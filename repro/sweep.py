@@ -9,7 +9,8 @@
 Cells run on a Dask ``LocalCluster`` (processes, one thread each) unless a scheduler address
 is given, in which case the same tasks go to that cluster (its workers must have repro
 installed and see DIR at the same path). A cell whose ``meta.json`` carries the same
-``config_sha256`` is reused without running; every cell writes its files atomically, so an
+``config_sha256``, written by the same repro sources (``source_sha256``: every ``repro/**/*.py``), is reused
+without running (a cell run by other sources is run again); every cell writes its files atomically, so an
 interrupted sweep loses only the cells that were running. A cell that raises is recorded with
 ``status = error`` and its message, and the others go on.
 """
@@ -34,6 +35,7 @@ import pandas as pd
 from repro.assess import assess
 from repro.control.custom import PAPER
 from repro.config import Config
+from repro.rendered import sources_digest
 from repro.studies import Cell
 from repro.traces import FLOAT_FORMAT, atomic_write, read_meta, read_trace
 
@@ -106,7 +108,8 @@ def scenario_metrics(trace: pd.DataFrame, meta: dict) -> dict[str, Any]:
 
 # --- one cell ------------------------------------------------------------------------------------
 def finished_meta(cell_dir: Path, sha256: str, controller: str | None = None) -> dict | None:
-    """The cell's meta.json when it holds a finished run of this exact config and controller, else None.
+    """The cell's meta.json when it holds a finished run of this exact config and controller by these repro sources
+    (``source_sha256``; a run that does not record them is run again), else None.
 
     ``controller``: the ``MODULE:NAME`` the run must have used (None: the paper's); runs written
     before meta.json recorded the controller count as the paper's.
@@ -121,6 +124,8 @@ def finished_meta(cell_dir: Path, sha256: str, controller: str | None = None) ->
     if meta.get("config_sha256") != sha256 or meta.get("status") not in FINISHED:
         return None
     if meta.get("controller", PAPER) != (controller or PAPER):
+        return None
+    if meta.get("source_sha256") != sources_digest():  # a code change since: its results may differ
         return None
     return meta
 

@@ -334,6 +334,28 @@ def test_ankle_bound_with_the_feedforward_on_every_sole_needs_the_damper_counted
     assert load_config(path, ff + ["controller.ankle_bound.damper=20"]).controller.ankle_bound.damper == 20.0
 
 
+@pytest.mark.parametrize("loop", ["python", "compiled"])
+def test_yaw_bound_on_the_robot_keeps_the_soles_from_spinning_under_the_pelvis_holds_yaw(loop):
+    """Standing (stand_push unpushed) turned by 0.1 rad, with eq. 19 off and the pelvis hold on yaw too (axes [1, 1, 1],
+    1000 N m/rad): the hold asks 100 N m of yaw of the two soles through the legs, and their friction holds about
+    2 x 0.8 x 368 N x 0.09 m = 53 N m. Without controller.yaw.sole_bound the soles spin, up to 0.15 rad within 0.5 s
+    (measured, both loops); with every ankle's yaw held within its sole's friction they stay within 0.02 rad (measured
+    0.012 rad at most, 0.004 rad at the end), while the pelvis turns back all the same (to within 0.002 rad of the
+    reference, measured both ways)."""
+    from term_runs import YAW_OFFSET, simulate
+
+    def slip(on):
+        d = simulate("stand_push", loop, "scenario.push_force=0", "controller.yaw.heading=false",
+                     "controller.pelvis.axes=[1,1,1]", f"controller.yaw.sole_bound={str(on).lower()}", duration=0.5,
+                     perturb="yaw_offset").trace
+        assert (d.lfoot_contact > 0).all() and (d.rfoot_contact > 0).all()
+        assert abs(float(d.base_yaw.iloc[-1])) < 0.01  # rad: the pelvis is turned back either way
+        return max(float((d[f + "_yaw"] - YAW_OFFSET).abs().max()) for f in ("lfoot", "rfoot"))
+
+    assert slip(False) > 0.1  # rad: the soles spin
+    assert slip(True) < 0.02
+
+
 def test_torso_yaw_held_to_the_pelvis_turns_the_base_less_after_fig11_push():
     """controller.attitude.yaw: pelvis (eq. 24's yaw as a local feedback, the HAT's yaw held to the pelvis's) on
     push_walking_stepping after Fig. 11's first push (4.0-4.6 s). Holding the HAT at world yaw zero leaves the push's

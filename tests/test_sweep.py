@@ -6,6 +6,8 @@ path that does not exist): run_config raises ModelError inside the worker.
 """
 from __future__ import annotations
 
+import json
+
 from pathlib import Path
 
 import numpy as np
@@ -15,6 +17,7 @@ from typer.testing import CliRunner
 
 from repro.cli import app
 from repro.errors import ConfigError
+from repro.rendered import sources_digest
 from repro.run import config_hash
 from repro.studies import CELL_ID_LENGTH, expand_grid, load_study, parse_grid, study_cells
 from repro.sweep import GENERIC_METRICS, generic_metrics, read_results, run_sweep
@@ -148,6 +151,17 @@ def test_cli_sweep_reuses_finished_cells(tmp_path):
     assert res.exit_code == 0, res.output
     assert "2 ok; 2 reused, 0 run" in res.output
     assert [m.stat().st_mtime_ns for m in metas] == mtimes
+
+    # a cell run by other repro sources (its meta.json's source_sha256, here as if the code had changed since) is run
+    # again, not reused: the same config can give another trace after a change of a control law
+    meta = json.loads(metas[0].read_text())
+    assert meta["source_sha256"] == sources_digest()
+    meta["source_sha256"] = "0" * 64
+    metas[0].write_text(json.dumps(meta))
+    res = runner.invoke(app, args)
+    assert res.exit_code == 0, res.output
+    assert "2 ok; 1 reused, 1 run" in res.output
+    assert json.loads(metas[0].read_text())["source_sha256"] == sources_digest()
 
     # plots from the table: a line over one key, errors naming the valid choices
     res = runner.invoke(app, ["plot-sweep", str(out), "--x", "duration", "--metric", "max_com_err_z"])
