@@ -313,6 +313,22 @@ def plot_sweep(run_dir: Path = typer.Argument(..., help="a sweep's output folder
 
 
 @app.command()
+def tally(studies: List[str] = typer.Argument(..., metavar="STUDY...", help="study names (data/studies/NAME.csv) or sweep folders / results.csv files; a search's files together, e.g. lateral_step_speed_search lateral_step_push_search")):
+    """A search's tally: per candidate, the cells that pass the evaluation's rules, per study and in total (repro.tally)."""
+    from repro.tally import lines, read_study, schedule_of, tally as count
+    from repro.evaluation import OFFSET_KEY
+
+    try:
+        tables = dict(read_study(s) for s in studies)
+        schedules = {n: schedule_of(n) for n, d in tables.items() if OFFSET_KEY in d}
+        table = count(tables, schedules)
+    except (FileNotFoundError, ValueError, ReproError) as exc:
+        _fail(str(exc))
+    for line in lines(table):
+        say(line)
+
+
+@app.command()
 def verify(json_out: Optional[Path] = typer.Option(None, "--json", help="also write the checks as JSON to this file"),
            configs: int = typer.Option(20, "--configs", min=1, help="random configurations per model"),
            seed: int = typer.Option(0, "--seed", help="seed of the random configurations")):

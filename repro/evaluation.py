@@ -81,7 +81,7 @@ def _counts(counts: dict[str, tuple[int, int]]) -> str:
     return ", ".join(f"{label} {_count(k, n)}" for label, (k, n) in counts.items())
 
 
-def _speed_pass(d: pd.DataFrame) -> pd.Series:
+def speed_pass(d: pd.DataFrame) -> pd.Series:
     """``speed_reference``'s pass rule, per row: the run walked to its end and its mean forward speed over the last
     WALK_SPEED_WINDOW is within WALK_SPEED_TOL of the reference."""
     return (d.status == "ok") & ((d[SPEED_COLUMN] - d[SPEED_KEY]).abs() <= WALK_SPEED_TOL)
@@ -246,7 +246,7 @@ def speed_map_lines(df: pd.DataFrame) -> list[str]:
     speed reference x push instant, one row per speed (P: the speed rule passed, s: survived but off the speed, f:
     fell; the rule of ``speed_reference``), each speed's passes with their Wilson interval."""
     d = df.copy()
-    d["pass"] = _speed_pass(d)
+    d["pass"] = speed_pass(d)
     starts, speeds = np.sort(d[START_KEY].unique()), np.sort(d[SPEED_KEY].unique())
     lines = ["### Fig. 12: the push at every speed and instant (push_phase_speed_map_stepping)", "",
              f"A measurement, not a ship rule: `speed_walking_stepping` pushed -1500 N for 0.1 s at each of {len(speeds)} "
@@ -317,7 +317,7 @@ def evaluation_section(report_dir: Path, data_dir: Path | None = None, figures_d
     if sp:
         for g, d in sp.items():
             d = sp[g] = d.copy()
-            d["pass"] = _speed_pass(d)
+            d["pass"] = speed_pass(d)
         counts = {f"{g} {'unpushed' if pushed == 0 else 'after the push'}":
                   (int(d[d[PUSH_KEY] == pushed]["pass"].sum()), int((d[PUSH_KEY] == pushed).sum()))
                   for g, d in sp.items() for pushed in (0.0, -1500.0)}

@@ -1,0 +1,60 @@
+"""repro.tally: a search's count per candidate, with the evaluation's pass rules."""
+from __future__ import annotations
+
+import pandas as pd
+import pytest
+from typer.testing import CliRunner
+
+from repro.cli import app
+from repro.tally import cell_passes, tally
+
+runner = CliRunner()
+SPEED = "mean_forward_com_speed_over_the_last_2_s_m_s"
+
+
+def _speed_table():
+    """Two candidates (gain 1, 2) x three speed cells: within 0.1 m/s, 0.11 m/s off, fallen."""
+    rows = []
+    for gain, walked in ((1.0, (1.09, 0.89, 1.2)), (2.0, (1.0, 1.0, 1.0))):
+        for speed, v, status in zip((1.0, 1.0, 1.2), walked, ("ok", "ok", "fell")):
+            rows.append({"controller.g": gain, "scenario.speed": speed, "cell_id": f"{gain}{speed}{v}",
+                         "status": status, "t_end": 12.0 if status == "ok" else 5.0, SPEED: v})
+    return pd.DataFrame(rows)
+
+
+def test_speed_cells_pass_within_a_tenth_of_a_metre_per_second_and_only_when_walked_to_the_end():
+    d = cell_passes(_speed_table())
+    assert d.passed.tolist() == [True, False, False, True, True, False]  # 0.09 off passes, 0.11 off and a fall do not
+    t = tally({"s": _speed_table()})
+    assert t["s passed"].tolist() == [1, 2] and t["s cells"].tolist() == [3, 3] and t["total"].tolist() == [1, 2]
+
+
+def test_schedule_cells_count_the_pushes_survived_shifted_by_the_offset():
+    """Pushes at 4 and 7 s, 0.1 s long: at offset 0.2 a run that falls at 8.29 s took push 1 only (its second needs
+    7.2 + 0.1 + 1.0 = 8.3 s); at 8.3 s both; a finished run all of them."""
+    schedule = [(4.0, 0.1), (7.0, 0.1)]
+    d = pd.DataFrame({"scenario.stepping.k": [1, 1, 2], "scenario.pushes.*.start+": [0.2, 0.2, 0.2],
+                      "cell_id": ["a", "b", "c"], "status": ["fell", "ok", "fell"], "t_end": [8.29, 19.0, 8.3]})
+    out = cell_passes(d, schedule)
+    assert out.pushes.tolist() == [1, 2, 2] and out.passed.tolist() == [False, True, False]
+    t = tally({"sched": d}, {"sched": schedule})
+    assert t["sched passed"].tolist() == [1, 0] and t["sched pushes"].tolist() == [3, 2]
+    with pytest.raises(ValueError, match="needs its base config's pushes"):
+        cell_passes(d)
+
+
+def test_studies_tallied_together_sweep_the_same_candidates_and_their_passes_add_up():
+    a, b = _speed_table(), _speed_table().rename(columns={"controller.g": "controller.h"})
+    with pytest.raises(ValueError, match=r"b: sweeps \['controller.h'\]"):
+        tally({"a": a, "b": b})
+    assert tally({"a": a, "a2": _speed_table()})["total"].tolist() == [2, 4]
+
+
+def test_cli_tally_recounts_a_committed_search_and_refuses_an_unknown_one():
+    """yaw_bound_schedule_search's committed results: 4 schedules and 38 pushes off, 3 and 39 on (docs/walking.md,
+    counted there by hand before this command existed)."""
+    res = runner.invoke(app, ["tally", "yaw_bound_schedule_search"])
+    assert res.exit_code == 0, res.output
+    assert "| False | 4 | 16 | 38 | 4 |" in res.output and "| True | 3 | 16 | 39 | 3 |" in res.output
+    res = runner.invoke(app, ["tally", "no_such_study"])
+    assert res.exit_code == 2 and "no_such_study: no such study results" in res.output
