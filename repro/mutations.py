@@ -110,6 +110,12 @@ MUTANTS: list[Mutant] = [
             "b0, b1, b2 = -damper * h0 / det, -damper * h1 / det, -damper * h2 / det", ATTITUDE_TESTS),
     _kernel("every stance ankle's yaw within its sole's friction (departure)", "yaw_bound_on_the_robot", "attitude.py",
             "tau[i] = tau[i] + J[2, i] * x2", "tau[i] = tau[i] - J[2, i] * x2", ATTITUDE_TESTS),
+    _kernel("the swing sole's yaw held to the pelvis's heading (departure)", "sole_heading_on_the_robot", "controller.py",
+            "yaw = math.atan2(R_pel[1, 0], R_pel[0, 0]) if fl[b].heading else 0.0",
+            "yaw = -math.atan2(R_pel[1, 0], R_pel[0, 0]) if fl[b].heading else 0.0", ATTITUDE_TESTS),
+    Mutant("the swing sole's corners turned with the pelvis's heading (departure)", "python", "repro/scenarios/walking.py",
+           "psi = math.atan2(R[1, 0], R[0, 0])", "psi = -math.atan2(R[1, 0], R[0, 0])", "sole_heading_on_the_robot",
+           ATTITUDE_TESTS),
     # the stepping layer (issue 20, a departure) serves both loops (its single-support tick compiled, the rest in Python)
     _stepping("stepping: lateral DCM deviation kept (departure)", "stepping_lateral", "+ (1 - cfg.lateral_gain) * dev",
               "- (1 - cfg.lateral_gain) * dev"),

@@ -425,3 +425,40 @@ def test_torso_reference_turns_with_the_pelvis_when_the_robot_turns_as_one_body(
     rpy, rate = torso_reference(zero, zero, R_pel, w_pel, False)
     M_world = attitude_moment(R_hat, w_hat, rpy, rate, kp, kd, (1.0, 1.0, 1.0))
     assert M_world[2] == pytest.approx(-(kp * 0.3 + kd * 1.5), rel=0.02)
+
+
+def test_sole_attitude_holds_the_swing_sole_at_its_yaw_reference():
+    """``sole_attitude_torques``: a level sole turned by 0.3 rad gets the yaw moment -kp 0.3 against a reference of zero
+    (the world's heading) and none against a reference of 0.3 rad (the pelvis's, stepping.sole_heading: pelvis)."""
+    from repro.control.swing import sole_attitude_torques
+    psi, kp = 0.3, 250.0
+    T = np.eye(4)
+    T[:2, :2] = [[np.cos(psi), -np.sin(psi)], [np.sin(psi), np.cos(psi)]]
+    J = np.zeros((6, 3))
+    J[:3, :3] = np.eye(3)  # three ankle joints about the world's axes
+    joints = np.array([0, 1, 2])
+    tau = np.zeros(3)
+    sole_attitude_torques(tau, T, np.zeros(6), J, joints, kp, 0.0, 0.0)
+    np.testing.assert_allclose(tau, [0.0, 0.0, -kp * psi], atol=1e-9)
+    tau = np.zeros(3)
+    sole_attitude_torques(tau, T, np.zeros(6), J, joints, kp, 0.0, psi)
+    np.testing.assert_allclose(tau, 0.0, atol=1e-9)
+
+
+def test_sole_heading_on_the_robot_twists_the_hips_less_after_fig11_push():
+    """scenario.stepping.sole_heading: pelvis on push_walking_stepping through Fig. 11's first push (1500 N from the
+    front at 4.0 s, which turns the base by up to 0.7 rad): with the swing sole held at the world's zero yaw the steps
+    land twisted under the turned pelvis and a hip's yaw joint reaches 0.82 rad within the second after the push
+    (measured); with the sole turned with the pelvis's heading it stays within 0.85 of that (measured 0.59 rad)."""
+    from term_runs import simulate
+
+    def hip_yaw(heading):
+        r = simulate("push_walking_stepping", "compiled", f"scenario.stepping.sole_heading={heading}", duration=5.0)
+        assert r.status == "ok"
+        d = r.trace[(r.trace.t >= 4.0) & (r.trace.t <= 5.0)]
+        return float(d[["q_left_hip_yaw", "q_right_hip_yaw"]].abs().to_numpy().max())
+
+    world, pelvis = hip_yaw("world"), hip_yaw("pelvis")
+    assert world > 0.75  # rad: the legs twisted under the turned pelvis
+    assert pelvis < 0.85 * world
+

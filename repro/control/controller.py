@@ -168,9 +168,11 @@ PAR = np.dtype([
     ("yaw_bound_mu", np.float64),  # 1: the Coulomb coefficient that bound assumes (controller.qp.mu)
 ], align=True)
 # floating bodies, one record per slot (MAX_FLOATING): its point count k (0: slot unused), whether its sole is
-# held level (flat) and the three joints of that sole attitude (-1: none); flo (MAX_FLOATING x 3 x
+# held level (flat), whether that sole's yaw is held to the pelvis's heading instead of zero (heading, a departure)
+# and the three joints of that sole attitude (-1: none); flo (MAX_FLOATING x 3 x
 # MAX_FLOATING_POINTS x 3) holds its points in the body frame, their targets and target rates (world, m, m/s)
-FLOATING = np.dtype([("k", np.int64), ("flat", np.bool_), ("joints", np.int64, 3)], align=True)
+FLOATING = np.dtype([("k", np.int64), ("flat", np.bool_), ("heading", np.bool_), ("joints", np.int64, 3)],
+                    align=True)
 MAX_FLOATING = 4  # two soles and two hands (Fig. 4(b): one sole and both hands)
 MAX_FLOATING_POINTS = 4  # points per floating body (a sole's corners, a hand's four points)
 _NO_FLOATING = np.zeros(MAX_FLOATING, dtype=FLOATING)  # what pack_floating starts each tick's fl from
@@ -304,7 +306,9 @@ def tick_torques(Jc, T_feet, J_feet, R_pel, w_pel, R_hat, w_hat, J_hat, dq, T_fl
                             f_F[j, 0], f_F[j, 1], f_F[j, 2])
         o += k
         if k > 0 and fl[b].flat and (cfg.sw_att_kp > 0 or cfg.sw_att_kd > 0):
-            sole_attitude_torques(tau, T, V_flo[b], J_flo[b], fl[b].joints, cfg.sw_att_kp, cfg.sw_att_kd)
+            # the sole's yaw held to zero, or (departure, FloatingTarget.heading) to the pelvis's heading
+            yaw = math.atan2(R_pel[1, 0], R_pel[0, 0]) if fl[b].heading else 0.0
+            sole_attitude_torques(tau, T, V_flo[b], J_flo[b], fl[b].joints, cfg.sw_att_kp, cfg.sw_att_kd, yaw)
         if k > 0 and fl[b].flat and cfg.ank_b > 0:  # departure: the swing ankle's passive damper fed forward
             ankle_damping_feedforward(tau, w_pel, J_flo[b], fl[b].joints, dq, cfg.ank_b)
     if cfg.ank_b > 0 and cfg.ank_all:  # and the supporting soles' ankles'
@@ -438,7 +442,7 @@ class Controller:
             if k > MAX_FLOATING_POINTS:
                 raise ValueError(f"{k} floating points on {ft.body_name}: the controller takes at most "
                                  f"{MAX_FLOATING_POINTS} per body")
-            fl["k"][b], fl["flat"][b] = k, ft.flat
+            fl["k"][b], fl["flat"][b], fl["heading"][b] = k, ft.flat, ft.flat and ft.heading
             if ft.flat:
                 if ft.body_name not in self.ankles:
                     raise ValueError(f"a flat floating body {ft.body_name}: only a foot's sole attitude is held")
@@ -515,9 +519,9 @@ class Controller:
 
 
 def floating_layout(floating) -> list:
-    """The (body name, point count, flat) of each of References.floating: what ``Controller.pack_layout`` packs, so
+    """The (body name, point count, flat, heading) of each of References.floating: what ``Controller.pack_layout`` packs, so
     that a loop packs it again only when it changes (a walking gait's changes at its exchanges only)."""
-    return [(ft.body_name, len(ft.points_local), ft.flat) for ft in floating]
+    return [(ft.body_name, len(ft.points_local), ft.flat, ft.heading) for ft in floating]
 
 
 def pack_targets(floating, flo: np.ndarray) -> None:

@@ -30,6 +30,7 @@ class FloatingTarget:
     position: np.ndarray
     velocity: np.ndarray
     flat: bool = False  # also hold the body level with zero yaw (swing sole attitude, a departure)
+    heading: bool = False  # with flat: its yaw held to the pelvis's heading instead of zero (a departure)
 
 
 @njit
@@ -103,17 +104,19 @@ def moment_zmp_shift(r_F, f_F, k, r_C, f_Pz):
 
 
 @njit
-def sole_attitude_torques(tau, T, V, J, joints, kp, kd):
-    """tau[joints] += J_w^T M (N m): the swing sole held level with zero yaw through its ankle joints.
+def sole_attitude_torques(tau, T, V, J, joints, kp, kd, yaw):
+    """tau[joints] += J_w^T M (N m): the swing sole held level with yaw ``yaw`` (rad) through its ankle joints.
 
-    M = -kp e - kd w (N m, world frame; ``attitude_moment`` against roll = pitch = yaw = 0) of the sole
+    M = -kp e - kd w (N m, world frame; ``attitude_moment`` against roll = pitch = 0 and that yaw) of the sole
     at T (4 x 4) turning at V[:3] (rad/s), J (6 x n) its Jacobian's joint columns ([angular; linear]),
     ``joints`` the ankle joints' indices; the shank takes the reaction. ``kp`` [N m/rad], ``kd`` [N m s/rad].
+    ``yaw`` is 0 (the world's heading) unless the scenario holds the sole to the pelvis's
+    (``FloatingTarget.heading``, ``tick_torques``).
 
     Differs from the paper: eq. 14 controls points only. Off unless the scenario asks for a flat sole
     (``FloatingTarget.flat``) and ``controller.swing.attitude_kp`` or ``attitude_kd`` is set.
     """
-    M = attitude_moment(T, V, ZERO3, ZERO3, kp, kd, (1.0, 1.0, 1.0))
+    M = attitude_moment(T, V, (0.0, 0.0, yaw), ZERO3, kp, kd, (1.0, 1.0, 1.0))
     for t in joints:
         tau[t] += J[0, t] * M[0] + J[1, t] * M[1] + J[2, t] * M[2]
 

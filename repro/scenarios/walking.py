@@ -98,11 +98,14 @@ class Walking(Scenario):
         # per side, fixed for the run: the swing sole's floating points (eq. 14), their offsets from its centre, and the
         # FloatingTarget handed to the controller, whose targets each tick rewrites (``_swing_target``)
         self._offsets, self._floating = {}, {}
+        heading = p.stepping is not None and p.stepping.sole_heading == "pelvis"
         for side, foot in self.robot.feet.items():
             local = foot.corners_local if sw.points == "corners" else foot.centre_local[None]
             self._offsets[side] = local - foot.centre_local
             self._floating[side] = FloatingTarget(FOOT_BODIES[side], local, np.zeros(local.shape),
-                                                  np.zeros(local.shape), flat=True)
+                                                  np.zeros(local.shape), flat=True, heading=heading)
+        self._turned = {side: off.copy() for side, off in self._offsets.items()}  # sole_heading: pelvis's buffers
+        self._pelvis = self.robot.skel.getBodyNode(0)  # the root link, whose heading sole_heading: pelvis follows
         self._com_ref = frozen([np.nan, np.nan, p.com_height])  # m, eq. 23's CoM reference: the height only
         # swc.swc_tick's fixed inputs and buffers: the soles (left, right) in their frames, the fields it reads,
         # the exchange's state, the hull's buffers, its outputs
@@ -226,7 +229,16 @@ class Walking(Scenario):
         """
         ft = self._floating[swing]
         (x, y, z), (vx, vy, vz) = target, vel
-        translated_targets_into(self._offsets[swing], x, y, z, vx, vy, vz, ft.position, ft.velocity)
+        offsets = self._offsets[swing]
+        if ft.heading:  # departure (stepping.sole_heading: pelvis): the corners turned by the pelvis's heading
+            R = self.robot.world_transform(self._pelvis)
+            psi = math.atan2(R[1, 0], R[0, 0])
+            c, s = math.cos(psi), math.sin(psi)
+            offsets = self._turned[swing]
+            local = self._offsets[swing]
+            offsets[:, 0] = c * local[:, 0] - s * local[:, 1]
+            offsets[:, 1] = s * local[:, 0] + c * local[:, 1]
+        translated_targets_into(offsets, x, y, z, vx, vy, vz, ft.position, ft.velocity)
         return ft
 
     def push(self, t: float) -> np.ndarray:
