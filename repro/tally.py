@@ -63,7 +63,8 @@ def candidate_keys(d: pd.DataFrame) -> list[str]:
     return [k for k in params if k not in CELL_KEYS]
 
 
-def tally(tables: dict[str, pd.DataFrame], schedules: dict[str, list[tuple[float, float]]] | None = None) -> pd.DataFrame:
+def tally(tables: dict[str, pd.DataFrame],
+          schedules: dict[str, list[tuple[float, float]]] | None = None) -> pd.DataFrame:
     """Per candidate (the rows, indexed by its values), each study's passes and cells and, summed over the studies, the
     passes (``total``); a schedule study adds its pushes survived. The studies must sweep the same candidate keys."""
     schedules = schedules or {}

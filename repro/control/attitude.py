@@ -189,9 +189,10 @@ def ankle_yaw_bound(tau, J_feet, support, f_S, nc, points, T_feet, ankles, mu, d
 
     As ``ankle_sole_bound`` for roll and pitch (``leg_moment``, the passive damper ``damper`` counted as there): the
     part of the ankle torques tau_a that f_S needs is their moment through the corners' Jacobians; the rest is the
-    moment M the leg puts on the pelvis, which a sole standing still must get from the ground. The ground's yaw moment is friction:
-    at most ``sole_yaw_room`` beyond what f_S already uses. The part of M_z past it, x = M_z - sign(M_z) room, is taken
-    out of the whole leg, tau += J_w^T (0, 0, x): the sole is not asked to spin. Roll and pitch are kept.
+    moment M the leg puts on the pelvis, which a sole standing still must get from the ground. The ground's yaw
+    moment is friction: at most ``sole_yaw_room`` beyond what f_S already uses. The part of M_z past it,
+    x = M_z - sign(M_z) room, is taken out of the whole leg, tau += J_w^T (0, 0, x): the sole is not asked to spin.
+    Roll and pitch are kept.
     """
     e2 = 0.0
     for f in range(len(support)):

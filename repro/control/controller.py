@@ -38,7 +38,8 @@ import dartpy
 import numpy as np
 
 from repro.schema import ControllerCfg
-from repro.control.attitude import ankle_sole_bound, ankle_yaw_bound, attitude_moment, pelvis_attitude_torques, torso_attitude_torques
+from repro.control.attitude import (ankle_sole_bound, ankle_yaw_bound, attitude_moment, pelvis_attitude_torques,
+                                     torso_attitude_torques)
 from repro.control.distribution import distribute_forces
 from repro.control.gaf import GRAVITY_Z, bound_vertical, com_pd_force, desired_gaf, truncate_gaf, zmp_of_gaf
 from repro.control.qp import QpResult, QpWorkspace, project_in_place
@@ -519,8 +520,8 @@ class Controller:
 
 
 def floating_layout(floating) -> list:
-    """The (body name, point count, flat, heading) of each of References.floating: what ``Controller.pack_layout`` packs, so
-    that a loop packs it again only when it changes (a walking gait's changes at its exchanges only)."""
+    """The (body name, point count, flat, heading) of each of References.floating: what ``Controller.pack_layout``
+    packs, so that a loop packs it again only when it changes (a walking gait's changes at its exchanges only)."""
     return [(ft.body_name, len(ft.points_local), ft.flat, ft.heading) for ft in floating]
 
 
