@@ -3,7 +3,8 @@
 # (eq. 14) and its attitude PD's yaw with the pelvis's heading, instead of holding the sole at the world's zero
 # yaw whatever the pelvis does. It has no number to tune.
 # Why (written before the committed runs): in push_phase_speed_map_stepping the heading in the second after Fig.
-# 12's push predicts the fall (base turned <= 0.7 rad: 25 of 27 survive; > 1 rad: 8 of 43), and the stepping layer
+# 12's push predicts the fall (base turned <= 0.7 rad: 24 of 27 survive; > 1 rad: 8 of 48; corrected after the runs
+# from 25 of 27 and 8 of 43, a count that binned turns up to 4 rad only), and the stepping layer
 # lands every step at world yaw zero, twisting the legs by whatever the pelvis has turned.
 # Rule, fixed before the committed runs: sole_heading: pelvis is switched on in push_walking_stepping if it survives
 # more schedules here than world, ties by more pushes survived (a push is survived when the run walks 1.1 s past its
