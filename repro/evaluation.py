@@ -81,6 +81,15 @@ def _counts(counts: dict[str, tuple[int, int]]) -> str:
     return ", ".join(f"{label} {_count(k, n)}" for label, (k, n) in counts.items())
 
 
+def pushes_survived(d: pd.DataFrame, schedule: list[tuple[float, float]]) -> pd.Series:
+    """``push_offsets``'s push count, per row of a schedule study: of the pushes ``schedule`` ((start, duration) in s,
+    each shifted by the row's OFFSET_KEY), all when the run walked to its end, else those it went on SURVIVED_AFTER s
+    past."""
+    ok = d.status == "ok"
+    return sum((ok | (d.t_end >= start + d[OFFSET_KEY] + duration + SURVIVED_AFTER)).astype(int)
+               for start, duration in schedule)
+
+
 def speed_pass(d: pd.DataFrame) -> pd.Series:
     """``speed_reference``'s pass rule, per row: the run walked to its end and its mean forward speed over the last
     WALK_SPEED_WINDOW is within WALK_SPEED_TOL of the reference."""
@@ -282,11 +291,8 @@ def evaluation_section(report_dir: Path, data_dir: Path | None = None, figures_d
     printed = _printed_falls_at()
     off = _gaits(data_dir, "push_offsets", "push_offsets_stepping")
     if off:
-        schedule = _schedule()
-
-        def pushes_done(r) -> int:
-            ends = [q["start"] + r[OFFSET_KEY] + q["duration"] for q in schedule]
-            return len(ends) if r.status == "ok" else sum(r.t_end >= e + SURVIVED_AFTER for e in ends)
+        schedule = [(q["start"], q["duration"]) for q in _schedule()]
+        off = {g: d.assign(pushes=pushes_survived(d, schedule)) for g, d in off.items()}
         lines += ["### Fig. 11: the five-push schedule at 16 offsets (push_offsets, push_offsets_stepping)", "",
                   f"**Survived: {_counts({g: (int(d.survived.sum()), len(d)) for g, d in off.items()})}** (target >= "
                   f"{OFFSETS_TARGET}/16; a schedule is survived when the run walks to the end, 19 s). SWC is "
@@ -295,7 +301,7 @@ def evaluation_section(report_dir: Path, data_dir: Path | None = None, figures_d
                      "every offset" if printed is not None else "") + ".", "",
                   "| offset [s] | " + " | ".join(f"{g}: status, t_end [s], pushes survived" for g in off) + " |",
                   "|---|" + "---|" * len(off)]
-        rows, path = _ends_table(off, OFFSET_KEY, ".3f", lambda r: f"{r.status}, {r.t_end:g}, {pushes_done(r)}",
+        rows, path = _ends_table(off, OFFSET_KEY, ".3f", lambda r: f"{r.status}, {r.t_end:g}, {r.pushes}",
                                  "schedule offset [s]", "run ends [s] (19: survived)", figures_dir / "push_offsets.png")
         lines += rows
         lines += ["", f"A push counts as survived when the run goes on at least {SURVIVED_AFTER:g} s past its end. "

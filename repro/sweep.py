@@ -107,12 +107,14 @@ def scenario_metrics(trace: pd.DataFrame, meta: dict) -> dict[str, Any]:
 
 
 # --- one cell ------------------------------------------------------------------------------------
-def finished_meta(cell_dir: Path, sha256: str, controller: str | None = None) -> dict | None:
+def finished_meta(cell_dir: Path, sha256: str, controller: str | None = None,
+                  sources: str | None = None) -> dict | None:
     """The cell's meta.json when it holds a finished run of this exact config and controller by these repro sources
     (``source_sha256``; a run that does not record them is run again), else None.
 
     ``controller``: the ``MODULE:NAME`` the run must have used (None: the paper's); runs written
-    before meta.json recorded the controller count as the paper's.
+    before meta.json recorded the controller count as the paper's. ``sources``: ``sources_digest()``, when the caller
+    has it (a sweep reads the sources once for all its cells).
     """
     meta_path, trace_path = Path(cell_dir) / "meta.json", Path(cell_dir) / "trace.csv"
     if not (meta_path.is_file() and trace_path.is_file()):
@@ -125,7 +127,7 @@ def finished_meta(cell_dir: Path, sha256: str, controller: str | None = None) ->
         return None
     if meta.get("controller", PAPER) != (controller or PAPER):
         return None
-    if meta.get("source_sha256") != sources_digest():  # a code change since: its results may differ
+    if meta.get("source_sha256") != (sources or sources_digest()):  # a code change since: its results may differ
         return None
     return meta
 
@@ -295,9 +297,10 @@ def run_sweep(cells: list[Cell], out: Path, spec: dict | None = None, *, workers
     out = Path(out).resolve()
     rows: dict[str, dict] = {}
     todo: list[Cell] = []
+    sources = sources_digest()
     for cell in cells:
         cell_dir = out / "cells" / cell.id
-        meta = None if force else finished_meta(cell_dir, cell.sha256, controller)
+        meta = None if force else finished_meta(cell_dir, cell.sha256, controller, sources)
         if meta is None:
             todo.append(cell)
             continue

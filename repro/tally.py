@@ -6,8 +6,8 @@ count per candidate: the cells that pass. This module recounts it from the commi
 search's choice, or tally a search of their own, without writing the count again:
 
 - a schedule study (swept ``scenario.pushes.*.start+``, Fig. 11): a cell passes when it walks to the end; its pushes
-  are counted as ``push_offsets``'s are, a push survived when the run went on ``SURVIVED_AFTER`` s past its end, each
-  push of the study's base config shifted by the cell's offset;
+  survived are counted as ``push_offsets``'s are (``repro.evaluation.pushes_survived``), each push of the study's
+  base config shifted by the cell's offset;
 - a speed study (swept ``scenario.speed``, Fig. 12): ``speed_reference``'s rule, the run walks to its end within
   ``WALK_SPEED_TOL`` of the reference over the last ``WALK_SPEED_WINDOW``;
 - any other study (push instants at the base config's speed): the run walks to its end.
@@ -22,7 +22,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from repro.evaluation import DATA, OFFSET_KEY, PUSH_KEY, SPEED_KEY, START_KEY, SURVIVED_AFTER, speed_pass
+from repro.evaluation import DATA, OFFSET_KEY, PUSH_KEY, SPEED_KEY, START_KEY, pushes_survived, speed_pass
 
 CELL_KEYS = (SPEED_KEY, PUSH_KEY, START_KEY, OFFSET_KEY)  # the keys that make a search's cells, not its candidates
 STUDIES = Path(__file__).resolve().parent.parent / "configs" / "studies"
@@ -45,10 +45,8 @@ def cell_passes(d: pd.DataFrame, schedule: list[tuple[float, float]] | None = No
     if OFFSET_KEY in d:
         if schedule is None:
             raise ValueError(f"a schedule study ({OFFSET_KEY} swept) needs its base config's pushes")
-        ok = d.status == "ok"
-        d["passed"] = ok
-        d["pushes"] = sum((ok | (d.t_end >= start + d[OFFSET_KEY] + duration + SURVIVED_AFTER)).astype(int)
-                          for start, duration in schedule)
+        d["passed"] = d.status == "ok"
+        d["pushes"] = pushes_survived(d, schedule)
     elif SPEED_KEY in d:
         d["passed"] = speed_pass(d)
     else:

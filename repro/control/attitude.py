@@ -56,6 +56,17 @@ def foot_load(f_S, nc, f):
 
 
 @njit
+def sole_cop(f_S, points, nc, f, load):
+    """(x, y, z) (m, world): the centre of pressure of the f-th supporting foot's distributed forces (rows nc f ..
+    nc f + nc of f_S and ``points``), their normal loads -f_zSj over ``load`` (N, > 0) weighting the points."""
+    cx = cy = cz = 0.0
+    for j in range(nc * f, nc * f + nc):
+        w = -f_S[j, 2]
+        cx, cy, cz = cx + w * points[j, 0], cy + w * points[j, 1], cz + w * points[j, 2]
+    return cx / load, cy / load, cz / load
+
+
+@njit
 def sole_room(f_S, points, T, nc, f, load, M0, M1):
     """s in [0, 1] (1): the largest share of the roll and pitch moment (M0, M1) (N m, world) that the f-th supporting
     foot (rows nc f .. nc f + nc of f_S and ``points``, its sole's transform T) can take from the pelvis hold with the
@@ -70,11 +81,8 @@ def sole_room(f_S, points, T, nc, f, load, M0, M1):
     """
     if load <= 0.0:
         return 0.0
-    cx = cy = cz = 0.0
-    for j in range(nc * f, nc * f + nc):
-        w = -f_S[j, 2]
-        cx, cy, cz = cx + w * points[j, 0], cy + w * points[j, 1], cz + w * points[j, 2]
-    cx, cy, cz = cx / load - T[0, 3], cy / load - T[1, 3], cz / load - T[2, 3]
+    cx, cy, cz = sole_cop(f_S, points, nc, f, load)
+    cx, cy, cz = cx - T[0, 3], cy - T[1, 3], cz - T[2, 3]
     dx, dy = -M1 / load, M0 / load
     s = 1.0
     for a in range(2):  # the sole frame's x (heel to toe) and y
@@ -168,11 +176,7 @@ def sole_yaw_room(f_S, points, nc, f, load, mu):
     the foot carries no load."""
     if load <= 0.0:
         return 0.0
-    cx = cy = 0.0
-    for j in range(nc * f, nc * f + nc):
-        w = -f_S[j, 2]
-        cx, cy = cx + w * points[j, 0], cy + w * points[j, 1]
-    cx, cy = cx / load, cy / load
+    cx, cy, _ = sole_cop(f_S, points, nc, f, load)
     room = 0.0
     for j in range(nc * f, nc * f + nc):
         n = max(-f_S[j, 2], 0.0)
