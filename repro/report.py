@@ -317,7 +317,8 @@ def studies_section(report_dir: Path, study_dir: Path | None = None, runs_dir: P
                 m = df[metric]
                 text += f" `{metric}` from {m.min():.4g} to {m.max():.4g}."
                 if metric == "survived":
-                    keys = [c for c in df.columns if c in (spec.get("grid") or {})]
+                    swept = {**(spec.get("grid") or {}), **({"candidate": 1} if spec.get("candidates") else {})}
+                    keys = [c for c in df.columns if c in swept]
                     ok = df[df[metric] == 1][keys].to_dict("records")
                     if len(ok) > 12:
                         text += f" {int((df[metric] == 1).sum())} cells survived" + (

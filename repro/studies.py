@@ -7,7 +7,9 @@ lists of values; its cells are the cartesian product. Every cell is validated by
 (``repro.run.config_hash``), so two sweeps that reach the same config share the result.
 
 A *study* (``configs/studies/*.yaml``) names a base config, fixed overrides, the grid, the
-number of seeds and the metric and axes of its figure; see docs/sweeps.md.
+number of seeds and the metric and axes of its figure; see docs/sweeps.md. Its ``candidates`` are named
+sets of overrides swept as one grid axis, ``candidate`` (each cell takes one whole set), so that a study can
+compare changes of different fields one at a time, which a cartesian grid cannot.
 """
 from __future__ import annotations
 
@@ -27,6 +29,7 @@ from repro.run import config_hash
 REPO_ROOT = Path(__file__).resolve().parent.parent
 CELL_ID_LENGTH = 12  # hex digits of the config sha256 used as the cell folder name
 SEED_KEY = "seed"  # the grid axis --seeds adds
+CANDIDATE_KEY = "candidate"  # the grid axis of a study's named override sets (``Study.candidates``)
 
 
 @dataclass(frozen=True)
@@ -52,6 +55,9 @@ class Study(BaseModel):
     base: str = Field(..., description="base config, relative to the repository root")
     set: dict[str, Any] = Field(default_factory=dict, description="fixed overrides applied to every cell")
     grid: dict[str, list[Any]] = Field(..., min_length=1, description="dotted key -> values")
+    candidates: dict[str, dict[str, Any]] = Field(
+        default_factory=dict, description="name -> {dotted key: value}: named override sets swept as the grid axis "
+        "'candidate' (first, unless the grid lists it), each cell taking one whole set ({} is the base config)")
     seeds: int = Field(1, ge=1, description="number of seeds per cell (needs a seed field)")
     metric: str = Field(..., description="results.csv column the figure shows")
     x: str = Field(..., description="grid key on the figure's x axis")
@@ -94,6 +100,19 @@ def load_study(path: str | Path) -> Study:
         e = err.errors()[0]
         where = ".".join(str(x) for x in e["loc"])
         raise ConfigError(f"{source}: {where}: {e['msg'].lower()}") from None
+    if study.candidates:
+        if CANDIDATE_KEY not in study.grid:
+            study.grid = {CANDIDATE_KEY: list(study.candidates), **study.grid}
+        for name in study.grid[CANDIDATE_KEY]:
+            if name not in study.candidates:
+                raise ConfigError(f"{source}: grid.{CANDIDATE_KEY}: {name!r} is not one of the candidates "
+                                  f"({', '.join(study.candidates)})")
+        for name, overrides in study.candidates.items():
+            for key in overrides:
+                if key in study.grid:
+                    raise ConfigError(f"{source}: candidates.{name}.{key}: also a grid key")
+    elif CANDIDATE_KEY in study.grid:
+        raise ConfigError(f"{source}: grid.{CANDIDATE_KEY}: the study names no candidates")
     for axis in (study.x, study.y):
         if axis is not None and axis not in study.grid and not (axis == SEED_KEY and study.seeds > 1):
             raise ConfigError(f"{source}: axis {axis!r} is not a grid key (grid: {', '.join(study.grid)})")
@@ -203,7 +222,7 @@ def _grid_overrides(key: str, value: Any, base: dict, source: str) -> list[str]:
 
 
 def expand_grid(config_path: str | Path, grid: dict[str, list[Any]], fixed: list[str] | None = None,
-                seeds: int = 1) -> list[Cell]:
+                seeds: int = 1, candidates: dict[str, dict[str, Any]] | None = None) -> list[Cell]:
     """Every cell of the cartesian product of ``grid`` on top of ``config_path`` + ``fixed``.
 
     A key ending in ``+`` (``SHIFT``) is a shift: its value is added to the base config's number at that
@@ -212,8 +231,9 @@ def expand_grid(config_path: str | Path, grid: dict[str, list[Any]], fixed: list
 
     ``fixed`` are ``--set`` strings applied to every cell. ``seeds`` > 1 adds a grid axis
     ``seed`` = 0 .. seeds-1 written to the config's seed field; a config without one is
-    deterministic and ``seeds`` > 1 is refused. Raises ConfigError before anything runs when a
-    key or value is invalid, or when two cells resolve to the same config.
+    deterministic and ``seeds`` > 1 is refused. The key ``candidate`` (``CANDIDATE_KEY``) takes names of
+    ``candidates``, each a set of dotted overrides applied together; the cell's parameter is the name. Raises
+    ConfigError before anything runs when a key or value is invalid, or when two cells resolve to the same config.
     """
     source = str(config_path)
     fixed = list(fixed or [])
@@ -241,6 +261,10 @@ def expand_grid(config_path: str | Path, grid: dict[str, list[Any]], fixed: list
         for key, value in zip(keys, combo):
             if key == SEED_KEY:
                 overrides.append(_override(seed_field or key, value))
+            elif key == CANDIDATE_KEY:
+                if value not in (candidates or {}):
+                    raise ConfigError(f"{source}: --grid {key}: {value!r} is not one of the study's candidates")
+                overrides += [_override(k, v) for k, v in candidates[value].items()]
             else:
                 overrides += _grid_overrides(key, value, base_dumped, source)
         try:
@@ -248,7 +272,8 @@ def expand_grid(config_path: str | Path, grid: dict[str, list[Any]], fixed: list
         except ConfigError as exc:
             raise ConfigError(f"{exc} (grid cell {dict(zip(keys, combo))})") from None
         dumped = cfg.model_dump(mode="json")
-        params = {k: (v if k.endswith(SHIFT) else _lookup(dumped, (seed_field or k) if k == SEED_KEY else k))
+        params = {k: (v if k.endswith(SHIFT) or k == CANDIDATE_KEY
+                      else _lookup(dumped, (seed_field or k) if k == SEED_KEY else k))
                   for k, v in zip(keys, combo)}
         sha = config_hash(cfg)
         if sha in cells:
@@ -260,7 +285,7 @@ def expand_grid(config_path: str | Path, grid: dict[str, list[Any]], fixed: list
 def study_cells(study: Study) -> list[Cell]:
     """The cells of a study file (its base config, fixed overrides, grid and seeds)."""
     fixed = [_override(k, v) for k, v in study.set.items()]
-    return expand_grid(study.base_path(), study.grid, fixed, study.seeds)
+    return expand_grid(study.base_path(), study.grid, fixed, study.seeds, study.candidates)
 
 
 @dataclass
@@ -292,16 +317,19 @@ def plan_sweep(path: str | Path, grid_options: list[str] | None = None, set_opti
     grid = parse_grid(grid_options or [], source)
     fixed = list(set_options or [])
     study = None
+    candidates = None
     if is_study_file(path):
         study = load_study(path)
         base = study.base_path()
         grid = {**study.grid, **grid}
         fixed = [_override(k, v) for k, v in study.set.items()] + fixed
         seeds = study.seeds if seeds is None else seeds
+        candidates = study.candidates
     else:
         base = Path(path)
-    cells = expand_grid(base, grid, fixed, seeds or 1)
+    cells = expand_grid(base, grid, fixed, seeds or 1, candidates)
     spec = {"base": _display(base), "grid": grid, "set": fixed, "seeds": seeds or 1, "cells": len(cells),
+            "candidates": candidates or {},
             "controller": None if study is None else study.controller,
             "study": None if study is None else {"name": study.name, "file": _display(Path(path)),
                                                  "x": study.x, "y": study.y, "metric": study.metric,

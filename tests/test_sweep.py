@@ -278,6 +278,56 @@ def test_a_number_in_a_key_indexes_a_list(tmp_path):
         expand_grid(cfg, {"initial.com_velocity.3": [0.0]})
 
 
+def _candidates_study(tmp_path, body: str) -> Path:
+    study = tmp_path / "cands.yaml"
+    study.write_text(f"name: cands\nbase: {SQUAT}\nset: {{duration: 0.2}}\nmetric: survived\nx: duration\n" + body)
+    return study
+
+
+def test_candidates_are_one_axis_of_whole_override_sets(tmp_path):
+    """Each candidate sets its fields together, one candidate a cell, crossed with the grid's other keys; the
+    cell's parameter is the candidate's name, and {} is the base config."""
+    study = load_study(_candidates_study(tmp_path, """candidates:
+  base: {}
+  stiff: {controller.com.kp_z: 8000.0, controller.com.kd_z: 800.0}
+  soft: {controller.com.kp_z: 2000.0}
+grid: {duration: [0.2, 0.3]}
+"""))
+    assert list(study.grid) == ["candidate", "duration"]  # the candidates' axis first
+    cells = study_cells(study)
+    assert [(c.params["candidate"], c.params["duration"]) for c in cells] == \
+        [(n, d) for n in ("base", "stiff", "soft") for d in (0.2, 0.3)]
+    com = {c.params["candidate"]: (c.config.controller.com.kp_z, c.config.controller.com.kd_z) for c in cells}
+    base = expand_grid(SQUAT, {"duration": [0.2]})[0].config.controller.com
+    assert com == {"base": (base.kp_z, base.kd_z), "stiff": (8000.0, 800.0), "soft": (2000.0, base.kd_z)}
+    assert len({c.id for c in cells}) == 6
+
+
+def test_cli_sweep_of_candidates_names_them_in_its_results(tmp_path):
+    study = _candidates_study(tmp_path, "candidates:\n  base: {}\n  soft: {controller.com.kp_z: 2000.0}\n"
+                                        "grid: {duration: [0.2]}\n")
+    out = tmp_path / "out"
+    res = runner.invoke(app, ["sweep", str(study), "--workers", "1", "--out", str(out)])
+    assert res.exit_code == 0, res.output
+    d = pd.read_csv(out / "results.csv")
+    assert d.columns[0] == "candidate" and sorted(d.candidate) == ["base", "soft"] and (d.status == "ok").all()
+    assert json.loads((out / "sweep.json").read_text())["candidates"]["soft"] == {"controller.com.kp_z": 2000.0}
+    res = runner.invoke(app, ["tally", str(out)])
+    assert res.exit_code == 0 and "| base |" in res.output and "| soft |" in res.output, res.output
+
+
+@pytest.mark.parametrize("body,message", [
+    ("candidates: {a: {}}\ngrid: {candidate: [a, b], duration: [0.2]}\n", "'b' is not one of the candidates"),
+    ("grid: {candidate: [a], duration: [0.2]}\n", "the study names no candidates"),
+    ("candidates: {a: {duration: 0.3}}\ngrid: {duration: [0.2]}\n", "candidates.a.duration: also a grid key"),
+    ("candidates: {a: {controller.com.kp_zz: 1.0}}\ngrid: {duration: [0.2]}\n", "controller.com.kp_zz: unknown key"),
+    ("candidates: {a: {}, b: {controller.com.kp_z: 5000.0}}\ngrid: {duration: [0.2]}\n", "resolve to the same config"),
+], ids=["unknown name", "no candidates", "also a grid key", "unknown field", "two alike"])
+def test_bad_candidates_are_config_errors(tmp_path, body, message):
+    with pytest.raises(ConfigError, match=message):
+        study_cells(load_study(_candidates_study(tmp_path, body)))
+
+
 # --- shipped studies ------------------------------------------------------------------------------
 WALKING_STAND_IN = """
 scenario:
