@@ -182,6 +182,7 @@ class SteppingCfg(Section):
     width: float = F(0.14, "m, lateral spacing of the sole centres in the steady gait (sets the nominal lateral DCM offset)", gt=0.0, le=0.6)
     step_width: list[float] = F([0.12, 0.45], "m, [min, max] lateral distance of the landing point from the stance sole centre", min_length=2, max_length=2)
     lateral_gain: float = F(0.5, "1, fraction of the lateral DCM deviation from the steady gait removed per step (0: neutral, 1: deadbeat)", ge=0, le=1)
+    outward_deadbeat: bool = F(False, "with balance: dcm, a lateral DCM deviation towards the swing side is removed whole at this step (lateral_gain 1 on it; departure): the next step, on the other side, may not land inside step_width's lower bound to take what is left, and over its stance the rest grows by e^{omega T}")
     speed_gain: float = F(0.0, "1, fraction of the forward DCM offset moved per step to the steady gait's at the kept speed (scenario.speed, else the speed memory; 0: neutral)", ge=0, le=1)
     speed_memory: float = F(0.0, "1, without scenario.speed: the kept speed moves this fraction of the way to each step's mean speed (0: off)", ge=0, le=1)
     speed_rate: float | None = F(None, "m/s^2, the kept speed is held within this x step_time of the last step's mean forward speed: after a push the placement re-accelerates the gait at most this fast (null: off; departure)", gt=0)

@@ -257,6 +257,28 @@ def test_stepping_dcm_placement_keeps_walking_after_a_push():
     assert abs(np.mean(v_off[-4:, 1])) > 0.1  # m/s; measured 0.21 m/s
 
 
+def test_stepping_outward_deadbeat_removes_a_drift_the_width_band_keeps_from_the_next_step():
+    """push_walking_stepping's lateral band: soles 0.10 m apart and no nearer (step_width's lower bound = width). With
+    lateral_gain 0.5 a step removes half of the DCM's lateral deviation; when the rest points to the side the sole
+    just placed is on, the next step, on the other side, may not land inside the band to take it, and over that
+    step's stance it grows by e^{omega T} (3.1): on the LIPM a 0.2 m/s sideways kick towards the swing side runs away.
+    With outward_deadbeat the step removes such a deviation whole, and the gait is back on its steady lateral sway
+    (0.097 m/s at touchdown) within a few steps, kicked or not."""
+    def band(**kw) -> Stepper:  # push_walking_stepping's CoM height and lateral band
+        sc = WalkingScenario(com_height=0.6909, stepping=SteppingCfg(
+            balance="dcm", dcm_gain=2.0, step_time=0.3, max_step=0.55, width=0.10, step_width=[0.10, 0.55],
+            lateral_gain=0.5, **kw))
+        return Stepper(sc.stepping, sc, ContactCfg(), 1000.0, 4)
+
+    v_off, _, _ = walk_dcm(band(), 24, kick=(3, (0.0, -0.2)))
+    v_on, _, _ = walk_dcm(band(outward_deadbeat=True), 24, kick=(3, (0.0, -0.2)))
+    steady, _, _ = walk_dcm(band(outward_deadbeat=True), 24)
+    sway = np.abs(steady[-4:, 1]).mean()
+    assert abs(sway - 0.097) < 0.005  # m/s, the steady gait's lateral speed at touchdown; measured 0.097 m/s
+    assert abs(np.abs(v_on[-4:, 1]).mean() - sway) < 0.005  # m/s; measured 0.097 m/s
+    assert np.abs(v_off[-4:, 1]).mean() > 1.0  # m/s; measured 3.0e6 m/s (the LIPM has no fall)
+
+
 def test_stepping_speed_rate_bounds_the_re_acceleration_after_a_push():
     """speed_rate (m/s^2): at 1 m/s with speed_gain 1, a push from the front takes 2 m/s at a touchdown. Unlimited,
     the placement puts the gait back on the reference's steady offset at once: the touchdown speed jumps by 1.1 m/s

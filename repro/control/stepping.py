@@ -432,7 +432,7 @@ TICK = np.dtype([(name, "f8") for name in (
     "unfreeze_distance", "replan_horizon", "sink", "swing_mass", "max_swing_force", "zmp_inset", "width", "clearance",
     "omega", "E", "zmp_gain", "kp_total", "kd_total", "touchdown_height", "touchdown_phase", "landing_hold",
     "landing_hold_time", "inner_margin")]
-                + [("dcm", "?"), ("quintic", "?"), ("pd_xy", "?")], align=True)
+                + [("dcm", "?"), ("quintic", "?"), ("pd_xy", "?"), ("outward_deadbeat", "?")], align=True)
 
 
 @njit
@@ -454,7 +454,10 @@ def place_dcm_kernel(plan, par, xi0, xi1, st0, st1, lo0, lo1, hi0, hi1, t, tau, 
     if math.isfinite(v_keep) and cfg.speed_gain > 0:
         b00 = b00 + cfg.speed_gain * (steady_start_xy(v_keep, -s, cfg.step_time, cfg.width, E)[0] - b00)
     dev = bT[1] - steady_start_xy(0.0, s, cfg.step_time, cfg.width, E)[1] * E
-    b0 = (b00, steady_start_xy(0.0, -s, cfg.step_time, cfg.width, E)[1] + (1.0 - cfg.lateral_gain) * (dev / E))
+    # outward_deadbeat (a departure): a deviation towards the swing side (s dev < 0) is removed whole, since the next
+    # step, on the stance side, may not cross inside the width band to take the rest
+    g = 1.0 if cfg.outward_deadbeat and s * dev < 0.0 else cfg.lateral_gain
+    b0 = (b00, steady_start_xy(0.0, -s, cfg.step_time, cfg.width, E)[1] + (1.0 - g) * (dev / E))
     pl.want[0], pl.want[1] = b0[0] * E, b0[1] * E
     bias = pl.bias
     return (xiT[0] - b0[0] + bias[0], xiT[1] - b0[1] + bias[1]), bT, b0
@@ -789,6 +792,7 @@ class Stepper:
         par["clearance"], par["omega"], par["E"], par["zmp_gain"] = sc.clearance, self.omega, self._E, self.zmp_gain()
         par["kp_total"], par["kd_total"] = self.kp_total, self.kd_total
         par["dcm"], par["quintic"], par["pd_xy"] = cfg.balance == "dcm", cfg.path == "quintic", cfg.swing_bound == "pd_xy"
+        par["outward_deadbeat"] = cfg.outward_deadbeat
         par["touchdown_height"], par["touchdown_phase"] = cfg.touchdown_height, cfg.touchdown_phase
         par["landing_hold"], par["landing_hold_time"] = cfg.landing_hold, cfg.landing_hold_time
         par["inner_margin"] = -1.0 if cfg.inner_margin is None else cfg.inner_margin  # negative: off

@@ -276,6 +276,8 @@ def check(cfg) -> str | None:
     if st.inner_margin is not None and not (st.balance == "dcm" and st.path == "quintic"):
         return (f"scenario.stepping.inner_margin = {st.inner_margin:g}: needs balance = dcm and path = quintic "
                 "(the DCM placement's timing)")
+    if st.outward_deadbeat and st.balance != "dcm":
+        return "scenario.stepping.outward_deadbeat = True: needs balance = dcm (the DCM placement's lateral rule)"
     if st.max_kept_speed is not None and st.speed_memory <= 0:
         return (f"scenario.stepping.max_kept_speed = {st.max_kept_speed:g}: needs speed_memory > 0 "
                 "(it bounds the speed the memory keeps)")
