@@ -6,8 +6,10 @@
 # fields marked "speed_keeping_schedule_search" from configs/studies/speed_keeping_schedule_search.yaml (16 offsets of the
 # schedule that the evaluation does not use), held out on push_offsets_stepping's 16 offsets
 # (speed_keeping_offsets_stepping: 2/16 schedules survived against 0/16, verdict 4 of 7 against 2 of 7; docs/walking.md,
-# "Keeping the speed a push gives"), unfreeze_distance from unfreeze_schedule_search (held out 3/16) and the pelvis
-# hold's damping from pelvis_hold_schedule_search (held out 5/16). REPORT.md gives
+# "Keeping the speed a push gives"), unfreeze_distance from unfreeze_schedule_search (held out 3/16), the pelvis
+# hold's damping from pelvis_hold_schedule_search (held out 5/16), and the CoM height, the lift and outward_deadbeat
+# from rescreen_schedule_search and outward_schedule_search (56 tuning offsets; held out on 72, 27 schedules against
+# 17, sign test p = 0.015; docs/walking.md, "The lateral deviation the next step cannot take"). REPORT.md gives
 # it its own verdict beside push_walking_printed and push_walking.
 name: push_walking_stepping
 description: "Fig. 11: walking with the stepping layer (DCM balance and placement) pushed 1500/1500/1000/1000/500 N, model I"
@@ -75,7 +77,8 @@ controller:
     compensate_swing: true
 scenario:
   type: walking
-  com_height: 0.6909      # m (paper: 0.8 m on its model; speed_walking's crouched height)
+  com_height: 0.67        # m (paper: 0.8 m on its model; 0.6909, speed_walking's crouched height, before
+                          # outward_schedule_search: held out 27/72 schedules against 17/72, docs/walking.md)
   clearance: 0.05         # m, the swing sole's height held mid-step (stepping: phase-based)
   first_stance: left
   speed: null             # no speed reference (Fig. 11)
@@ -89,6 +92,10 @@ scenario:
     width: 0.10           # m, steady sole spacing (side by side, as the start)
     step_width: [0.10, 0.55]  # m (0.40 before speed_keeping_schedule_search: the lateral pushes need wider steps)
     lateral_gain: 0.5     # 1, lateral DCM deviation removed per step (0.8 before speed_keeping_schedule_search)
+    outward_deadbeat: true  # departure: a lateral deviation towards the swing side removed whole, since the next step
+                          # may not land inside step_width's lower bound (outward_schedule_search, with com_height and
+                          # lift_time)
+    lift_time: 0.01       # s, the swing sole's rise before it moves (0.03 before outward_schedule_search)
     speed_gain: 1.0       # 1, forward DCM offset moved to the steady gait's at the kept speed each step
     speed_memory: 1.0     # 1, the kept speed is each step's mean speed (0.1 before speed_keeping_schedule_search)
     speed_integral: 0.4   # 1, departure: the speed loop, the gait walks the kept speed (speed_keeping_schedule_search)

@@ -102,9 +102,13 @@ def pelvis_roll_pitch(d):
     return np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y)), np.arcsin(np.clip(2 * (w * y - z * x), -1, 1))
 
 
+# push_walking_stepping before outward_schedule_search set its CoM height (0.67 m), its lift (0.01 s) and
+# outward_deadbeat: the gait the tests measured on it were measured on
+FIG11_BEFORE_OUTWARD = ("scenario.com_height=0.6909", "scenario.stepping.lift_time=0.03",
+                        "scenario.stepping.outward_deadbeat=false")
 # push_walking_stepping before pelvis_hold_schedule_search (the pelvis hold's damping 100 N m s/rad): the gait the tests
 # measured on it were measured on
-FIG11_BEFORE_PELVIS_DAMPING = ("controller.pelvis.kd=100",)
+FIG11_BEFORE_PELVIS_DAMPING = ("controller.pelvis.kd=100", *FIG11_BEFORE_OUTWARD)
 # push_walking_stepping as it was shipped before configs/studies/speed_keeping_schedule_search.yaml (and
 # unfreeze_schedule_search and pelvis_hold_schedule_search) set its speed memory, speed loop, swing bound, K_PY, sole
 # spacing and lateral gain, switched on the ankle bound, the damper's feed-forward on every sole and eq. 24's yaw to

@@ -450,10 +450,11 @@ def test_sole_heading_on_the_robot_twists_the_hips_less_after_fig11_push():
     front at 4.0 s, which turns the base by up to 0.7 rad): with the swing sole held at the world's zero yaw the steps
     land twisted under the turned pelvis and a hip's yaw joint reaches 0.82 rad within the second after the push
     (measured); with the sole turned with the pelvis's heading it stays within 0.85 of that (measured 0.59 rad)."""
-    from term_runs import simulate
+    from term_runs import FIG11_BEFORE_OUTWARD, simulate
 
     def hip_yaw(heading):
-        r = simulate("push_walking_stepping", "compiled", f"scenario.stepping.sole_heading={heading}", duration=5.0)
+        r = simulate("push_walking_stepping", "compiled", *FIG11_BEFORE_OUTWARD,
+                     f"scenario.stepping.sole_heading={heading}", duration=5.0)
         assert r.status == "ok"
         d = r.trace[(r.trace.t >= 4.0) & (r.trace.t <= 5.0)]
         return float(d[["q_left_hip_yaw", "q_right_hip_yaw"]].abs().to_numpy().max())

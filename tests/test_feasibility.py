@@ -10,7 +10,7 @@ import pytest
 from repro.feasibility import core as fz
 from repro.model.robot import load_robot
 
-COM_HEIGHT = 0.6909  # m, the stepping configs' (configs/push_walking_stepping.yaml)
+COM_HEIGHT = 0.6909  # m, the CoM height of the feasibility tables (repro.feasibility.core.CONFIG_SET)
 PUSHES = [(4.0, 0.1, np.array([-1500.0, 0.0])), (7.0, 0.1, np.array([1500.0, 0.0])),
           (10.0, 0.1, np.array([0.0, -1000.0])), (13.0, 0.1, np.array([0.0, 1000.0])),
           (16.0, 0.1, np.array([0.0, -500.0]))]
@@ -154,7 +154,7 @@ def test_committed_lipm_table_is_the_modules():
     """Regression guard: data/studies/feasibility_lipm.csv is what the module computes now."""
     from repro.config import load_config
 
-    cfg = load_config(fz.ROOT / fz.CONFIG)
+    cfg = load_config(fz.ROOT / fz.CONFIG, list(fz.CONFIG_SET))
     committed = pd.read_csv(fz.ROOT / "data" / "studies" / "feasibility_lipm.csv")
     pd.testing.assert_frame_equal(fz.lipm_table(cfg).reset_index(drop=True), committed, check_dtype=False)
 

@@ -538,18 +538,18 @@ def test_stepping_inner_margin_ends_a_crossing_step_sooner():
     stance): the push drives the DCM over the stance sole, the placement asks the left sole to cross it, and the step
     ends sooner, so the right sole can step out sooner: the first touchdown after the push comes at 0.15 and 0.09 s
     against 0.275 and 0.20 s off (measured). Unpushed no step asks for that, and 4 s of the gait are the same bits."""
-    from term_runs import simulate
+    from term_runs import FIG11_BEFORE_OUTWARD, simulate
 
     def first_touchdown(start, margin):
         push = f"scenario.pushes=[{{start: {start}, duration: 0.1, force: [0.0, -1000.0, 0.0]}}]"
-        d = simulate("push_walking_stepping", "compiled", push, f"scenario.stepping.inner_margin={margin}",
-                     duration=start + 0.5).trace
+        d = simulate("push_walking_stepping", "compiled", *FIG11_BEFORE_OUTWARD, push,
+                     f"scenario.stepping.inner_margin={margin}", duration=start + 0.5).trace
         return float(d.t[(d.touchdowns.diff() > 0) & (d.t >= start)].iloc[0]) - start
 
     for start in (3.09, 3.15):
         assert first_touchdown(start, "0.05") < first_touchdown(start, "null") - 0.08  # s
-    quiet = [simulate("push_walking_stepping", "compiled", "scenario.pushes=[]", f"scenario.stepping.inner_margin={m}",
-                      duration=4.0).trace for m in ("0.05", "null")]
+    quiet = [simulate("push_walking_stepping", "compiled", *FIG11_BEFORE_OUTWARD, "scenario.pushes=[]",
+                      f"scenario.stepping.inner_margin={m}", duration=4.0).trace for m in ("0.05", "null")]
     assert quiet[0].equals(quiet[1])
 
 
@@ -602,6 +602,19 @@ def test_stepping_trunk_com_keeps_the_stance_soles_flatter():
     (status, on), (status_off, off) = flat("trunk"), flat("com")
     assert status == "ok" and status_off == "ok"
     assert on > off + 3.5  # %; measured 94.5 against 87.6
+
+
+def test_outward_deadbeat_without_the_dcm_placement_is_refused():
+    """outward_deadbeat acts in the DCM placement's lateral rule only; with the printed balancing it would do nothing,
+    so load_config refuses the config, naming the file and the field."""
+    from repro.config import load_config
+    from repro.errors import ConfigError
+    from repro.run import REPO_ROOT
+    path = REPO_ROOT / "configs" / "push_walking_stepping.yaml"
+    with pytest.raises(ConfigError, match=rf"^{path}: scenario\.stepping\.outward_deadbeat = True: needs balance = dcm"):
+        load_config(path, ["scenario.stepping.outward_deadbeat=true", "scenario.stepping.balance=printed",
+                           "controller.com.feedforward=false"])
+    assert load_config(path, ["scenario.stepping.outward_deadbeat=true"]).scenario.stepping.outward_deadbeat
 
 
 @pytest.mark.parametrize("field, value, other", [

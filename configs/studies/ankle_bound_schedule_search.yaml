@@ -29,6 +29,9 @@ set:
   sim.loop: compiled
   controller.ankle_bound.damper: 20.0                  # N m s/rad, = sim.ankle_damping (used with the bound on)
   controller.damping.ankle_feedforward: all            # used with ankle_model > 0
+  scenario.com_height: 0.6909                  # m, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.lift_time: 0.03            # s, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.outward_deadbeat: false    # push_walking_stepping before outward_schedule_search (the gait this study was run on)
 grid:
   controller.yaw.kp: [1000.0, 300.0, 100.0]            # N m/rad (shipped: 1000, the paper's)
   controller.ankle_bound.enabled: [false, true]        # shipped: false

@@ -20,6 +20,7 @@ description: "Fig. 11 walking with the stepping layer: the five-push schedule vs
 base: configs/push_walking_stepping.yaml
 set:
   sim.loop: compiled
+  scenario.stepping.outward_deadbeat: false    # push_walking_stepping before outward_schedule_search (the gait this study was run on)
 grid:
   scenario.com_height: [0.6909, 0.67]                       # m (shipped: 0.6909)
   scenario.stepping.lift_time: [0.03, 0.01]                 # s (shipped: 0.03)

@@ -21,6 +21,9 @@ description: "Fig. 11 walking with the stepping layer: the five-push schedule vs
 base: configs/push_walking_stepping.yaml
 set:
   sim.loop: compiled
+  scenario.com_height: 0.6909                  # m, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.lift_time: 0.03            # s, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.outward_deadbeat: false    # push_walking_stepping before outward_schedule_search (the gait this study was run on)
 grid:
   scenario.stepping.dcm_gain: [1.5, 2.0, 2.5]        # 1/s (shipped: 2.0)
   scenario.stepping.lateral_gain: [0.4, 0.5, 0.6]    # 1 (shipped: 0.5)

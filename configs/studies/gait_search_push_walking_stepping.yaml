@@ -25,6 +25,9 @@ set:
   scenario.stepping.speed_integral: 0.0        # (the same)
   scenario.stepping.max_swing_force: 500.0     # (the same)
   sim.loop: compiled
+  scenario.com_height: 0.6909                  # m, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.lift_time: 0.03            # s, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.outward_deadbeat: false    # push_walking_stepping before outward_schedule_search (the gait this study was run on)
 grid:
   scenario.stepping.step_time: [0.3, 0.25]            # s (shipped: 0.3)
   scenario.stepping.max_bias: [0.2, 0.1]              # m (shipped: 0.2)

@@ -24,6 +24,9 @@ set:
   scenario.stepping.speed_integral: 0.0        # (the same)
   scenario.stepping.max_swing_force: 500.0     # (the same)
   sim.loop: compiled
+  scenario.com_height: 0.6909                  # m, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.lift_time: 0.03            # s, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.outward_deadbeat: false    # push_walking_stepping before outward_schedule_search (the gait this study was run on)
 grid:
   controller.swing.compensate_moment: [false, true]     # shipped: false
   controller.swing.attitude_kp: [50.0, 250.0, 500.0]    # N m/rad (shipped: 50)

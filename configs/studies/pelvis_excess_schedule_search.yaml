@@ -9,6 +9,9 @@ set:
   sim.loop: compiled
   controller.pelvis.sole_bound: true
   controller.pelvis.excess: torso
+  scenario.com_height: 0.6909                  # m, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.lift_time: 0.03            # s, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.outward_deadbeat: false    # push_walking_stepping before outward_schedule_search (the gait this study was run on)
 grid:
   controller.pelvis.kd: [100.0, 250.0]                                      # N m s/rad (shipped: 100)
   scenario.pushes.*.start+: [0.0175, 0.0525, 0.0875, 0.1225, 0.1575, 0.1925, 0.2275, 0.2625,

@@ -22,6 +22,9 @@ description: "Fig. 11 walking with the stepping layer: the five-push schedule vs
 base: configs/push_walking_stepping.yaml
 set:
   sim.loop: compiled
+  scenario.com_height: 0.6909                  # m, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.lift_time: 0.03            # s, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.outward_deadbeat: false    # push_walking_stepping before outward_schedule_search (the gait this study was run on)
 grid:
   controller.pelvis.kp: [1000.0, 2000.0, 3000.0]   # N m/rad (shipped: 1000)
   controller.pelvis.kd: [250.0, 500.0]             # N m s/rad (shipped: 250)

@@ -11,6 +11,9 @@ description: "Fig. 11 walking with the stepping layer: the five-push schedule at
 base: configs/push_walking_stepping.yaml
 set:
   sim.loop: compiled
+  scenario.com_height: 0.6909                  # m, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.lift_time: 0.03            # s, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.outward_deadbeat: false    # push_walking_stepping before outward_schedule_search (the gait this study was run on)
 candidates:
   shipped: {}
   low_com_short_lift: {scenario.com_height: 0.67, scenario.stepping.lift_time: 0.01}  # m, s (shipped: 0.6909, 0.03)

@@ -23,6 +23,9 @@ set:
   sim.loop: compiled                          # the same laws in numba (corner springs), ~1.6 x real time
   controller.pelvis.sole_bound: true
   scenario.stepping.max_step: 0.75
+  scenario.com_height: 0.6909                  # m, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.lift_time: 0.03            # s, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.outward_deadbeat: false    # push_walking_stepping before outward_schedule_search (the gait this study was run on)
 grid:
   scenario.stepping.step_time: [0.25, 0.3]            # s (shipped: 0.3)
   scenario.stepping.max_swing_force: [500.0, 1000.0]   # N (shipped: 500)

@@ -33,6 +33,9 @@ set:
   sim.loop: compiled
   controller.pelvis.sole_bound: true
   controller.damping.ankle_feedforward: swing
+  scenario.com_height: 0.6909                  # m, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.lift_time: 0.03            # s, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.outward_deadbeat: false    # push_walking_stepping before outward_schedule_search (the gait this study was run on)
 grid:
   controller.swing.attitude_kp: [50.0, 250.0, 1000.0]   # N m/rad (shipped: 50)
   controller.damping.ankle_model: [0.0, 20.0]           # N m s/rad (shipped: 0, off)

@@ -24,6 +24,9 @@ set:
   controller.pelvis.sole_bound: true            # the departure under test (docs/walking.md, "The pelvis hold within the sole")
   scenario.pushes:                            # one push; its force and start are set by the grid
     - {start: 2.0, duration: 0.1, force: [0.0, 0.0, 0.0]}
+  scenario.com_height: 0.6909                  # m, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.lift_time: 0.03            # s, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.outward_deadbeat: false    # push_walking_stepping before outward_schedule_search (the gait this study was run on)
 grid:
   scenario.pushes.0.force:                    # N, world frame: impulse / 0.1 s along the direction
     - [250.0, 0.0, 0.0]   #   0 deg,  25 N s

@@ -30,6 +30,9 @@ set:
   controller.damping.ankle_model: 20.0                 # N m s/rad
   controller.damping.ankle_feedforward: all
   controller.attitude.yaw: pelvis
+  scenario.com_height: 0.6909                  # m, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.lift_time: 0.03            # s, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.outward_deadbeat: false    # push_walking_stepping before outward_schedule_search (the gait this study was run on)
 grid:
   scenario.stepping.speed_memory: [0.1, 1.0]           # 1 (shipped: 0.1)
   scenario.stepping.speed_integral: [0.0, 0.4]         # 1 (shipped: 0)

@@ -24,6 +24,9 @@ description: "Fig. 11 walking with the stepping layer: the five-push schedule vs
 base: configs/push_walking_stepping.yaml
 set:
   sim.loop: compiled
+  scenario.com_height: 0.6909                  # m, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.lift_time: 0.03            # s, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.outward_deadbeat: false    # push_walking_stepping before outward_schedule_search (the gait this study was run on)
 grid:
   scenario.stepping.speed_integral: [0.4, 0.8]          # 1 (shipped: 0.4)
   scenario.stepping.max_speed_error: [0.1, 0.3]         # m/s (shipped: 0.1)

@@ -21,6 +21,8 @@ description: "Fig. 11 walking with the stepping layer: the five-push schedule vs
 base: configs/push_walking_stepping.yaml
 set:
   sim.loop: compiled
+  scenario.com_height: 0.6909                  # m, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.outward_deadbeat: false    # push_walking_stepping before outward_schedule_search (the gait this study was run on)
 grid:
   scenario.stepping.max_double_support: [0.05, 0.02]   # s (shipped: 0.05)
   scenario.stepping.lift_time: [0.03, 0.01]            # s (shipped: 0.03)

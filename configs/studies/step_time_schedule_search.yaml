@@ -22,6 +22,9 @@ base: configs/push_walking_stepping.yaml
 set:
   controller.pelvis.kd: 100.0                  # push_walking_stepping before pelvis_hold_schedule_search (the gait this study was run on)
   sim.loop: compiled
+  scenario.com_height: 0.6909                  # m, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.lift_time: 0.03            # s, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.outward_deadbeat: false    # push_walking_stepping before outward_schedule_search (the gait this study was run on)
 grid:
   scenario.stepping.step_time: [0.3, 0.25, 0.2]         # s (shipped: 0.3)
   scenario.stepping.max_step: [0.55, 0.65]              # m (shipped: 0.55)

@@ -18,6 +18,9 @@ description: "Fig. 11 walking with the stepping layer: the five-push schedule vs
 base: configs/push_walking_stepping.yaml
 set:
   sim.loop: compiled
+  scenario.com_height: 0.6909                  # m, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.lift_time: 0.03            # s, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.outward_deadbeat: false    # push_walking_stepping before outward_schedule_search (the gait this study was run on)
 grid:
   scenario.stepping.max_swing_force: [700.0, 600.0, 500.0, 400.0]   # N (shipped: 700)
   scenario.pushes.*.start+: [0.0175, 0.0525, 0.0875, 0.1225, 0.1575, 0.1925, 0.2275, 0.2625,

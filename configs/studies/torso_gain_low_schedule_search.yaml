@@ -20,6 +20,9 @@ description: "Fig. 11 walking with the stepping layer: the five-push schedule vs
 base: configs/push_walking_stepping.yaml
 set:
   sim.loop: compiled
+  scenario.com_height: 0.6909                  # m, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.lift_time: 0.03            # s, push_walking_stepping before outward_schedule_search (the gait this study was run on)
+  scenario.stepping.outward_deadbeat: false    # push_walking_stepping before outward_schedule_search (the gait this study was run on)
 grid:
   controller.attitude.kp: [1000.0, 600.0, 300.0]    # N m/rad (paper and shipped: 1000)
   controller.attitude.kd: [10.0, 30.0]              # N m s/rad (paper and shipped: 10)

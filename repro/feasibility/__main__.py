@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from repro.config import load_config
 from repro.feasibility import nlp
-from repro.feasibility.core import CONFIG, ROOT, SwingModel, lipm_table, speed_table, swing_table
+from repro.feasibility.core import CONFIG, CONFIG_SET, ROOT, SwingModel, lipm_table, speed_table, swing_table
 from repro.model.robot import load_robot
 from repro.sim.perturb import torque_limits
 from repro.traces import atomic_write
@@ -13,7 +13,7 @@ def main() -> int:
     """Write runs/feasibility/feasibility_lipm.csv, _swing, _speed, _steps and _recovery (the last two are
     ``repro.feasibility.nlp``'s trajectory optimisations: about 5 and 25 min); ``make evaluation`` copies them to
     data/studies/, from which REPORT.md's subsection and figure are made."""
-    cfg = load_config(ROOT / CONFIG)
+    cfg = load_config(ROOT / CONFIG, list(CONFIG_SET))
     out = ROOT / "runs" / "feasibility"
     lipm = lipm_table(cfg)
     robot = load_robot(cfg.model)

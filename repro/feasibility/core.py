@@ -353,6 +353,9 @@ def swing_budget(model: SwingModel, distance: float, step_time: float, com_heigh
 
 ROOT = Path(__file__).resolve().parents[2]  # the repository
 CONFIG = "configs/push_walking_stepping.yaml"  # the pushes, the CoM height and the model come from it
+# push_walking_stepping's CoM height before outward_schedule_search (0.67 m since), at which the committed tables were
+# computed; the point-mass bound and the swing budgets move little with it (omega 3.77 against 3.83 1/s)
+CONFIG_SET = ("scenario.com_height=0.6909",)
 STEP_TIMES = (0.2, 0.25, 0.3)  # s
 MAX_STEPS = (0.5, 0.6, 0.7)  # m, the reach a placement may use (the leg is 0.64 m + 0.06 m of ankle)
 DISTANCES = (0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.05, 1.2)  # m, the swing sole's ground distance over one step
