@@ -12,8 +12,9 @@ Beyond the paper (every part a departure, switched on by ``scenario.stepping``, 
   analogue of SWC's neutral orbits), laterally the steady alternating offset plus a fraction
   (1 - ``lateral_gain``) of this step's deviation from it (with ``outward_deadbeat`` a deviation
   towards the swing side is removed whole: the next step may not land inside the width band to
-  take it). On the unpushed steady gait this is the symmetric (mirror) step of eq. 22; with ``speed`` set the sagittal offset is that of the
-  steady gait at the reference speed, blended in by ``speed_gain``.
+  take it). On the unpushed steady gait this is the symmetric (mirror) step of eq. 22; with
+  ``speed`` set the sagittal offset is that of the steady gait at the reference speed, blended in
+  by ``speed_gain``.
 - **Step timing**: a step lasts ``step_time`` unless the landing point would lie beyond the leg's
   reach ``max_step`` from the stance sole; then it ends sooner (down to ``min_step_time``).
 - **Swing path**: a quintic per horizontal axis from the swing sole's state at lift-off (measured
