@@ -313,19 +313,25 @@ def plot_sweep(run_dir: Path = typer.Argument(..., help="a sweep's output folder
 
 
 @app.command()
-def tally(studies: List[str] = typer.Argument(..., metavar="STUDY...", help="study names (data/studies/NAME.csv) or sweep folders / results.csv files; a search's files together, e.g. lateral_step_speed_search lateral_step_push_search")):
+def tally(studies: List[str] = typer.Argument(..., metavar="STUDY...", help="study names (data/studies/NAME.csv) or sweep folders / results.csv files; a search's files together, e.g. lateral_step_speed_search lateral_step_push_search"),
+          against: Optional[str] = typer.Option(None, "--against", metavar="NAME", help="also count each candidate cell by cell against candidate NAME, with the one-sided sign test")):
     """A search's tally: per candidate, the cells that pass the evaluation's rules, per study and in total (repro.tally)."""
-    from repro.tally import lines, read_study, schedule_of, tally as count
+    from repro.tally import lines, paired, paired_lines, read_study, schedule_of, tally as count
     from repro.evaluation import OFFSET_KEY
 
     try:
         tables = dict(read_study(s) for s in studies)
         schedules = {n: schedule_of(n) for n, d in tables.items() if OFFSET_KEY in d}
         table = count(tables, schedules)
+        pairs = None if against is None else paired(tables, against, schedules)
     except (FileNotFoundError, ValueError, ReproError) as exc:
         _fail(str(exc))
     for line in lines(table):
         say(line)
+    if pairs is not None:
+        say("")
+        for line in paired_lines(pairs, against):
+            say(line)
 
 
 @app.command()

@@ -14,10 +14,12 @@ search's choice, or tally a search of their own, without writing the count again
 
 The candidates are the values of the swept keys that are not a cell's (``CELL_KEYS``: the speed, the push's start
 and force, the schedule's offset). Tie-breaks (fewer fields changed, a flatter sole ...) are the rule's own and stay
-with the reader.
+with the reader. ``--against NAME`` adds the paired count against one candidate, cell by cell, with the sign test
+that the later Fig. 11 rules use (``paired``).
 """
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import pandas as pd
@@ -83,6 +85,55 @@ def tally(tables: dict[str, pd.DataFrame],
     out = pd.concat(parts, axis=1)
     out["total"] = out[[c for c in out.columns if c.endswith(" passed")]].sum(axis=1).astype(int)
     return out
+
+
+def sign_test(wins: int, losses: int) -> float:
+    """The one-sided exact sign test: P(X >= wins) for X ~ Binomial(wins + losses, 1/2), the chance that a candidate no
+    better than its reference wins at least this many of the cells where the two differ (1 when they never differ)."""
+    n = wins + losses
+    return sum(math.comb(n, k) for k in range(wins, n + 1)) / 2 ** n
+
+
+def paired(tables: dict[str, pd.DataFrame], against: str,
+           schedules: dict[str, list[tuple[float, float]]] | None = None) -> pd.DataFrame:
+    """Per candidate, cell by cell against the candidate ``against`` (the same cell keys of the same study), summed over
+    the studies: ``wins`` (it passes where ``against`` does not), ``losses`` (the reverse) and ``p``, the one-sided
+    exact sign test of the wins (``sign_test``): the check the rules of rescreen_schedule_search and the searches after
+    it fix before their runs. The studies must sweep one candidate key; ``against`` is one of its values as printed."""
+    schedules = schedules or {}
+    wins: dict = {}
+    losses: dict = {}
+    for name, d in tables.items():
+        keys = candidate_keys(d)
+        if len(keys) != 1:
+            raise ValueError(f"{name}: a paired tally needs one candidate key, the study sweeps {keys or 'none'}")
+        d = cell_passes(d, schedules.get(name))
+        cand = d[keys[0]].astype(str)
+        if against not in set(cand):
+            raise ValueError(f"{name}: no candidate {against!r} (candidates: {', '.join(dict.fromkeys(cand))})")
+        cells = [k for k in CELL_KEYS if k in d] or ["cell_id"]
+        ref = d[cand == against].set_index(cells).passed
+        for c in dict.fromkeys(cand):
+            g = d[cand == c].set_index(cells).passed
+            r = ref.reindex(g.index)
+            if r.isna().any():
+                raise ValueError(f"{name}: candidate {c!r} has cells that {against!r} has not")
+            r = r.astype(bool)
+            wins[c] = wins.get(c, 0) + int((g & ~r).sum())
+            losses[c] = losses.get(c, 0) + int((~g & r).sum())
+    out = pd.DataFrame({"wins": wins, "losses": losses})
+    out["p"] = [sign_test(w, l) for w, l in zip(out.wins, out.losses)]
+    out.index.name = "candidate"
+    return out
+
+
+def paired_lines(table: pd.DataFrame, against: str) -> list[str]:
+    """``paired``'s table as Markdown."""
+    rows = [f"| candidate | passes where {against} fails | fails where {against} passes | p (one-sided sign test) |",
+            "|---|---|---|---|"]
+    for c, r in table.iterrows():
+        rows.append(f"| {c} | {int(r.wins)} | {int(r.losses)} | {r.p:.4g} |")
+    return rows
 
 
 def read_study(name_or_path: str) -> tuple[str, pd.DataFrame]:

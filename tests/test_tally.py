@@ -58,3 +58,40 @@ def test_cli_tally_recounts_a_committed_search_and_refuses_an_unknown_one():
     assert "| False | 4 | 16 | 38 | 4 |" in res.output and "| True | 3 | 16 | 39 | 3 |" in res.output
     res = runner.invoke(app, ["tally", "no_such_study"])
     assert res.exit_code == 2 and "no_such_study: no such study results" in res.output
+
+
+def test_sign_test_is_the_binomial_tail():
+    """Hand values: P(X >= 2 | n = 3) = 4/8; P(X >= 3 | n = 3) = 1/8; P(X >= 14 | n = 18) = (C(18,14) + ... + C(18,18))
+    / 2^18 = (3060 + 816 + 153 + 18 + 1) / 262144; no differing cell gives 1."""
+    from repro.tally import sign_test
+    assert sign_test(2, 1) == 0.5 and sign_test(3, 0) == 0.125 and sign_test(0, 0) == 1.0
+    assert sign_test(14, 4) == pytest.approx(4048 / 262144, rel=1e-12)
+    assert sign_test(0, 3) == 1.0
+
+
+def test_paired_tally_counts_cell_by_cell_against_the_reference():
+    """Two candidates over five schedule offsets: the reference walks offsets 1, 2 and 5 to the end, the other 1, 3, 4
+    and 5; against the reference it wins at 3 and 4 and loses at 2 (p = 0.5); a third candidate missing one offset is
+    refused, and so is an unknown reference."""
+    from repro.tally import paired
+    offs = [0.1, 0.2, 0.3, 0.4, 0.5]
+    ref, other = ["ok", "ok", "fell", "fell", "ok"], ["ok", "fell", "ok", "ok", "ok"]
+    d = pd.DataFrame({"candidate": ["base"] * 5 + ["new"] * 5, "scenario.pushes.*.start+": offs * 2,
+                      "cell_id": [f"c{i}" for i in range(10)], "status": ref + other,
+                      "t_end": [19.0 if s == "ok" else 5.0 for s in ref + other]})
+    t = paired({"s": d}, "base", {"s": [(4.0, 0.1)]})
+    assert t.loc["new"].tolist() == [2, 1, 0.5] and t.loc["base"].tolist() == [0, 0, 1.0]
+    with pytest.raises(ValueError, match="no candidate 'nope'"):
+        paired({"s": d}, "nope", {"s": [(4.0, 0.1)]})
+    with pytest.raises(ValueError, match="cells that 'base' has not"):
+        paired({"s": d[d.cell_id != "c4"]}, "base", {"s": [(4.0, 0.1)]})
+
+
+def test_cli_tally_against_gives_the_held_out_sign_test():
+    """outward_offsets_stepping's committed results against the shipped gait: 14 offsets won, 4 lost, p = 0.0154
+    (docs/walking.md, counted there before this option existed); an unknown reference exits 2."""
+    res = runner.invoke(app, ["tally", "outward_offsets_stepping", "--against", "shipped"])
+    assert res.exit_code == 0, res.output
+    assert "| low_com_short_lift_outward | 14 | 4 | 0.01544 |" in res.output
+    res = runner.invoke(app, ["tally", "outward_offsets_stepping", "--against", "nope"])
+    assert res.exit_code == 2 and "no candidate 'nope'" in res.output
