@@ -111,7 +111,9 @@ def paired(tables: dict[str, pd.DataFrame], against: str,
         cand = d[keys[0]].astype(str)
         if against not in set(cand):
             raise ValueError(f"{name}: no candidate {against!r} (candidates: {', '.join(dict.fromkeys(cand))})")
-        cells = [k for k in CELL_KEYS if k in d] or ["cell_id"]
+        cells = [k for k in CELL_KEYS if k in d]
+        if not cells:  # the cell ids are config hashes, which differ between candidates: nothing to match cells by
+            raise ValueError(f"{name}: a paired tally needs a cell key ({', '.join(CELL_KEYS)}), the study sweeps none")
         ref = d[cand == against].set_index(cells).passed
         for c in dict.fromkeys(cand):
             g = d[cand == c].set_index(cells).passed

@@ -85,6 +85,8 @@ def test_paired_tally_counts_cell_by_cell_against_the_reference():
         paired({"s": d}, "nope", {"s": [(4.0, 0.1)]})
     with pytest.raises(ValueError, match="cells that 'base' has not"):
         paired({"s": d[d.cell_id != "c4"]}, "base", {"s": [(4.0, 0.1)]})
+    with pytest.raises(ValueError, match="needs a cell key"):  # no offsets, speeds or push instants to pair cells by
+        paired({"s": d.drop(columns="scenario.pushes.*.start+")}, "base")
 
 
 def test_cli_tally_against_gives_the_held_out_sign_test():
